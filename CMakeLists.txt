@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(lesplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LESPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LESPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(LESPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LESPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost Graph Library
+find_package(nanoflann REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for the project's own targets only.
+function(lesplan_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(samplers)
+add_subdirectory(processing)
+add_subdirectory(collision)
+add_subdirectory(environments)
+add_subdirectory(tools)
+
+if(LESPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install / export: find_package(lesplan) + lesplan::lesplan ----
+install(EXPORT lesplanTargets NAMESPACE lesplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lesplan)
+configure_package_config_file(cmake/lesplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/lesplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lesplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lesplanConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lesplanConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/lesplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lesplan)

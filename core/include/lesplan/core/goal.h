@@ -1,0 +1,68 @@
+#pragma once
+/// @file goal.h
+/// Goals: a state with a tolerance, or an axis-aligned box region.
+
+#include <memory>
+
+#include "lesplan/core/rng.h"
+#include "lesplan/core/types.h"
+
+namespace lesplan {
+
+/// A goal set X_goal. Contract: distance(x) is a lower bound of the Euclidean distance from x to
+/// X_goal (0 inside), so that C_min * distance(x) is an admissible cost-to-go heuristic.
+class Goal {
+ public:
+  virtual ~Goal() = default;
+  [[nodiscard]] bool isSatisfied(ConstStateRef x) const { return doDistance(x) <= 0.0; }
+  [[nodiscard]] double distance(ConstStateRef x) const { return doDistance(x); }
+  /// A state of X_goal (the goal-bias sample).
+  void sample(Rng& rng, StateRef out) const { doSample(rng, out); }
+  /// The goal's representative state: the goal state itself, or a region's centre.
+  [[nodiscard]] virtual const State& representative() const = 0;
+  /// True when X_goal is the single representative state (up to the tolerance): the informed set
+  /// is then a prolate hyperspheroid with foci start and representative().
+  [[nodiscard]] virtual bool isPointGoal() const = 0;
+  [[nodiscard]] virtual int dimension() const = 0;
+
+ protected:
+  virtual double doDistance(ConstStateRef x) const = 0;
+  virtual void doSample(Rng& rng, StateRef out) const = 0;
+};
+
+/// X_goal = the closed ball of radius tolerance (>= 0) around a state. With tolerance 0 only the
+/// state itself satisfies the goal (reached by goal connection or goal bias).
+class GoalState final : public Goal {
+ public:
+  GoalState(State state, double tolerance);
+  [[nodiscard]] const State& representative() const override { return state_; }
+  [[nodiscard]] bool isPointGoal() const override { return true; }
+  [[nodiscard]] int dimension() const override { return static_cast<int>(state_.size()); }
+  [[nodiscard]] double tolerance() const { return tolerance_; }
+
+ protected:
+  double doDistance(ConstStateRef x) const override;
+  void doSample(Rng&, StateRef out) const override { out = state_; }
+
+ private:
+  State state_;
+  double tolerance_;
+};
+
+/// X_goal = the box [lower, upper].
+class GoalBox final : public Goal {
+ public:
+  GoalBox(State lower, State upper);
+  [[nodiscard]] const State& representative() const override { return centre_; }
+  [[nodiscard]] bool isPointGoal() const override { return false; }
+  [[nodiscard]] int dimension() const override { return static_cast<int>(lower_.size()); }
+
+ protected:
+  double doDistance(ConstStateRef x) const override;
+  void doSample(Rng& rng, StateRef out) const override;
+
+ private:
+  State lower_, upper_, centre_;
+};
+
+}  // namespace lesplan

@@ -1,0 +1,136 @@
+#pragma once
+/// @file planner.h
+/// The pipeline: sampler -> growth -> processing, run until a budget.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "lesplan/core/collision_checker.h"
+#include "lesplan/core/growth.h"
+#include "lesplan/core/nearest_neighbors.h"
+#include "lesplan/core/problem.h"
+#include "lesplan/core/processing.h"
+#include "lesplan/core/sampler.h"
+
+namespace lesplan {
+
+/// The modules of one planner; the planner owns them.
+struct PlannerModules {
+  std::unique_ptr<Sampler> sampler;
+  std::unique_ptr<Growth> growth;
+  std::unique_ptr<Processing> processing;
+  std::unique_ptr<CollisionChecker> collision;
+};
+
+struct PlannerOptions {
+  /// The range eta: maximum edge length (> 0).
+  double eta = 1.0;
+  /// Seed of the planner's generator: every random choice of every module draws from it.
+  std::uint64_t seed = 1;
+  /// Use the brute-force nearest-neighbour structure instead of the k-d tree (tests, baselines).
+  bool bruteForceNearest = false;
+};
+
+/// When run() stops: whichever budget is reached first.
+struct Termination {
+  double seconds = kInfinity;
+  std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
+  /// Stop as soon as the best cost is <= this.
+  double targetCost = -kInfinity;
+};
+
+/// One improvement of the best cost.
+struct TracePoint {
+  double time;
+  std::uint64_t iteration;
+  double cost;
+};
+
+/// Counters of a planner, cumulative since construction.
+struct PlannerStats {
+  std::uint64_t iterations = 0;
+  std::uint64_t vertices = 0;
+  std::uint64_t edges = 0;
+  std::uint64_t rewirings = 0;
+  std::uint64_t stateChecks = 0;
+  std::uint64_t motionChecks = 0;
+  /// Planning time in seconds (excludes progress callbacks).
+  double planningTime = 0.0;
+  double firstSolutionTime = kInfinity;
+  std::uint64_t firstSolutionIteration = 0;
+  double firstSolutionCost = kInfinity;
+  double bestCost = kInfinity;
+  /// The best cost over time: one point per improvement.
+  std::vector<TracePoint> trace;
+};
+
+/// A planner iteration loop (Algorithm 1 of the LES paper with pluggable modules):
+///   x_rand <- sampler; new vertices <- growth.extend(x_rand); processing.process(new vertices);
+///   c_best <- min lmc over goal vertices; sampler.update(changes).
+/// Construction validates the problem (dimensions, bounds, finite states), eta, and the validity
+/// of the start and goal, and throws Error with a one-line message otherwise.
+/// Under an iteration budget, the same problem, modules and seed give the same graph bit for bit.
+class Planner final {
+ public:
+  using ProgressCallback = std::function<void(const PlannerStats&)>;
+
+  Planner(const Problem& problem, PlannerModules modules, PlannerOptions options);
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  /// One iteration.
+  void iterate();
+  /// Iterates until the termination condition. With a callback, calls it each time the planning
+  /// time crosses a multiple of `period` seconds (and once at the end); the callback's own time
+  /// is not planning time.
+  const PlannerStats& run(const Termination& termination, const ProgressCallback& progress = {},
+                          double period = 0.05);
+
+  [[nodiscard]] const PlannerStats& stats() const;
+  [[nodiscard]] PlannerView view() const;
+  [[nodiscard]] const ConnectivityGraph& graph() const { return graph_; }
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+  [[nodiscard]] VertexId startVertex() const { return start_; }
+  [[nodiscard]] const std::vector<VertexId>& goalVertices() const { return goalVertices_; }
+  [[nodiscard]] VertexId bestGoalVertex() const { return bestGoal_; }
+  /// States from start to the best goal vertex along the tree; empty without a solution.
+  [[nodiscard]] std::vector<State> solutionPath() const;
+  /// Cost of solutionPath() recomputed from the objective's edge costs.
+  [[nodiscard]] double solutionPathCost() const;
+  /// Counters of the sampler and the processing module.
+  [[nodiscard]] CounterList moduleCounters() const;
+  [[nodiscard]] Sampler& sampler() { return *modules_.sampler; }
+  [[nodiscard]] const PlannerOptions& options() const { return options_; }
+
+ private:
+  void validateInputs() const;
+  void registerGoalVertices(std::span<const NewVertex> added);
+  void updateBestCost();
+  GraphContext context();
+  double stopwatchSeconds() const;
+  void pauseClock();
+  void resumeClock();
+
+  const Problem& problem_;
+  PlannerModules modules_;
+  PlannerOptions options_;
+  Rng rng_;
+  ConnectivityGraph graph_;
+  std::unique_ptr<NearestNeighbors> nearest_;
+  std::vector<VertexId> goalVertices_;
+  VertexId start_;
+  VertexId bestGoal_;
+  State sample_;
+  mutable PlannerStats stats_;
+  // Planning-time stopwatch: runs only inside run(), paused around progress callbacks.
+  double accumulated_ = 0.0;
+  bool running_ = false;
+  std::chrono::steady_clock::time_point resumedAt_;
+};
+
+}  // namespace lesplan

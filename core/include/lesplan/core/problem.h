@@ -1,0 +1,47 @@
+#pragma once
+/// @file problem.h
+/// A planning problem: space, start, goal and objective.
+
+#include <memory>
+#include <string>
+
+#include "lesplan/core/goal.h"
+#include "lesplan/core/objective.h"
+#include "lesplan/core/state_space.h"
+
+namespace lesplan {
+
+/// Geometry a collision backend may understand (robot model, obstacles). Concrete kinds are
+/// defined by the environments that have them; collision backends cast to the kinds they support.
+class WorldGeometry {
+ public:
+  virtual ~WorldGeometry() = default;
+  [[nodiscard]] virtual std::string kind() const = 0;
+};
+
+/// The optimal path planning problem (2) of the LES paper: minimise the objective from start to
+/// the goal set inside the space. Validity (obstacles) comes from a CollisionChecker.
+struct Problem {
+  RealVectorSpace space;
+  State start;
+  std::unique_ptr<Goal> goal;
+  std::unique_ptr<Objective> objective;
+
+  /// Throws Error naming the first inconsistency: dimension mismatch between space, start, goal
+  /// and objective; a start or goal state outside the bounds or not finite.
+  void validate() const;
+};
+
+/// A named, ready-to-plan environment: the problem plus the defaults of its experiment.
+struct Environment {
+  std::string name;
+  Problem problem;
+  /// The range eta (maximum edge length) of the paper's experiment.
+  double defaultEta = 1.0;
+  /// The collision backend used when the user names none ("none" for cost-maps).
+  std::string defaultCollision = "none";
+  /// Geometry for collision backends; null for obstacle-free environments.
+  std::unique_ptr<WorldGeometry> geometry;
+};
+
+}  // namespace lesplan

@@ -1,0 +1,44 @@
+#include "lesplan/core/goal.h"
+
+#include <cmath>
+
+namespace lesplan {
+
+GoalState::GoalState(State state, double tolerance) : state_(std::move(state)), tolerance_(tolerance) {
+  requireFiniteState(state_, state_.size(), "goal state");
+  if (state_.size() == 0) throw Error("goal state: empty state");
+  if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
+    throw Error("goal tolerance must be finite and >= 0, got " + std::to_string(tolerance));
+  }
+}
+
+double GoalState::doDistance(ConstStateRef x) const {
+  return std::max(0.0, (x - state_).norm() - tolerance_);
+}
+
+GoalBox::GoalBox(State lower, State upper) : lower_(std::move(lower)), upper_(std::move(upper)) {
+  if (lower_.size() == 0 || lower_.size() != upper_.size()) {
+    throw Error("goal box: lower and upper corners must have the same, non-zero dimension");
+  }
+  requireFiniteState(lower_, lower_.size(), "goal box lower corner");
+  requireFiniteState(upper_, upper_.size(), "goal box upper corner");
+  if ((upper_.array() < lower_.array()).any()) {
+    throw Error("goal box: a lower corner coordinate exceeds the upper one");
+  }
+  centre_ = 0.5 * (lower_ + upper_);
+}
+
+double GoalBox::doDistance(ConstStateRef x) const {
+  double d2 = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double excess = std::max({lower_[i] - x[i], 0.0, x[i] - upper_[i]});
+    d2 += excess * excess;
+  }
+  return std::sqrt(d2);
+}
+
+void GoalBox::doSample(Rng& rng, StateRef out) const {
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = rng.uniform(lower_[i], upper_[i]);
+}
+
+}  // namespace lesplan

@@ -1,0 +1,189 @@
+#include "lesplan/core/params.h"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "lesplan/core/types.h"
+
+namespace lesplan {
+
+std::string_view toString(ParamType type) {
+  switch (type) {
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "double";
+    case ParamType::kString:
+      return "string";
+  }
+  return "?";
+}
+
+std::string formatParamValue(const ParamValue& value) {
+  struct Visitor {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(std::int64_t i) const { return std::to_string(i); }
+    std::string operator()(double d) const {
+      std::ostringstream os;
+      os.precision(17);
+      os << d;
+      return os.str();
+    }
+    std::string operator()(const std::string& s) const { return s; }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+namespace {
+
+std::string_view typeName(const ParamValue& value) {
+  switch (value.index()) {
+    case 0:
+      return "bool";
+    case 1:
+      return "int";
+    case 2:
+      return "double";
+    default:
+      return "string";
+  }
+}
+
+std::optional<bool> parseBool(std::string_view s) {
+  if (s == "true" || s == "1" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "0" || s == "no" || s == "off") return false;
+  return std::nullopt;
+}
+
+std::optional<std::int64_t> parseInt(std::string_view s) {
+  std::int64_t v = 0;
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+std::optional<double> parseDouble(std::string_view s) {
+  if (s.empty()) return std::nullopt;
+  std::string copy(s);
+  char* end = nullptr;
+  const double v = std::strtod(copy.c_str(), &end);
+  if (end != copy.c_str() + copy.size()) return std::nullopt;
+  return v;
+}
+
+/// Converts `value` to `type` if it is one or converts losslessly; nullopt otherwise.
+std::optional<ParamValue> convert(const ParamValue& value, ParamType type) {
+  if (const auto* s = std::get_if<std::string>(&value)) {
+    switch (type) {
+      case ParamType::kString:
+        return value;
+      case ParamType::kBool:
+        if (auto b = parseBool(*s)) return ParamValue(*b);
+        return std::nullopt;
+      case ParamType::kInt:
+        if (auto i = parseInt(*s)) return ParamValue(*i);
+        return std::nullopt;
+      case ParamType::kDouble:
+        if (auto d = parseDouble(*s)) return ParamValue(*d);
+        return std::nullopt;
+    }
+  }
+  switch (type) {
+    case ParamType::kBool:
+      if (std::holds_alternative<bool>(value)) return value;
+      return std::nullopt;
+    case ParamType::kInt:
+      if (std::holds_alternative<std::int64_t>(value)) return value;
+      if (const auto* d = std::get_if<double>(&value)) {
+        if (std::floor(*d) == *d && std::abs(*d) < 9e15) return ParamValue(static_cast<std::int64_t>(*d));
+      }
+      return std::nullopt;
+    case ParamType::kDouble:
+      if (std::holds_alternative<double>(value)) return value;
+      if (const auto* i = std::get_if<std::int64_t>(&value)) {
+        return ParamValue(static_cast<double>(*i));
+      }
+      return std::nullopt;
+    case ParamType::kString:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool Params::getBool(const std::string& key) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) throw Error("missing parameter '" + key + "'");
+  if (const auto* b = std::get_if<bool>(&it->second)) return *b;
+  throw Error("parameter '" + key + "' is a " + std::string(typeName(it->second)) +
+              ", expected bool");
+}
+
+std::int64_t Params::getInt(const std::string& key) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) throw Error("missing parameter '" + key + "'");
+  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return *i;
+  throw Error("parameter '" + key + "' is a " + std::string(typeName(it->second)) +
+              ", expected int");
+}
+
+double Params::getDouble(const std::string& key) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) throw Error("missing parameter '" + key + "'");
+  if (const auto* d = std::get_if<double>(&it->second)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+  throw Error("parameter '" + key + "' is a " + std::string(typeName(it->second)) +
+              ", expected double");
+}
+
+const std::string& Params::getString(const std::string& key) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) throw Error("missing parameter '" + key + "'");
+  if (const auto* s = std::get_if<std::string>(&it->second)) return *s;
+  throw Error("parameter '" + key + "' is a " + std::string(typeName(it->second)) +
+              ", expected string");
+}
+
+void Params::parseAssignment(std::string_view assignment, Params& into) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw Error("parameter '" + std::string(assignment) + "' is not of the form key=value");
+  }
+  // Kept as a string: resolveParams() converts it to the declared type of the key.
+  into.set(std::string(assignment.substr(0, eq)), std::string(assignment.substr(eq + 1)));
+}
+
+Params resolveParams(const std::vector<ParamSpec>& specs, const Params& given,
+                     std::string_view context) {
+  Params out;
+  for (const ParamSpec& spec : specs) out.set(spec.name, spec.defaultValue);
+  for (const auto& [key, value] : given.values()) {
+    const ParamSpec* spec = nullptr;
+    for (const ParamSpec& s : specs) {
+      if (s.name == key) spec = &s;
+    }
+    if (spec == nullptr) {
+      std::string valid;
+      for (const ParamSpec& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
+      throw Error(std::string(context) + ": unknown parameter '" + key + "' (valid: " +
+                  (valid.empty() ? "none" : valid) + ")");
+    }
+    auto converted = convert(value, spec->type);
+    if (!converted) {
+      throw Error(std::string(context) + ": parameter '" + key + "' expects a " +
+                  std::string(toString(spec->type)) + ", got '" + formatParamValue(value) + "'");
+    }
+    if (const auto* d = std::get_if<double>(&*converted); d && std::isnan(*d)) {
+      throw Error(std::string(context) + ": parameter '" + key + "' is NaN");
+    }
+    out.set(key, *converted);
+  }
+  return out;
+}
+
+}  // namespace lesplan

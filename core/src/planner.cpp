@@ -1,0 +1,184 @@
+#include "lesplan/core/planner.h"
+
+#include <cmath>
+
+namespace lesplan {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+Planner::Planner(const Problem& problem, PlannerModules modules, PlannerOptions options)
+    : problem_(problem),
+      modules_(std::move(modules)),
+      options_(options),
+      rng_(options.seed),
+      graph_(problem.space.dimension()) {
+  validateInputs();
+  nearest_ = options_.bruteForceNearest ? std::make_unique<BruteForceNearestNeighbors>(graph_)
+                                        : makeKdTreeNearestNeighbors(graph_);
+  start_ = graph_.addVertex(problem_.start);
+  nearest_->add(start_);
+  sample_.resize(problem_.space.dimension());
+  GraphContext ctx = context();
+  modules_.processing->setup(ctx);
+  if (problem_.goal->isSatisfied(problem_.start)) goalVertices_.push_back(start_);
+  updateBestCost();
+  graph_.changes().clear();
+  modules_.sampler->setup(view());
+}
+
+Planner::~Planner() = default;
+
+void Planner::validateInputs() const {
+  problem_.validate();
+  if (!modules_.sampler) throw Error("planner: no sampler");
+  if (!modules_.growth) throw Error("planner: no growth module");
+  if (!modules_.processing) throw Error("planner: no processing module");
+  if (!modules_.collision) throw Error("planner: no collision checker");
+  if (!(options_.eta > 0.0) || !std::isfinite(options_.eta)) {
+    throw Error("eta (range) must be positive and finite, got " + std::to_string(options_.eta));
+  }
+  if (!modules_.collision->isValid(problem_.start)) throw Error("start state is in collision");
+  if (problem_.goal->isPointGoal() && !modules_.collision->isValid(problem_.goal->representative())) {
+    throw Error("goal state is in collision");
+  }
+}
+
+GraphContext Planner::context() {
+  return GraphContext{graph_,         *nearest_,     *modules_.collision, problem_.space,
+                      *problem_.objective, *problem_.goal, goalVertices_,   start_,
+                      options_.eta};
+}
+
+PlannerView Planner::view() const {
+  return PlannerView{problem_.space, *problem_.objective, *problem_.goal, graph_,
+                     problem_.start, start_,              goalVertices_,  bestGoal_,
+                     stats_.bestCost, options_.eta};
+}
+
+void Planner::registerGoalVertices(std::span<const NewVertex> added) {
+  for (const NewVertex& nv : added) {
+    if (problem_.goal->isSatisfied(graph_.state(nv.id))) goalVertices_.push_back(nv.id);
+  }
+}
+
+void Planner::updateBestCost() {
+  double best = kInfinity;
+  VertexId bestGoal;
+  for (VertexId g : goalVertices_) {
+    const double c = graph_.lmc(g);
+    if (c < best) {
+      best = c;
+      bestGoal = g;
+    }
+  }
+  bestGoal_ = bestGoal;
+  if (best < stats_.bestCost) {
+    const double now = stopwatchSeconds();
+    if (!std::isfinite(stats_.bestCost)) {
+      stats_.firstSolutionTime = now;
+      stats_.firstSolutionIteration = stats_.iterations;
+      stats_.firstSolutionCost = best;
+    }
+    stats_.bestCost = best;
+    stats_.trace.push_back({now, stats_.iterations, best});
+    ChangeLog& log = graph_.changes();
+    log.bestCostImproved = true;
+    log.bestCost = best;
+  }
+}
+
+double Planner::stopwatchSeconds() const {
+  double t = accumulated_;
+  if (running_) t += std::chrono::duration<double>(Clock::now() - resumedAt_).count();
+  return t;
+}
+
+void Planner::pauseClock() {
+  accumulated_ = stopwatchSeconds();
+  running_ = false;
+}
+
+void Planner::resumeClock() {
+  resumedAt_ = Clock::now();
+  running_ = true;
+}
+
+void Planner::iterate() {
+  modules_.sampler->sample(view(), rng_, sample_);
+  GraphContext ctx = context();
+  const std::span<const NewVertex> added = modules_.growth->extend(sample_, ctx, rng_);
+  registerGoalVertices(added);
+  modules_.processing->process(added, ctx);
+  ++stats_.iterations;
+  updateBestCost();
+  modules_.sampler->update(view(), graph_.changes());
+  graph_.changes().clear();
+}
+
+const PlannerStats& Planner::run(const Termination& termination, const ProgressCallback& progress,
+                                 double period) {
+  const std::uint64_t firstIteration = stats_.iterations;
+  resumeClock();
+  const double t0 = stopwatchSeconds();
+  double nextReport = progress ? (std::floor(t0 / period) + 1.0) * period : kInfinity;
+  for (;;) {
+    if (stats_.iterations - firstIteration >= termination.iterations) break;
+    if (stats_.bestCost <= termination.targetCost) break;
+    const double t = stopwatchSeconds();
+    if (t - t0 >= termination.seconds) break;
+    if (t >= nextReport) {
+      pauseClock();
+      progress(stats());
+      resumeClock();
+      while (nextReport <= t) nextReport += period;
+    }
+    iterate();
+  }
+  pauseClock();
+  if (progress) progress(stats());
+  return stats();
+}
+
+const PlannerStats& Planner::stats() const {
+  stats_.vertices = graph_.numVertices();
+  stats_.edges = graph_.numEdges();
+  stats_.rewirings = graph_.rewirings();
+  stats_.stateChecks = modules_.collision->counters().stateChecks;
+  stats_.motionChecks = modules_.collision->counters().motionChecks;
+  stats_.planningTime = stopwatchSeconds();
+  return stats_;
+}
+
+std::vector<State> Planner::solutionPath() const {
+  std::vector<State> path;
+  if (!bestGoal_.valid()) return path;
+  for (VertexId v = bestGoal_; v.valid(); v = graph_.parent(v)) {
+    path.emplace_back(graph_.state(v));
+    if (path.size() > graph_.numVertices()) throw Error("internal error: cycle in the tree");
+  }
+  if (path.back() != problem_.start) throw Error("internal error: solution does not reach start");
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+double Planner::solutionPathCost() const {
+  const std::vector<State> path = solutionPath();
+  if (path.empty()) return kInfinity;
+  double cost = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    cost += problem_.objective->edgeCost(path[i - 1], path[i]);
+  }
+  return cost;
+}
+
+CounterList Planner::moduleCounters() const {
+  CounterList out;
+  modules_.sampler->counters(out);
+  modules_.processing->counters(out);
+  return out;
+}
+
+}  // namespace lesplan

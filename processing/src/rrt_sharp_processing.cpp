@@ -1,0 +1,75 @@
+#include "lesplan/processing/rrt_sharp_processing.h"
+
+namespace lesplan {
+
+void RrtSharpProcessing::doSetup(GraphContext& context) {
+  Processing::doSetup(context);
+  h_.assign(context.graph.numVertices(), 0.0);
+  for (std::size_t i = 0; i < h_.size(); ++i) {
+    h_[i] = context.heuristic(VertexId(static_cast<std::uint32_t>(i)));
+  }
+}
+
+void RrtSharpProcessing::updateLmcFromNearSet(const NewVertex& nv, ConnectivityGraph& graph) {
+  double best = kInfinity;
+  const NearEdge* bestEdge = nullptr;
+  for (const NearEdge& e : nv.near) {
+    const double c = graph.g(e.vertex) + e.cost;
+    if (c < best) {
+      best = c;
+      bestEdge = &e;
+    }
+  }
+  if (bestEdge == nullptr) return;
+  graph.setParent(nv.id, bestEdge->vertex, bestEdge->cost);
+  graph.setLmc(nv.id, best);
+}
+
+void RrtSharpProcessing::updateQueue(VertexId v, double bestCost, const ConnectivityGraph& graph) {
+  const double lmc = graph.lmc(v);
+  const double f = lmc + h_[v.value()];
+  if (graph.g(v) != lmc && f < bestCost) {
+    queue_.insertOrUpdate(v, Key{f, lmc});
+  } else {
+    queue_.remove(v);
+  }
+}
+
+void RrtSharpProcessing::replan(GraphContext& context) {
+  ConnectivityGraph& graph = context.graph;
+  while (!queue_.empty()) {
+    const double bestCost = context.bestGoalLmc();
+    if (!(queue_.topKey() < Key{bestCost, bestCost})) break;
+    const VertexId v = queue_.pop();
+    ++expansions_;
+    const double gv = graph.lmc(v);
+    graph.setG(v, gv);
+    graph.forEachNeighbor(v, [&](VertexId s, double cost) {
+      const double candidate = gv + cost;
+      if (candidate < graph.lmc(s)) {
+        graph.setLmc(s, candidate);
+        graph.setParent(s, v, cost);
+        updateQueue(s, bestCost, graph);
+      }
+    });
+  }
+}
+
+void RrtSharpProcessing::doProcess(std::span<const NewVertex> added, GraphContext& context) {
+  ConnectivityGraph& graph = context.graph;
+  for (const NewVertex& nv : added) {
+    if (h_.size() <= nv.id.value()) h_.resize(nv.id.value() + 1, 0.0);
+    h_[nv.id.value()] = context.heuristic(nv.id);
+    updateLmcFromNearSet(nv, graph);
+  }
+  const double bestCost = context.bestGoalLmc();
+  for (const NewVertex& nv : added) updateQueue(nv.id, bestCost, graph);
+  replan(context);
+}
+
+void RrtSharpProcessing::doCounters(CounterList& out) const {
+  out.emplace_back("rrt_sharp_expansions", expansions_);
+  out.emplace_back("rrt_sharp_queue_size", static_cast<std::int64_t>(queue_.size()));
+}
+
+}  // namespace lesplan

@@ -1,0 +1,75 @@
+#include "lesplan/processing/rrt_star_processing.h"
+
+namespace lesplan {
+
+void NoProcessing::doProcess(std::span<const NewVertex> added, GraphContext& context) {
+  ConnectivityGraph& graph = context.graph;
+  for (const NewVertex& nv : added) {
+    // near[0] is always the edge to `from`.
+    const double g = graph.g(nv.from) + nv.near.front().cost;
+    graph.setParent(nv.id, nv.from, nv.near.front().cost);
+    graph.setG(nv.id, g);
+    graph.setLmc(nv.id, g);
+  }
+}
+
+void RrtStarProcessing::chooseParent(const NewVertex& nv, ConnectivityGraph& graph) {
+  double best = kInfinity;
+  const NearEdge* bestEdge = nullptr;
+  for (const NearEdge& e : nv.near) {
+    const double c = graph.g(e.vertex) + e.cost;
+    if (c < best) {
+      best = c;
+      bestEdge = &e;
+    }
+  }
+  if (bestEdge == nullptr) return;
+  graph.setParent(nv.id, bestEdge->vertex, bestEdge->cost);
+  graph.setG(nv.id, best);
+  graph.setLmc(nv.id, best);
+}
+
+void RrtStarProcessing::rewireNeighbours(const NewVertex& nv, ConnectivityGraph& graph) {
+  const double gv = graph.g(nv.id);
+  if (gv == kInfinity) return;
+  for (const NearEdge& e : nv.near) {
+    if (e.vertex == graph.parent(nv.id)) continue;
+    const double candidate = gv + e.cost;
+    if (candidate < graph.g(e.vertex)) {
+      graph.setParent(e.vertex, nv.id, e.cost);
+      propagateCost(e.vertex, candidate, graph);
+    }
+  }
+}
+
+void RrtStarProcessing::propagateCost(VertexId root, double g, ConnectivityGraph& graph) {
+  graph.setG(root, g);
+  graph.setLmc(root, g);
+  stack_.clear();
+  stack_.push_back(root);
+  while (!stack_.empty()) {
+    const VertexId u = stack_.back();
+    stack_.pop_back();
+    const double gu = graph.g(u);
+    graph.forEachChild(u, [&](VertexId c) {
+      const double gc = gu + graph.parentEdgeCost(c);
+      graph.setG(c, gc);
+      graph.setLmc(c, gc);
+      ++propagated_;
+      stack_.push_back(c);
+    });
+  }
+}
+
+void RrtStarProcessing::doProcess(std::span<const NewVertex> added, GraphContext& context) {
+  for (const NewVertex& nv : added) {
+    chooseParent(nv, context.graph);
+    rewireNeighbours(nv, context.graph);
+  }
+}
+
+void RrtStarProcessing::doCounters(CounterList& out) const {
+  out.emplace_back("rrt_star_propagated_vertices", propagated_);
+}
+
+}  // namespace lesplan

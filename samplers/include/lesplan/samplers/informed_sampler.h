@@ -1,0 +1,55 @@
+#pragma once
+/// @file informed_sampler.h
+/// Direct informed sampling of the prolate hyperspheroid.
+
+#include <cstdint>
+
+#include "lesplan/core/sampler.h"
+
+namespace lesplan {
+
+struct InformedOptions {
+  /// Rejections (samples outside the bounds) before giving up on one sample and returning a
+  /// uniform sample of the bounds instead (counted as a fallback).
+  int maxAttempts = 10000;
+};
+
+/// Informed sampling. Before the first solution: uniform in the bounds. After: uniform in the
+/// informed set X_f = {x : ||x - x_s|| + ||x - x_g|| < c_best / C_min} intersected with the bounds,
+/// by the direct method (unit-ball sample, scaled by the hyperspheroid's radii, rotated into the
+/// world frame and translated to the centre of the foci) with rejection at the bounds. When the
+/// hyperspheroid is larger than the bounding box, it samples the box and rejects outside X_f
+/// instead (same distribution, fewer rejections). For a goal region (not a point), X_f uses the
+/// distance to the region and box rejection. Allocation-free per sample.
+/// Reference: Gammell, Barfoot & Srinivasa, "Informed sampling for asymptotically optimal path
+/// planning", IEEE T-RO 2018.
+class InformedSampler final : public Sampler {
+ public:
+  explicit InformedSampler(InformedOptions options = {}) : options_(options) {}
+
+  /// A sample of the informed set for cost bound `cost` (used by samplers that mix informed
+  /// sampling with their own, such as Relevant Region and LES). Precondition: setup() was called.
+  void sampleInformed(const PlannerView& view, double cost, Rng& rng, StateRef out);
+  /// True when x lies in the informed set for `cost`.
+  [[nodiscard]] bool inInformedSet(const PlannerView& view, ConstStateRef x, double cost) const;
+
+ protected:
+  void doSetup(const PlannerView& view) override;
+  void doSample(const PlannerView& view, Rng& rng, StateRef out) override;
+  void doCounters(CounterList& out) const override;
+
+ private:
+  bool sampleHyperspheroid(const PlannerView& view, double transverse, Rng& rng, StateRef out);
+  bool sampleBoxRejection(const PlannerView& view, double cost, Rng& rng, StateRef out);
+
+  InformedOptions options_;
+  State focusStart_, focusGoal_, centre_, radii_, ball_;
+  Eigen::MatrixXd rotation_;
+  double minTransverse_ = 0.0;  ///< c_min = ||x_g - x_s||
+  double unitBallVolume_ = 0.0;
+  bool pointGoal_ = true;
+  std::int64_t fallbacks_ = 0;
+  std::int64_t rejections_ = 0;
+};
+
+}  // namespace lesplan

@@ -1,0 +1,100 @@
+#include "lesplan/samplers/informed_sampler.h"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <numbers>
+
+namespace lesplan {
+
+void InformedSampler::doSetup(const PlannerView& view) {
+  const int d = view.space.dimension();
+  focusStart_ = view.startState;
+  focusGoal_ = view.goal.representative();
+  pointGoal_ = view.goal.isPointGoal();
+  centre_ = 0.5 * (focusStart_ + focusGoal_);
+  radii_.resize(d);
+  ball_.resize(d);
+  minTransverse_ = (focusGoal_ - focusStart_).norm();
+  const double dd = static_cast<double>(d);
+  unitBallVolume_ = std::pow(std::numbers::pi, dd / 2.0) / std::tgamma(dd / 2.0 + 1.0);
+  rotation_ = Eigen::MatrixXd::Identity(d, d);
+  if (minTransverse_ > 0.0) {
+    // C = U diag(1, ..., 1, det(U) det(V)) V^T from the SVD of a1 e1^T (Gammell et al., eq. 11).
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(d, d);
+    m.col(0) = (focusGoal_ - focusStart_) / minTransverse_;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::VectorXd diag = Eigen::VectorXd::Ones(d);
+    diag[d - 1] = svd.matrixU().determinant() * svd.matrixV().determinant();
+    rotation_ = svd.matrixU() * diag.asDiagonal() * svd.matrixV().transpose();
+  }
+}
+
+bool InformedSampler::inInformedSet(const PlannerView& view, ConstStateRef x, double cost) const {
+  const double bound = cost / view.objective.minStateCost();
+  return (x - focusStart_).norm() + view.goal.distance(x) < bound;
+}
+
+bool InformedSampler::sampleHyperspheroid(const PlannerView& view, double transverse, Rng& rng,
+                                          StateRef out) {
+  const double conjugate =
+      std::sqrt(std::max(0.0, transverse * transverse - minTransverse_ * minTransverse_));
+  radii_.setConstant(conjugate / 2.0);
+  radii_[0] = transverse / 2.0;
+  for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
+    rng.unitBall(ball_);
+    ball_.array() *= radii_.array();
+    out.noalias() = rotation_ * ball_;
+    out += centre_;
+    if (view.space.contains(out)) return true;
+    ++rejections_;
+  }
+  return false;
+}
+
+bool InformedSampler::sampleBoxRejection(const PlannerView& view, double cost, Rng& rng,
+                                         StateRef out) {
+  for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
+    view.space.sampleUniform(rng, out);
+    if (inInformedSet(view, out, cost)) return true;
+    ++rejections_;
+  }
+  return false;
+}
+
+void InformedSampler::sampleInformed(const PlannerView& view, double cost, Rng& rng,
+                                     StateRef out) {
+  if (!(cost < kInfinity)) {
+    view.space.sampleUniform(rng, out);
+    return;
+  }
+  bool ok = false;
+  const double transverse = std::max(cost / view.objective.minStateCost(), minTransverse_);
+  if (pointGoal_) {
+    // Volume of the hyperspheroid vs the box: sample whichever is smaller, reject by the other.
+    const double conjugate =
+        std::sqrt(std::max(0.0, transverse * transverse - minTransverse_ * minTransverse_));
+    const int d = view.space.dimension();
+    const double volume = unitBallVolume_ * (transverse / 2.0) *
+                          std::pow(conjugate / 2.0, static_cast<double>(d - 1));
+    ok = volume < view.space.measure() ? sampleHyperspheroid(view, transverse, rng, out)
+                                       : sampleBoxRejection(view, cost, rng, out);
+  } else {
+    ok = sampleBoxRejection(view, cost, rng, out);
+  }
+  if (!ok) {
+    ++fallbacks_;
+    view.space.sampleUniform(rng, out);
+  }
+}
+
+void InformedSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
+  sampleInformed(view, view.bestCost, rng, out);
+}
+
+void InformedSampler::doCounters(CounterList& out) const {
+  out.emplace_back("informed_rejections", rejections_);
+  out.emplace_back("informed_fallbacks", fallbacks_);
+}
+
+}  // namespace lesplan

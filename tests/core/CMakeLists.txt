@@ -1,0 +1,4 @@
+lesplan_add_test(core_test
+  SOURCES rng_test.cpp graph_test.cpp nearest_neighbors_test.cpp params_test.cpp
+          objective_test.cpp collision_checker_test.cpp
+  LIBS lesplan::lesplan)

@@ -1,0 +1,192 @@
+// The pipeline: determinism, budgets, progress, and clear errors for bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lesplan/lesplan.h"
+#include "lesplan/processing/rrt_sharp_processing.h"
+#include "lesplan/samplers/informed_sampler.h"
+#include "test_problems.h"
+
+namespace lesplan {
+namespace {
+
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Registries& builtins() {
+  static Registries r = [] {
+    Registries x;
+    registerBuiltins(x);
+    return x;
+  }();
+  return r;
+}
+
+std::vector<double> runFingerprint(const std::string& env, const std::string& sampler,
+                                   const std::string& processing, std::uint64_t seed, int iterations) {
+  auto environment = builtins().environments.create(env, {});
+  PipelineSpec spec;
+  spec.sampler = {sampler, {}};
+  spec.processing = {processing, {}};
+  spec.seed = seed;
+  auto planner = buildPlanner(builtins(), *environment, spec);
+  Termination t;
+  t.iterations = static_cast<std::uint64_t>(iterations);
+  planner->run(t);
+  std::vector<double> f;
+  const ConnectivityGraph& g = planner->graph();
+  for (std::uint32_t v = 0; v < g.numVertices(); ++v) {
+    f.push_back(g.state(VertexId(v))[0]);
+    f.push_back(g.lmc(VertexId(v)));
+    f.push_back(static_cast<double>(g.parent(VertexId(v)).value()));
+  }
+  f.push_back(planner->stats().bestCost);
+  f.push_back(static_cast<double>(planner->stats().rewirings));
+  return f;
+}
+
+TEST(Planner, SameSeedSameResultBitForBit) {
+  for (const char* processing : {"rrt-star", "rrt-sharp"}) {
+    const auto a = runFingerprint("potential-2d", "informed", processing, 7, 3000);
+    const auto b = runFingerprint("potential-2d", "informed", processing, 7, 3000);
+    const auto c = runFingerprint("potential-2d", "informed", processing, 8, 3000);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double))) << processing;
+    EXPECT_NE(a, c) << processing;
+  }
+}
+
+TEST(Planner, BudgetsTraceAndProgress) {
+  const Problem problem = testing::unitSquareProblem(2);
+  PlannerOptions options;
+  options.eta = 0.2;
+  Planner planner(problem,
+                  testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>()),
+                  options);
+  int calls = 0;
+  Termination t;
+  t.seconds = 0.3;
+  planner.run(t, [&](const PlannerStats&) { ++calls; }, 0.05);
+  const PlannerStats& s = planner.stats();
+  EXPECT_GE(s.planningTime, 0.3);
+  EXPECT_LT(s.planningTime, 0.6);
+  EXPECT_GE(calls, 5);
+  ASSERT_FALSE(s.trace.empty());
+  EXPECT_EQ(s.trace.front().cost, s.firstSolutionCost);
+  EXPECT_EQ(s.trace.back().cost, s.bestCost);
+  for (std::size_t i = 1; i < s.trace.size(); ++i) {
+    EXPECT_LT(s.trace[i].cost, s.trace[i - 1].cost);
+    EXPECT_GE(s.trace[i].time, s.trace[i - 1].time);
+  }
+  const auto path = planner.solutionPath();
+  ASSERT_GE(path.size(), 2u);
+  EXPECT_EQ(path.front(), problem.start);
+  EXPECT_EQ(path.back(), problem.goal->representative());
+  Termination iters;
+  iters.iterations = 100;
+  const std::uint64_t before = s.iterations;
+  planner.run(iters);
+  EXPECT_EQ(planner.stats().iterations, before + 100);
+}
+
+TEST(Planner, BadInputGivesClearErrors) {
+  auto make = [](Problem& p, double eta, std::unique_ptr<CollisionChecker> cc = nullptr) {
+    PlannerModules m = testing::modules(std::make_unique<InformedSampler>(),
+                                        std::make_unique<RrtSharpProcessing>());
+    if (cc) m.collision = std::move(cc);
+    PlannerOptions o;
+    o.eta = eta;
+    Planner planner(p, std::move(m), o);
+  };
+  {
+    Problem p = testing::unitSquareProblem(2);
+    p.start = State::Constant(3, 0.1);
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("start state has dimension 3, expected 2"), std::string::npos);
+  }
+  {
+    Problem p = testing::unitSquareProblem(2);
+    p.start[0] = 2.0;
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("start state is out of bounds"), std::string::npos);
+  }
+  {
+    Problem p = testing::unitSquareProblem(2);
+    p.goal = std::make_unique<GoalState>(State::Constant(2, 1.5), 0.0);
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("goal state is out of bounds"), std::string::npos);
+  }
+  {
+    Problem p = testing::unitSquareProblem(2);
+    p.start[1] = std::nan("");
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("non-finite"), std::string::npos);
+  }
+  {
+    Problem p = testing::unitSquareProblem(2);
+    EXPECT_NE(errorOf([&] { make(p, 0.0); }).find("eta"), std::string::npos);
+    EXPECT_NE(errorOf([&] { make(p, -1.0); }).find("eta"), std::string::npos);
+    EXPECT_NE(errorOf([&] { make(p, std::nan("")); }).find("eta"), std::string::npos);
+  }
+  {
+    struct Blocked final : CollisionChecker {
+      Blocked() : CollisionChecker(0.01) {}
+      bool doIsValid(ConstStateRef x) override { return x[0] > 0.5; }
+    };
+    Problem p = testing::unitSquareProblem(2);
+    EXPECT_EQ(errorOf([&] { make(p, 0.1, std::make_unique<Blocked>()); }), "start state is in collision");
+  }
+  {
+    Problem p = testing::unitSquareProblem(2);
+    p.objective = std::make_unique<PathLengthObjective>(3);
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("objective has dimension 3"), std::string::npos);
+  }
+  EXPECT_THROW(RealVectorSpace(State::Zero(2), State::Zero(2)), Error);
+  EXPECT_THROW(GoalState(State::Zero(2), -1.0), Error);
+}
+
+TEST(Planner, BuildPlannerReportsUnknownNamesAndKeys) {
+  auto env = builtins().environments.create("potential-2d", {});
+  PipelineSpec spec;
+  spec.sampler = {"nope", {}};
+  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("unknown sampler 'nope'"),
+            std::string::npos);
+  spec.sampler = {"informed", {{"bogus", 1.0}}};
+  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("unknown parameter 'bogus'"),
+            std::string::npos);
+  spec.sampler = {"informed", {}};
+  spec.growth = {"extend", {{"near", std::string("kk")}}};
+  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("'radius' or 'k'"),
+            std::string::npos);
+  spec.growth = {"extend", {}};
+  spec.eta = -1.0;
+  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("eta"), std::string::npos);
+  EXPECT_NE(errorOf([&] { (void)builtins().environments.create("potential-3d", {}); }).find("potential-6d"),
+            std::string::npos);
+}
+
+TEST(Planner, KNearestRuleAndBruteForceNeighboursGiveTheSameTree) {
+  const Problem problem = testing::unitSquareProblem(3);
+  auto run = [&](bool brute) {
+    PlannerOptions o;
+    o.eta = 0.3;
+    o.bruteForceNearest = brute;
+    ExtendOptions e;
+    e.rule = NearRule::kKNearest;
+    Planner planner(problem,
+                    testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>(), e),
+                    o);
+    Termination t;
+    t.iterations = 800;
+    planner.run(t);
+    return std::make_pair(planner.graph().numEdges(), planner.stats().bestCost);
+  };
+  EXPECT_EQ(run(false), run(true));
+}
+
+}  // namespace
+}  // namespace lesplan

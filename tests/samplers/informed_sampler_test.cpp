@@ -1,0 +1,135 @@
+// Informed samples lie in the prolate hyperspheroid and are uniform there (fixed seeds).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lesplan/samplers/informed_sampler.h"
+
+namespace lesplan {
+namespace {
+
+/// A PlannerView over a start vertex only, with a chosen c_best.
+struct ViewFixture {
+  ViewFixture(State lower, State upper, State start, State goal, double bestCost)
+      : space(std::move(lower), std::move(upper)),
+        objective(static_cast<int>(start.size())),
+        goalSet(goal, 0.0),
+        graph(static_cast<int>(start.size())),
+        startState(std::move(start)),
+        best(bestCost) {
+    graph.addVertex(startState);
+  }
+  PlannerView view() const {
+    return PlannerView{space, objective, goalSet, graph, startState, VertexId(0), {}, kNoVertex, best, 1.0};
+  }
+  RealVectorSpace space;
+  PathLengthObjective objective;
+  GoalState goalSet;
+  ConnectivityGraph graph;
+  State startState;
+  double best;
+};
+
+/// Kolmogorov-Smirnov statistic of samples against U(0, 1).
+double ksUniform(std::vector<double> u) {
+  std::sort(u.begin(), u.end());
+  double d = 0.0;
+  const double n = static_cast<double>(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    d = std::max({d, (i + 1) / n - u[i], u[i] - i / n});
+  }
+  return d;
+}
+
+void expectUniformInHyperspheroid(int d, std::uint64_t seed) {
+  State start = State::Constant(d, 4.0), goal = State::Constant(d, 6.0);
+  goal[0] = 5.0;  // a direction that is not an axis
+  const double cmin = (goal - start).norm();
+  const double cbest = 1.3 * cmin;
+  ViewFixture f(State::Constant(d, -100.0), State::Constant(d, 100.0), start, goal, cbest);
+  InformedSampler sampler;
+  const PlannerView view = f.view();
+  sampler.setup(view);
+  Rng rng(seed);
+  State x(d);
+  const int n = 20000;
+  // Coordinates in the hyperspheroid's own frame: a1 along the foci, the rest orthonormal.
+  const State a1 = (goal - start) / cmin;
+  const State centre = 0.5 * (start + goal);
+  const double r1 = cbest / 2.0, r2 = std::sqrt(cbest * cbest - cmin * cmin) / 2.0;
+  std::vector<double> radialU, axialU;
+  for (int i = 0; i < n; ++i) {
+    sampler.sample(view, rng, x);
+    ASSERT_LT((x - start).norm() + (x - goal).norm(), cbest);
+    const State y = x - centre;
+    const double along = y.dot(a1);
+    const State perp = y - along * a1;
+    // Map to the unit ball: ||z|| ^ d must be U(0,1) for a uniform ball sample.
+    const double rz2 = (along / r1) * (along / r1) + perp.squaredNorm() / (r2 * r2);
+    radialU.push_back(std::pow(std::sqrt(rz2), d));
+    // The axial coordinate z1 of a uniform ball sample has a known CDF only in 1-D; use the
+    // symmetry instead: sign of z1 is a fair coin.
+    axialU.push_back(along > 0 ? 1.0 : 0.0);
+  }
+  // KS critical value at alpha = 0.001 for n = 20000 is about 1.95 / sqrt(n) = 0.0138.
+  EXPECT_LT(ksUniform(radialU), 0.0138) << "d = " << d;
+  double heads = 0;
+  for (double a : axialU) heads += a;
+  EXPECT_NEAR(heads / n, 0.5, 4.0 * 0.5 / std::sqrt(n)) << "d = " << d;
+}
+
+TEST(InformedSampler, UniformInTheHyperspheroid) {
+  expectUniformInHyperspheroid(2, 1);
+  expectUniformInHyperspheroid(3, 2);
+  expectUniformInHyperspheroid(6, 3);
+}
+
+TEST(InformedSampler, QuadrantsOfTheEllipseAreEquallyLikely) {
+  // In 2-D the four quadrants of the ellipse's own frame each hold a quarter of the area.
+  State start(2), goal(2);
+  start << 2.0, 2.0;
+  goal << 6.0, 5.0;
+  ViewFixture f(State::Constant(2, -50.0), State::Constant(2, 50.0), start, goal, 6.0);
+  InformedSampler sampler;
+  sampler.setup(f.view());
+  Rng rng(4);
+  State x(2);
+  const State a1 = (goal - start).normalized();
+  State a2(2);
+  a2 << -a1[1], a1[0];
+  int counts[4] = {};
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) {
+    sampler.sample(f.view(), rng, x);
+    const State y = x - 0.5 * (start + goal);
+    ++counts[(y.dot(a1) > 0 ? 1 : 0) + (y.dot(a2) > 0 ? 2 : 0)];
+  }
+  double chi2 = 0;
+  for (int c : counts) chi2 += (c - n / 4.0) * (c - n / 4.0) / (n / 4.0);
+  EXPECT_LT(chi2, 16.27);  // chi-square, 3 degrees of freedom, alpha = 0.001
+}
+
+TEST(InformedSampler, ClippedByTheBoundsAndUniformBeforeASolution) {
+  State start = State::Constant(3, 1.0), goal = State::Constant(3, 9.0);
+  ViewFixture f(State::Zero(3), State::Constant(3, 10.0), start, goal, 16.0);
+  InformedSampler sampler;
+  sampler.setup(f.view());
+  Rng rng(6);
+  State x(3);
+  for (int i = 0; i < 5000; ++i) {
+    sampler.sample(f.view(), rng, x);
+    ASSERT_TRUE(f.space.contains(x));
+    ASSERT_LT((x - start).norm() + (x - goal).norm(), 16.0);
+  }
+  f.best = kInfinity;
+  double farthest = 0;
+  for (int i = 0; i < 5000; ++i) {
+    sampler.sample(f.view(), rng, x);
+    farthest = std::max(farthest, (x - start).norm() + (x - goal).norm());
+  }
+  EXPECT_GT(farthest, 20.0);  // uniform in the box reaches far outside any small ellipse
+}
+
+}  // namespace
+}  // namespace lesplan

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+# Micro-benchmarks of the planner's hot path; see BENCHMARKS.md for how to run and read them.
+add_executable(lesplan_bench planner_bench.cpp)
+target_link_libraries(lesplan_bench PRIVATE lesplan::lesplan benchmark::benchmark)
+lesplan_warnings(lesplan_bench)

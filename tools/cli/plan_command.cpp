@@ -1,0 +1,238 @@
+// `lesplan plan`: one planner run on one environment, with a printed summary and output files.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.h"
+
+namespace lesplan::cli {
+namespace {
+
+struct PlanOptions {
+  std::string env = "potential-2d";
+  std::string envFile;
+  std::vector<std::string> envParams;
+  std::string sampler = "informed";
+  std::vector<std::string> samplerParams;
+  std::string growth = "extend";
+  std::vector<std::string> growthParams;
+  std::string processing = "rrt-sharp";
+  std::vector<std::string> processingParams;
+  std::string collision;
+  std::vector<std::string> collisionParams;
+  double goalBias = 0.05;
+  double eta = 0.0;  // 0: the environment's default
+  double seconds = 5.0;
+  std::uint64_t iterations = 0;  // 0: no iteration budget
+  double targetCost = -kInfinity;
+  std::uint64_t seed = 1;
+  std::string out;
+  std::vector<std::string> plugins;
+  bool quiet = false;
+};
+
+/// Writes `text` to `path` through a temporary file and a rename, so that a crash never leaves a
+/// half-written file in place of a complete one.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw Error("cannot write '" + tmp.string() + "'");
+    f << text;
+    if (!f) throw Error("error writing '" + tmp.string() + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::string stateHeader(int d, const std::string& prefix = "x") {
+  std::string s;
+  for (int i = 0; i < d; ++i) s += (i ? "," : "") + prefix + std::to_string(i);
+  return s;
+}
+
+void appendState(std::string& s, ConstStateRef x) {
+  char buf[32];
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? "," : "", x[i]);
+    s += buf;
+  }
+}
+
+nlohmann::json jsonNumber(double v) {
+  if (std::isfinite(v)) return v;
+  return nullptr;  // JSON has no infinity: "no solution" is null
+}
+
+void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
+                  const Planner& planner, const PipelineSpec& spec) {
+  std::filesystem::create_directories(dir);
+  const PlannerStats& s = planner.stats();
+  const int d = env.problem.space.dimension();
+  nlohmann::json j;
+  j["env"] = env.name;
+  j["dimension"] = d;
+  j["sampler"] = o.sampler;
+  j["growth"] = o.growth;
+  j["processing"] = o.processing;
+  j["collision"] = spec.collision.name.empty() ? env.defaultCollision : spec.collision.name;
+  j["seed"] = o.seed;
+  j["eta"] = planner.options().eta;
+  j["goal_bias"] = o.goalBias;
+  j["time_budget"] = jsonNumber(o.seconds);
+  j["iteration_budget"] = o.iterations;
+  j["first_solution_time"] = jsonNumber(s.firstSolutionTime);
+  j["first_solution_iteration"] = s.firstSolutionIteration;
+  j["first_solution_cost"] = jsonNumber(s.firstSolutionCost);
+  j["best_cost"] = jsonNumber(s.bestCost);
+  j["path_cost"] = jsonNumber(planner.solutionPathCost());
+  j["iterations"] = s.iterations;
+  j["rewirings"] = s.rewirings;
+  j["vertices"] = s.vertices;
+  j["edges"] = s.edges;
+  j["state_checks"] = s.stateChecks;
+  j["motion_checks"] = s.motionChecks;
+  j["planning_time"] = s.planningTime;
+  j["start"] = std::vector<double>(env.problem.start.data(), env.problem.start.data() + d);
+  const State& goal = env.problem.goal->representative();
+  j["goal"] = std::vector<double>(goal.data(), goal.data() + d);
+  j["lower"] = std::vector<double>(env.problem.space.lower().data(), env.problem.space.lower().data() + d);
+  j["upper"] = std::vector<double>(env.problem.space.upper().data(), env.problem.space.upper().data() + d);
+  nlohmann::json counters = nlohmann::json::object();
+  for (const auto& [name, value] : planner.moduleCounters()) counters[name] = value;
+  j["counters"] = counters;
+  nlohmann::json trace = nlohmann::json::array();
+  for (const TracePoint& p : s.trace) {
+    trace.push_back({{"time", p.time}, {"iteration", p.iteration}, {"cost", p.cost}});
+  }
+  j["trace"] = trace;
+  writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+
+  std::string path = stateHeader(d) + "\n";
+  for (const State& x : planner.solutionPath()) {
+    appendState(path, x);
+    path += "\n";
+  }
+  writeFileAtomically(dir / "path.csv", path);
+
+  const ConnectivityGraph& g = planner.graph();
+  std::string tree = "id,parent,g,lmc," + stateHeader(d) + "\n";
+  char buf[96];
+  for (std::uint32_t i = 0; i < g.numVertices(); ++i) {
+    const VertexId v(i);
+    const VertexId p = g.parent(v);
+    std::snprintf(buf, sizeof buf, "%u,%lld,%.17g,%.17g,", i,
+                  p.valid() ? static_cast<long long>(p.value()) : -1LL, g.g(v), g.lmc(v));
+    tree += buf;
+    appendState(tree, g.state(v));
+    tree += "\n";
+  }
+  writeFileAtomically(dir / "tree.csv", tree);
+
+  if (d == 2) {
+    // The state cost on a 200 x 200 grid, for the picture of the cost-map.
+    const int n = 200;
+    const State& lo = env.problem.space.lower();
+    const State& hi = env.problem.space.upper();
+    std::string grid = "x0,x1,cost\n";
+    State x(2);
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        x << lo[0] + (hi[0] - lo[0]) * (a + 0.5) / n, lo[1] + (hi[1] - lo[1]) * (b + 0.5) / n;
+        std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g\n", x[0], x[1],
+                      env.problem.objective->stateCost(x));
+        grid += buf;
+      }
+    }
+    writeFileAtomically(dir / "costmap.csv", grid);
+  }
+}
+
+void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner) {
+  const PlannerStats& s = planner.stats();
+  std::printf("env %s  sampler %s  processing %s  seed %llu  eta %g\n", env.name.c_str(),
+              o.sampler.c_str(), o.processing.c_str(), static_cast<unsigned long long>(o.seed),
+              planner.options().eta);
+  if (std::isfinite(s.firstSolutionTime)) {
+    std::printf("first solution: %.4f s (iteration %llu), cost %.6f\n", s.firstSolutionTime,
+                static_cast<unsigned long long>(s.firstSolutionIteration), s.firstSolutionCost);
+  } else {
+    std::printf("first solution: none\n");
+  }
+  std::printf("best cost over time:\n");
+  const std::size_t n = s.trace.size();
+  const std::size_t stride = n > 20 ? (n + 19) / 20 : 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % stride != 0 && i + 1 != n) continue;
+    std::printf("  %10.4f s  iteration %8llu  cost %.6f\n", s.trace[i].time,
+                static_cast<unsigned long long>(s.trace[i].iteration), s.trace[i].cost);
+  }
+  std::printf("best cost %.6f  iterations %llu  rewirings %llu  vertices %llu  edges %llu  "
+              "time %.3f s  (%.0f iterations/s)\n",
+              s.bestCost, static_cast<unsigned long long>(s.iterations),
+              static_cast<unsigned long long>(s.rewirings),
+              static_cast<unsigned long long>(s.vertices),
+              static_cast<unsigned long long>(s.edges), s.planningTime,
+              s.planningTime > 0 ? static_cast<double>(s.iterations) / s.planningTime : 0.0);
+}
+
+void runPlan(const PlanOptions& o) {
+  loadPlugins(o.plugins);
+  const std::unique_ptr<Environment> env =
+      makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
+  PipelineSpec spec;
+  spec.sampler = {o.sampler, parseAssignments(o.samplerParams)};
+  spec.growth = {o.growth, parseAssignments(o.growthParams)};
+  spec.processing = {o.processing, parseAssignments(o.processingParams)};
+  spec.collision = {o.collision, parseAssignments(o.collisionParams)};
+  spec.goalBias = o.goalBias;
+  if (o.eta != 0.0) spec.eta = o.eta;
+  spec.seed = o.seed;
+  if (!(o.seconds > 0.0)) throw Error("--time must be positive, got " + std::to_string(o.seconds));
+  const std::unique_ptr<Planner> planner = buildPlanner(registries(), *env, spec);
+  Termination t;
+  t.seconds = o.seconds;
+  if (o.iterations > 0) t.iterations = o.iterations;
+  t.targetCost = o.targetCost;
+  planner->run(t);
+  if (!o.quiet) printSummary(*env, o, *planner);
+  if (!o.out.empty()) {
+    writeOutputs(o.out, o, *env, *planner, spec);
+    if (!o.quiet) std::printf("wrote %s/{summary.json,path.csv,tree.csv%s}\n", o.out.c_str(),
+                              env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
+  }
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto o = std::make_shared<PlanOptions>();
+  auto* cmd = app.add_subcommand("plan", "plan once on an environment and report the result");
+  cmd->add_option("--env", o->env, "registered environment (see `lesplan list`)")
+      ->capture_default_str();
+  cmd->add_option("--env-file", o->envFile, "environment defined in a YAML file");
+  cmd->add_option("--env-param", o->envParams, "environment parameter key=value (repeatable)");
+  cmd->add_option("--sampler", o->sampler, "sampler")->capture_default_str();
+  cmd->add_option("--sampler-param", o->samplerParams, "sampler parameter key=value");
+  cmd->add_option("--growth", o->growth, "graph-growth module")->capture_default_str();
+  cmd->add_option("--growth-param", o->growthParams, "growth parameter key=value");
+  cmd->add_option("--processing", o->processing, "graph-processing module")->capture_default_str();
+  cmd->add_option("--processing-param", o->processingParams, "processing parameter key=value");
+  cmd->add_option("--collision", o->collision, "collision backend (default: the environment's)");
+  cmd->add_option("--collision-param", o->collisionParams, "collision parameter key=value");
+  cmd->add_option("--goal-bias", o->goalBias, "probability of sampling the goal")
+      ->capture_default_str();
+  cmd->add_option("--eta", o->eta, "range: maximum edge length (default: the environment's)");
+  cmd->add_option("--time", o->seconds, "time budget in seconds")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)");
+  cmd->add_option("--target-cost", o->targetCost, "stop once the best cost is <= this");
+  cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
+  cmd->add_option("--out", o->out, "directory for summary.json, path.csv, tree.csv");
+  cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
+  cmd->add_flag("--quiet", o->quiet, "print nothing");
+  cmd->callback([o] { runPlan(*o); });
+}
+
+}  // namespace lesplan::cli

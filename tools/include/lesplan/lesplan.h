@@ -1,0 +1,17 @@
+#pragma once
+/// @file lesplan.h
+/// The whole framework in one include, and the registration of every built-in module.
+
+#include "lesplan/core/extend_growth.h"
+#include "lesplan/core/goal_bias_sampler.h"
+#include "lesplan/core/pipeline_builder.h"
+#include "lesplan/core/planner.h"
+#include "lesplan/core/registry.h"
+
+namespace lesplan {
+
+/// Registers every built-in sampler, growth and processing module, collision backend and
+/// environment (an ordinary function: nothing registers itself statically).
+void registerBuiltins(Registries& registries);
+
+}  // namespace lesplan

@@ -1,0 +1,17 @@
+#include "lesplan/collision/register_collision.h"
+#include "lesplan/environments/register_environments.h"
+#include "lesplan/lesplan.h"
+#include "lesplan/processing/register_processing.h"
+#include "lesplan/samplers/register_samplers.h"
+
+namespace lesplan {
+
+void registerBuiltins(Registries& registries) {
+  registerGrowth(registries);
+  registerSamplers(registries);
+  registerProcessing(registries);
+  registerCollisionBackends(registries);
+  registerEnvironments(registries);
+}
+
+}  // namespace lesplan
