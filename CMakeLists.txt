@@ -10,6 +10,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Shared libraries by default: plugins (dlopen'ed modules) then share one copy of the framework's
+# registries and type information with the host program.
+option(BUILD_SHARED_LIBS "Build lesplan's libraries as shared libraries" ON)
 option(LESPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LESPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LESPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -21,6 +24,7 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost Graph Library

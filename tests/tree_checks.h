@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/property_map/function_property_map.hpp>
 #include <vector>
 
 #include "lesplan/core/connectivity_graph.h"
@@ -12,19 +11,13 @@ namespace lesplan::testing {
 
 /// Shortest-path distances from `source` over every edge of the graph (BGL's Dijkstra).
 inline std::vector<double> dijkstra(const ConnectivityGraph& g, VertexId source) {
-  using Bgl = ConnectivityGraph::Bgl;
-  using Edge = boost::graph_traits<Bgl>::edge_descriptor;
-  const Bgl& bgl = g.bgl();
-  // Edge costs are looked up through the graph's own API (costs are not BGL properties).
-  auto weight = boost::make_function_property_map<Edge, double>([&](const Edge& e) {
-    return *g.edgeCost(VertexId(static_cast<std::uint32_t>(boost::source(e, bgl))),
-                       VertexId(static_cast<std::uint32_t>(boost::target(e, bgl))));
-  });
+  const ConnectivityGraph::Bgl& bgl = g.bgl();
   std::vector<double> dist(g.numVertices(), kInfinity);
   boost::dijkstra_shortest_paths(
       bgl, source.value(),
-      boost::weight_map(weight).distance_map(
-          boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, bgl))));
+      boost::weight_map(boost::get(boost::edge_weight, bgl))
+          .distance_map(boost::make_iterator_property_map(dist.begin(),
+                                                          boost::get(boost::vertex_index, bgl))));
   return dist;
 }
 

@@ -19,7 +19,6 @@ void ConnectivityGraph::reserve(std::size_t vertices) {
   prevSibling_.reserve(vertices);
   numChildren_.reserve(vertices);
   costs_.reserve(vertices);
-  bgl_.m_vertices.reserve(vertices);
 }
 
 VertexId ConnectivityGraph::addVertex(ConstStateRef x) {
@@ -43,11 +42,9 @@ VertexId ConnectivityGraph::addVertex(ConstStateRef x) {
 void ConnectivityGraph::addEdge(VertexId a, VertexId b, double cost) {
   assert(a != b && a.value() < numVertices() && b.value() < numVertices());
   assert(!edgeCost(a, b).has_value());
-  boost::add_edge(a.value(), b.value(), bgl_);
-  boost::add_edge(b.value(), a.value(), bgl_);
+  boost::add_edge(a.value(), b.value(), cost, bgl_);
   costs_[index(a)].push_back(cost);
   costs_[index(b)].push_back(cost);
-  ++numEdges_;
 }
 
 std::optional<double> ConnectivityGraph::edgeCost(VertexId a, VertexId b) const {

@@ -49,10 +49,14 @@ struct ChangeLog {
 /// one rewiring (the LES paper's "number of tree rewirings").
 class ConnectivityGraph final {
  public:
-  /// Directed adjacency with both directions of every edge; no edge property (costs are stored
-  /// in per-vertex arrays aligned with the out-edge order, so adding an edge allocates nothing
-  /// beyond amortised vector growth).
-  using Bgl = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS>;
+  /// Undirected adjacency with the edge list in one vector (EdgeListS = vecS): adding an edge
+  /// allocates nothing beyond amortised vector growth (a directedS adjacency_list would heap-allocate
+  /// every edge's property). The edge weight is the cached edge cost; the graph also keeps the
+  /// costs in per-vertex arrays aligned with the out-edge order, so that neighbour iteration on
+  /// the hot path reads them contiguously.
+  using Bgl = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                    boost::property<boost::edge_weight_t, double>,
+                                    boost::no_property, boost::vecS>;
 
   explicit ConnectivityGraph(int dimension);
 
@@ -60,7 +64,7 @@ class ConnectivityGraph final {
   [[nodiscard]] int dimension() const { return dimension_; }
   [[nodiscard]] std::size_t numVertices() const { return g_.size(); }
   /// Number of undirected edges.
-  [[nodiscard]] std::size_t numEdges() const { return numEdges_; }
+  [[nodiscard]] std::size_t numEdges() const { return boost::num_edges(bgl_); }
 
   /// Adds a vertex with g = lmc = infinity and no parent. Precondition: x has size dimension().
   VertexId addVertex(ConstStateRef x);
@@ -129,7 +133,6 @@ class ConnectivityGraph final {
 
   int dimension_;
   Bgl bgl_;
-  std::size_t numEdges_ = 0;
   std::vector<double> states_;
   std::vector<double> g_, lmc_, parentCost_;
   std::vector<VertexId> parent_, firstChild_, nextSibling_, prevSibling_;

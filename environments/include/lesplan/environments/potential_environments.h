@@ -1,0 +1,34 @@
+#pragma once
+/// @file potential_environments.h
+/// The potential cost-map environments of the LES paper: potential-2d, potential-4d, potential-6d.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lesplan/core/problem.h"
+#include "lesplan/core/types.h"
+#include "lesplan/environments/potential_costmap.h"
+
+namespace lesplan {
+
+/// One of the paper's potential cost-maps (values of /work/shared/reference/experiments.md):
+/// bounds [0, 10]^d, start (1, ..., 1), goal state (9, ..., 9) with tolerance 0, A = 9.
+struct PaperPotentialMap {
+  std::string name;  ///< "potential-2d", ...
+  int dimension;
+  double width;  ///< w: 1, 1, 3 (the published 6-D code uses 3; the paper prints 1).
+  double eta;    ///< The paper's range: 0.4, 0.6, 1.5.
+  std::vector<State> centres;
+};
+
+/// The three maps, in the order 2-D, 4-D, 6-D.
+[[nodiscard]] const std::vector<PaperPotentialMap>& paperPotentialMaps();
+
+/// The ready-to-plan environment of `map` with the given cost parameters (the map's centres are
+/// used; `cost.centres` is ignored). defaultCollision = "none", no geometry.
+/// Reference: Joshi, Hutchinson & Tsiotras, LES, Section "Numerical experiments".
+[[nodiscard]] std::unique_ptr<Environment> makePaperPotentialEnvironment(
+    const PaperPotentialMap& map, PotentialCostmapOptions cost);
+
+}  // namespace lesplan

@@ -1,0 +1,11 @@
+# `cmake --install` exports a package: an outside project's find_package(lesplan) and
+# target_link_libraries(x lesplan::lesplan) work against the installed tree.
+add_test(NAME install.ConsumerProjectBuildsAndPlans
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties(install.ConsumerProjectBuildsAndPlans PROPERTIES TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "consumer: best cost [0-9.]+")
