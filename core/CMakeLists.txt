@@ -6,6 +6,7 @@ add_library(lesplan_core
   src/goal.cpp
   src/problem.cpp
   src/connectivity_graph.cpp
+  src/pool_allocator.cpp
   src/nearest_neighbors.cpp
   src/kd_tree_nearest_neighbors.cpp
   src/params.cpp

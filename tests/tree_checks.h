@@ -66,7 +66,9 @@ inline void expectCostsConsistent(const ConnectivityGraph& g, bool gEqualsLmc) {
     ASSERT_TRUE(c.has_value()) << "tree edge " << p.value() << "->" << i << " not in the graph";
     EXPECT_DOUBLE_EQ(g.parentEdgeCost(v), *c);
     EXPECT_NEAR(g.lmc(v), g.g(p) + *c, 1e-9 * (1.0 + g.lmc(v))) << "vertex " << i;
-    if (gEqualsLmc) EXPECT_DOUBLE_EQ(g.g(v), g.lmc(v)) << "vertex " << i;
+    if (gEqualsLmc) {
+      EXPECT_DOUBLE_EQ(g.g(v), g.lmc(v)) << "vertex " << i;
+    }
   }
 }
 

@@ -21,12 +21,15 @@ struct GraphDataset {
   }
 };
 
-using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<
-    nanoflann::L2_Simple_Adaptor<double, GraphDataset>, GraphDataset, -1, std::size_t>;
-
 /// Dynamic k-d tree (logarithmic method: a forest of static trees rebuilt by doubling), so that
-/// insertion is amortised O(log^2 n) and queries visit O(log n) trees.
+/// insertion is amortised O(log^2 n) and queries visit O(log n) trees. The dimension is a
+/// template parameter for d <= kMaxFixedDimension: nanoflann then keeps its per-query distance
+/// buffer in a std::array instead of allocating a std::vector in every sub-tree of every query.
+template <int Dim>
 class KdTreeNearestNeighbors final : public NearestNeighbors {
+  using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<
+      nanoflann::L2_Simple_Adaptor<double, GraphDataset>, GraphDataset, Dim, std::size_t>;
+
  public:
   explicit KdTreeNearestNeighbors(const ConnectivityGraph& graph)
       : NearestNeighbors(graph),
@@ -86,10 +89,22 @@ class KdTreeNearestNeighbors final : public NearestNeighbors {
   mutable std::vector<std::pair<double, std::size_t>> pairs_;
 };
 
+constexpr int kMaxFixedDimension = 16;
+
+template <int Dim>
+std::unique_ptr<NearestNeighbors> makeFixed(const ConnectivityGraph& graph) {
+  if constexpr (Dim > kMaxFixedDimension) {
+    return std::make_unique<KdTreeNearestNeighbors<-1>>(graph);
+  } else {
+    if (graph.dimension() == Dim) return std::make_unique<KdTreeNearestNeighbors<Dim>>(graph);
+    return makeFixed<Dim + 1>(graph);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<NearestNeighbors> makeKdTreeNearestNeighbors(const ConnectivityGraph& graph) {
-  return std::make_unique<KdTreeNearestNeighbors>(graph);
+  return makeFixed<1>(graph);
 }
 
 }  // namespace lesplan

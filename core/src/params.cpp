@@ -109,7 +109,8 @@ std::optional<ParamValue> convert(const ParamValue& value, ParamType type) {
       }
       return std::nullopt;
     case ParamType::kString:
-      return std::nullopt;
+      // A number or a bool where a string is declared (e.g. depth: 3 beside depth: exact).
+      return ParamValue(formatParamValue(value));
   }
   return std::nullopt;
 }

@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(lesplan_bench planner_bench.cpp)
 target_link_libraries(lesplan_bench PRIVATE lesplan::lesplan benchmark::benchmark)
 lesplan_warnings(lesplan_bench)
+
+# Heap allocations per iteration in steady state (see BENCHMARKS.md).
+add_executable(lesplan_allocation_count allocation_count.cpp)
+target_link_libraries(lesplan_allocation_count PRIVATE lesplan::lesplan)

@@ -11,7 +11,20 @@
 #include <optional>
 #include <vector>
 
+#include "lesplan/core/pool_allocator.h"
 #include "lesplan/core/types.h"
+
+namespace boost {
+/// Out-edge lists of the connectivity graph: vectors whose blocks come from the BlockPool.
+template <class ValueType>
+struct container_gen<lesplan::detail::PooledVecS, ValueType> {
+  using type = std::vector<ValueType, lesplan::detail::PoolAllocator<ValueType>>;
+};
+template <>
+struct parallel_edge_traits<lesplan::detail::PooledVecS> {
+  using type = allow_parallel_edge_tag;
+};
+}  // namespace boost
 
 namespace lesplan {
 
@@ -54,7 +67,10 @@ class ConnectivityGraph final {
   /// every edge's property). The edge weight is the cached edge cost; the graph also keeps the
   /// costs in per-vertex arrays aligned with the out-edge order, so that neighbour iteration on
   /// the hot path reads them contiguously.
-  using Bgl = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+  /// Out-edge lists draw from a pool (detail::BlockPool), so a new vertex's adjacency costs no
+  /// system allocation in steady state.
+  using Bgl = boost::adjacency_list<detail::PooledVecS, boost::vecS, boost::undirectedS,
+                                    boost::no_property,
                                     boost::property<boost::edge_weight_t, double>,
                                     boost::no_property, boost::vecS>;
 
@@ -108,7 +124,7 @@ class ConnectivityGraph final {
   /// Calls f(neighbour, edgeCost) for every graph neighbour of v, in insertion order.
   template <class F>
   void forEachNeighbor(VertexId v, F&& f) const {
-    const std::vector<double>& costs = costs_[index(v)];
+    const CostList& costs = costs_[index(v)];
     auto [it, end] = boost::adjacent_vertices(index(v), bgl_);
     for (std::size_t i = 0; it != end; ++it, ++i) {
       f(VertexId(static_cast<std::uint32_t>(*it)), costs[i]);
@@ -137,7 +153,8 @@ class ConnectivityGraph final {
   std::vector<double> g_, lmc_, parentCost_;
   std::vector<VertexId> parent_, firstChild_, nextSibling_, prevSibling_;
   std::vector<std::uint32_t> numChildren_;
-  std::vector<std::vector<double>> costs_;
+  using CostList = std::vector<double, detail::PoolAllocator<double>>;
+  std::vector<CostList> costs_;
   std::uint64_t rewirings_ = 0;
   ChangeLog log_;
 };
