@@ -1,0 +1,185 @@
+// Relevant Region: gamma_rel's closed form and guards, samples inside the relevant region, and
+// the V_rel heap in step with a running planner.
+#include "lesplan/samplers/relevant_region_sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lesplan/environments/potential_environments.h"
+#include "lesplan/processing/rrt_sharp_processing.h"
+#include "lesplan/processing/rrt_star_processing.h"
+#include "lesplan/samplers/les_sampler.h"
+#include "sampler_test_util.h"
+#include "test_problems.h"
+
+namespace lesplan {
+namespace {
+
+using testing::HandMadeTree;
+using testing::state2;
+
+/// Residual of c gamma + ||v + gamma e - x_goal|| = G.
+double residual(double c, double G, const State& v, const State& e, const State& goal,
+                double gamma) {
+  return c * gamma + (v + gamma * e - goal).norm() - G;
+}
+
+TEST(MaxRelevantStep, SolvesItsEquation) {
+  Rng rng(4);
+  for (int d : {2, 3, 6}) {
+    State v(d), e(d), goal = State::Zero(d);
+    for (int i = 0; i < 2000; ++i) {
+      rng.unitBall(v);
+      v *= 5.0;
+      rng.unitDirection(e);
+      const double hv = (v - goal).norm();
+      const double G = hv + 0.01 + 3.0 * rng.uniform01();  // a relevant vertex: G > h(v)
+      const double p = (v - goal).dot(e);
+      // c = 1 (the flat formula is exact there), and c outside the flat band.
+      for (double c : {1.0, 1.1 + 4.0 * rng.uniform01(), 9.5}) {
+        const RelevantStep s = maxRelevantStep({c, G, hv, p}, -1.0, RelevantStepForm::kPublished);
+        ASSERT_EQ(s.guard, RelevantStepGuard::kNone);
+        EXPECT_NEAR(residual(c, G, v, e, goal, s.gamma), 0.0, 1e-9 * (1.0 + G)) << "c = " << c;
+      }
+      // The stable form is exact in the flat band too, where the published one approximates.
+      for (double c : {1.0, 1.0 + 0.09 * rng.uniform01(), 3.0}) {
+        const RelevantStep s = maxRelevantStep({c, G, hv, p}, -1.0, RelevantStepForm::kStable);
+        ASSERT_EQ(s.guard, RelevantStepGuard::kNone);
+        EXPECT_NEAR(residual(c, G, v, e, goal, s.gamma), 0.0, 1e-9 * (1.0 + G)) << "c = " << c;
+      }
+    }
+  }
+}
+
+TEST(MaxRelevantStep, GuardsFallBack) {
+  const double eta = 0.4;
+  // Negative discriminant: a = 3, b = G c + p = 0, k = 1 -> b^2 - a k = -3.
+  RelevantStep s = maxRelevantStep({2.0, 1.0, 0.0, -2.0}, eta);
+  EXPECT_EQ(s.guard, RelevantStepGuard::kNegativeDiscriminant);
+  EXPECT_EQ(s.gamma, eta);
+  EXPECT_EQ(maxRelevantStep({2.0, 1.0, 0.0, -2.0}, eta, RelevantStepForm::kStable).guard,
+            RelevantStepGuard::kNegativeDiscriminant);
+  // Zero denominator: flat, p + G = 0.
+  s = maxRelevantStep({1.0, 1.0, 0.5, -1.0}, eta);
+  EXPECT_EQ(s.guard, RelevantStepGuard::kZeroDenominator);
+  EXPECT_EQ(s.gamma, eta);
+  EXPECT_EQ(maxRelevantStep({1.0, 1.0, 0.5, -1.0}, eta, RelevantStepForm::kStable).guard,
+            RelevantStepGuard::kZeroDenominator);
+  // Negative step: a vertex outside the relevant region (G < h(v)).
+  s = maxRelevantStep({1.0, 1.0, 2.0, 0.0}, eta);
+  EXPECT_EQ(s.guard, RelevantStepGuard::kNegativeStep);
+  EXPECT_EQ(s.gamma, eta);
+  EXPECT_EQ(maxRelevantStep({3.0, 1.0, 2.0, 0.0}, eta).guard, RelevantStepGuard::kNegativeStep);
+  EXPECT_EQ(maxRelevantStep({3.0, 1.0, 2.0, 0.0}, eta, RelevantStepForm::kStable).guard,
+            RelevantStepGuard::kNegativeStep);
+  // Not a number in, fallback out.
+  EXPECT_EQ(maxRelevantStep({1.0, NAN, 0.0, 0.0}, eta).gamma, eta);
+}
+
+TEST(RelevantRegionSampler, SamplesLieInTheRelevantRegionForPathLength) {
+  // Path length on the unit square: C = 1, so the closed form is exact and every sample x drawn
+  // around v satisfies ||x - v|| + g(v) + ||x - x_goal|| < c_best and ||x - v|| < epsilon.
+  HandMadeTree t(RealVectorSpace(State::Zero(2), State::Ones(2)),
+                 std::make_unique<PathLengthObjective>(2), state2(0.1, 0.1), state2(0.9, 0.9));
+  Rng build(8);
+  State u(2);
+  for (int i = 1; i < 300; ++i) {
+    const VertexId p(static_cast<std::uint32_t>(build.uniformIndex(i)));
+    build.unitBall(u);
+    t.add((t.graph.state(p) + 0.15 * u).cwiseMax(0.0).cwiseMin(1.0), p);
+  }
+  t.best = 1.05 * (t.goalSet.representative() - t.startState).norm() + 0.1;
+  t.eta = 0.1;
+  RelevantRegionOptions o;
+  o.probability = 1.0;
+  RelevantRegionSampler sampler(o);
+  const PlannerView view = t.view();
+  sampler.setup(view);
+  ASSERT_GT(sampler.relevantVertices().heapSize(), 5u);
+  Rng rng(1);
+  State x(2);
+  const double epsilon = 1.5 * t.eta;
+  for (int i = 0; i < 5000; ++i) {
+    sampler.sample(view, rng, x);
+    bool inside = false;
+    for (std::uint32_t k = 0; k < t.graph.numVertices() && !inside; ++k) {
+      const auto v = t.graph.state(VertexId(k));
+      const double f =
+          (x - v).norm() + t.graph.g(VertexId(k)) + (x - t.goalSet.representative()).norm();
+      inside = f < t.best && (x - v).norm() < epsilon;
+    }
+    ASSERT_TRUE(inside) << "sample " << i << " = " << x.transpose();
+  }
+  CounterList c;
+  sampler.counters(c);
+  for (const auto& [k, v] : c) {
+    if (k == "rr_samples") {
+      EXPECT_EQ(v, 5000);
+    }
+  }
+}
+
+/// Every eligible vertex is in the heap; heap members that are not eligible are so only because
+/// c_best dropped since their last re-key (the lazy removal).
+void expectHeapConsistent(const RelevantVertexSet& set, const PlannerView& view) {
+  std::size_t eligible = 0, stale = 0;
+  for (std::uint32_t i = 0; i < view.graph.numVertices(); ++i) {
+    const VertexId v(i);
+    if (set.isEligible(view, v)) {
+      ++eligible;
+      EXPECT_TRUE(set.inHeap(v)) << "eligible vertex " << i << " missing from the heap";
+    } else if (set.inHeap(v)) {
+      ++stale;
+      EXPECT_FALSE(set.isRelevant(view, v)) << "vertex " << i << " in the heap for no reason";
+    }
+  }
+  EXPECT_GT(eligible, 0u);
+  EXPECT_EQ(eligible + stale, set.heapSize());
+}
+
+class HeapWithProcessing : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(HeapWithProcessing, RelevantVerticesStayInStepWithThePlanner) {
+  auto env = makePaperPotentialEnvironment(paperPotentialMaps()[0], {});
+  PlannerOptions options;
+  options.eta = env->defaultEta;
+  for (bool les : {false, true}) {
+    std::unique_ptr<Processing> processing;
+    if (GetParam() == "rrt-star") {
+      processing = std::make_unique<RrtStarProcessing>();
+    } else {
+      processing = std::make_unique<RrtSharpProcessing>();
+    }
+    std::unique_ptr<Sampler> sampler;
+    if (les) {
+      sampler = std::make_unique<LesSampler>();
+    } else {
+      sampler = std::make_unique<RelevantRegionSampler>();
+    }
+    Planner planner(env->problem, testing::modules(std::move(sampler), std::move(processing)),
+                    options);
+    for (int block = 0; block < 5; ++block) {
+      Termination t;
+      t.iterations = 800;
+      planner.run(t);
+      if (!(planner.stats().bestCost < kInfinity)) continue;
+      const RelevantVertexSet& set =
+          les ? dynamic_cast<LesSampler&>(planner.sampler()).relevantVertices()
+              : dynamic_cast<RelevantRegionSampler&>(planner.sampler()).relevantVertices();
+      expectHeapConsistent(set, planner.view());
+      if (les) {
+        // LES never keeps the start, goal vertices or leaves.
+        EXPECT_FALSE(set.inHeap(planner.startVertex()));
+        for (VertexId g : planner.goalVertices()) EXPECT_FALSE(set.isEligible(planner.view(), g));
+      }
+    }
+    EXPECT_TRUE(planner.stats().bestCost < kInfinity);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Processing, HeapWithProcessing,
+                         ::testing::Values("rrt-star", "rrt-sharp"));
+
+}  // namespace
+}  // namespace lesplan
