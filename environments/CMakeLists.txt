@@ -17,3 +17,6 @@ install(TARGETS lesplan_environments EXPORT lesplanTargets
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # Example environment files (loadEnvironmentFile / the command line's --env-file).
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lesplan/environments)
+
+add_subdirectory(robot)
+target_link_libraries(lesplan_environments PUBLIC lesplan::robot)

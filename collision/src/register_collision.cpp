@@ -17,10 +17,11 @@ std::string geometryKind(const Environment& env) {
 }  // namespace
 
 void registerCollisionBackends(Registries& registries) {
-  registries.collision.add({"none", "obstacle-free space: every state and motion is valid", {},
-                            [](const Params&, const Environment&) {
-                              return std::make_unique<NoCollisionChecker>();
-                            }});
+  registries.collision.add(
+      {"none",
+       "obstacle-free space: every state and motion is valid",
+       {},
+       [](const Params&, const Environment&) { return std::make_unique<NoCollisionChecker>(); }});
   registries.collision.add(
       {"bullet",
        "Bullet: robot link volumes (URDF primitives, convex meshes) posed by forward kinematics "
@@ -33,8 +34,8 @@ void registerCollisionBackends(Registries& registries) {
          const double given = p.getDouble("resolution");
          if (given < 0) throw Error("collision 'bullet': resolution must be >= 0 (0 = default)");
          if (const auto* robot = dynamic_cast<const RobotWorld*>(env.geometry.get())) {
-           return std::make_unique<BulletCollisionChecker>(
-               *robot, given > 0 ? given : robot->resolution());
+           return std::make_unique<BulletCollisionChecker>(*robot,
+                                                           given > 0 ? given : robot->resolution());
          }
          if (const auto* point = dynamic_cast<const PointWorld*>(env.geometry.get())) {
            return std::make_unique<BulletCollisionChecker>(

@@ -2,6 +2,7 @@
 #include "lesplan/environments/register_environments.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/register_processing.h"
+#include "lesplan/robot/register_robot_environments.h"
 #include "lesplan/samplers/register_samplers.h"
 
 namespace lesplan {
@@ -12,6 +13,7 @@ void registerBuiltins(Registries& registries) {
   registerProcessing(registries);
   registerCollisionBackends(registries);
   registerEnvironments(registries);
+  registerRobotEnvironments(registries);
 }
 
 }  // namespace lesplan

@@ -41,6 +41,9 @@ class BulletCollisionChecker final : public CollisionChecker {
   /// The names of a penetrating pair at q (link or obstacle names), or nullopt when q is valid.
   /// Not counted in counters().
   [[nodiscard]] std::optional<std::pair<std::string, std::string>> findContact(ConstStateRef q);
+  /// Profiling aid: poses the robot at q (forward kinematics, AABB updates, broadphase pairs)
+  /// without the narrowphase; returns the number of broadphase pairs. Not counted.
+  int updateBroadphase(ConstStateRef q);
   /// Number of Bullet collision objects (robot volumes plus obstacles).
   [[nodiscard]] int numObjects() const;
 

@@ -1,0 +1,108 @@
+// Collision-checking cost on the paper's manipulator scenes (bullet backend):
+//   FK             forward kinematics alone (Eigen, allocation-free)
+//   Broadphase     FK + Bullet AABB updates + dynamic-tree pair search (no narrowphase)
+//   StateCheck     isValid on uniform samples within the joint limits (mixed valid / invalid)
+//   FreeStateCheck isValid on valid samples only (every broadphase pair goes to narrowphase)
+//   EdgeCheck      isValidMotion on edges of length eta (1.2 Panda, 2.0 Baxter) from valid
+//                  states, bisection order at the environment's resolution (0.05 rad)
+// Counters: states/edge = state checks per edge check; valid = fraction of valid answers.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+
+#include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/core/rng.h"
+#include "lesplan/robot/register_robot_environments.h"
+
+namespace {
+
+using namespace lesplan;
+
+struct Fixture {
+  std::unique_ptr<Environment> env;
+  const RobotWorld* world = nullptr;
+  std::unique_ptr<BulletCollisionChecker> checker;
+  std::vector<State> uniform, valid;
+  std::vector<std::pair<State, State>> edges;
+};
+
+Fixture& fixture(const std::string& name) {
+  static std::map<std::string, Fixture> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Fixture f;
+  f.env = loadRobotEnvironmentFile(robotDataDirectory() + "/" + name + ".yaml");
+  f.world = dynamic_cast<const RobotWorld*>(f.env->geometry.get());
+  f.checker = std::make_unique<BulletCollisionChecker>(*f.world, f.world->resolution());
+  const RealVectorSpace& space = f.env->problem.space;
+  Rng rng(2024);
+  const int d = space.dimension();
+  State q(d), dir(d);
+  while (f.valid.size() < 1024) {
+    space.sampleUniform(rng, q);
+    if (f.uniform.size() < 1024) f.uniform.push_back(q);
+    if (f.checker->isValid(q)) f.valid.push_back(q);
+  }
+  for (const State& a : f.valid) {
+    rng.unitDirection(dir);
+    State b = a + f.env->defaultEta * dir;
+    space.clamp(b);
+    f.edges.emplace_back(a, b);
+  }
+  return cache.emplace(name, std::move(f)).first->second;
+}
+
+void fk(benchmark::State& st, const std::string& name) {
+  Fixture& f = fixture(name);
+  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(f.world->robot().numLinks()));
+  std::size_t i = 0;
+  for (auto _ : st) {
+    f.world->robot().forwardKinematics(f.uniform[i++ % f.uniform.size()], poses);
+    benchmark::DoNotOptimize(poses.data());
+  }
+}
+
+void broadphase(benchmark::State& st, const std::string& name) {
+  Fixture& f = fixture(name);
+  std::size_t i = 0;
+  double pairs = 0;
+  for (auto _ : st) pairs += f.checker->updateBroadphase(f.uniform[i++ % f.uniform.size()]);
+  st.counters["pairs"] = pairs / static_cast<double>(st.iterations());
+}
+
+void stateCheck(benchmark::State& st, const std::string& name, bool freeOnly) {
+  Fixture& f = fixture(name);
+  const auto& states = freeOnly ? f.valid : f.uniform;
+  std::size_t i = 0, ok = 0;
+  for (auto _ : st) ok += f.checker->isValid(states[i++ % states.size()]);
+  st.counters["valid"] = static_cast<double>(ok) / static_cast<double>(st.iterations());
+}
+
+void edgeCheck(benchmark::State& st, const std::string& name) {
+  Fixture& f = fixture(name);
+  std::size_t i = 0, ok = 0;
+  const auto before = f.checker->counters();
+  for (auto _ : st) {
+    const auto& [a, b] = f.edges[i++ % f.edges.size()];
+    ok += f.checker->isValidMotion(a, b);
+  }
+  const auto after = f.checker->counters();
+  st.counters["valid"] = static_cast<double>(ok) / static_cast<double>(st.iterations());
+  st.counters["states/edge"] = static_cast<double>(after.stateChecks - before.stateChecks) /
+                               static_cast<double>(after.motionChecks - before.motionChecks);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(fk, Panda, "panda-shelf");
+BENCHMARK_CAPTURE(fk, Baxter, "baxter-pillar");
+BENCHMARK_CAPTURE(broadphase, Panda, "panda-shelf");
+BENCHMARK_CAPTURE(broadphase, Baxter, "baxter-pillar");
+BENCHMARK_CAPTURE(stateCheck, Panda, "panda-shelf", false);
+BENCHMARK_CAPTURE(stateCheck, Baxter, "baxter-pillar", false);
+BENCHMARK_CAPTURE(stateCheck, PandaFree, "panda-shelf", true);
+BENCHMARK_CAPTURE(stateCheck, BaxterFree, "baxter-pillar", true);
+BENCHMARK_CAPTURE(edgeCheck, Panda, "panda-shelf");
+BENCHMARK_CAPTURE(edgeCheck, Baxter, "baxter-pillar");
+
+BENCHMARK_MAIN();

@@ -1,0 +1,448 @@
+#include "lesplan/collision/bullet_collision_checker.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <btBulletCollisionCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "lesplan/core/rng.h"
+
+namespace lesplan {
+namespace {
+
+constexpr btScalar kMargin = 0.001;
+
+btTransform toBullet(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& r = t.linear();
+  return btTransform(
+      btMatrix3x3(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)),
+      btVector3(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+/// Records whether the narrowphase reported a penetration (negative distance). Nothing is added
+/// to the persistent manifold, so no contact survives from one check to the next.
+class PenetrationResult final : public btManifoldResult {
+ public:
+  PenetrationResult(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b)
+      : btManifoldResult(a, b) {}
+  void addContactPoint(const btVector3&, const btVector3&, btScalar depth) override {
+    if (depth < 0) hit = true;
+  }
+  bool hit = false;
+};
+
+std::unique_ptr<btCollisionShape> makeShape(const CollisionPrimitive& p, double inflate) {
+  using T = CollisionPrimitive::Type;
+  std::unique_ptr<btCollisionShape> s;
+  switch (p.type) {
+    case T::kBox:
+      s = std::make_unique<btBoxShape>(
+          btVector3(p.size.x() / 2 + inflate, p.size.y() / 2 + inflate, p.size.z() / 2 + inflate));
+      s->setMargin(kMargin);
+      break;
+    case T::kSphere:
+      s = std::make_unique<btSphereShape>(p.size.x() + inflate);
+      break;
+    case T::kCylinder:
+      s = std::make_unique<btCylinderShapeZ>(
+          btVector3(p.size.x() + inflate, p.size.x() + inflate, p.size.y() / 2 + inflate));
+      s->setMargin(kMargin);
+      break;
+    case T::kConvexMesh: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : p.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
+      hull->recalcLocalAabb();
+      hull->optimizeConvexHull();
+      hull->setMargin(kMargin + inflate);
+      s = std::move(hull);
+      break;
+    }
+  }
+  return s;
+}
+
+/// The Bullet world of a robot (or point) and its scene; poses and queries it.
+///
+/// Obstacles live in a btCollisionWorld whose btDbvtBroadphase (dynamic AABB tree) culls them:
+/// each robot volume's AABB is queried against the tree (aabbTest). Robot volumes are
+/// btCollisionObjects posed from forward kinematics at each check; they are not inserted in the
+/// broadphase, so teleporting between unrelated states never churns Bullet's pair cache. Link
+/// pairs to check for self-collision are listed once from the allowed-collision matrix and culled
+/// by their AABBs. Narrowphase algorithms (GJK/EPA, sphere-box, ...) are created once per
+/// volume pair and reused.
+class BulletScene {
+ public:
+  BulletScene()
+      : dispatcher_(&configuration_), world_(&dispatcher_, &broadphase_, &configuration_) {}
+
+  ~BulletScene() {
+    auto release = [&](btCollisionAlgorithm* a) {
+      if (a) {
+        a->~btCollisionAlgorithm();
+        dispatcher_.freeCollisionAlgorithm(a);
+      }
+    };
+    for (auto& p : selfPairs_) release(p.algorithm);
+    for (auto* a : sceneAlgorithms_) release(a);
+    for (auto& o : obstacles_) world_.removeCollisionObject(o.get());
+  }
+
+  /// Robot mode. `allowed` is read here only.
+  void buildRobot(const RobotModel& robot, const AllowedCollisionMatrix& allowed,
+                  const Scene* scene, double padding) {
+    robot_ = &robot;
+    poses_.assign(static_cast<std::size_t>(robot.numLinks()), Eigen::Isometry3d::Identity());
+    // Links rigidly attached to the root never move: posed once, never updated.
+    std::vector<char> moves(static_cast<std::size_t>(robot.numLinks()), 0);
+    for (int i = 0; i < robot.numLinks(); ++i) {
+      const auto& l = robot.links()[static_cast<std::size_t>(i)];
+      moves[static_cast<std::size_t>(i)] =
+          l.parent >= 0 && (l.variable >= 0 || moves[static_cast<std::size_t>(l.parent)]);
+    }
+    robot.forwardKinematics(State::Zero(robot.dof()), poses_);
+    for (int i = 0; i < robot.numLinks(); ++i) {
+      const auto& link = robot.links()[static_cast<std::size_t>(i)];
+      for (const auto& c : link.collisions) {
+        addElement(makeShape(c, 0.0), i, c.origin, moves[static_cast<std::size_t>(i)] != 0,
+                   link.name);
+        setPose(elements_.back(), poses_[static_cast<std::size_t>(i)] * c.origin);
+      }
+    }
+    for (std::size_t a = 0; a < elements_.size(); ++a) {
+      for (std::size_t b = a + 1; b < elements_.size(); ++b) {
+        const Element& ea = elements_[a];
+        const Element& eb = elements_[b];
+        if ((ea.moving || eb.moving) && !allowed.allowed(ea.link, eb.link)) {
+          selfPairs_.push_back({static_cast<int>(a), static_cast<int>(b), nullptr});
+        }
+      }
+    }
+    if (scene) {
+      for (const auto& obstacle : scene->obstacles) {
+        addObstacle(makeShape(obstacle.shape, padding), obstacle.shape.origin, obstacle.name);
+      }
+    }
+    finish();
+  }
+
+  /// Point mode: one sphere robot; obstacles as boxes / prisms (2-D: z in [-1, 1]).
+  void buildPoint(const PointWorld& world, double radius) {
+    dimension_ = world.dimension();
+    addElement(std::make_unique<btSphereShape>(static_cast<btScalar>(radius)), 0,
+               Eigen::Isometry3d::Identity(), true, "robot");
+    for (std::size_t i = 0; i < world.boxes().size(); ++i) {
+      const auto& b = world.boxes()[i];
+      CollisionPrimitive p;
+      p.type = CollisionPrimitive::Type::kBox;
+      Eigen::Vector3d lo(b.lower[0], b.lower[1], dimension_ == 3 ? b.lower[2] : -1.0);
+      Eigen::Vector3d hi(b.upper[0], b.upper[1], dimension_ == 3 ? b.upper[2] : 1.0);
+      p.size = hi - lo;
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = (lo + hi) / 2;
+      addObstacle(makeShape(p, 0.0), pose, "box " + std::to_string(i));
+    }
+    for (std::size_t i = 0; i < world.polygons().size(); ++i) {
+      const auto& poly = world.polygons()[i];
+      double sign = 0;
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const Eigen::Vector2d e1 = poly[(k + 1) % poly.size()] - poly[k];
+        const Eigen::Vector2d e2 = poly[(k + 2) % poly.size()] - poly[(k + 1) % poly.size()];
+        const double cross = e1.x() * e2.y() - e1.y() * e2.x();
+        if (cross == 0) continue;
+        if (sign == 0) sign = cross;
+        if (cross * sign < 0) {
+          throw Error("collision 'bullet': polygon " + std::to_string(i) +
+                      " is not convex (only the cgal backend handles non-convex polygons)");
+        }
+      }
+      CollisionPrimitive p;
+      p.type = CollisionPrimitive::Type::kConvexMesh;
+      for (const auto& v : poly) {
+        p.vertices.emplace_back(v.x(), v.y(), -1.0);
+        p.vertices.emplace_back(v.x(), v.y(), 1.0);
+      }
+      auto shape = makeShape(p, 0.0);
+      shape->setMargin(1e-9);
+      addObstacle(std::move(shape), Eigen::Isometry3d::Identity(), "polygon " + std::to_string(i));
+    }
+    finish();
+  }
+
+  /// Poses the robot volumes at q (forward kinematics, world transforms, AABBs).
+  void pose(ConstStateRef q) {
+    if (robot_) {
+      robot_->forwardKinematics(q, poses_);
+      for (Element& e : elements_) {
+        if (e.moving) setPose(e, poses_[static_cast<std::size_t>(e.link)] * e.local);
+      }
+    } else {
+      if (q.size() != dimension_) {
+        throw Error("collision 'bullet': state has " + std::to_string(q.size()) +
+                    " values, the point world has dimension " + std::to_string(dimension_));
+      }
+      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+      t.translation() = Eigen::Vector3d(q[0], q[1], dimension_ == 3 ? q[2] : 0.0);
+      setPose(elements_.front(), t);
+    }
+  }
+
+  /// Broadphase then narrowphase at the current pose: calls onHit(nameA, nameB, linkA, linkB)
+  /// for each penetrating pair (linkB = -1 for an obstacle) until it returns true (stop).
+  /// Returns the number of pairs that passed the broadphase.
+  template <class OnHit>
+  int narrowphase(OnHit&& onHit) {
+    int candidates = 0;
+    bool stop = false;
+    // Robot against the scene: query the obstacles' AABB tree with each volume's AABB.
+    if (!obstacles_.empty()) {
+      for (std::size_t e = 0; e < elements_.size() && !stop; ++e) {
+        const Element& el = elements_[e];
+        if (!TestAabbAgainstAabb2(el.aabbMin, el.aabbMax, sceneMin_, sceneMax_)) continue;
+        queryScene(el.aabbMin, el.aabbMax);
+        for (int k : hits_) {
+          ++candidates;
+          btCollisionAlgorithm*& algorithm =
+              sceneAlgorithms_[e * obstacles_.size() + static_cast<std::size_t>(k)];
+          if (penetrates(*el.object, *obstacles_[static_cast<std::size_t>(k)], algorithm) &&
+              onHit(el.name, obstacleNames_[static_cast<std::size_t>(k)], el.link, -1)) {
+            stop = true;
+            break;
+          }
+        }
+      }
+    }
+    // Self-collision: the listed volume pairs whose AABBs overlap.
+    for (SelfPair& p : selfPairs_) {
+      if (stop) break;
+      const Element& a = elements_[static_cast<std::size_t>(p.a)];
+      const Element& b = elements_[static_cast<std::size_t>(p.b)];
+      if (!TestAabbAgainstAabb2(a.aabbMin, a.aabbMax, b.aabbMin, b.aabbMax)) continue;
+      ++candidates;
+      if (penetrates(*a.object, *b.object, p.algorithm) && onHit(a.name, b.name, a.link, b.link)) {
+        stop = true;
+      }
+    }
+    return candidates;
+  }
+
+  bool valid(ConstStateRef q) {
+    pose(q);
+    bool hit = false;
+    narrowphase([&](const std::string&, const std::string&, int, int) { return hit = true; });
+    return !hit;
+  }
+
+  int numObjects() const { return static_cast<int>(elements_.size() + obstacles_.size()); }
+  /// Broadphase only (for profiling): the number of candidate pairs at the current pose.
+  int countCandidates() {
+    int n = 0;
+    for (const Element& el : elements_) {
+      if (obstacles_.empty() ||
+          !TestAabbAgainstAabb2(el.aabbMin, el.aabbMax, sceneMin_, sceneMax_)) {
+        continue;
+      }
+      queryScene(el.aabbMin, el.aabbMax);
+      n += static_cast<int>(hits_.size());
+    }
+    for (const SelfPair& p : selfPairs_) {
+      const Element& a = elements_[static_cast<std::size_t>(p.a)];
+      const Element& b = elements_[static_cast<std::size_t>(p.b)];
+      n += TestAabbAgainstAabb2(a.aabbMin, a.aabbMax, b.aabbMin, b.aabbMax) ? 1 : 0;
+    }
+    return n;
+  }
+
+ private:
+  struct Element {
+    std::unique_ptr<btCollisionObject> object;
+    int link;
+    Eigen::Isometry3d local;
+    bool moving;
+    std::string name;
+    btVector3 aabbMin, aabbMax;
+  };
+  struct SelfPair {
+    int a, b;
+    btCollisionAlgorithm* algorithm;
+  };
+  /// Collects the obstacles whose tree leaves overlap a volume (the broadphase's dynamic AABB
+  /// trees, queried with a persistent stack: no allocation per query).
+  struct TreeQuery final : btDbvt::ICollide {
+    void Process(const btDbvtNode* leaf) override {
+      const auto* proxy = static_cast<const btBroadphaseProxy*>(leaf->data);
+      hits->push_back(static_cast<const btCollisionObject*>(proxy->m_clientObject)->getUserIndex());
+    }
+    std::vector<int>* hits = nullptr;
+  };
+
+  /// Fills hits_ with the obstacles whose AABBs overlap [lo, hi].
+  void queryScene(const btVector3& lo, const btVector3& hi) {
+    hits_.clear();
+    TreeQuery policy;
+    policy.hits = &hits_;
+    const btDbvtVolume volume = btDbvtVolume::FromMM(lo, hi);
+    for (btDbvt& tree : broadphase_.m_sets) {
+      if (tree.m_root) tree.collideTVNoStackAlloc(tree.m_root, volume, stack_, policy);
+    }
+  }
+
+  bool penetrates(const btCollisionObject& a, const btCollisionObject& b,
+                  btCollisionAlgorithm*& algorithm) {
+    btCollisionObjectWrapper wa(nullptr, a.getCollisionShape(), &a, a.getWorldTransform(), -1, -1);
+    btCollisionObjectWrapper wb(nullptr, b.getCollisionShape(), &b, b.getWorldTransform(), -1, -1);
+    if (!algorithm) {
+      algorithm = dispatcher_.findAlgorithm(&wa, &wb, nullptr, BT_CONTACT_POINT_ALGORITHMS);
+    }
+    PenetrationResult result(&wa, &wb);
+    algorithm->processCollision(&wa, &wb, world_.getDispatchInfo(), &result);
+    return result.hit;
+  }
+
+  void addElement(std::unique_ptr<btCollisionShape> shape, int link, const Eigen::Isometry3d& local,
+                  bool moving, const std::string& name) {
+    auto o = std::make_unique<btCollisionObject>();
+    o->setCollisionShape(shape.get());
+    o->setUserIndex(link);
+    shapes_.push_back(std::move(shape));
+    elements_.push_back({std::move(o), link, local, moving, name, btVector3(), btVector3()});
+  }
+
+  void addObstacle(std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& pose,
+                   const std::string& name) {
+    auto o = std::make_unique<btCollisionObject>();
+    o->setCollisionShape(shape.get());
+    o->setWorldTransform(toBullet(pose));
+    o->setUserIndex(static_cast<int>(obstacles_.size()));
+    world_.addCollisionObject(o.get(), btBroadphaseProxy::StaticFilter,
+                              btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    btVector3 lo, hi;
+    shape->getAabb(o->getWorldTransform(), lo, hi);
+    broadphase_.setAabb(o->getBroadphaseHandle(), lo, hi, &dispatcher_);  // tight AABB
+    if (obstacles_.empty()) {
+      sceneMin_ = lo;
+      sceneMax_ = hi;
+    } else {
+      sceneMin_.setMin(lo);
+      sceneMax_.setMax(hi);
+    }
+    shapes_.push_back(std::move(shape));
+    obstacles_.push_back(std::move(o));
+    obstacleNames_.push_back(name);
+  }
+
+  void finish() {
+    sceneAlgorithms_.assign(elements_.size() * obstacles_.size(), nullptr);
+    broadphase_.optimize();
+    stack_.reserve(128);
+    hits_.reserve(obstacles_.size());
+  }
+
+  static void setPose(Element& e, const Eigen::Isometry3d& pose) {
+    e.object->setWorldTransform(toBullet(pose));
+    e.object->getCollisionShape()->getAabb(e.object->getWorldTransform(), e.aabbMin, e.aabbMax);
+  }
+
+  btDefaultCollisionConfiguration configuration_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btCollisionWorld world_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;
+  std::vector<Element> elements_;
+  std::vector<SelfPair> selfPairs_;
+  std::vector<std::unique_ptr<btCollisionObject>> obstacles_;
+  std::vector<std::string> obstacleNames_;
+  std::vector<btCollisionAlgorithm*> sceneAlgorithms_;
+  btVector3 sceneMin_, sceneMax_;
+  btNodeStack stack_;
+  std::vector<int> hits_;
+  const RobotModel* robot_ = nullptr;
+  int dimension_ = 0;
+  std::vector<Eigen::Isometry3d> poses_;
+};
+
+}  // namespace
+
+class BulletCollisionChecker::Impl final : public BulletScene {};
+
+BulletCollisionChecker::BulletCollisionChecker(const RobotWorld& world, double resolution)
+    : CollisionChecker(resolution), impl_(std::make_unique<Impl>()) {
+  const AllowedCollisionMatrix& allowed = world.allowedCollisions([](const RobotModel& robot) {
+    return computeAllowedCollisions(robot, kAllowedCollisionSamples, kAllowedCollisionSeed);
+  });
+  impl_->buildRobot(world.robot(), allowed, &world.scene(), world.padding());
+}
+
+BulletCollisionChecker::BulletCollisionChecker(const PointWorld& world, double resolution,
+                                               double pointRadius)
+    : CollisionChecker(resolution), impl_(std::make_unique<Impl>()) {
+  if (!(pointRadius >= 0) || !std::isfinite(pointRadius)) {
+    throw Error("collision 'bullet': point_radius must be >= 0");
+  }
+  impl_->buildPoint(world, pointRadius);
+}
+
+BulletCollisionChecker::~BulletCollisionChecker() = default;
+
+bool BulletCollisionChecker::doIsValid(ConstStateRef x) { return impl_->valid(x); }
+
+int BulletCollisionChecker::numObjects() const { return impl_->numObjects(); }
+
+int BulletCollisionChecker::updateBroadphase(ConstStateRef q) {
+  impl_->pose(q);
+  return impl_->countCandidates();
+}
+
+std::optional<std::pair<std::string, std::string>> BulletCollisionChecker::findContact(
+    ConstStateRef q) {
+  impl_->pose(q);
+  std::optional<std::pair<std::string, std::string>> out;
+  impl_->narrowphase([&](const std::string& a, const std::string& b, int, int) {
+    out.emplace(a, b);
+    return true;
+  });
+  return out;
+}
+
+AllowedCollisionMatrix computeAllowedCollisions(const RobotModel& robot, int samples,
+                                                std::uint64_t seed) {
+  if (samples < 1) throw Error("allowed-collision sampling needs samples >= 1");
+  AllowedCollisionMatrix allowed = adjacentLinkPairs(robot);
+  const int n = robot.numLinks();
+  std::vector<int> hits(static_cast<std::size_t>(n * n), 0);
+  {
+    BulletScene impl;
+    impl.buildRobot(robot, allowed, nullptr, 0.0);
+    Rng rng(seed);
+    State q(robot.dof());
+    for (int s = 0; s < samples; ++s) {
+      for (int j = 0; j < robot.dof(); ++j) q[j] = rng.uniform(robot.lower()[j], robot.upper()[j]);
+      impl.pose(q);
+      // A link pair may have several volume pairs in contact: count it once per sample.
+      std::vector<std::pair<int, int>> seen;
+      impl.narrowphase([&](const std::string&, const std::string&, int i, int k) {
+        if (i > k) std::swap(i, k);
+        if (std::find(seen.begin(), seen.end(), std::make_pair(i, k)) == seen.end()) {
+          seen.emplace_back(i, k);
+          ++hits[static_cast<std::size_t>(i * n + k)];
+        }
+        return false;
+      });
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    if (robot.links()[static_cast<std::size_t>(i)].collisions.empty()) continue;
+    for (int k = i + 1; k < n; ++k) {
+      if (robot.links()[static_cast<std::size_t>(k)].collisions.empty() || allowed.allowed(i, k)) {
+        continue;
+      }
+      const int h = hits[static_cast<std::size_t>(i * n + k)];
+      if (h == 0) allowed.allow(i, k, "never");
+      if (h == samples) allowed.allow(i, k, "always");
+    }
+  }
+  return allowed;
+}
+
+}  // namespace lesplan

@@ -1,0 +1,49 @@
+#pragma once
+/// @file register_robot_environments.h
+/// Environments described by YAML files: panda-shelf, baxter-pillar, boxes-2d and any user file.
+
+#include <memory>
+#include <string>
+
+#include "lesplan/core/problem.h"
+#include "lesplan/core/registry.h"
+
+namespace lesplan {
+
+/// The directory of the shipped robot data (URDFs, scenes, environment files): the environment
+/// variable LESPLAN_ROBOT_DATA when set, else the source tree's data directory when it exists,
+/// else the installed share/lesplan/robot.
+[[nodiscard]] std::string robotDataDirectory();
+
+/// Loads an environment file (YAML) of type `robot` or `point`. Robot form:
+/// ```
+/// type: robot
+/// name: panda-shelf            # optional; default: the file name without extension
+/// robot: {urdf: panda.urdf, joints: [j1, ...], allowed_collisions: panda-acm.yaml}
+/// scene: shelf.yaml            # a scene file (see scene.h) or an inline {obstacles: [...]}
+/// padding: 0.004               # clearance around obstacles, metres (default 0)
+/// resolution: 0.05             # stated edge-check spacing, joint space
+/// start: [...]
+/// goal: [...]                  # or {state: [...], tolerance: 0}
+/// eta: 1.2
+/// collision: bullet            # default backend (robot: bullet, point: cgal)
+/// ```
+/// Point form (a point robot in R^2 or R^3): `type: point`, `bounds: {lower, upper}`,
+/// `obstacles: [{type: box, lower, upper} | {type: polygon, vertices: [[x, y], ...]}]`,
+/// `resolution`, start, goal, eta. Relative paths are resolved against the file's directory.
+/// The state space is the joint limits (robot) or the bounds (point); the objective is path
+/// length; start and goal are checked against the bounds only (obstacles need a collision
+/// backend; the planner rejects a start in collision). Throws Error naming the file and the
+/// problem. (lesplan::loadEnvironmentFile of lesplan::environments can dispatch these types
+/// here.)
+[[nodiscard]] std::unique_ptr<Environment> loadRobotEnvironmentFile(const std::string& path);
+/// The same for YAML text; `source` is the file name (errors, default name, relative paths).
+[[nodiscard]] std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
+                                                                     const std::string& source);
+
+/// Registers panda-shelf, baxter-pillar, boxes-2d (shipped files in robotDataDirectory()) and
+/// `scene-file` (parameter `path`: any environment file, so users add robots and scenes without
+/// recompiling).
+void registerRobotEnvironments(Registries& registries);
+
+}  // namespace lesplan

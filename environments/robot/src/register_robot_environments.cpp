@@ -1,0 +1,201 @@
+#include "lesplan/robot/register_robot_environments.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lesplan/core/goal.h"
+#include "lesplan/core/objective.h"
+#include "lesplan/robot/point_world.h"
+#include "lesplan/robot/robot_world.h"
+#include "yaml_util.h"
+
+#ifndef LESPLAN_ROBOT_SOURCE_DATA_DIR
+#define LESPLAN_ROBOT_SOURCE_DATA_DIR ""
+#endif
+#ifndef LESPLAN_ROBOT_INSTALL_DATA_DIR
+#define LESPLAN_ROBOT_INSTALL_DATA_DIR ""
+#endif
+
+namespace lesplan {
+namespace {
+
+using namespace yaml_util;
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& file, const fs::path& dir) {
+  fs::path p(file);
+  if (p.is_relative()) p = dir / p;
+  return p.lexically_normal().string();
+}
+
+std::vector<std::string> strings(const YAML::Node& n, const std::string& what) {
+  if (!n || !n.IsSequence()) throw Error(what + ": expected a list of names");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(string(n[i], what));
+  return out;
+}
+
+std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::path& dir,
+                                              State& lower, State& upper) {
+  const YAML::Node r = root["robot"];
+  if (!r.IsMap()) throw Error("'robot' must be a map with urdf and joints");
+  RobotModel robot = RobotModel::fromUrdfFile(resolve(string(r["urdf"], "robot.urdf"), dir),
+                                              strings(r["joints"], "robot.joints"));
+  Scene scene;
+  if (const YAML::Node s = root["scene"]) {
+    if (s.IsScalar()) {
+      scene = Scene::fromYamlFile(resolve(s.Scalar(), dir));
+    } else {
+      scene = Scene::fromYamlString(YAML::Dump(s), dir.string());
+    }
+  }
+  std::optional<AllowedCollisionMatrix> acm;
+  if (r["allowed_collisions"]) {
+    const std::string acmPath = resolve(string(r["allowed_collisions"], "allowed_collisions"), dir);
+    if (fs::exists(acmPath)) acm = AllowedCollisionMatrix::fromYamlFile(acmPath, robot);
+  }
+  const double padding = root["padding"] ? number(root["padding"], "padding") : 0.0;
+  const double resolution = number(root["resolution"], "resolution");
+  lower = robot.lower();
+  upper = robot.upper();
+  return std::make_unique<RobotWorld>(std::move(robot), std::move(scene), padding, resolution,
+                                      std::move(acm));
+}
+
+std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& lower, State& upper) {
+  const YAML::Node b = root["bounds"];
+  if (!b || !b.IsMap()) throw Error("'bounds' must be a map {lower: [...], upper: [...]}");
+  lower = state(b["lower"], "bounds.lower");
+  upper = state(b["upper"], "bounds.upper");
+  std::vector<AxisBox> boxes;
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  const YAML::Node list = root["obstacles"];
+  if (list && !list.IsSequence()) throw Error("'obstacles' must be a list");
+  for (std::size_t i = 0; list && i < list.size(); ++i) {
+    const YAML::Node o = list[i];
+    const std::string what = "obstacles[" + std::to_string(i) + "]";
+    const std::string type = string(o["type"], what + ".type");
+    if (type == "box") {
+      boxes.push_back({state(o["lower"], what + ".lower"), state(o["upper"], what + ".upper")});
+    } else if (type == "polygon") {
+      const YAML::Node vs = o["vertices"];
+      if (!vs || !vs.IsSequence()) throw Error(what + ".vertices: expected a list of [x, y]");
+      std::vector<Eigen::Vector2d> poly;
+      for (std::size_t k = 0; k < vs.size(); ++k) {
+        const auto v = numbers(vs[k], what + ".vertices");
+        if (v.size() != 2) throw Error(what + ".vertices: each vertex needs 2 numbers");
+        poly.emplace_back(v[0], v[1]);
+      }
+      polygons.push_back(std::move(poly));
+    } else {
+      throw Error(what + ": unknown point-world obstacle type '" + type + "' (box, polygon)");
+    }
+  }
+  return std::make_unique<PointWorld>(static_cast<int>(lower.size()), std::move(boxes),
+                                      std::move(polygons),
+                                      number(root["resolution"], "resolution"));
+}
+
+void readGoal(const YAML::Node& n, State& goal, double& tolerance) {
+  tolerance = 0.0;
+  if (n && n.IsMap()) {
+    goal = state(n["state"], "goal.state");
+    if (n["tolerance"]) tolerance = number(n["tolerance"], "goal.tolerance");
+  } else {
+    goal = state(n, "goal");
+  }
+}
+
+void addFileEnvironment(Registries& registries, const std::string& name, const std::string& file,
+                        const std::string& description) {
+  registries.environments.add({name, description, {}, [file](const Params&) {
+                                 return loadRobotEnvironmentFile(
+                                     (fs::path(robotDataDirectory()) / file).string());
+                               }});
+}
+
+}  // namespace
+
+std::string robotDataDirectory() {
+  if (const char* env = std::getenv("LESPLAN_ROBOT_DATA"); env && *env) return env;
+  const std::string source = LESPLAN_ROBOT_SOURCE_DATA_DIR;
+  if (!source.empty() && fs::is_directory(source)) return source;
+  return LESPLAN_ROBOT_INSTALL_DATA_DIR;
+}
+
+std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
+                                                       const std::string& source) {
+  try {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw Error(std::string("malformed YAML: ") + e.what());
+    }
+    if (!root.IsMap()) throw Error("expected a YAML map");
+    const fs::path dir = fs::path(source).parent_path();
+    const std::string type = string(root["type"], "type");
+    State lower, upper;
+    std::unique_ptr<WorldGeometry> geometry;
+    if (type == "robot") {
+      geometry = loadRobotWorld(root, dir, lower, upper);
+    } else if (type == "point") {
+      geometry = loadPointWorld(root, lower, upper);
+    } else {
+      throw Error("unknown type '" + type + "' (known: robot, point)");
+    }
+    RealVectorSpace space(lower, upper);
+    const State start = state(root["start"], "start");
+    State goal;
+    double tolerance = 0;
+    readGoal(root["goal"], goal, tolerance);
+    const int d = space.dimension();
+    auto env = std::make_unique<Environment>(
+        Environment{root["name"] ? string(root["name"], "name") : fs::path(source).stem().string(),
+                    Problem{std::move(space), start, std::make_unique<GoalState>(goal, tolerance),
+                            std::make_unique<PathLengthObjective>(d)},
+                    number(root["eta"], "eta"),
+                    root["collision"] ? string(root["collision"], "collision")
+                                      : std::string(type == "robot" ? "bullet" : "cgal"),
+                    std::move(geometry)});
+    env->problem.validate();
+    if (!(env->defaultEta > 0)) throw Error("eta must be > 0");
+    return env;
+  } catch (const Error& e) {
+    throw Error(source + ": " + e.what());
+  }
+}
+
+std::unique_ptr<Environment> loadRobotEnvironmentFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!fs::is_regular_file(path) || !in) {
+    throw Error("cannot open environment file '" + path + "'");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseRobotEnvironmentYaml(text.str(), path);
+}
+
+void registerRobotEnvironments(Registries& registries) {
+  addFileEnvironment(registries, "panda-shelf", "panda-shelf.yaml",
+                     "Franka Panda 7-DOF among a four-shelf bookcase; path length in joint space "
+                     "(LES paper)");
+  addFileEnvironment(registries, "baxter-pillar", "baxter-pillar.yaml",
+                     "Baxter 14-DOF (both arms) around a pillar; path length in joint space "
+                     "(LES paper)");
+  addFileEnvironment(registries, "boxes-2d", "boxes-2d.yaml",
+                     "point robot in [-5, 5]^2 among boxes, start (0, 0), goal (0, 4)");
+  registries.environments.add(
+      {"scene-file",
+       "an environment from a YAML file (robot URDF + scene, or point world)",
+       {{"path", ParamType::kString, std::string(""), "environment YAML file"}},
+       [](const Params& p) {
+         const std::string& path = p.getString("path");
+         if (path.empty()) throw Error("environment 'scene-file' needs path=FILE.yaml");
+         return loadRobotEnvironmentFile(path);
+       }});
+}
+
+}  // namespace lesplan

@@ -1,0 +1,86 @@
+#include "lesplan/robot/scene.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "lesplan/robot/mesh_file.h"
+#include "yaml_util.h"
+
+namespace lesplan {
+namespace {
+
+using namespace yaml_util;
+
+Obstacle parseObstacle(const YAML::Node& n, const std::string& what, const std::string& baseDir) {
+  if (!n.IsMap()) throw Error(what + ": expected a map");
+  Obstacle o;
+  o.name = n["name"] ? string(n["name"], what + ".name") : what;
+  const std::string type = string(n["type"], what + ".type");
+  const YAML::Node centre = n["centre"] ? n["centre"] : n["center"];
+  o.shape.origin = Eigen::Isometry3d::Identity();
+  o.shape.origin.translation() = vec3(centre, what + ".centre");
+  if (n["rpy"]) o.shape.origin.linear() = rpyMatrix(vec3(n["rpy"], what + ".rpy"));
+  auto positive = [&](double v, const std::string& field) {
+    if (!(v > 0)) throw Error(what + "." + field + " must be > 0");
+    return v;
+  };
+  if (type == "box") {
+    o.shape.type = CollisionPrimitive::Type::kBox;
+    o.shape.size = vec3(n["size"], what + ".size");
+    if (!(o.shape.size.minCoeff() > 0)) throw Error(what + ".size must be > 0");
+  } else if (type == "sphere") {
+    o.shape.type = CollisionPrimitive::Type::kSphere;
+    o.shape.size = {positive(number(n["radius"], what + ".radius"), "radius"), 0, 0};
+  } else if (type == "cylinder") {
+    o.shape.type = CollisionPrimitive::Type::kCylinder;
+    o.shape.size = {positive(number(n["radius"], what + ".radius"), "radius"),
+                    positive(number(n["length"], what + ".length"), "length"), 0};
+  } else if (type == "mesh") {
+    o.shape.type = CollisionPrimitive::Type::kConvexMesh;
+    std::filesystem::path p(string(n["file"], what + ".file"));
+    if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
+    o.shape.vertices = readMeshVertices(p.lexically_normal().string());
+    const Eigen::Vector3d scale =
+        n["scale"] ? vec3(n["scale"], what + ".scale") : Eigen::Vector3d::Ones();
+    for (auto& v : o.shape.vertices) v = v.cwiseProduct(scale);
+  } else {
+    throw Error(what + ": unknown obstacle type '" + type +
+                "' (known: box, sphere, cylinder, mesh)");
+  }
+  return o;
+}
+
+}  // namespace
+
+Scene Scene::fromYamlString(const std::string& text, const std::string& baseDir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(std::string("scene: malformed YAML: ") + e.what());
+  }
+  Scene scene;
+  const YAML::Node list = root["obstacles"];
+  if (!list) return scene;
+  if (!list.IsSequence()) throw Error("scene: 'obstacles' must be a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    scene.obstacles.push_back(parseObstacle(list[i], "obstacle " + std::to_string(i), baseDir));
+  }
+  return scene;
+}
+
+Scene Scene::fromYamlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read scene file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  try {
+    return fromYamlString(ss.str(), dir.empty() ? "." : dir);
+  } catch (const Error& e) {
+    throw Error("scene file '" + path + "': " + e.what());
+  }
+}
+
+}  // namespace lesplan

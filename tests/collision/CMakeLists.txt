@@ -1,0 +1,12 @@
+lesplan_add_test(collision_robot_model_test
+  SOURCES robot_model_test.cpp
+  LIBS lesplan::robot)
+lesplan_add_test(collision_conformance_test
+  SOURCES collision_conformance_test.cpp
+  LIBS lesplan::collision)
+lesplan_add_test(collision_bullet_robot_test
+  SOURCES bullet_robot_test.cpp
+  LIBS lesplan::collision)
+lesplan_add_test(collision_robot_planning_test
+  SOURCES robot_planning_test.cpp
+  LIBS lesplan::lesplan)

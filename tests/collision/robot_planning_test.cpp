@@ -1,0 +1,62 @@
+// Planning on the robot environments through the registries, then re-validating every edge of
+// the solution path at a finer resolution than the planner used.
+#include <gtest/gtest.h>
+
+#include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/collision/cgal_collision_checker.h"
+#include "lesplan/lesplan.h"
+#include "lesplan/robot/register_robot_environments.h"
+
+namespace lesplan {
+namespace {
+
+Registries registries() {
+  Registries r;
+  registerBuiltins(r);
+  if (!r.environments.contains("panda-shelf")) registerRobotEnvironments(r);
+  return r;
+}
+
+PipelineSpec spec(const Registries& r) {
+  PipelineSpec s;
+  if (!r.samplers.contains(s.sampler.name)) s.sampler.name = "uniform";
+  if (!r.processing.contains(s.processing.name)) s.processing.name = "none";
+  return s;
+}
+
+TEST(RobotPlanning, Boxes2dPathIsExactlyValid) {
+  const Registries r = registries();
+  auto env = r.environments.create("boxes-2d", {});
+  auto planner = buildPlanner(r, *env, spec(r));
+  planner->run(Termination{10.0, 20000, -kInfinity});
+  const auto path = planner->solutionPath();
+  ASSERT_GE(path.size(), 2u) << "no solution in 20000 iterations";
+  CgalCollisionChecker exact(dynamic_cast<const PointWorld&>(*env->geometry));
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    EXPECT_TRUE(exact.isValidMotion(path[i], path[i + 1])) << "edge " << i;
+  }
+  EXPECT_GT(planner->solutionPathCost(), 4.0);  // the straight line (length 4) is blocked
+}
+
+TEST(RobotPlanning, PandaShelfPathRevalidatedAtFinerResolution) {
+  const Registries r = registries();
+  auto env = r.environments.create("panda-shelf", {});
+  auto planner = buildPlanner(r, *env, spec(r));
+  planner->run(Termination{10.0, std::numeric_limits<std::uint64_t>::max(), -kInfinity});
+  const auto path = planner->solutionPath();
+  const PlannerStats& st = planner->stats();
+  if (path.size() < 2) {
+    GTEST_SKIP() << "no solution within 10 s (" << st.iterations << " iterations, " << st.vertices
+                 << " vertices, sampler " << spec(r).sampler.name << ", processing "
+                 << spec(r).processing.name << ")";
+  }
+  const auto& world = dynamic_cast<const RobotWorld&>(*env->geometry);
+  BulletCollisionChecker fine(world, world.resolution() / 5);
+  EXPECT_TRUE(fine.isValid(path.front()));
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    EXPECT_TRUE(fine.isValidMotion(path[i], path[i + 1])) << "edge " << i;
+  }
+}
+
+}  // namespace
+}  // namespace lesplan
