@@ -1,0 +1,24 @@
+# lesplan_ompl (lesplan::ompl): the optional OMPL 1.5 comparison backend (issue 6). Only this
+# library links OMPL; the core libraries stay OMPL-free. Built when LESPLAN_WITH_OMPL is ON.
+# Not installed or exported: it is a benchmarking tool, and consumers of find_package(lesplan)
+# must not need OMPL.
+find_package(ompl CONFIG REQUIRED)  # /usr/share/ompl/cmake/omplConfig.cmake (Debian libompl-dev)
+find_package(Threads REQUIRED)
+
+add_library(lesplan_ompl
+  src/ompl_adapter.cpp
+  src/ompl_runner.cpp
+)
+add_library(lesplan::ompl ALIAS lesplan_ompl)
+set_target_properties(lesplan_ompl PROPERTIES OUTPUT_NAME lesplan_ompl)
+target_include_directories(lesplan_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# OMPL's config gives plain variables (no imported target). Its headers are system headers for us
+# (they do not build cleanly under -Wpedantic).
+target_include_directories(lesplan_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(lesplan_ompl PUBLIC lesplan::lesplan ${OMPL_LIBRARIES} Threads::Threads)
+lesplan_warnings(lesplan_ompl)
+
+# OMPL's RRT# against lesplan's rrt-sharp + informed: iterations per second and final cost.
+add_executable(ompl_vs_lesplan ompl_vs_lesplan_bench.cpp)
+target_link_libraries(ompl_vs_lesplan PRIVATE lesplan::ompl)
+lesplan_warnings(ompl_vs_lesplan)
