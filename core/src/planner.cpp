@@ -21,6 +21,7 @@ Planner::Planner(const Problem& problem, PlannerModules modules, PlannerOptions 
   start_ = graph_.addVertex(problem_.start);
   nearest_->add(start_);
   sample_.resize(problem_.space.dimension());
+  lowerBound_ = problem_.objective->minStateCost() * problem_.goal->distance(problem_.start);
   GraphContext ctx = context();
   modules_.processing->setup(ctx);
   if (problem_.goal->isSatisfied(problem_.start)) goalVertices_.push_back(start_);
@@ -127,6 +128,9 @@ const PlannerStats& Planner::run(const Termination& termination, const ProgressC
   for (;;) {
     if (stats_.iterations - firstIteration >= termination.iterations) break;
     if (stats_.bestCost <= termination.targetCost) break;
+    // A solution whose cost equals the heuristic lower bound C_min ||x_goal - x_start|| is
+    // optimal: nothing left to improve (and the informed set has no volume).
+    if (stats_.bestCost <= lowerBound_ * (1.0 + 1e-12)) break;
     const double t = stopwatchSeconds();
     if (t - t0 >= termination.seconds) break;
     if (t >= nextReport) {

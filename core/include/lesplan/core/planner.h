@@ -35,7 +35,8 @@ struct PlannerOptions {
   bool bruteForceNearest = false;
 };
 
-/// When run() stops: whichever budget is reached first.
+/// When run() stops: whichever budget is reached first, or as soon as the best cost reaches the
+/// heuristic lower bound C_min * distance(start, X_goal) (the solution is then optimal).
 struct Termination {
   double seconds = kInfinity;
   std::uint64_t iterations = std::numeric_limits<std::uint64_t>::max();
@@ -126,6 +127,7 @@ class Planner final {
   VertexId start_;
   VertexId bestGoal_;
   State sample_;
+  double lowerBound_ = 0.0;  ///< C_min * distance(start, X_goal): no solution is cheaper
   mutable PlannerStats stats_;
   // Planning-time stopwatch: runs only inside run(), paused around progress callbacks.
   double accumulated_ = 0.0;
