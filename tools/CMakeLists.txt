@@ -18,9 +18,15 @@ add_executable(lesplan_cli
   cli/plan_command.cpp
   cli/list_command.cpp
   cli/cli_common.cpp
+  cli/bench_command.cpp
+  cli/export_command.cpp
+  cli/plot_command.cpp
+  cli/report_command.cpp
 )
 set_target_properties(lesplan_cli PROPERTIES OUTPUT_NAME lesplan)
 target_link_libraries(lesplan_cli PRIVATE lesplan::lesplan CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_subdirectory(bench_lib)
+target_link_libraries(lesplan_cli PRIVATE lesplan_benchtools)
 lesplan_warnings(lesplan_cli)
 install(TARGETS lesplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -65,12 +65,12 @@ TEST(Planner, SameSeedSameResultBitForBit) {
 }
 
 TEST(Planner, BudgetsTraceAndProgress) {
-  const Problem problem = testing::unitSquareProblem(2);
-  PlannerOptions options;
-  options.eta = 0.2;
-  Planner planner(problem,
-                  testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>()),
-                  options);
+  // potential-2d: the optimum lies well above the heuristic lower bound, so only the budgets stop.
+  auto environment = builtins().environments.create("potential-2d", {});
+  const Problem& problem = environment->problem;
+  PipelineSpec spec;
+  auto owned = buildPlanner(builtins(), *environment, spec);
+  Planner& planner = *owned;
   int calls = 0;
   Termination t;
   t.seconds = 0.3;
@@ -95,6 +95,23 @@ TEST(Planner, BudgetsTraceAndProgress) {
   const std::uint64_t before = s.iterations;
   planner.run(iters);
   EXPECT_EQ(planner.stats().iterations, before + 100);
+}
+
+TEST(Planner, StopsAtAProvablyOptimalSolution) {
+  // On the obstacle-free unit-cost square the straight line reaches the heuristic lower bound:
+  // run() ends there, long before its time budget.
+  const Problem problem = testing::unitSquareProblem(2);
+  PlannerOptions options;
+  options.eta = 0.2;
+  Planner planner(problem,
+                  testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>()),
+                  options);
+  Termination t;
+  t.seconds = 30.0;
+  planner.run(t);
+  const double lowerBound = (problem.goal->representative() - problem.start).norm();
+  EXPECT_LE(planner.stats().bestCost, lowerBound * (1.0 + 1e-12));
+  EXPECT_LT(planner.stats().planningTime, 30.0);
 }
 
 TEST(Planner, BadInputGivesClearErrors) {

@@ -25,5 +25,9 @@ std::unique_ptr<Environment> makeEnvironment(const std::string& name, const std:
 
 void addPlanCommand(CLI::App& app);
 void addListCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
+void addPlotCommand(CLI::App& app);
+void addReportCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

@@ -9,6 +9,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   lesplan::cli::addPlanCommand(app);
   lesplan::cli::addListCommand(app);
+  lesplan::cli::addBenchCommand(app);
+  lesplan::cli::addExportCommand(app);
+  lesplan::cli::addPlotCommand(app);
+  lesplan::cli::addReportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

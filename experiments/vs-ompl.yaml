@@ -1,0 +1,63 @@
+# This project's RRT# (informed / relevant-region / les) against OMPL 1.5.2's optimal planners on
+# the same problems (issue 6): same state costs, edge costs, heuristics and collision checks (the
+# OMPL planners run through tools/ompl's adapter), same time budgets, seeds (trial i = seed + i),
+# range eta (each environment's default), goal bias 5 % and the same connection rule where the
+# planner has one (radius rule, rewire factor 1.1: OMPL's use_k_nearest = 0, rewire_factor = 1.1,
+# applied by the backend by default). Progress (best cost, iterations where OMPL reports them,
+# vertices) is sampled on the same 50 ms grid of planning time.
+#
+#   cmake -DLESPLAN_WITH_OMPL=ON ...   # the OMPL backend is optional
+#   lesplan bench experiments/vs-ompl.yaml -o results/vs-ompl
+#
+# OMPL pipelines: a pipeline whose name starts with `ompl:` runs an OMPL planner instead of a
+# lesplan pipeline. The planner is the name after `ompl:` (or `planner:` when the name is a
+# variant, e.g. ompl:RRTsharp-informed); `params:` are OMPL ParamSet values (unknown keys are
+# errors listing OMPL's parameters); sampler/growth/processing do not apply; collision, eta and
+# goal_bias do. NOTE: written before `lesplan bench` supported OMPL pipelines (the `planner` and
+# `params` keys are this backend's proposal; see tools/ompl/include/lesplan/ompl/ompl_runner.h).
+#
+# Seeding: OMPL's seed is process-wide; OMPL trials are reproducible in their random streams only
+# when they do not run concurrently with other OMPL trials (run with --jobs 1, or one process per
+# trial). Time-budgeted runs are not reproducible bit for bit anyway.
+#
+# Cost: 11 pipelines x 20 trials x 225 s = 49 500 s of planning (about 14 h on one core).
+# `--environment NAME` runs one environment only; interrupting and re-running resumes.
+name: vs-ompl
+time: 30.0
+trials: 20
+seed: 1
+goal_bias: 0.05
+period: 0.05
+environments:
+  - {name: potential-2d, time: 5.0}
+  - {name: potential-4d, time: 10.0}
+  - {name: potential-6d, time: 30.0}
+  - {name: panda-shelf, time: 60.0}
+  - {name: baxter-pillar, time: 120.0}
+pipelines:
+  # ---- this project: RRT# global rewiring with three samplers ----
+  - name: informed
+    sampler: informed
+    processing: rrt-sharp
+  - name: relevant-region
+    sampler: {name: relevant-region, params: {p_rel: 0.5, epsilon_factor: 1.5}}
+    processing: rrt-sharp
+  - name: les
+    sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
+    processing: rrt-sharp
+  # ---- OMPL 1.5.2 (backend defaults: range = eta, goal_bias = 0.05, rewire_factor = 1.1,
+  #      use_k_nearest = 0 where the planner has the parameter) ----
+  - name: ompl:RRTsharp              # the reference of the iterations/s ratio in RESULTS.md
+  - name: ompl:RRTsharp-informed     # RRT# with OMPL's informed sampling, as lesplan's `informed`
+    planner: RRTsharp
+    params: {informed_sampling: true}
+  - name: ompl:RRTXstatic
+    params: {epsilon: 0.01}
+  - name: ompl:InformedRRTstar
+  - name: ompl:RRTstar
+  - name: ompl:BITstar               # batch planners: no range or goal bias; radius rule, rf 1.1
+    params: {samples_per_batch: 100}
+  - name: ompl:ABITstar
+    params: {samples_per_batch: 100}
+  - name: ompl:AITstar
+    params: {batch_size: 100}

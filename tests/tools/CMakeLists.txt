@@ -1,0 +1,10 @@
+# Tests of the benchmark tools: statistics, experiment files, the database schema, and the
+# `lesplan bench|export|report` commands end to end (the binary's path is compiled in).
+lesplan_add_test(tools_bench_tests
+  SOURCES statistics_test.cpp experiment_config_test.cpp benchmark_database_test.cpp
+          bench_cli_test.cpp
+  LIBS lesplan_benchtools)
+target_compile_definitions(tools_bench_tests PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  OMPL_BENCHMARK_STATISTICS="/usr/bin/ompl_benchmark_statistics")
+add_dependencies(tools_bench_tests lesplan_cli)

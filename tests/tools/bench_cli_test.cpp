@@ -1,0 +1,208 @@
+// `lesplan bench|export|report` end to end, through the built binary.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <map>
+#include <thread>
+
+#include "bench_lib/benchmark_database.h"
+#include "bench_test_util.h"
+
+namespace lesplan::bench {
+namespace {
+
+using testing::TempDir;
+
+const std::string kCli = LESPLAN_CLI_PATH;
+
+constexpr const char* kTiny = R"(name: tiny
+time: 0.2
+trials: 2
+seed: 5
+goal_bias: 0.05
+environments: [potential-2d]
+pipelines:
+  - {name: uniform, sampler: uniform, processing: rrt-sharp}
+  - {name: informed, sampler: informed, processing: rrt-sharp}
+)";
+
+std::int64_t count(SqliteConnection& db, const std::string& sql) {
+  SqliteStatement s = db.prepare(sql);
+  return s.step() ? s.columnInt(0) : -1;
+}
+
+TEST(BenchCli, TinyExperimentEndToEnd) {
+  TempDir dir("e2e");
+  testing::writeFile(dir / "tiny.yaml", kTiny);
+  const std::string db = (dir / "tiny.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::run({kCli, "bench", (dir / "tiny.yaml").string(), "--db", db, "-j", "2"}, log),
+            0)
+      << testing::readFile(log);
+  BenchmarkDatabase d(db, false);
+  SqliteConnection& c = d.connection();
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM experiments"), 1);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM plannerConfigs"), 2);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs"), 4);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs WHERE status = 6 AND solved = 1"), 4);
+  // Paired seeds: trial i has seed 5 + i in every pipeline.
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs WHERE seed = 5 + trial"), 4);
+  EXPECT_EQ(count(c, "SELECT COUNT(DISTINCT plannerid) FROM runs WHERE trial = 1"), 2);
+  // Progress every 0.05 s of planning time: 3 crossings in 0.2 s plus the final sample.
+  EXPECT_GE(count(c, "SELECT MIN(n) FROM (SELECT COUNT(*) AS n FROM progress GROUP BY runid)"), 4);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM progress WHERE iterations IS NULL OR vertices IS NULL"),
+            0);
+  EXPECT_EQ(count(c,
+                  "SELECT COUNT(*) FROM runs WHERE first_solution_time <= time AND "
+                  "best_cost <= first_solution_cost AND solution_segments >= 1"),
+            4);
+
+  // Re-running the finished experiment runs nothing.
+  ASSERT_EQ(testing::run({kCli, "bench", (dir / "tiny.yaml").string(), "--db", db}, log), 0);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs"), 4);
+
+  // The report: Markdown and CSV with every pipeline and the pairwise test.
+  ASSERT_EQ(testing::run({kCli, "report", db, "-o", (dir / "report").string(), "--quiet"}, log), 0)
+      << testing::readFile(log);
+  const std::string md = testing::readFile(dir / "report" / "report.md");
+  EXPECT_NE(md.find("## tiny/potential-2d"), std::string::npos) << md;
+  EXPECT_NE(md.find("| uniform | 2 | 100 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| informed | 2 | 100 % |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| uniform | informed | 2 | 2 |"), std::string::npos) << md;
+  const std::string csv = testing::readFile(dir / "report" / "summary.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4) << csv;
+}
+
+TEST(BenchCli, ExportLoadsWithOmplBenchmarkStatistics) {
+  if (!std::filesystem::exists(OMPL_BENCHMARK_STATISTICS)) {
+    GTEST_SKIP() << OMPL_BENCHMARK_STATISTICS << " is not installed";
+  }
+  TempDir dir("export");
+  testing::writeFile(dir / "tiny.yaml", kTiny);
+  const std::string db = (dir / "tiny.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::run({kCli, "bench", (dir / "tiny.yaml").string(), "--db", db, "--quiet"}, log),
+            0)
+      << testing::readFile(log);
+  ASSERT_EQ(testing::run({kCli, "export", db, "-o", (dir / "logs").string()}, log), 0)
+      << testing::readFile(log);
+  const std::string logFile = (dir / "logs" / "tiny_potential-2d.log").string();
+  ASSERT_TRUE(std::filesystem::exists(logFile)) << testing::readFile(log);
+  const std::string out = (dir / "out.db").string();
+  ASSERT_EQ(testing::run({"/usr/bin/python3", OMPL_BENCHMARK_STATISTICS, logFile, "-d", out}, log),
+            0)
+      << testing::readFile(log);
+
+  // The script's database holds the same runs, progress and planner settings as ours.
+  BenchmarkDatabase ours(db, false);
+  SqliteConnection theirs(out, false);
+  EXPECT_EQ(count(theirs, "SELECT COUNT(*) FROM runs"), 4);
+  EXPECT_EQ(count(theirs, "SELECT COUNT(*) FROM progress"),
+            count(ours.connection(), "SELECT COUNT(*) FROM progress"));
+  EXPECT_EQ(count(theirs, "SELECT COUNT(*) FROM runs WHERE status = 6 AND solved = 1"), 4);
+  EXPECT_EQ(count(theirs, "SELECT runcount FROM experiments"), 2);
+  for (const char* col : {"best_cost", "iterations", "rewirings", "time", "seed", "trial"}) {
+    const std::string sql = std::string("SELECT SUM(") + col + ") FROM runs";
+    SqliteStatement a = ours.connection().prepare(sql);
+    SqliteStatement b = theirs.prepare(sql);
+    ASSERT_TRUE(a.step() && b.step());
+    EXPECT_NEAR(a.columnDouble(0), b.columnDouble(0), 1e-9) << col;
+  }
+  SqliteStatement a =
+      ours.connection().prepare("SELECT name, settings FROM plannerConfigs ORDER BY id");
+  SqliteStatement b = theirs.prepare("SELECT name, settings FROM plannerConfigs ORDER BY id");
+  while (a.step()) {
+    ASSERT_TRUE(b.step());
+    EXPECT_EQ(a.columnText(0), b.columnText(0));
+    EXPECT_EQ(a.columnText(1), b.columnText(1));
+  }
+  // Every column the script created exists in our tables, with the same type.
+  for (const char* table : {"experiments", "plannerConfigs", "enums", "runs", "progress"}) {
+    std::map<std::string, std::string> mine;
+    for (const auto& [n, t] : ours.connection().columns(table)) mine[n] = t;
+    for (const auto& [n, t] : theirs.columns(table)) {
+      ASSERT_TRUE(mine.count(n)) << table << "." << n;
+      EXPECT_EQ(mine[n], t) << table << "." << n;
+    }
+  }
+}
+
+TEST(BenchCli, ResumesAfterKill) {
+  TempDir dir("resume");
+  testing::writeFile(dir / "r.yaml", R"(name: resume
+time: 0.25
+trials: 10
+seed: 1
+environments: [potential-2d]
+pipelines:
+  - {name: uniform, sampler: uniform}
+)");
+  const std::string db = (dir / "r.db").string();
+  const std::string log = (dir / "log.txt").string();
+  const std::vector<std::string> cmd{kCli, "bench", (dir / "r.yaml").string(), "--db", db,
+                                     "-j", "1"};
+  const pid_t pid = testing::spawn(cmd, log);
+  ASSERT_GT(pid, 0);
+  // Wait until at least 3 trials are committed, then kill -9 mid-way.
+  std::int64_t committed = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (committed < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!std::filesystem::exists(db)) continue;
+    try {
+      SqliteConnection c(db, false);
+      committed = count(c, "SELECT COUNT(*) FROM runs");
+    } catch (const Error&) {
+    }
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed";
+  std::map<int, std::pair<std::int64_t, double>> before;  // trial -> (run id, wall time)
+  {
+    SqliteConnection c(db, false);
+    SqliteStatement s = c.prepare("SELECT trial, id, wall_time FROM runs");
+    while (s.step()) before[static_cast<int>(s.columnInt(0))] = {s.columnInt(1), s.columnDouble(2)};
+  }
+  ASSERT_GE(before.size(), 3u);
+  ASSERT_LT(before.size(), 10u);
+
+  ASSERT_EQ(testing::run(cmd, log), 0) << testing::readFile(log);
+  SqliteConnection c(db, false);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs"), 10);
+  EXPECT_EQ(count(c, "SELECT COUNT(DISTINCT trial) FROM runs"), 10);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM experiments"), 1);
+  // The trials committed before the kill were kept as they were, not run again.
+  for (const auto& [trial, row] : before) {
+    SqliteStatement s = c.prepare("SELECT id, wall_time FROM runs WHERE trial = ?");
+    s.bind(1, std::int64_t{trial});
+    ASSERT_TRUE(s.step());
+    EXPECT_EQ(s.columnInt(0), row.first) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(s.columnDouble(1), row.second) << "trial " << trial;
+  }
+  EXPECT_NE(testing::readFile(log).find(std::to_string(before.size()) + " already in the database"),
+            std::string::npos)
+      << testing::readFile(log);
+  // No progress rows of half-written runs.
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM progress WHERE runid NOT IN (SELECT id FROM runs)"), 0);
+}
+
+TEST(BenchCli, BadExperimentFileFailsBeforeRunning) {
+  TempDir dir("bad");
+  testing::writeFile(dir / "bad.yaml",
+                     "name: bad\ntime: 0.1\nenvironments: [potential-2d]\npipelines:\n"
+                     "  - {name: a, sampler: uniform}\n  - {name: b, sampler: no-such-sampler}\n");
+  const std::string db = (dir / "bad.db").string();
+  const std::string log = (dir / "log.txt").string();
+  EXPECT_EQ(testing::run({kCli, "bench", (dir / "bad.yaml").string(), "--db", db}, log), 2);
+  const std::string out = testing::readFile(log);
+  EXPECT_NE(out.find("bad.yaml:6: key 'pipelines[b].sampler': unknown sampler 'no-such-sampler'"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(db));
+}
+
+}  // namespace
+}  // namespace lesplan::bench

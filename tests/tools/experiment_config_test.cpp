@@ -1,0 +1,149 @@
+#include "bench_lib/experiment_config.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lesplan/lesplan.h"
+
+namespace lesplan::bench {
+namespace {
+
+const Registries& testRegistries() {
+  static const Registries* r = [] {
+    auto* created = new Registries();
+    registerBuiltins(*created);
+    return created;
+  }();
+  return *r;
+}
+
+/// The message of the Error parseExperiment + validateExperiment throw for `yaml`.
+std::string errorOf(const std::string& yaml) {
+  try {
+    const ExperimentConfig c = parseExperiment(yaml, "bad.yaml");
+    validateExperiment(c, testRegistries());
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+constexpr const char* kGood = R"(name: t
+time: 0.5
+trials: 3
+seed: 10
+goal_bias: 0.1
+environments:
+  - potential-2d
+  - {name: potential-4d, time: 1.5, eta: 0.7}
+pipelines:
+  - name: u
+    sampler: uniform
+  - name: inf
+    sampler: {name: informed, params: {max_attempts: 50}}
+    processing: rrt-sharp
+    goal_bias: 0.0
+    sweep: {sampler.max_attempts: [10, 20], growth.rewire_factor: [1.1, 2, 3]}
+)";
+
+TEST(ExperimentConfig, ParsesDefaultsOverridesAndSweeps) {
+  const ExperimentConfig c = parseExperiment(kGood, "good.yaml");
+  EXPECT_EQ(c.name, "t");
+  EXPECT_EQ(c.trials, 3);
+  EXPECT_EQ(c.seed, 10u);
+  EXPECT_DOUBLE_EQ(c.period, 0.05);
+  ASSERT_EQ(c.environments.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.environments[0].seconds, 0.5);
+  EXPECT_DOUBLE_EQ(c.environments[1].seconds, 1.5);
+  EXPECT_DOUBLE_EQ(*c.environments[1].eta, 0.7);
+  ASSERT_EQ(c.pipelines.size(), 1u + 2u * 3u);
+  EXPECT_EQ(c.pipelines[0].name, "u");
+  EXPECT_DOUBLE_EQ(c.pipelines[0].spec.goalBias, 0.1);
+  EXPECT_EQ(c.pipelines[1].name, "inf[max_attempts=10,rewire_factor=1.1]");
+  EXPECT_DOUBLE_EQ(c.pipelines[1].spec.goalBias, 0.0);
+  EXPECT_EQ(c.pipelines[6].name, "inf[max_attempts=20,rewire_factor=3]");
+  EXPECT_NO_THROW(validateExperiment(c, testRegistries()));
+}
+
+TEST(ExperimentConfig, DefaultTrialCountIs100) {
+  const ExperimentConfig c = parseExperiment(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines: [{sampler: uniform}]\n",
+      "x.yaml");
+  EXPECT_EQ(c.trials, 100);
+  EXPECT_EQ(c.pipelines[0].name, "uniform");
+}
+
+TEST(ExperimentConfig, UnknownKeysNameFileLineKeyAndValidKeys) {
+  const std::string e = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n    samplr: "
+      "uniform\n");
+  EXPECT_NE(e.find("bad.yaml:6: key 'pipelines[].samplr': unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("valid keys: name, sampler, growth"), std::string::npos) << e;
+  const std::string top =
+      errorOf("name: x\ntime: 1\ntrails: 3\nenvironments: [a]\npipelines: [b]\n");
+  EXPECT_NE(top.find("bad.yaml:3: key 'trails': unknown key"), std::string::npos) << top;
+}
+
+TEST(ExperimentConfig, BadValuesNameFileLineKey) {
+  EXPECT_NE(
+      errorOf("name: x\ntime: -1\nenvironments: [potential-2d]\npipelines: [{sampler: uniform}]\n")
+          .find("bad.yaml:2: key 'time': expected a positive number, got '-1'"),
+      std::string::npos);
+  EXPECT_NE(errorOf("name: x\ntime: 1\ntrials: many\nenvironments: [potential-2d]\npipelines: "
+                    "[{sampler: uniform}]\n")
+                .find("bad.yaml:3: key 'trials': expected an integer >= 1"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: x\ntime: 1\ngoal_bias: 2\nenvironments: [potential-2d]\npipelines: "
+                    "[{sampler: uniform}]\n")
+                .find("bad.yaml:3: key 'goal_bias'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - sampler: "
+                    "uniform\n    sweep: {sampler.x: []}\n")
+                .find("bad.yaml:6: key 'sweep.sampler.x': expected a non-empty list"),
+            std::string::npos);
+  EXPECT_NE(errorOf("name: x\ntime: [1\n").find("bad.yaml:"), std::string::npos);
+  EXPECT_NE(errorOf("time: 1\nenvironments: [potential-2d]\npipelines: [{sampler: uniform}]\n")
+                .find("key 'name': missing"),
+            std::string::npos);
+}
+
+TEST(ExperimentConfig, ModulesAndParamsAreValidatedThroughTheRegistries) {
+  const std::string unknown = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n    sampler: "
+      "nope\n");
+  EXPECT_NE(unknown.find("bad.yaml:6: key 'pipelines[a].sampler': unknown sampler 'nope'"),
+            std::string::npos)
+      << unknown;
+  const std::string param = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n"
+      "    sampler: {name: informed, params: {bogus: 1}}\n");
+  EXPECT_NE(param.find("bad.yaml:6: key 'pipelines[a].sampler'"), std::string::npos) << param;
+  EXPECT_NE(param.find("unknown parameter 'bogus'"), std::string::npos) << param;
+  const std::string type = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n"
+      "    sampler: {name: informed, params: {max_attempts: lots}}\n");
+  EXPECT_NE(type.find("max_attempts"), std::string::npos) << type;
+  const std::string env = errorOf(
+      "name: x\ntime: 1\nenvironments:\n  - potential-2d\n  - moon\npipelines: [{sampler: "
+      "uniform}]\n");
+  EXPECT_NE(env.find("bad.yaml:5: key 'environments[moon]': unknown environment 'moon'"),
+            std::string::npos)
+      << env;
+}
+
+TEST(ExperimentConfig, HashIgnoresTrialCountAndPipelines) {
+  ExperimentConfig a = parseExperiment(kGood, "good.yaml");
+  ExperimentConfig b = a;
+  b.trials = 50;
+  b.pipelines.pop_back();
+  const Registries& r = testRegistries();
+  EXPECT_EQ(configHash(resolvedConfigJson(a, a.environments[0], r)),
+            configHash(resolvedConfigJson(b, b.environments[0], r)));
+  b.environments[0].seconds = 2.0;
+  EXPECT_NE(configHash(resolvedConfigJson(a, a.environments[0], r)),
+            configHash(resolvedConfigJson(b, b.environments[0], r)));
+}
+
+}  // namespace
+}  // namespace lesplan::bench

@@ -1,0 +1,21 @@
+# lesplan_benchtools: experiment files, the trial runner, the OMPL-format SQLite database, log
+# export, statistics and reports behind `lesplan bench|export|plot|report`.
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+add_library(lesplan_benchtools STATIC
+  experiment_config.cpp
+  sqlite_connection.cpp
+  benchmark_database.cpp
+  trial_runner.cpp
+  bench_runner.cpp
+  ompl_log_writer.cpp
+  statistics.cpp
+  report_writer.cpp
+  plot_runner.cpp
+)
+target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan yaml-cpp SQLite::SQLite3
+  nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(lesplan_benchtools PRIVATE
+  LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
+lesplan_warnings(lesplan_benchtools)

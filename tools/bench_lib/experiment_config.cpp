@@ -1,0 +1,394 @@
+#include "bench_lib/experiment_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace lesplan::bench {
+namespace {
+
+/// Error messages of one file: "FILE:LINE: key 'KEY': problem".
+class Context final {
+ public:
+  explicit Context(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
+                         const std::string& problem) const {
+    failAt(node.Mark().line + 1, key, problem);
+  }
+  [[noreturn]] void failAt(int line, const std::string& key, const std::string& problem) const {
+    throw Error(file_ + ":" + std::to_string(line) + ": key '" + key + "': " + problem);
+  }
+  /// Throws for any key of the map `node` not in `valid`.
+  void checkKeys(const YAML::Node& node, const std::string& where,
+                 const std::vector<std::string>& valid) const {
+    if (!node.IsMap()) fail(node, where, "expected a mapping");
+    for (const auto& item : node) {
+      const std::string key = item.first.as<std::string>();
+      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+      std::string list;
+      for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
+      fail(item.first, where.empty() ? key : where + "." + key,
+           "unknown key (valid keys: " + list + ")");
+    }
+  }
+  [[nodiscard]] std::string scalar(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) fail(node, key, "expected a scalar value");
+    return node.Scalar();
+  }
+  [[nodiscard]] double positiveDouble(const YAML::Node& node, const std::string& key) const {
+    const std::string s = scalar(node, key);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) {
+      fail(node, key, "expected a positive number, got '" + s + "'");
+    }
+    return v;
+  }
+  [[nodiscard]] double probability(const YAML::Node& node, const std::string& key) const {
+    const std::string s = scalar(node, key);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0' || !(v >= 0.0 && v <= 1.0)) {
+      fail(node, key, "expected a probability in [0, 1], got '" + s + "'");
+    }
+    return v;
+  }
+  [[nodiscard]] std::int64_t integer(const YAML::Node& node, const std::string& key,
+                                     std::int64_t min) const {
+    const std::string s = scalar(node, key);
+    char* end = nullptr;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (end == s.c_str() || *end != '\0' || v < min) {
+      fail(node, key, "expected an integer >= " + std::to_string(min) + ", got '" + s + "'");
+    }
+    return v;
+  }
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+Params parseParams(const Context& ctx, const YAML::Node& node, const std::string& key) {
+  if (!node.IsMap()) ctx.fail(node, key, "expected a mapping of parameter names to values");
+  Params params;
+  for (const auto& item : node) {
+    const std::string name = item.first.as<std::string>();
+    // Kept as strings: resolveParams() converts them to the declared types.
+    params.set(name, ctx.scalar(item.second, key + "." + name));
+  }
+  return params;
+}
+
+/// `sampler: informed` or `sampler: {name: informed, params: {...}}`.
+ModuleSpec parseModule(const Context& ctx, const YAML::Node& node, const std::string& key) {
+  if (node.IsScalar()) return {node.Scalar(), {}};
+  ctx.checkKeys(node, key, {"name", "params"});
+  if (!node["name"]) ctx.fail(node, key + ".name", "missing (the module's registered name)");
+  ModuleSpec m{ctx.scalar(node["name"], key + ".name"), {}};
+  if (node["params"]) m.params = parseParams(ctx, node["params"], key + ".params");
+  return m;
+}
+
+EnvironmentConfig parseEnvironment(const Context& ctx, const YAML::Node& node, double seconds,
+                                   std::optional<double> eta) {
+  EnvironmentConfig env;
+  env.line = node.Mark().line + 1;
+  env.seconds = seconds;
+  env.eta = eta;
+  if (node.IsScalar()) {
+    env.name = node.Scalar();
+    return env;
+  }
+  ctx.checkKeys(node, "environments[]", {"name", "params", "time", "eta"});
+  if (!node["name"]) ctx.fail(node, "environments[].name", "missing");
+  env.name = ctx.scalar(node["name"], "environments[].name");
+  if (node["params"]) env.params = parseParams(ctx, node["params"], "environments[].params");
+  if (node["time"]) env.seconds = ctx.positiveDouble(node["time"], "environments[].time");
+  if (node["eta"]) env.eta = ctx.positiveDouble(node["eta"], "environments[].eta");
+  return env;
+}
+
+ModuleSpec& moduleOf(PipelineSpec& spec, int index) {
+  switch (index) {
+    case 0:
+      return spec.sampler;
+    case 1:
+      return spec.growth;
+    case 2:
+      return spec.processing;
+    default:
+      return spec.collision;
+  }
+}
+
+constexpr const char* kModuleKeys[4] = {"sampler", "growth", "processing", "collision"};
+
+struct SweepAxis {
+  int module;
+  std::string param;
+  std::vector<std::string> values;
+};
+
+std::vector<SweepAxis> parseSweep(const Context& ctx, const YAML::Node& node) {
+  if (!node.IsMap()) ctx.fail(node, "sweep", "expected a mapping 'module.param: [values]'");
+  std::vector<SweepAxis> axes;
+  for (const auto& item : node) {
+    const std::string key = item.first.as<std::string>();
+    const auto dot = key.find('.');
+    int module = -1;
+    for (int m = 0; m < 4 && dot != std::string::npos; ++m) {
+      if (key.substr(0, dot) == kModuleKeys[m]) module = m;
+    }
+    if (module < 0 || dot + 1 >= key.size()) {
+      ctx.fail(item.first, "sweep." + key,
+               "expected MODULE.PARAM with MODULE one of sampler, growth, processing, collision");
+    }
+    SweepAxis axis{module, key.substr(dot + 1), {}};
+    const YAML::Node& values = item.second;
+    if (!values.IsSequence() || values.size() == 0) {
+      ctx.fail(values, "sweep." + key, "expected a non-empty list of values");
+    }
+    for (const auto& v : values) axis.values.push_back(ctx.scalar(v, "sweep." + key));
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+/// The cartesian product of the sweep axes over the base pipeline.
+std::vector<PipelineConfig> expandSweep(const PipelineConfig& base,
+                                        const std::vector<SweepAxis>& axes) {
+  std::vector<PipelineConfig> out{base};
+  for (const SweepAxis& axis : axes) {
+    std::vector<PipelineConfig> next;
+    for (const PipelineConfig& p : out) {
+      for (const std::string& value : axis.values) {
+        PipelineConfig q = p;
+        moduleOf(q.spec, axis.module).params.set(axis.param, value);
+        const bool first = q.name.find('[') == std::string::npos;
+        if (!first) q.name.pop_back();
+        q.name += (first ? "[" : ",") + axis.param + "=" + value + "]";
+        next.push_back(std::move(q));
+      }
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::vector<PipelineConfig> parsePipeline(const Context& ctx, const YAML::Node& node,
+                                          double goalBias) {
+  ctx.checkKeys(
+      node, "pipelines[]",
+      {"name", "sampler", "growth", "processing", "collision", "goal_bias", "eta", "sweep"});
+  PipelineConfig p;
+  p.line = node.Mark().line + 1;
+  p.spec.goalBias = goalBias;
+  for (int m = 0; m < 4; ++m) {
+    p.moduleLines[m] = p.line;
+    if (const YAML::Node n = node[kModuleKeys[m]]) {
+      moduleOf(p.spec, m) = parseModule(ctx, n, std::string("pipelines[].") + kModuleKeys[m]);
+      p.moduleLines[m] = n.Mark().line + 1;
+    }
+  }
+  p.name = node["name"] ? ctx.scalar(node["name"], "pipelines[].name") : p.spec.sampler.name;
+  if (p.name.empty() || p.name.find_first_of(" \t\n;|") != std::string::npos) {
+    ctx.fail(node, "pipelines[].name", "must be non-empty without spaces, ';' or '|'");
+  }
+  if (node["goal_bias"])
+    p.spec.goalBias = ctx.probability(node["goal_bias"], "pipelines[].goal_bias");
+  if (node["eta"]) p.spec.eta = ctx.positiveDouble(node["eta"], "pipelines[].eta");
+  if (!node["sweep"]) return {p};
+  return expandSweep(p, parseSweep(ctx, node["sweep"]));
+}
+
+void parseTopLevel(const Context& ctx, const YAML::Node& root, ExperimentConfig& config) {
+  ctx.checkKeys(root, "",
+                {"name", "time", "trials", "seed", "goal_bias", "eta", "period", "environments",
+                 "pipelines"});
+  for (const char* required : {"name", "time", "environments", "pipelines"}) {
+    if (!root[required]) ctx.fail(root, required, "missing (required)");
+  }
+  config.name = ctx.scalar(root["name"], "name");
+  if (config.name.empty() || config.name.find_first_of(" \t\n|/;") != std::string::npos) {
+    ctx.fail(root["name"], "name", "must be non-empty, without spaces, '/', ';' or '|'");
+  }
+  config.seconds = ctx.positiveDouble(root["time"], "time");
+  if (root["trials"]) config.trials = static_cast<int>(ctx.integer(root["trials"], "trials", 1));
+  if (root["seed"]) config.seed = static_cast<std::uint64_t>(ctx.integer(root["seed"], "seed", 0));
+  if (root["period"]) config.period = ctx.positiveDouble(root["period"], "period");
+}
+
+}  // namespace
+
+ExperimentConfig parseExperiment(const std::string& yaml, const std::string& file) {
+  const Context ctx(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw Error(file + ":1: an experiment file is a YAML mapping");
+  ExperimentConfig config;
+  config.file = file;
+  parseTopLevel(ctx, root, config);
+  const double goalBias =
+      root["goal_bias"] ? ctx.probability(root["goal_bias"], "goal_bias") : 0.05;
+  std::optional<double> eta;
+  if (root["eta"]) eta = ctx.positiveDouble(root["eta"], "eta");
+  const YAML::Node envs = root["environments"];
+  if (!envs.IsSequence() || envs.size() == 0)
+    ctx.fail(envs, "environments", "expected a non-empty list");
+  for (const auto& e : envs)
+    config.environments.push_back(parseEnvironment(ctx, e, config.seconds, eta));
+  const YAML::Node pipes = root["pipelines"];
+  if (!pipes.IsSequence() || pipes.size() == 0)
+    ctx.fail(pipes, "pipelines", "expected a non-empty list");
+  std::set<std::string> names;
+  for (const auto& p : pipes) {
+    for (PipelineConfig& q : parsePipeline(ctx, p, goalBias)) {
+      if (!names.insert(q.name).second)
+        ctx.failAt(q.line, "pipelines[].name", "duplicate pipeline name '" + q.name + "'");
+      config.pipelines.push_back(std::move(q));
+    }
+  }
+  std::set<std::string> envNames;
+  for (const EnvironmentConfig& e : config.environments) {
+    if (!envNames.insert(e.name).second)
+      ctx.failAt(e.line, "environments[].name", "duplicate environment '" + e.name + "'");
+  }
+  return config;
+}
+
+ExperimentConfig loadExperimentFile(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw Error("cannot read experiment file '" + path + "'");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parseExperiment(ss.str(), path);
+}
+
+namespace {
+
+template <class R>
+void validateModule(const Context& ctx, const R& registry, const ModuleSpec& m, int line,
+                    const std::string& key) {
+  try {
+    const auto& entry = registry.entry(m.name);
+    (void)resolveParams(entry.params, m.params, registry.kind() + " '" + m.name + "'");
+  } catch (const Error& e) {
+    ctx.failAt(line, key, e.what());
+  }
+}
+
+}  // namespace
+
+void validateExperiment(const ExperimentConfig& config, const Registries& registries) {
+  const Context ctx(config.file);
+  for (const PipelineConfig& p : config.pipelines) {
+    const std::string k = "pipelines[" + p.name + "].";
+    validateModule(ctx, registries.samplers, p.spec.sampler, p.moduleLines[0], k + "sampler");
+    validateModule(ctx, registries.growth, p.spec.growth, p.moduleLines[1], k + "growth");
+    validateModule(ctx, registries.processing, p.spec.processing, p.moduleLines[2],
+                   k + "processing");
+    if (!p.spec.collision.name.empty()) {
+      validateModule(ctx, registries.collision, p.spec.collision, p.moduleLines[3],
+                     k + "collision");
+    }
+  }
+  for (const EnvironmentConfig& e : config.environments) {
+    try {
+      const auto env = registries.environments.create(e.name, e.params);
+      for (const PipelineConfig& p : config.pipelines) {
+        PipelineSpec spec = p.spec;
+        spec.eta = resolvedEta(p, e, env->defaultEta);
+        (void)buildPlanner(registries, *env, spec);  // collision backend, start/goal validity
+      }
+    } catch (const Error& err) {
+      ctx.failAt(e.line, "environments[" + e.name + "]", err.what());
+    }
+  }
+}
+
+double resolvedEta(const PipelineConfig& pipeline, const EnvironmentConfig& env,
+                   double environmentDefault) {
+  if (pipeline.spec.eta) return *pipeline.spec.eta;
+  if (env.eta) return *env.eta;
+  return environmentDefault;
+}
+
+namespace {
+
+template <class R>
+void appendSettings(const R& registry, const ModuleSpec& m, const std::string& key,
+                    std::vector<std::pair<std::string, std::string>>& out) {
+  out.emplace_back(key, m.name);
+  const auto& entry = registry.entry(m.name);
+  const Params resolved = resolveParams(entry.params, m.params, registry.kind());
+  for (const auto& [name, value] : resolved.values()) {
+    out.emplace_back(key + "." + name, formatParamValue(value));
+  }
+}
+
+std::string formatNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> pipelineSettings(const PipelineConfig& p,
+                                                                  const Registries& registries,
+                                                                  double eta) {
+  std::vector<std::pair<std::string, std::string>> out;
+  appendSettings(registries.samplers, p.spec.sampler, "sampler", out);
+  appendSettings(registries.growth, p.spec.growth, "growth", out);
+  appendSettings(registries.processing, p.spec.processing, "processing", out);
+  if (p.spec.collision.name.empty()) {
+    out.emplace_back("collision", "default");
+  } else {
+    appendSettings(registries.collision, p.spec.collision, "collision", out);
+  }
+  out.emplace_back("goal_bias", formatNumber(p.spec.goalBias));
+  out.emplace_back("range", formatNumber(eta));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string resolvedConfigJson(const ExperimentConfig& config, const EnvironmentConfig& env,
+                               const Registries& registries) {
+  nlohmann::json j;
+  j["experiment"] = config.name;
+  j["environment"] = env.name;
+  nlohmann::json envParams = nlohmann::json::object();
+  const Params resolved =
+      resolveParams(registries.environments.entry(env.name).params, env.params, "environment");
+  for (const auto& [k, v] : resolved.values()) envParams[k] = formatParamValue(v);
+  j["environment_params"] = envParams;
+  j["time"] = env.seconds;
+  j["seed"] = config.seed;
+  j["period"] = config.period;
+  return j.dump();
+}
+
+std::string configHash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace lesplan::bench

@@ -1,0 +1,94 @@
+#pragma once
+/// @file experiment_config.h
+/// Experiment files (`lesplan bench EXPERIMENT.yaml`): parsing, sweep expansion, validation.
+///
+/// ```yaml
+/// name: quick                  # required: identifies the experiment in the database
+/// time: 10.0                   # required: seconds per trial (environments may override)
+/// trials: 100                  # default 100; seed of trial i = seed + i, for every pipeline
+/// seed: 1                      # base seed (default 1)
+/// goal_bias: 0.05              # default 0.05 (pipelines may override)
+/// eta: 1.5                     # optional range override (environments, pipelines may override)
+/// period: 0.05                 # progress period in seconds of planning time (default 0.05)
+/// environments:
+///   - potential-6d             # a registered name, or:
+///   - {name: potential-2d, params: {width: 1.0}, time: 5, eta: 0.4}
+/// pipelines:
+///   - name: les                # display name (default: the sampler's name)
+///     sampler: {name: les, params: {p_les: 0.5}}   # or just `sampler: les`
+///     growth: extend           # default extend
+///     processing: rrt-sharp    # default rrt-sharp
+///     collision: none          # default: the environment's backend
+///     goal_bias: 0.05
+///     eta: 2.0
+///     sweep: {sampler.p_les: [0.25, 0.5, 0.75], sampler.depth: [1, 2, 3, exact]}
+/// ```
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lesplan/lesplan.h"
+
+namespace lesplan::bench {
+
+/// One environment of an experiment.
+struct EnvironmentConfig {
+  std::string name;
+  Params params;
+  double seconds = 0.0;
+  std::optional<double> eta;
+  int line = 0;
+};
+
+/// One pipeline after sweep expansion: `spec` has everything but the seed.
+struct PipelineConfig {
+  std::string name;
+  PipelineSpec spec;
+  /// Lines of the sampler, growth, processing and collision entries (for error messages).
+  int line = 0;
+  int moduleLines[4] = {0, 0, 0, 0};
+};
+
+struct ExperimentConfig {
+  std::string file;
+  std::string name;
+  int trials = 100;
+  std::uint64_t seed = 1;
+  double seconds = 0.0;
+  double period = 0.05;
+  std::vector<EnvironmentConfig> environments;
+  std::vector<PipelineConfig> pipelines;
+};
+
+/// Reads and expands an experiment file; throws Error "FILE:LINE: key 'KEY': problem (valid
+/// keys: ...)" for unknown keys and bad values.
+[[nodiscard]] ExperimentConfig loadExperimentFile(const std::string& path);
+/// Same, from YAML text (`file` names it in messages).
+[[nodiscard]] ExperimentConfig parseExperiment(const std::string& yaml, const std::string& file);
+
+/// Checks every module name and parameter, and creates every environment once, through the
+/// registries; throws Error naming the file and line. Call before running any trial.
+void validateExperiment(const ExperimentConfig& config, const Registries& registries);
+
+/// The pipeline's parameters with defaults filled in, as "key = value" lines (the OMPL planner's
+/// common properties), sorted by key.
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> pipelineSettings(
+    const PipelineConfig& pipeline, const Registries& registries, double eta);
+
+/// The range a pipeline uses on an environment (pipeline, environment, then the default).
+[[nodiscard]] double resolvedEta(const PipelineConfig& pipeline, const EnvironmentConfig& env,
+                                 double environmentDefault);
+
+/// Canonical JSON text of what determines one environment's experiment (name, environment and its
+/// resolved parameters, time budget, base seed, period; not the trial count nor the pipelines,
+/// which are identified by their plannerConfigs row), and its 64-bit FNV-1a hash in hex: with the
+/// name, the experiment's identity for resume. Adding trials or pipelines resumes the experiment.
+[[nodiscard]] std::string resolvedConfigJson(const ExperimentConfig& config,
+                                             const EnvironmentConfig& env,
+                                             const Registries& registries);
+[[nodiscard]] std::string configHash(const std::string& text);
+
+}  // namespace lesplan::bench

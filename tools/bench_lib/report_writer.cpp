@@ -1,0 +1,213 @@
+#include "bench_lib/report_writer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "bench_lib/statistics.h"
+
+namespace lesplan::bench {
+
+std::vector<RunRecord> loadRuns(BenchmarkDatabase& db, std::int64_t experimentId,
+                                std::int64_t plannerId) {
+  SqliteConnection& c = db.connection();
+  SqliteStatement runs = c.prepare(
+      "SELECT id, trial, solved, best_cost, first_solution_time, iterations, time FROM runs "
+      "WHERE experimentid = ? AND plannerid = ? ORDER BY trial, id");
+  runs.bind(1, experimentId).bind(2, plannerId);
+  SqliteStatement progress =
+      c.prepare("SELECT time, best_cost FROM progress WHERE runid = ? ORDER BY time");
+  std::vector<RunRecord> out;
+  while (runs.step()) {
+    RunRecord r;
+    r.trial = static_cast<int>(runs.columnInt(1));
+    r.solved = runs.columnInt(2) != 0;
+    r.bestCost = runs.columnDouble(3);
+    r.firstSolutionTime = runs.columnDouble(4);
+    r.iterations = runs.isNull(5) ? 0.0 : runs.columnDouble(5);
+    r.time = runs.isNull(6) ? 0.0 : runs.columnDouble(6);
+    progress.bind(1, runs.columnInt(0));
+    while (progress.step())
+      r.progress.emplace_back(progress.columnDouble(0), progress.columnDouble(1));
+    progress.reset();
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+double costAt(const RunRecord& run, double t, double period, double budget) {
+  if (t >= budget * (1.0 - 1e-9)) return run.solved ? run.bestCost : kInfinity;
+  double cost = kInfinity;
+  for (const auto& [time, c] : run.progress) {
+    if (time > t + period / 2.0) break;
+    cost = c;
+  }
+  return cost;
+}
+
+namespace {
+
+struct PlannerData {
+  PlannerRecord planner;
+  std::vector<RunRecord> runs;
+};
+
+struct Checkpoint {
+  double fraction;
+  double time;
+};
+
+std::string num(double v, const char* fmt = "%.4g") {
+  if (std::isnan(v)) return "n/a";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+std::string quoted(const std::string& field) {
+  if (field.find_first_of(",\"\n") == std::string::npos) return field;
+  std::string q = "\"";
+  for (char c : field) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::vector<double> costsAt(const PlannerData& p, const Checkpoint& c, const ExperimentRecord& e) {
+  std::vector<double> out;
+  for (const RunRecord& r : p.runs) out.push_back(costAt(r, c.time, e.period, e.timeLimit));
+  return out;
+}
+
+/// The rows of one experiment: one per pipeline; appends to the Markdown and the CSV.
+void summarise(const ExperimentRecord& e, const std::vector<PlannerData>& planners,
+               const std::vector<Checkpoint>& checkpoints, std::string& md, std::string& csv) {
+  md += "\n## " + e.name + "\n\nEnvironment `" + e.environment + "`, budget " + num(e.timeLimit) +
+        " s, progress every " + num(e.period) + " s.\n\n";
+  md += "| pipeline | runs | success | first solution [s] (median) | iterations/s |";
+  for (const Checkpoint& c : checkpoints) md += " cost @ " + num(c.time) + " s: median [Q1, Q3] |";
+  md += "\n|---|---|---|---|---|";
+  for (std::size_t i = 0; i < checkpoints.size(); ++i) md += "---|";
+  md += "\n";
+  for (const PlannerData& p : planners) {
+    std::vector<double> first;
+    double solved = 0.0;
+    double rate = 0.0;
+    for (const RunRecord& r : p.runs) {
+      first.push_back(r.firstSolutionTime);
+      solved += r.solved ? 1.0 : 0.0;
+      rate += r.time > 0.0 ? r.iterations / r.time : 0.0;
+    }
+    const double n = static_cast<double>(p.runs.size());
+    const double success = n > 0 ? solved / n : 0.0;
+    rate = n > 0 ? rate / n : 0.0;
+    const double firstMedian = median(first);
+    md += "| " + p.planner.name + " | " + std::to_string(p.runs.size()) + " | " +
+          num(100.0 * success, "%.0f") + " % | " + num(firstMedian) + " | " + num(rate, "%.0f") +
+          " |";
+    for (const Checkpoint& c : checkpoints) {
+      const std::vector<double> costs = costsAt(p, c, e);
+      const double q1 = quantile(costs, 0.25);
+      const double q2 = median(costs);
+      const double q3 = quantile(costs, 0.75);
+      md += " " + num(q2, "%.5g") + " [" + num(q1, "%.5g") + ", " + num(q3, "%.5g") + "] |";
+      csv += quoted(e.name) + "," + quoted(e.environment) + "," + quoted(p.planner.name) + "," +
+             std::to_string(p.runs.size()) + "," + num(success, "%.6g") + "," +
+             num(firstMedian, "%.6g") + "," + num(rate, "%.6g") + "," + num(c.fraction, "%.6g") +
+             "," + num(c.time, "%.6g") + "," + num(q2, "%.8g") + "," + num(q1, "%.8g") + "," +
+             num(q3, "%.8g") + "\n";
+    }
+    md += "\n";
+  }
+}
+
+void compare(const ExperimentRecord& e, const std::vector<PlannerData>& planners,
+             const std::vector<Checkpoint>& checkpoints, std::string& md, std::string& csv) {
+  if (planners.size() < 2) return;
+  md +=
+      "\nMann-Whitney U (two-sided; unsolved runs rank as +inf cost; U counts pairs where A's "
+      "cost > B's, so a small U means A is better):\n\n";
+  md += "| checkpoint [s] | A | B | n_A | n_B | U_A | z | p |\n|---|---|---|---|---|---|---|---|\n";
+  for (const Checkpoint& c : checkpoints) {
+    for (std::size_t i = 0; i < planners.size(); ++i) {
+      const std::vector<double> a = costsAt(planners[i], c, e);
+      for (std::size_t j = i + 1; j < planners.size(); ++j) {
+        const std::vector<double> b = costsAt(planners[j], c, e);
+        const MannWhitneyResult t = mannWhitneyU(a, b);
+        md += "| " + num(c.time) + " | " + planners[i].planner.name + " | " +
+              planners[j].planner.name + " | " + std::to_string(a.size()) + " | " +
+              std::to_string(b.size()) + " | " + num(t.u1, "%.1f") + " | " +
+              (t.exact ? std::string("exact") : num(t.z, "%.3f")) + " | " + num(t.p, "%.3g") +
+              " |\n";
+        csv += quoted(e.name) + "," + quoted(e.environment) + "," + num(c.fraction, "%.6g") + "," +
+               num(c.time, "%.6g") + "," + quoted(planners[i].planner.name) + "," +
+               quoted(planners[j].planner.name) + "," + std::to_string(a.size()) + "," +
+               std::to_string(b.size()) + "," + num(t.u1, "%.6g") + "," + num(t.z, "%.6g") + "," +
+               num(t.p, "%.6g") + "," + (t.exact ? "1" : "0") + "," + num(median(a), "%.8g") + "," +
+               num(median(b), "%.8g") + "\n";
+      }
+    }
+  }
+}
+
+/// The latest row of each experiment name matching the filter.
+std::vector<ExperimentRecord> latestExperiments(BenchmarkDatabase& db, const std::string& filter) {
+  std::map<std::string, ExperimentRecord> latest;
+  for (ExperimentRecord& e : db.experiments(filter)) latest[e.name] = std::move(e);
+  std::vector<ExperimentRecord> out;
+  for (auto& [name, e] : latest) out.push_back(std::move(e));
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  if (out.empty()) {
+    throw Error("no experiment" + (filter.empty() ? std::string() : " named '" + filter + "'") +
+                " in '" + db.connection().path() + "'");
+  }
+  return out;
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw Error("cannot write '" + tmp.string() + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
+                        const ReportOptions& options) {
+  std::string md = "# Benchmark report: " + db.connection().path() +
+                   "\n\nCosts are the best solution cost at each checkpoint of planning time; a "
+                   "run without a solution yet counts as +inf (in medians, quartiles and the "
+                   "ranks of the Mann-Whitney test). First-solution time: median over all runs "
+                   "(+inf when unsolved). Iterations/s: mean over runs.\n";
+  std::string csv =
+      "experiment,environment,pipeline,runs,success_rate,first_solution_time_median,"
+      "iterations_per_second,checkpoint_fraction,checkpoint_time,cost_median,"
+      "cost_q1,cost_q3\n";
+  std::string mw =
+      "experiment,environment,checkpoint_fraction,checkpoint_time,pipeline_a,"
+      "pipeline_b,n_a,n_b,u_a,z,p,exact,median_a,median_b\n";
+  for (const ExperimentRecord& e : latestExperiments(db, options.experiment)) {
+    std::vector<PlannerData> planners;
+    for (PlannerRecord& p : db.planners(e.id)) {
+      std::vector<RunRecord> runs = loadRuns(db, e.id, p.id);
+      planners.push_back({std::move(p), std::move(runs)});
+    }
+    std::vector<Checkpoint> checkpoints;
+    for (double f : options.fractions) checkpoints.push_back({f, f * e.timeLimit});
+    summarise(e, planners, checkpoints, md, csv);
+    compare(e, planners, checkpoints, md, mw);
+  }
+  std::filesystem::create_directories(directory);
+  const std::filesystem::path dir(directory);
+  writeText(dir / "report.md", md);
+  writeText(dir / "summary.csv", csv);
+  writeText(dir / "mann_whitney.csv", mw);
+  return md;
+}
+
+}  // namespace lesplan::bench

@@ -1,0 +1,45 @@
+#pragma once
+/// @file report_writer.h
+/// `lesplan report`: per environment and pipeline, cost at time checkpoints (median, IQR),
+/// success rate, first-solution time, iterations/s, and pairwise Mann-Whitney U tests.
+
+#include <string>
+#include <vector>
+
+#include "bench_lib/benchmark_database.h"
+
+namespace lesplan::bench {
+
+/// What the report needs of one run.
+struct RunRecord {
+  int trial = 0;
+  bool solved = false;
+  double bestCost = kInfinity;
+  double firstSolutionTime = kInfinity;
+  double iterations = 0.0;
+  double time = 0.0;
+  /// (time, best cost) samples in time order; +inf before the first solution.
+  std::vector<std::pair<double, double>> progress;
+};
+
+/// Runs of one planner in one experiment, ordered by trial.
+[[nodiscard]] std::vector<RunRecord> loadRuns(BenchmarkDatabase& db, std::int64_t experimentId,
+                                              std::int64_t plannerId);
+
+/// The best cost of a run at planning time `t`: the last progress sample at or before the
+/// checkpoint (samples are taken just after each multiple of `period`, so a sample counts for
+/// checkpoint t when its time is <= t + period / 2); the final cost when t >= the budget;
+/// +inf without a solution by then.
+[[nodiscard]] double costAt(const RunRecord& run, double t, double period, double budget);
+
+struct ReportOptions {
+  /// Checkpoints as fractions of the time budget.
+  std::vector<double> fractions{0.1, 0.25, 0.5, 1.0};
+  std::string experiment;  // filter (empty: all); the latest row per experiment name is used
+};
+
+/// Writes DIR/report.md, DIR/summary.csv and DIR/mann_whitney.csv; returns the Markdown.
+std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
+                        const ReportOptions& options);
+
+}  // namespace lesplan::bench

@@ -1,0 +1,80 @@
+#pragma once
+/// @file sqlite_connection.h
+/// A minimal RAII wrapper of the SQLite C API: a connection and prepared statements.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace lesplan::bench {
+
+/// A value of a column: NULL, integer, real or text.
+using SqlValue = std::variant<std::monostate, std::int64_t, double, std::string>;
+
+class SqliteStatement final {
+ public:
+  SqliteStatement(sqlite3* db, const std::string& sql);
+  ~SqliteStatement();
+  SqliteStatement(const SqliteStatement&) = delete;
+  SqliteStatement& operator=(const SqliteStatement&) = delete;
+
+  /// Binds the 1-based parameter `index`; non-finite doubles are bound as NULL.
+  SqliteStatement& bind(int index, const SqlValue& value);
+  /// Steps once; true while a row is available.
+  bool step();
+  /// Runs to completion and resets, keeping the bindings.
+  void run();
+  void reset();
+  [[nodiscard]] int columnCount() const;
+  [[nodiscard]] std::string columnName(int i) const;
+  [[nodiscard]] SqlValue column(int i) const;
+  [[nodiscard]] bool isNull(int i) const;
+  [[nodiscard]] std::int64_t columnInt(int i) const;
+  [[nodiscard]] double columnDouble(int i) const;
+  [[nodiscard]] std::string columnText(int i) const;
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+class SqliteConnection final {
+ public:
+  /// Opens (creating when `create`) the database file; throws Error naming it on failure.
+  SqliteConnection(const std::string& path, bool create);
+  ~SqliteConnection();
+  SqliteConnection(const SqliteConnection&) = delete;
+  SqliteConnection& operator=(const SqliteConnection&) = delete;
+
+  void exec(const std::string& sql);
+  [[nodiscard]] SqliteStatement prepare(const std::string& sql) { return {db_, sql}; }
+  [[nodiscard]] std::int64_t lastInsertId() const;
+  /// Names of the columns of `table` (PRAGMA table_info), in order, with their declared types.
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> columns(const std::string& table);
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  sqlite3* db_ = nullptr;
+  std::string path_;
+};
+
+/// BEGIN IMMEDIATE ... COMMIT; rolls back when destroyed uncommitted.
+class SqliteTransaction final {
+ public:
+  explicit SqliteTransaction(SqliteConnection& db);
+  ~SqliteTransaction();
+  SqliteTransaction(const SqliteTransaction&) = delete;
+  SqliteTransaction& operator=(const SqliteTransaction&) = delete;
+  void commit();
+
+ private:
+  SqliteConnection& db_;
+  bool done_ = false;
+};
+
+}  // namespace lesplan::bench

@@ -1,0 +1,81 @@
+// `lesplan bench EXPERIMENT.yaml`: runs an experiment file into an OMPL-format SQLite database.
+#include <cstdio>
+#include <filesystem>
+
+#include "bench_lib/bench_runner.h"
+#include "bench_lib/benchmark_database.h"
+#include "bench_lib/plot_runner.h"
+#include "bench_lib/report_writer.h"
+#include "cli_common.h"
+
+namespace lesplan::cli {
+namespace {
+
+struct BenchCommandOptions {
+  std::string experiment;
+  bench::BenchOptions bench;
+  std::string out;
+  std::vector<std::string> plugins;
+};
+
+/// After the run: figures and the report in `out`.
+void plotAndReport(const BenchCommandOptions& o, const std::string& experimentName) {
+  bench::PlotOptions plot;
+  plot.database = o.bench.database;
+  plot.directory = o.out;
+  plot.experiment = experimentName;
+  plot.lesplan = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::vector<std::string> files = bench::makePlots(plot);
+  bench::BenchmarkDatabase db(o.bench.database, false);
+  bench::ReportOptions report;
+  report.experiment = experimentName;
+  bench::writeReport(db, o.out, report);
+  std::printf("figures:\n");
+  for (const std::string& f : files) std::printf("  %s\n", f.c_str());
+  std::printf("report: %s/report.md (tables: summary.csv, mann_whitney.csv)\n", o.out.c_str());
+}
+
+void runBench(BenchCommandOptions o) {
+  loadPlugins(o.plugins);
+  bench::ExperimentConfig config = bench::loadExperimentFile(o.experiment);
+  if (o.bench.database.empty()) o.bench.database = "results/" + config.name + ".db";
+  const std::filesystem::path parent = std::filesystem::path(o.bench.database).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  const std::string name = config.name;
+  const bench::BenchSummary s = bench::runBenchmark(std::move(config), registries(), o.bench);
+  if (o.bench.dryRun) return;
+  std::printf("%s: %zu trial(s) run now, %zu were already stored, %zu of %zu in %s (%.1f s)\n",
+              name.c_str(), s.completed, s.skipped, s.completed + s.skipped, s.planned,
+              o.bench.database.c_str(), s.wallSeconds);
+  if (s.interrupted) {
+    std::printf("interrupted: re-run the same command to run the %zu missing trial(s)\n",
+                s.planned - s.completed - s.skipped);
+    throw Error("interrupted");
+  }
+  if (!o.out.empty()) plotAndReport(o, name);
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+  auto o = std::make_shared<BenchCommandOptions>();
+  auto* cmd = app.add_subcommand("bench",
+                                 "run an experiment file (trials in parallel) into a "
+                                 "SQLite database with OMPL's benchmark schema; "
+                                 "re-running resumes an interrupted experiment");
+  cmd->add_option("experiment", o->experiment, "experiment file (YAML)")->required();
+  cmd->add_option("--db", o->bench.database, "results database (default: results/NAME.db)");
+  cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)");
+  cmd->add_option("--trials", o->bench.trials, "override the file's trial count");
+  cmd->add_option("--pipeline", o->bench.pipelines,
+                  "run only this pipeline (repeatable; a "
+                  "swept pipeline's base name selects all)");
+  cmd->add_option("--environment", o->bench.environments, "run only this environment (repeatable)");
+  cmd->add_option("-o,--out", o->out, "afterwards, write the figures and the report here");
+  cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
+  cmd->add_flag("--dry-run", o->bench.dryRun, "validate and print what would run");
+  cmd->add_flag("--quiet", o->bench.quiet, "no progress output");
+  cmd->callback([o] { runBench(*o); });
+}
+
+}  // namespace lesplan::cli
