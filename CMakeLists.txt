@@ -39,6 +39,21 @@ function(lesplan_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 endfunction()
 
+# lesplan_add_library(TARGET EXPORT_NAME sources...): a library of the framework with its
+# lesplan::EXPORT_NAME alias, public include/ folder, project warnings and install rules.
+function(lesplan_add_library target export_name)
+  add_library(${target} ${ARGN})
+  add_library(lesplan::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  lesplan_warnings(${target})
+  install(TARGETS ${target} EXPORT lesplanTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(samplers)
 add_subdirectory(processing)

@@ -3,16 +3,11 @@
 find_package(Bullet REQUIRED)
 find_package(CGAL REQUIRED)
 
-add_library(lesplan_collision
+lesplan_add_library(lesplan_collision collision
   src/register_collision.cpp
   src/bullet_collision_checker.cpp
   src/cgal_collision_checker.cpp
 )
-add_library(lesplan::collision ALIAS lesplan_collision)
-set_target_properties(lesplan_collision PROPERTIES EXPORT_NAME collision OUTPUT_NAME lesplan_collision)
-target_include_directories(lesplan_collision PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # Bullet's headers are third-party: system include (no project warnings from them).
 set(LESPLAN_BULLET_INCLUDE_DIRS "")
 foreach(dir ${BULLET_INCLUDE_DIRS})
@@ -26,10 +21,6 @@ target_include_directories(lesplan_collision SYSTEM PRIVATE ${LESPLAN_BULLET_INC
 target_link_libraries(lesplan_collision
   PUBLIC lesplan::core lesplan::robot
   PRIVATE BulletCollision LinearMath CGAL::CGAL)
-lesplan_warnings(lesplan_collision)
-install(TARGETS lesplan_collision EXPORT lesplanTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # Generates the allowed-collision matrix file of a robot (see allowed_collision_matrix.h).
 add_executable(lesplan_robot_acm tools/robot_acm.cpp)

@@ -1,4 +1,4 @@
-add_library(lesplan_core
+lesplan_add_library(lesplan_core core
   src/types.cpp
   src/rng.cpp
   src/state_space.cpp
@@ -19,13 +19,4 @@ add_library(lesplan_core
   src/planner.cpp
   src/pipeline_builder.cpp
 )
-add_library(lesplan::core ALIAS lesplan_core)
-set_target_properties(lesplan_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lesplan_core)
-target_include_directories(lesplan_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lesplan_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE nanoflann::nanoflann ${CMAKE_DL_LIBS})
-lesplan_warnings(lesplan_core)
-install(TARGETS lesplan_core EXPORT lesplanTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

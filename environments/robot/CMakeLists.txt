@@ -2,7 +2,7 @@
 # from YAML files (panda-shelf, baxter-pillar, boxes-2d, scene-file).
 find_package(urdfdom REQUIRED)
 
-add_library(lesplan_robot
+lesplan_add_library(lesplan_robot robot
   src/robot_model.cpp
   src/mesh_file.cpp
   src/scene.cpp
@@ -11,19 +11,10 @@ add_library(lesplan_robot
   src/point_world.cpp
   src/register_robot_environments.cpp
 )
-add_library(lesplan::robot ALIAS lesplan_robot)
-set_target_properties(lesplan_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME lesplan_robot)
-target_include_directories(lesplan_robot PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen
   PRIVATE urdfdom::urdfdom_model yaml-cpp)
 target_compile_definitions(lesplan_robot PRIVATE
   LESPLAN_ROBOT_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LESPLAN_ROBOT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lesplan/robot")
-lesplan_warnings(lesplan_robot)
-install(TARGETS lesplan_robot EXPORT lesplanTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lesplan/robot)

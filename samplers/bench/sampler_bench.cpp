@@ -20,14 +20,7 @@ namespace {
 
 constexpr std::size_t kTreeSize = 10000;
 
-Registries& builtins() {
-  static Registries r = [] {
-    Registries x;
-    registerBuiltins(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& builtins() { return builtinRegistries(); }
 
 const Environment& potential6d() {
   static std::unique_ptr<Environment> env = builtins().environments.create("potential-6d", {});

@@ -11,6 +11,7 @@
 #include "lesplan/core/rng.h"
 #include "lesplan/robot/register_robot_environments.h"
 #include "lesplan/robot/scene.h"
+#include "test_util.h"
 
 namespace lesplan {
 namespace {
@@ -152,14 +153,7 @@ TEST(RobotModel, InactiveJointsAreHeldAtZero) {
 
 // ---- errors ----
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using lesplan::testing::errorOf;
 
 const char* kOneJointUrdf = R"(<?xml version="1.0"?>
 <robot name="one">

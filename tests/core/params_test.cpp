@@ -1,19 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "lesplan/lesplan.h"
+#include "test_util.h"
 
 namespace lesplan {
 namespace {
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using lesplan::testing::errorOf;
 
 TEST(Params, ResolveFillsDefaultsAndConvertsStrings) {
   const std::vector<ParamSpec> specs = {{"p", ParamType::kDouble, 0.5, ""},
@@ -35,14 +28,22 @@ TEST(Params, ResolveFillsDefaultsAndConvertsStrings) {
 TEST(Params, UnknownAndIllTypedKeysListWhatExists) {
   const std::vector<ParamSpec> specs = {{"p", ParamType::kDouble, 0.5, ""},
                                         {"depth", ParamType::kInt, std::int64_t{2}, ""}};
-  const std::string unknown = errorOf([&] { (void)resolveParams(specs, {{"q", 1.0}}, "sampler 'les'"); });
+  const std::string unknown = errorOf([&] {
+    (void)resolveParams(specs, {{"q", 1.0}}, "sampler 'les'");
+  });
   EXPECT_NE(unknown.find("unknown parameter 'q'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("valid: p, depth"), std::string::npos) << unknown;
-  const std::string typed =
-      errorOf([&] { (void)resolveParams(specs, {{"depth", std::string("deep")}}, "sampler 'les'"); });
+  const std::string typed = errorOf([&] {
+    (void)resolveParams(specs, {{"depth", std::string("deep")}}, "sampler 'les'");
+  });
   EXPECT_NE(typed.find("expects a int"), std::string::npos) << typed;
-  EXPECT_FALSE(errorOf([&] { (void)resolveParams(specs, {{"p", std::string("nan")}}, "x"); }).empty());
-  EXPECT_FALSE(errorOf([] { Params p; Params::parseAssignment("novalue", p); }).empty());
+  EXPECT_FALSE(errorOf([&] {
+                 (void)resolveParams(specs, {{"p", std::string("nan")}}, "x");
+               }).empty());
+  EXPECT_FALSE(errorOf([] {
+                 Params p;
+                 Params::parseAssignment("novalue", p);
+               }).empty());
 }
 
 TEST(Registry, UnknownModuleListsRegisteredOnes) {
@@ -60,10 +61,14 @@ TEST(Registry, UserModuleInAFewLines) {
   Registries r;
   registerBuiltins(r);
   struct CornerSampler final : Sampler {
-    void doSample(const PlannerView& view, Rng&, StateRef out) override { out = view.space.lower(); }
+    void doSample(const PlannerView& view, Rng&, StateRef out) override {
+      out = view.space.lower();
+    }
   };
-  r.samplers.add({"corner", "always the lower corner", {},
-                  [](const Params&) -> std::unique_ptr<Sampler> { return std::make_unique<CornerSampler>(); }});
+  r.samplers.add(
+      {"corner", "always the lower corner", {}, [](const Params&) -> std::unique_ptr<Sampler> {
+         return std::make_unique<CornerSampler>();
+       }});
   EXPECT_TRUE(r.samplers.contains("corner"));
   EXPECT_NE(r.samplers.create("corner", {}), nullptr);
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "lesplan/lesplan.h"
+#include "test_util.h"
 
 namespace lesplan::ompl_backend {
 namespace {
@@ -24,14 +25,7 @@ class OmplRunnerTest : public ::testing::Test {
   std::unique_ptr<Environment> environment_;
 };
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using lesplan::testing::errorOf;
 
 TEST_F(OmplRunnerTest, RrtSharpSolvesPotential2dWithin2s) {
   OmplTrialSpec spec;

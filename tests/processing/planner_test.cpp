@@ -7,31 +7,18 @@
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/samplers/informed_sampler.h"
 #include "test_problems.h"
+#include "test_util.h"
 
 namespace lesplan {
 namespace {
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using lesplan::testing::errorOf;
 
-Registries& builtins() {
-  static Registries r = [] {
-    Registries x;
-    registerBuiltins(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& builtins() { return builtinRegistries(); }
 
 std::vector<double> runFingerprint(const std::string& env, const std::string& sampler,
-                                   const std::string& processing, std::uint64_t seed, int iterations) {
+                                   const std::string& processing, std::uint64_t seed,
+                                   int iterations) {
   auto environment = builtins().environments.create(env, {});
   PipelineSpec spec;
   spec.sampler = {sampler, {}};
@@ -74,7 +61,8 @@ TEST(Planner, BudgetsTraceAndProgress) {
   int calls = 0;
   Termination t;
   t.seconds = 0.3;
-  planner.run(t, [&](const PlannerStats&) { ++calls; }, 0.05);
+  planner.run(
+      t, [&](const PlannerStats&) { ++calls; }, 0.05);
   const PlannerStats& s = planner.stats();
   EXPECT_GE(s.planningTime, 0.3);
   EXPECT_LT(s.planningTime, 0.6);
@@ -103,9 +91,10 @@ TEST(Planner, StopsAtAProvablyOptimalSolution) {
   const Problem problem = testing::unitSquareProblem(2);
   PlannerOptions options;
   options.eta = 0.2;
-  Planner planner(problem,
-                  testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>()),
-                  options);
+  Planner planner(
+      problem,
+      testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>()),
+      options);
   Termination t;
   t.seconds = 30.0;
   planner.run(t);
@@ -126,17 +115,20 @@ TEST(Planner, BadInputGivesClearErrors) {
   {
     Problem p = testing::unitSquareProblem(2);
     p.start = State::Constant(3, 0.1);
-    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("start state has dimension 3, expected 2"), std::string::npos);
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("start state has dimension 3, expected 2"),
+              std::string::npos);
   }
   {
     Problem p = testing::unitSquareProblem(2);
     p.start[0] = 2.0;
-    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("start state is out of bounds"), std::string::npos);
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("start state is out of bounds"),
+              std::string::npos);
   }
   {
     Problem p = testing::unitSquareProblem(2);
     p.goal = std::make_unique<GoalState>(State::Constant(2, 1.5), 0.0);
-    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("goal state is out of bounds"), std::string::npos);
+    EXPECT_NE(errorOf([&] { make(p, 0.1); }).find("goal state is out of bounds"),
+              std::string::npos);
   }
   {
     Problem p = testing::unitSquareProblem(2);
@@ -155,7 +147,8 @@ TEST(Planner, BadInputGivesClearErrors) {
       bool doIsValid(ConstStateRef x) override { return x[0] > 0.5; }
     };
     Problem p = testing::unitSquareProblem(2);
-    EXPECT_EQ(errorOf([&] { make(p, 0.1, std::make_unique<Blocked>()); }), "start state is in collision");
+    EXPECT_EQ(errorOf([&] { make(p, 0.1, std::make_unique<Blocked>()); }),
+              "start state is in collision");
   }
   {
     Problem p = testing::unitSquareProblem(2);
@@ -170,10 +163,13 @@ TEST(Planner, BuildPlannerReportsUnknownNamesAndKeys) {
   auto env = builtins().environments.create("potential-2d", {});
   PipelineSpec spec;
   spec.sampler = {"nope", {}};
-  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("unknown sampler 'nope'"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("unknown sampler 'nope'"),
+      std::string::npos);
   spec.sampler = {"informed", {{"bogus", 1.0}}};
-  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("unknown parameter 'bogus'"),
+  EXPECT_NE(errorOf([&] {
+              (void)buildPlanner(builtins(), *env, spec);
+            }).find("unknown parameter 'bogus'"),
             std::string::npos);
   spec.sampler = {"informed", {}};
   spec.growth = {"extend", {{"near", std::string("kk")}}};
@@ -181,8 +177,11 @@ TEST(Planner, BuildPlannerReportsUnknownNamesAndKeys) {
             std::string::npos);
   spec.growth = {"extend", {}};
   spec.eta = -1.0;
-  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("eta"), std::string::npos);
-  EXPECT_NE(errorOf([&] { (void)builtins().environments.create("potential-3d", {}); }).find("potential-6d"),
+  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("eta"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)builtins().environments.create("potential-3d", {});
+            }).find("potential-6d"),
             std::string::npos);
 }
 
@@ -195,7 +194,8 @@ TEST(Planner, KNearestRuleAndBruteForceNeighboursGiveTheSameTree) {
     ExtendOptions e;
     e.rule = NearRule::kKNearest;
     Planner planner(problem,
-                    testing::modules(std::make_unique<InformedSampler>(), std::make_unique<RrtSharpProcessing>(), e),
+                    testing::modules(std::make_unique<InformedSampler>(),
+                                     std::make_unique<RrtSharpProcessing>(), e),
                     o);
     Termination t;
     t.iterations = 800;

@@ -22,14 +22,7 @@ namespace {
 
 constexpr double kPotential2dReference = 17.6263;  // DISABLED_ComputeReference: 17.626342
 
-Registries& builtins() {
-  static Registries r = [] {
-    Registries x;
-    registerBuiltins(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& builtins() { return builtinRegistries(); }
 
 /// Dijkstra on a 16-connected grid, then gradient relaxation of the resampled path.
 double computeReference(double spacing, int waypoints, int descentSteps) {

@@ -11,16 +11,10 @@ namespace {
 
 using namespace lesplan;
 
-Registries& registries() {
-  static Registries r = [] {
-    Registries x;
-    registerBuiltins(x);
-    return x;
-  }();
-  return r;
-}
+const Registries& registries() { return builtinRegistries(); }
 
-void BM_Planner(benchmark::State& st, const char* env, const char* sampler, const char* processing) {
+void BM_Planner(benchmark::State& st, const char* env, const char* sampler,
+                const char* processing) {
   const int iterations = static_cast<int>(st.range(0));
   std::uint64_t seed = 1;
   for (auto _ : st) {
@@ -45,14 +39,26 @@ void BM_Planner(benchmark::State& st, const char* env, const char* sampler, cons
       benchmark::Counter(static_cast<double>(iterations) * static_cast<double>(st.iterations()),
                          benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_Planner, potential_2d_informed_rrt_sharp, "potential-2d", "informed", "rrt-sharp")
-    ->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Planner, potential_6d_informed_rrt_sharp, "potential-6d", "informed", "rrt-sharp")
-    ->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Planner, potential_2d_informed_rrt_star, "potential-2d", "informed", "rrt-star")
-    ->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Planner, potential_6d_informed_rrt_star, "potential-6d", "informed", "rrt-star")
-    ->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Planner, potential_2d_informed_rrt_sharp, "potential-2d", "informed",
+                  "rrt-sharp")
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Planner, potential_6d_informed_rrt_sharp, "potential-6d", "informed",
+                  "rrt-sharp")
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Planner, potential_2d_informed_rrt_star, "potential-2d", "informed",
+                  "rrt-star")
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Planner, potential_6d_informed_rrt_star, "potential-6d", "informed",
+                  "rrt-star")
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_Nearest(benchmark::State& st, bool brute) {
   const int d = static_cast<int>(st.range(0));
@@ -79,8 +85,14 @@ void BM_Nearest(benchmark::State& st, bool brute) {
     benchmark::DoNotOptimize(out.data());
   }
 }
-BENCHMARK_CAPTURE(BM_Nearest, brute_force, true)->Args({2, 10000})->Args({6, 10000})->Args({14, 10000});
-BENCHMARK_CAPTURE(BM_Nearest, kd_tree, false)->Args({2, 10000})->Args({6, 10000})->Args({14, 10000});
+BENCHMARK_CAPTURE(BM_Nearest, brute_force, true)
+    ->Args({2, 10000})
+    ->Args({6, 10000})
+    ->Args({14, 10000});
+BENCHMARK_CAPTURE(BM_Nearest, kd_tree, false)
+    ->Args({2, 10000})
+    ->Args({6, 10000})
+    ->Args({14, 10000});
 
 void BM_EdgeCost(benchmark::State& st, const char* env, bool closedForm) {
   Params p;

@@ -16,4 +16,13 @@ void registerBuiltins(Registries& registries) {
   registerRobotEnvironments(registries);
 }
 
+const Registries& builtinRegistries() {
+  static const Registries registries = [] {
+    Registries r;
+    registerBuiltins(r);
+    return r;
+  }();
+  return registries;
+}
+
 }  // namespace lesplan

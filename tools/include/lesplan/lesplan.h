@@ -14,4 +14,8 @@ namespace lesplan {
 /// environment (an ordinary function: nothing registers itself statically).
 void registerBuiltins(Registries& registries);
 
+/// A process-wide set of registries holding the built-in modules (created on first use,
+/// thread-safe). Programs that load plugins keep their own Registries instead.
+[[nodiscard]] const Registries& builtinRegistries();
+
 }  // namespace lesplan

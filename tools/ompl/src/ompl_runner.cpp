@@ -392,18 +392,13 @@ OmplRunResult runOmplPlanner(const Registries& registries, const Environment& en
 OmplRunResult runOmplPlanner(const Environment& environment, const std::string& plannerName,
                              const Params& plannerParams, double seconds, std::uint64_t seed,
                              double eta, const OmplProgressFn& progress) {
-  static const Registries registries = [] {
-    Registries r;
-    registerBuiltins(r);
-    return r;
-  }();
   OmplTrialSpec spec;
   spec.planner = plannerName;
   spec.params = plannerParams;
   spec.seconds = seconds;
   spec.seed = seed;
   if (eta > 0.0) spec.eta = eta;
-  return runOmplPlanner(registries, environment, spec, progress);
+  return runOmplPlanner(builtinRegistries(), environment, spec, progress);
 }
 
 }  // namespace lesplan::ompl_backend
