@@ -13,14 +13,19 @@
 # lesplan pipeline. The planner is the name after `ompl:` (or `planner:` when the name is a
 # variant, e.g. ompl:RRTsharp-informed); `params:` are OMPL ParamSet values (unknown keys are
 # errors listing OMPL's parameters); sampler/growth/processing do not apply; collision, eta and
-# goal_bias do. NOTE: written before `lesplan bench` supported OMPL pipelines (the `planner` and
-# `params` keys are this backend's proposal; see tools/ompl/include/lesplan/ompl/ompl_runner.h).
+# goal_bias do; `sweep: {params.NAME: [...]}` sweeps OMPL parameters.
 #
-# Seeding: OMPL's seed is process-wide; OMPL trials are reproducible in their random streams only
-# when they do not run concurrently with other OMPL trials (run with --jobs 1, or one process per
-# trial). Time-budgeted runs are not reproducible bit for bit anyway.
+# Seeding: OMPL's seed is process-wide and some planners create generators inside solve(), so
+# `lesplan bench` runs OMPL trials one at a time (lesplan trials run beside them on the other
+# workers). Time-budgeted runs are not reproducible bit for bit anyway.
 #
-# Cost: 11 pipelines x 20 trials x 225 s = 49 500 s of planning (about 14 h on one core).
+# The report (`lesplan report`) adds a column "iterations/s vs ompl:RRTsharp": each pipeline's
+# iteration rate as a ratio against OMPL's RRT# measured in the same experiment. OMPL's planners
+# report no rewirings (NULL in the database, not drawn in the figures); what an "iteration" is
+# differs between planners (BIT*'s iterations are edge expansions, not samples).
+#
+# Cost: 11 pipelines x 20 trials x 225 s = 49 500 s of planning (about 14 h on one core; OMPL
+# trials are serial, so two cores do not halve it).
 # `--environment NAME` runs one environment only; interrupting and re-running resumes.
 name: vs-ompl
 time: 30.0

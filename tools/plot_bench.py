@@ -65,7 +65,9 @@ def on_grid(samples, grid, period):
     for t in grid:
         while k < len(samples) and samples[k][0] <= t + period / 2:
             s = samples[k]
-            last = (math.inf if s[1] is None else s[1], s[2] or 0, s[3] or 0)
+            # NULL counters (planners that do not report them, e.g. OMPL's) stay NaN: not drawn.
+            last = (math.inf if s[1] is None else s[1],
+                    math.nan if s[2] is None else s[2], math.nan if s[3] is None else s[3])
             k += 1
         values.append(last)
     return values

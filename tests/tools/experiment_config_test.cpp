@@ -9,14 +9,7 @@
 namespace lesplan::bench {
 namespace {
 
-const Registries& testRegistries() {
-  static const Registries* r = [] {
-    auto* created = new Registries();
-    registerBuiltins(*created);
-    return created;
-  }();
-  return *r;
-}
+const Registries& testRegistries() { return builtinRegistries(); }
 
 /// The message of the Error parseExperiment + validateExperiment throw for `yaml`.
 std::string errorOf(const std::string& yaml) {
@@ -130,6 +123,54 @@ TEST(ExperimentConfig, ModulesAndParamsAreValidatedThroughTheRegistries) {
   EXPECT_NE(env.find("bad.yaml:5: key 'environments[moon]': unknown environment 'moon'"),
             std::string::npos)
       << env;
+}
+
+TEST(ExperimentConfig, OmplPipelinesTakePlannerParamsAndSweeps) {
+  const ExperimentConfig c = parseExperiment(R"(name: t
+time: 1
+environments: [potential-2d]
+pipelines:
+  - name: ompl:RRTsharp
+  - name: ompl:RRTsharp-informed
+    planner: RRTsharp
+    params: {informed_sampling: true, range: 0.5}
+    goal_bias: 0.1
+    collision: none
+  - name: ompl:BITstar
+    sweep: {params.samples_per_batch: [50, 100]}
+)",
+                                             "o.yaml");
+  ASSERT_EQ(c.pipelines.size(), 4u);
+  EXPECT_TRUE(c.pipelines[0].isOmpl());
+  EXPECT_EQ(c.pipelines[0].omplPlanner, "RRTsharp");
+  EXPECT_EQ(c.pipelines[1].omplPlanner, "RRTsharp");
+  EXPECT_EQ(std::get<std::string>(c.pipelines[1].omplParams.values().at("informed_sampling")),
+            "true");
+  EXPECT_DOUBLE_EQ(c.pipelines[1].spec.goalBias, 0.1);
+  EXPECT_EQ(c.pipelines[1].spec.collision.name, "none");
+  EXPECT_EQ(c.pipelines[2].name, "ompl:BITstar[samples_per_batch=50]");
+  EXPECT_EQ(c.pipelines[3].omplPlanner, "BITstar");
+  EXPECT_EQ(std::get<std::string>(c.pipelines[3].omplParams.values().at("samples_per_batch")),
+            "100");
+
+  // lesplan's module keys do not apply to OMPL pipelines; nor do lesplan sweep axes.
+  const std::string sampler = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: ompl:RRTstar\n"
+      "    sampler: les\n");
+  EXPECT_NE(sampler.find("bad.yaml:6: key 'pipelines[].sampler': unknown key (valid keys: name, "
+                         "planner, params"),
+            std::string::npos)
+      << sampler;
+  const std::string sweep = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: ompl:RRTstar\n"
+      "    sweep: {sampler.p_les: [1]}\n");
+  EXPECT_NE(sweep.find("key 'sweep.sampler.p_les': expected params.PARAM"), std::string::npos)
+      << sweep;
+  const std::string empty =
+      errorOf("name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: 'ompl:'\n");
+  EXPECT_NE(empty.find("bad.yaml:5: key 'pipelines[].name': expected ompl:PLANNER"),
+            std::string::npos)
+      << empty;
 }
 
 TEST(ExperimentConfig, HashIgnoresTrialCountAndPipelines) {

@@ -12,6 +12,7 @@ add_library(lesplan_benchtools STATIC
   statistics.cpp
   report_writer.cpp
   plot_runner.cpp
+  ompl_trial.cpp
 )
 target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan yaml-cpp SQLite::SQLite3
@@ -19,3 +20,8 @@ target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan yaml-cpp SQLite
 target_compile_definitions(lesplan_benchtools PRIVATE
   LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
 lesplan_warnings(lesplan_benchtools)
+# `ompl:*` pipelines run through the optional OMPL backend (tools/ompl, added by the top level).
+if(LESPLAN_WITH_OMPL)
+  target_link_libraries(lesplan_benchtools PRIVATE lesplan::ompl)
+  target_compile_definitions(lesplan_benchtools PRIVATE LESPLAN_HAVE_OMPL)
+endif()

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "bench_lib/benchmark_database.h"
+#include "bench_lib/ompl_trial.h"
 #include "bench_lib/trial_runner.h"
 
 namespace lesplan::bench {
@@ -117,7 +118,9 @@ std::vector<Task> planTasks(const ExperimentConfig& c, const Registries& registr
       const PipelineConfig& pipe = c.pipelines[p];
       const double eta = resolvedEta(pipe, env, made->defaultEta);
       const std::int64_t plannerId = db.findOrCreatePlanner(
-          pipe.name, plannerSettingsText(pipelineSettings(pipe, registries, eta)));
+          pipe.name,
+          plannerSettingsText(pipe.isOmpl() ? omplPipelineSettings(registries, *made, pipe, eta)
+                                            : pipelineSettings(pipe, registries, eta)));
       const std::set<int> done = db.completedTrials(experimentId, plannerId);
       for (int t = 0; t < c.trials; ++t) {
         ++summary.planned;
@@ -193,7 +196,9 @@ class WorkerPool final {
         auto& made = environments[task.environment];
         if (!made) made = registries_.environments.create(env.name, env.params);
         spec.eta = resolvedEta(pipe, env, made->defaultEta);
-        r = runTrial(registries_, *made, spec, env.seconds, config_.period);
+        r = pipe.isOmpl() ? runOmplTrial(registries_, *made, pipe, spec.seed, *spec.eta,
+                                         env.seconds, config_.period)
+                          : runTrial(registries_, *made, spec, env.seconds, config_.period);
       } catch (const std::exception& e) {
         r.status = RunStatus::kCrash;
         r.seed = spec.seed;

@@ -175,7 +175,9 @@ void insertProgress(SqliteConnection& db, std::int64_t runId, const TrialResult&
   for (const ProgressSample& p : r.progress) {
     s.bind(1, runId).bind(2, p.time).bind(3, p.bestCost);
     s.bind(4, i64(p.stateChecks + p.motionChecks)).bind(5, i64(p.edges));
-    s.bind(6, i64(p.iterations)).bind(7, i64(p.motionChecks)).bind(8, i64(p.rewirings));
+    s.bind(6, r.iterationsKnown ? SqlValue{i64(p.iterations)} : SqlValue{});
+    s.bind(7, i64(p.motionChecks));
+    s.bind(8, r.rewiringsKnown ? SqlValue{i64(p.rewirings)} : SqlValue{});
     s.bind(9, i64(p.stateChecks)).bind(10, i64(p.vertices)).run();
   }
 }
@@ -212,11 +214,11 @@ void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t planne
                           st.firstSolutionTime,
                           i64(st.edges),
                           i64(st.vertices),
-                          i64(st.iterations),
+                          r.iterationsKnown ? SqlValue{i64(st.iterations)} : SqlValue{},
                           i64(st.motionChecks),
                           r.pathCost,
                           st.planningTime,
-                          i64(st.rewirings),
+                          r.rewiringsKnown ? SqlValue{i64(st.rewirings)} : SqlValue{},
                           i64(r.seed),
                           solved ? SqlValue{r.solutionLength} : SqlValue{},
                           solved ? SqlValue{r.solutionSegments} : SqlValue{},

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <string_view>
+
+#include "bench_lib/ompl_trial.h"
 
 namespace lesplan::bench {
 namespace {
@@ -137,19 +140,27 @@ struct SweepAxis {
   std::vector<std::string> values;
 };
 
-std::vector<SweepAxis> parseSweep(const Context& ctx, const YAML::Node& node) {
+/// The sweep axis of an OMPL pipeline's `params` (a pseudo module index).
+constexpr int kOmplParamsAxis = 4;
+
+std::vector<SweepAxis> parseSweep(const Context& ctx, const YAML::Node& node, bool ompl) {
   if (!node.IsMap()) ctx.fail(node, "sweep", "expected a mapping 'module.param: [values]'");
   std::vector<SweepAxis> axes;
   for (const auto& item : node) {
     const std::string key = item.first.as<std::string>();
     const auto dot = key.find('.');
     int module = -1;
-    for (int m = 0; m < 4 && dot != std::string::npos; ++m) {
+    for (int m = 0; m < 4 && dot != std::string::npos && !ompl; ++m) {
       if (key.substr(0, dot) == kModuleKeys[m]) module = m;
+    }
+    if (ompl && dot != std::string::npos && key.substr(0, dot) == "params") {
+      module = kOmplParamsAxis;
     }
     if (module < 0 || dot + 1 >= key.size()) {
       ctx.fail(item.first, "sweep." + key,
-               "expected MODULE.PARAM with MODULE one of sampler, growth, processing, collision");
+               ompl ? "expected params.PARAM (an OMPL pipeline sweeps its OMPL parameters)"
+                    : "expected MODULE.PARAM with MODULE one of sampler, growth, processing, "
+                      "collision");
     }
     SweepAxis axis{module, key.substr(dot + 1), {}};
     const YAML::Node& values = item.second;
@@ -171,7 +182,11 @@ std::vector<PipelineConfig> expandSweep(const PipelineConfig& base,
     for (const PipelineConfig& p : out) {
       for (const std::string& value : axis.values) {
         PipelineConfig q = p;
-        moduleOf(q.spec, axis.module).params.set(axis.param, value);
+        if (axis.module == kOmplParamsAxis) {
+          q.omplParams.set(axis.param, value);
+        } else {
+          moduleOf(q.spec, axis.module).params.set(axis.param, value);
+        }
         const bool first = q.name.find('[') == std::string::npos;
         if (!first) q.name.pop_back();
         q.name += (first ? "[" : ",") + axis.param + "=" + value + "]";
@@ -183,8 +198,45 @@ std::vector<PipelineConfig> expandSweep(const PipelineConfig& base,
   return out;
 }
 
+constexpr std::string_view kOmplPrefix = "ompl:";
+
+bool isOmplName(const std::string& name) { return name.rfind(kOmplPrefix, 0) == 0; }
+
+/// `- name: ompl:PLANNER` with optional planner, params, collision, goal_bias, eta, sweep.
+std::vector<PipelineConfig> parseOmplPipeline(const Context& ctx, const YAML::Node& node,
+                                              double goalBias) {
+  ctx.checkKeys(node, "pipelines[]",
+                {"name", "planner", "params", "collision", "goal_bias", "eta", "sweep"});
+  PipelineConfig p;
+  p.line = node.Mark().line + 1;
+  for (int& line : p.moduleLines) line = p.line;
+  p.spec.goalBias = goalBias;
+  p.name = ctx.scalar(node["name"], "pipelines[].name");
+  if (p.name.size() == kOmplPrefix.size() || p.name.find_first_of(" \t\n;|") != std::string::npos) {
+    ctx.fail(node["name"], "pipelines[].name",
+             "expected ompl:PLANNER without spaces, ';' or '|', got '" + p.name + "'");
+  }
+  p.omplPlanner = node["planner"] ? ctx.scalar(node["planner"], "pipelines[].planner")
+                                  : p.name.substr(kOmplPrefix.size());
+  if (p.omplPlanner.empty()) ctx.fail(node["planner"], "pipelines[].planner", "empty");
+  if (node["params"]) p.omplParams = parseParams(ctx, node["params"], "pipelines[].params");
+  if (const YAML::Node n = node["collision"]) {
+    p.spec.collision = parseModule(ctx, n, "pipelines[].collision");
+    p.moduleLines[3] = n.Mark().line + 1;
+  }
+  if (node["goal_bias"])
+    p.spec.goalBias = ctx.probability(node["goal_bias"], "pipelines[].goal_bias");
+  if (node["eta"]) p.spec.eta = ctx.positiveDouble(node["eta"], "pipelines[].eta");
+  if (!node["sweep"]) return {p};
+  return expandSweep(p, parseSweep(ctx, node["sweep"], true));
+}
+
 std::vector<PipelineConfig> parsePipeline(const Context& ctx, const YAML::Node& node,
                                           double goalBias) {
+  if (node.IsMap() && node["name"] && node["name"].IsScalar() &&
+      isOmplName(node["name"].Scalar())) {
+    return parseOmplPipeline(ctx, node, goalBias);
+  }
   ctx.checkKeys(
       node, "pipelines[]",
       {"name", "sampler", "growth", "processing", "collision", "goal_bias", "eta", "sweep"});
@@ -206,7 +258,7 @@ std::vector<PipelineConfig> parsePipeline(const Context& ctx, const YAML::Node& 
     p.spec.goalBias = ctx.probability(node["goal_bias"], "pipelines[].goal_bias");
   if (node["eta"]) p.spec.eta = ctx.positiveDouble(node["eta"], "pipelines[].eta");
   if (!node["sweep"]) return {p};
-  return expandSweep(p, parseSweep(ctx, node["sweep"]));
+  return expandSweep(p, parseSweep(ctx, node["sweep"], false));
 }
 
 void parseTopLevel(const Context& ctx, const YAML::Node& root, ExperimentConfig& config) {
@@ -295,25 +347,44 @@ void validateExperiment(const ExperimentConfig& config, const Registries& regist
   const Context ctx(config.file);
   for (const PipelineConfig& p : config.pipelines) {
     const std::string k = "pipelines[" + p.name + "].";
-    validateModule(ctx, registries.samplers, p.spec.sampler, p.moduleLines[0], k + "sampler");
-    validateModule(ctx, registries.growth, p.spec.growth, p.moduleLines[1], k + "growth");
-    validateModule(ctx, registries.processing, p.spec.processing, p.moduleLines[2],
-                   k + "processing");
+    if (p.isOmpl() && !omplBackendAvailable()) {
+      ctx.failAt(p.line, k + "name",
+                 "needs the OMPL comparison backend: configure with -DLESPLAN_WITH_OMPL=ON "
+                 "(cmake --preset release does) after tools/install-deps");
+    }
+    if (!p.isOmpl()) {
+      validateModule(ctx, registries.samplers, p.spec.sampler, p.moduleLines[0], k + "sampler");
+      validateModule(ctx, registries.growth, p.spec.growth, p.moduleLines[1], k + "growth");
+      validateModule(ctx, registries.processing, p.spec.processing, p.moduleLines[2],
+                     k + "processing");
+    }
     if (!p.spec.collision.name.empty()) {
       validateModule(ctx, registries.collision, p.spec.collision, p.moduleLines[3],
                      k + "collision");
     }
   }
   for (const EnvironmentConfig& e : config.environments) {
+    std::unique_ptr<Environment> env;
     try {
-      const auto env = registries.environments.create(e.name, e.params);
-      for (const PipelineConfig& p : config.pipelines) {
-        PipelineSpec spec = p.spec;
-        spec.eta = resolvedEta(p, e, env->defaultEta);
-        (void)buildPlanner(registries, *env, spec);  // collision backend, start/goal validity
-      }
+      env = registries.environments.create(e.name, e.params);
     } catch (const Error& err) {
       ctx.failAt(e.line, "environments[" + e.name + "]", err.what());
+    }
+    for (const PipelineConfig& p : config.pipelines) {
+      try {
+        const double eta = resolvedEta(p, e, env->defaultEta);
+        if (p.isOmpl()) {
+          (void)omplPipelineSettings(registries, *env, p, eta);  // planner and its params
+        } else {
+          PipelineSpec spec = p.spec;
+          spec.eta = eta;
+          (void)buildPlanner(registries, *env, spec);  // collision backend, start/goal validity
+        }
+      } catch (const Error& err) {
+        // An OMPL planner's parameters are the pipeline's; anything else is the environment's.
+        if (p.isOmpl()) ctx.failAt(p.line, "pipelines[" + p.name + "]", err.what());
+        ctx.failAt(e.line, "environments[" + e.name + "]", err.what());
+      }
     }
   }
 }

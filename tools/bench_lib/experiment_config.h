@@ -22,6 +22,11 @@
 ///     goal_bias: 0.05
 ///     eta: 2.0
 ///     sweep: {sampler.p_les: [0.25, 0.5, 0.75], sampler.depth: [1, 2, 3, exact]}
+///   - name: ompl:RRTsharp      # "ompl:" runs OMPL's planner of that name (LESPLAN_WITH_OMPL)
+///   - name: ompl:RRTsharp-informed
+///     planner: RRTsharp        # the OMPL planner when the name is a variant
+///     params: {informed_sampling: true}   # OMPL ParamSet values
+///     sweep: {params.range: [1.0, 2.0]}   # OMPL pipelines sweep their `params`
 /// ```
 
 #include <cstdint>
@@ -50,6 +55,11 @@ struct PipelineConfig {
   /// Lines of the sampler, growth, processing and collision entries (for error messages).
   int line = 0;
   int moduleLines[4] = {0, 0, 0, 0};
+  /// OMPL pipelines (name "ompl:..."): OMPL's planner class name and its ParamSet values; empty
+  /// for lesplan pipelines. Only spec.collision, spec.goalBias and spec.eta apply to them.
+  std::string omplPlanner;
+  Params omplParams;
+  [[nodiscard]] bool isOmpl() const { return !omplPlanner.empty(); }
 };
 
 struct ExperimentConfig {

@@ -26,7 +26,7 @@ std::vector<RunRecord> loadRuns(BenchmarkDatabase& db, std::int64_t experimentId
     r.solved = runs.columnInt(2) != 0;
     r.bestCost = runs.columnDouble(3);
     r.firstSolutionTime = runs.columnDouble(4);
-    r.iterations = runs.isNull(5) ? 0.0 : runs.columnDouble(5);
+    r.iterations = runs.isNull(5) ? std::nan("") : runs.columnDouble(5);  // NULL: not reported
     r.time = runs.isNull(6) ? 0.0 : runs.columnDouble(6);
     progress.bind(1, runs.columnInt(0));
     while (progress.step())
@@ -80,32 +80,55 @@ std::vector<double> costsAt(const PlannerData& p, const Checkpoint& c, const Exp
   return out;
 }
 
+/// Mean over runs of iterations / planning time; NaN when the planner reports no iterations.
+double meanIterationRate(const PlannerData& p) {
+  if (p.runs.empty()) return 0.0;
+  double rate = 0.0;
+  for (const RunRecord& r : p.runs) rate += r.time > 0.0 ? r.iterations / r.time : 0.0;
+  return rate / static_cast<double>(p.runs.size());
+}
+
+/// The pipeline that iteration rates are compared against when the experiment has it: OMPL's
+/// RRT# run in the same experiment (issue 6).
+constexpr const char* kRateReference = "ompl:RRTsharp";
+
+/// "a / b" as "1.23x", or "n/a".
+std::string ratio(double a, double b) {
+  if (!(b > 0.0) || std::isnan(a)) return "n/a";
+  return num(a / b, "%.2f") + "x";
+}
+
 /// The rows of one experiment: one per pipeline; appends to the Markdown and the CSV.
 void summarise(const ExperimentRecord& e, const std::vector<PlannerData>& planners,
                const std::vector<Checkpoint>& checkpoints, std::string& md, std::string& csv) {
   md += "\n## " + e.name + "\n\nEnvironment `" + e.environment + "`, budget " + num(e.timeLimit) +
         " s, progress every " + num(e.period) + " s.\n\n";
+  double referenceRate = std::nan("");
+  for (const PlannerData& p : planners) {
+    if (p.planner.name == kRateReference) referenceRate = meanIterationRate(p);
+  }
+  const bool withRatio = !std::isnan(referenceRate);
   md += "| pipeline | runs | success | first solution [s] (median) | iterations/s |";
+  if (withRatio) md += std::string(" iterations/s vs ") + kRateReference + " |";
   for (const Checkpoint& c : checkpoints) md += " cost @ " + num(c.time) + " s: median [Q1, Q3] |";
-  md += "\n|---|---|---|---|---|";
+  md += withRatio ? "\n|---|---|---|---|---|---|" : "\n|---|---|---|---|---|";
   for (std::size_t i = 0; i < checkpoints.size(); ++i) md += "---|";
   md += "\n";
   for (const PlannerData& p : planners) {
     std::vector<double> first;
     double solved = 0.0;
-    double rate = 0.0;
     for (const RunRecord& r : p.runs) {
       first.push_back(r.firstSolutionTime);
       solved += r.solved ? 1.0 : 0.0;
-      rate += r.time > 0.0 ? r.iterations / r.time : 0.0;
     }
     const double n = static_cast<double>(p.runs.size());
     const double success = n > 0 ? solved / n : 0.0;
-    rate = n > 0 ? rate / n : 0.0;
+    const double rate = meanIterationRate(p);
     const double firstMedian = median(first);
     md += "| " + p.planner.name + " | " + std::to_string(p.runs.size()) + " | " +
           num(100.0 * success, "%.0f") + " % | " + num(firstMedian) + " | " + num(rate, "%.0f") +
           " |";
+    if (withRatio) md += " " + ratio(rate, referenceRate) + " |";
     for (const Checkpoint& c : checkpoints) {
       const std::vector<double> costs = costsAt(p, c, e);
       const double q1 = quantile(costs, 0.25);

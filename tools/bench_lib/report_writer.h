@@ -16,7 +16,7 @@ struct RunRecord {
   bool solved = false;
   double bestCost = kInfinity;
   double firstSolutionTime = kInfinity;
-  double iterations = 0.0;
+  double iterations = 0.0;  ///< NaN when the planner did not report iterations (NULL)
   double time = 0.0;
   /// (time, best cost) samples in time order; +inf before the first solution.
   std::vector<std::pair<double, double>> progress;

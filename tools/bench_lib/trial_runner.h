@@ -49,6 +49,10 @@ struct TrialResult {
   CounterList counters;
   std::vector<ProgressSample> progress;
   double wallTime = 0.0;
+  /// False when the planner does not report the counter (OMPL's batch planners report no
+  /// iterations, no OMPL planner reports rewirings): the database stores NULL, not 0.
+  bool iterationsKnown = true;
+  bool rewiringsKnown = true;
 };
 
 /// Runs one trial; never throws for planner errors (they become kCrash with `error`).
