@@ -35,6 +35,15 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Warnings for the project's own targets only.
+# Each shared library binds calls to the functions it defines to its own definitions
+# (-Bsymbolic-functions). Without it, the dynamic linker lets any library loaded earlier
+# interpose template instantiations we also instantiate: with libompl in the process, Eigen's
+# JacobiSVD from OMPL's build replaced ours and the Informed sampler's rotation came out zero
+# (every hyperspheroid sample at the centre). tests/ompl guards against that.
+if(BUILD_SHARED_LIBS)
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,-Bsymbolic-functions")
+endif()
+
 function(lesplan_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 endfunction()

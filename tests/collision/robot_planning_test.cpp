@@ -2,6 +2,8 @@
 // the solution path at a finer resolution than the planner used.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lesplan/collision/bullet_collision_checker.h"
 #include "lesplan/collision/cgal_collision_checker.h"
 #include "lesplan/lesplan.h"
@@ -55,6 +57,50 @@ TEST(RobotPlanning, PandaShelfPathRevalidatedAtFinerResolution) {
   EXPECT_TRUE(fine.isValid(path.front()));
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     EXPECT_TRUE(fine.isValidMotion(path[i], path[i + 1])) << "edge " << i;
+  }
+}
+
+/// Every sampler with RRT#, and every processing module with Informed, plans on panda-shelf: each
+/// runs to its first solution (at most 12,000 iterations) and 300 iterations beyond, so that
+/// Relevant Region and LES, which act once a solution exists, draw their own samples. The path's
+/// cost is its length and every edge re-validates at a finer resolution.
+TEST(RobotPlanning, PandaShelfWorksWithEverySamplerAndProcessing) {
+  const Registries& r = builtinRegistries();
+  auto env = r.environments.create("panda-shelf", {});
+  const auto& world = dynamic_cast<const RobotWorld&>(*env->geometry);
+  BulletCollisionChecker fine(world, world.resolution() / 5);
+  std::vector<std::pair<std::string, std::string>> pipelines;
+  for (const char* sampler : {"uniform", "informed", "relevant-region", "les"})
+    pipelines.emplace_back(sampler, "rrt-sharp");
+  for (const char* processing : {"none", "rrt-star"})
+    pipelines.emplace_back("informed", processing);
+  for (const auto& [sampler, processing] : pipelines) {
+    SCOPED_TRACE(sampler + " + " + processing);
+    PipelineSpec s;
+    s.sampler = {sampler, {}};
+    s.processing = {processing, {}};
+    s.seed = 3;
+    auto planner = buildPlanner(r, *env, s);
+    while (!std::isfinite(planner->stats().bestCost) && planner->stats().iterations < 12000) {
+      planner->run(Termination{60.0, 500, -kInfinity});
+    }
+    ASSERT_TRUE(std::isfinite(planner->stats().bestCost)) << "no solution in 12000 iterations";
+    planner->run(Termination{60.0, 300, -kInfinity});
+    for (const auto& [key, value] : planner->moduleCounters()) {
+      if (key == "les_samples" || key == "rr_samples") {
+        EXPECT_GT(value, 0u) << key;
+      }
+    }
+    const auto path = planner->solutionPath();
+    ASSERT_GE(path.size(), 2u);
+    // Path length objective: the cost is the polyline's length, at least the straight line's.
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) length += (path[i + 1] - path[i]).norm();
+    EXPECT_NEAR(planner->solutionPathCost(), length, 1e-9 * length);
+    EXPECT_GE(length, (path.back() - path.front()).norm() - 1e-12);
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      EXPECT_TRUE(fine.isValidMotion(path[i], path[i + 1])) << "edge " << i;
+    }
   }
 }
 

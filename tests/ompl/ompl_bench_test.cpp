@@ -9,6 +9,7 @@
 namespace lesplan::bench {
 namespace {
 
+using testing::count;
 using testing::TempDir;
 
 const std::string kCli = LESPLAN_CLI_PATH;
@@ -28,18 +29,12 @@ pipelines:
     params: {samples_per_batch: 50}
 )";
 
-std::int64_t count(SqliteConnection& db, const std::string& sql) {
-  SqliteStatement s = db.prepare(sql);
-  return s.step() ? s.columnInt(0) : -1;
-}
-
 TEST(OmplBench, OmplPipelinesRunBesideLesplanInOneDatabase) {
   TempDir dir("ompl_bench");
   testing::writeFile(dir / "mixed.yaml", kMixed);
   const std::string db = (dir / "mixed.db").string();
   const std::string log = (dir / "log.txt").string();
-  ASSERT_EQ(
-      testing::run({kCli, "bench", (dir / "mixed.yaml").string(), "--db", db, "-j", "2"}, log), 0)
+  ASSERT_EQ(testing::runBench(kCli, dir / "mixed.yaml", db, log, {"-j", "2"}), 0)
       << testing::readFile(log);
   BenchmarkDatabase d(db, false);
   SqliteConnection& c = d.connection();
@@ -85,7 +80,7 @@ TEST(OmplBench, UnknownOmplPlannerOrParameterFailsBeforeRunning) {
   testing::writeFile(dir / "planner.yaml",
                      "name: bad\ntime: 0.1\nenvironments: [potential-2d]\npipelines:\n"
                      "  - {name: informed, sampler: informed}\n  - name: ompl:FMTstar\n");
-  EXPECT_EQ(testing::run({kCli, "bench", (dir / "planner.yaml").string(), "--db", db}, log), 2);
+  EXPECT_EQ(testing::runBench(kCli, dir / "planner.yaml", db, log), 2);
   std::string out = testing::readFile(log);
   EXPECT_NE(out.find("planner.yaml:6: key 'pipelines[ompl:FMTstar]': unknown OMPL planner "
                      "'FMTstar' (known: RRTsharp"),
@@ -94,7 +89,7 @@ TEST(OmplBench, UnknownOmplPlannerOrParameterFailsBeforeRunning) {
   testing::writeFile(dir / "param.yaml",
                      "name: bad\ntime: 0.1\nenvironments: [potential-2d]\npipelines:\n"
                      "  - name: ompl:RRTstar\n    params: {rnage: 1}\n");
-  EXPECT_EQ(testing::run({kCli, "bench", (dir / "param.yaml").string(), "--db", db}, log), 2);
+  EXPECT_EQ(testing::runBench(kCli, dir / "param.yaml", db, log), 2);
   out = testing::readFile(log);
   EXPECT_NE(out.find("param.yaml:5: key 'pipelines[ompl:RRTstar]'"), std::string::npos) << out;
   EXPECT_NE(out.find("rnage"), std::string::npos) << out;

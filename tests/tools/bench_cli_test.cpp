@@ -12,6 +12,7 @@
 namespace lesplan::bench {
 namespace {
 
+using testing::count;
 using testing::TempDir;
 
 const std::string kCli = LESPLAN_CLI_PATH;
@@ -27,18 +28,12 @@ pipelines:
   - {name: informed, sampler: informed, processing: rrt-sharp}
 )";
 
-std::int64_t count(SqliteConnection& db, const std::string& sql) {
-  SqliteStatement s = db.prepare(sql);
-  return s.step() ? s.columnInt(0) : -1;
-}
-
 TEST(BenchCli, TinyExperimentEndToEnd) {
   TempDir dir("e2e");
   testing::writeFile(dir / "tiny.yaml", kTiny);
   const std::string db = (dir / "tiny.db").string();
   const std::string log = (dir / "log.txt").string();
-  ASSERT_EQ(testing::run({kCli, "bench", (dir / "tiny.yaml").string(), "--db", db, "-j", "2"}, log),
-            0)
+  ASSERT_EQ(testing::runBench(kCli, dir / "tiny.yaml", db, log, {"-j", "2"}), 0)
       << testing::readFile(log);
   BenchmarkDatabase d(db, false);
   SqliteConnection& c = d.connection();
@@ -59,7 +54,7 @@ TEST(BenchCli, TinyExperimentEndToEnd) {
             4);
 
   // Re-running the finished experiment runs nothing.
-  ASSERT_EQ(testing::run({kCli, "bench", (dir / "tiny.yaml").string(), "--db", db}, log), 0);
+  ASSERT_EQ(testing::runBench(kCli, dir / "tiny.yaml", db, log), 0);
   EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs"), 4);
 
   // The report: Markdown and CSV with every pipeline and the pairwise test.
@@ -82,8 +77,7 @@ TEST(BenchCli, ExportLoadsWithOmplBenchmarkStatistics) {
   testing::writeFile(dir / "tiny.yaml", kTiny);
   const std::string db = (dir / "tiny.db").string();
   const std::string log = (dir / "log.txt").string();
-  ASSERT_EQ(testing::run({kCli, "bench", (dir / "tiny.yaml").string(), "--db", db, "--quiet"}, log),
-            0)
+  ASSERT_EQ(testing::runBench(kCli, dir / "tiny.yaml", db, log, {"--quiet"}), 0)
       << testing::readFile(log);
   ASSERT_EQ(testing::run({kCli, "export", db, "-o", (dir / "logs").string()}, log), 0)
       << testing::readFile(log);
@@ -196,7 +190,7 @@ TEST(BenchCli, BadExperimentFileFailsBeforeRunning) {
                      "  - {name: a, sampler: uniform}\n  - {name: b, sampler: no-such-sampler}\n");
   const std::string db = (dir / "bad.db").string();
   const std::string log = (dir / "log.txt").string();
-  EXPECT_EQ(testing::run({kCli, "bench", (dir / "bad.yaml").string(), "--db", db}, log), 2);
+  EXPECT_EQ(testing::runBench(kCli, dir / "bad.yaml", db, log), 2);
   const std::string out = testing::readFile(log);
   EXPECT_NE(out.find("bad.yaml:6: key 'pipelines[b].sampler': unknown sampler 'no-such-sampler'"),
             std::string::npos)

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "bench_lib/sqlite_connection.h"
+
 extern char** environ;
 
 namespace lesplan::bench::testing {
@@ -64,6 +66,21 @@ inline int run(const std::vector<std::string>& argv, const std::string& log) {
 inline std::string readFile(const std::filesystem::path& path) {
   std::ifstream f(path);
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+/// The first column of the first row of `sql` (a COUNT(*) query), -1 without a row.
+inline std::int64_t count(SqliteConnection& db, const std::string& sql) {
+  SqliteStatement s = db.prepare(sql);
+  return s.step() ? s.columnInt(0) : -1;
+}
+
+/// Runs `lesplan bench EXPERIMENT --db DB [extra...]`, logging to `log`; returns the exit status.
+inline int runBench(const std::string& cli, const std::filesystem::path& experiment,
+                    const std::string& db, const std::string& log,
+                    const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> argv{cli, "bench", experiment.string(), "--db", db};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return run(argv, log);
 }
 
 }  // namespace lesplan::bench::testing

@@ -28,7 +28,10 @@ std::string shellQuote(const std::string& s) {
 
 void runCommand(const std::vector<std::string>& argv, const std::string& what) {
   std::string cmd;
-  for (const std::string& a : argv) cmd += (cmd.empty() ? "" : " ") + shellQuote(a);
+  for (const std::string& a : argv) {
+    if (!cmd.empty()) cmd.push_back(' ');
+    cmd.append(shellQuote(a));
+  }
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
     throw Error(what + " failed (exit status " +
