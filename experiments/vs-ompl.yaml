@@ -65,4 +65,4 @@ pipelines:
   - name: ompl:ABITstar
     params: {samples_per_batch: 100}
   - name: ompl:AITstar
-    params: {batch_size: 100}
+    params: {samples_per_batch: 100}

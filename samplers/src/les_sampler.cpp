@@ -166,7 +166,9 @@ bool LesSampler::sampleLes(const PlannerView& view, Rng& rng, StateRef out) {
 }
 
 void LesSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
-  const bool useLes = rng.uniform01() < options_.probability && view.hasSolution();
+  // No draw before the first solution: all samplers are uniform then, and with paired seeds they
+  // grow the same tree up to the same first solution (a paired comparison starts there).
+  const bool useLes = view.hasSolution() && rng.uniform01() < options_.probability;
   if (useLes) {
     if (sampleLes(view, rng, out)) {
       ++lesSamples_;

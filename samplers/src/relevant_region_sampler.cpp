@@ -47,7 +47,9 @@ bool RelevantRegionSampler::sampleRelevantRegion(const PlannerView& view, Rng& r
 }
 
 void RelevantRegionSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
-  const bool useRelevant = rng.uniform01() < options_.probability && view.hasSolution();
+  // No draw before the first solution: all samplers are uniform then, and with paired seeds they
+  // grow the same tree up to the same first solution (a paired comparison starts there).
+  const bool useRelevant = view.hasSolution() && rng.uniform01() < options_.probability;
   if (useRelevant) {
     if (sampleRelevantRegion(view, rng, out)) {
       ++relevantSamples_;

@@ -13,6 +13,8 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "lesplan/environments/potential_environments.h"
 #include "lesplan/lesplan.h"
@@ -151,6 +153,24 @@ TEST_P(Potential2d, WithinTwoPercentOfTheReferenceAfter20000Iterations) {
   EXPECT_LT(cost, 1.02 * kPotential2dReference) << GetParam();
   // The reference is an upper bound of the optimum tight to ~1e-4: nothing can be far below it.
   EXPECT_GT(cost, (1.0 - 1e-3) * kPotential2dReference) << GetParam();
+}
+
+/// All samplers are uniform before the first solution and draw nothing else then, so with one
+/// seed Informed, Relevant Region and LES grow the same tree up to the same first solution:
+/// paired trials differ only in what each sampler does once a solution exists.
+TEST(PairedSeeds, EverySamplerReachesTheSameFirstSolution) {
+  const auto env = builtins().environments.create("potential-4d", {});
+  std::vector<std::pair<std::uint64_t, double>> first;
+  for (const char* sampler : {"informed", "relevant-region", "les"}) {
+    PipelineSpec spec;
+    spec.sampler = {sampler, {}};
+    spec.seed = 8;
+    auto planner = buildPlanner(builtins(), *env, spec);
+    while (!std::isfinite(planner->stats().bestCost)) planner->iterate();
+    first.emplace_back(planner->stats().firstSolutionIteration, planner->stats().firstSolutionCost);
+  }
+  EXPECT_EQ(first[1], first[0]);
+  EXPECT_EQ(first[2], first[0]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Samplers, Potential2d,

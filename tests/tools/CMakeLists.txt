@@ -6,5 +6,6 @@ lesplan_add_test(tools_bench_tests
   LIBS lesplan_benchtools)
 target_compile_definitions(tools_bench_tests PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
-  OMPL_BENCHMARK_STATISTICS="/usr/bin/ompl_benchmark_statistics")
+  OMPL_BENCHMARK_STATISTICS="/usr/bin/ompl_benchmark_statistics"
+  LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments")
 add_dependencies(tools_bench_tests lesplan_cli)

@@ -1,7 +1,11 @@
 #include "bench_lib/experiment_config.h"
 
+#include "bench_lib/ompl_trial.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include "lesplan/lesplan.h"
@@ -171,6 +175,24 @@ pipelines:
   EXPECT_NE(empty.find("bad.yaml:5: key 'pipelines[].name': expected ompl:PLANNER"),
             std::string::npos)
       << empty;
+}
+
+/// Every experiment file the project ships parses and validates: module names, parameters,
+/// environments, start and goal validity, and OMPL planners with their parameters (skipped for
+/// files with OMPL pipelines in a build without the backend).
+TEST(ExperimentConfig, ShippedExperimentFilesValidate) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(LESPLAN_EXPERIMENTS_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const ExperimentConfig c = loadExperimentFile(entry.path().string());
+    const bool needsOmpl = std::any_of(c.pipelines.begin(), c.pipelines.end(),
+                                       [](const PipelineConfig& p) { return p.isOmpl(); });
+    if (needsOmpl && !omplBackendAvailable()) continue;
+    EXPECT_NO_THROW(validateExperiment(c, testRegistries()));
+    ++checked;
+  }
+  EXPECT_GE(checked, 3);
 }
 
 TEST(ExperimentConfig, HashIgnoresTrialCountAndPipelines) {
