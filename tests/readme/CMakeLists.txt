@@ -6,5 +6,5 @@ lesplan_add_test(readme_test SOURCES readme_test.cpp LIBS lesplan::lesplan)
 target_compile_definitions(readme_test PRIVATE LESPLAN_README_PLUGIN="$<TARGET_FILE:path_bias>")
 add_dependencies(readme_test path_bias)
 add_test(NAME readme.ExamplesMatchTheReadme
-  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_sync.py ${CMAKE_SOURCE_DIR}/README.md
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_sync.py ${CMAKE_SOURCE_DIR}/README.md
           ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/path_bias_plugin.cpp)
