@@ -39,7 +39,9 @@ find_package(CLI11 REQUIRED)
 # (-Bsymbolic-functions). Without it, the dynamic linker lets any library loaded earlier
 # interpose template instantiations we also instantiate: with libompl in the process, Eigen's
 # JacobiSVD from OMPL's build replaced ours and the Informed sampler's rotation came out zero
-# (every hyperspheroid sample at the centre). tests/ompl guards against that.
+# (every hyperspheroid sample at the centre). tests/ompl guards against that. The reverse (libompl
+# binding to our copies) does not happen while libompl precedes our libraries in the load order,
+# as in every binary built here; hidden visibility with export macros would rule it out.
 if(BUILD_SHARED_LIBS)
   string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,-Bsymbolic-functions")
 endif()
