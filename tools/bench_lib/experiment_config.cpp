@@ -347,11 +347,8 @@ void validateExperiment(const ExperimentConfig& config, const Registries& regist
   const Context ctx(config.file);
   for (const PipelineConfig& p : config.pipelines) {
     const std::string k = "pipelines[" + p.name + "].";
-    if (p.isOmpl() && !omplBackendAvailable()) {
-      ctx.failAt(p.line, k + "name",
-                 "needs the OMPL comparison backend: configure with -DLESPLAN_WITH_OMPL=ON "
-                 "(cmake --preset release does) after tools/install-deps");
-    }
+    // OMPL pipelines are checked per environment below (omplPipelineSettings, which also says
+    // when the build has no OMPL backend).
     if (!p.isOmpl()) {
       validateModule(ctx, registries.samplers, p.spec.sampler, p.moduleLines[0], k + "sampler");
       validateModule(ctx, registries.growth, p.spec.growth, p.moduleLines[1], k + "growth");
