@@ -6,18 +6,18 @@
 #include <vector>
 
 #include "lesplan/core/connectivity_graph.h"
+#include "lesplan/core/connectivity_graph_bgl.h"
 
 namespace lesplan::testing {
 
 /// Shortest-path distances from `source` over every edge of the graph (BGL's Dijkstra).
 inline std::vector<double> dijkstra(const ConnectivityGraph& g, VertexId source) {
-  const ConnectivityGraph::Bgl& bgl = g.bgl();
   std::vector<double> dist(g.numVertices(), kInfinity);
   boost::dijkstra_shortest_paths(
-      bgl, source.value(),
-      boost::weight_map(boost::get(boost::edge_weight, bgl))
+      g, source.value(),
+      boost::weight_map(boost::get(boost::edge_weight, g))
           .distance_map(boost::make_iterator_property_map(dist.begin(),
-                                                          boost::get(boost::vertex_index, bgl))));
+                                                          boost::get(boost::vertex_index, g))));
   return dist;
 }
 

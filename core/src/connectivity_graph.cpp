@@ -18,7 +18,7 @@ void ConnectivityGraph::reserve(std::size_t vertices) {
   nextSibling_.reserve(vertices);
   prevSibling_.reserve(vertices);
   numChildren_.reserve(vertices);
-  costs_.reserve(vertices);
+  adjacency_.reserve(vertices);
 }
 
 VertexId ConnectivityGraph::addVertex(ConstStateRef x) {
@@ -33,8 +33,7 @@ VertexId ConnectivityGraph::addVertex(ConstStateRef x) {
   nextSibling_.push_back(kNoVertex);
   prevSibling_.push_back(kNoVertex);
   numChildren_.push_back(0);
-  costs_.emplace_back();
-  boost::add_vertex(bgl_);
+  adjacency_.emplace_back();
   log_.added.push_back(v);
   return v;
 }
@@ -42,9 +41,9 @@ VertexId ConnectivityGraph::addVertex(ConstStateRef x) {
 void ConnectivityGraph::addEdge(VertexId a, VertexId b, double cost) {
   assert(a != b && a.value() < numVertices() && b.value() < numVertices());
   assert(!edgeCost(a, b).has_value());
-  boost::add_edge(a.value(), b.value(), cost, bgl_);
-  costs_[index(a)].push_back(cost);
-  costs_[index(b)].push_back(cost);
+  adjacency_[index(a)].push_back({b, cost});
+  adjacency_[index(b)].push_back({a, cost});
+  ++numEdges_;
 }
 
 std::optional<double> ConnectivityGraph::edgeCost(VertexId a, VertexId b) const {

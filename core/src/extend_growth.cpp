@@ -40,6 +40,7 @@ bool ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from,
   const VertexId v = graph.addVertex(x);
   context.nearest.add(v);
   const auto xs = graph.state(v);  // x may alias storage that addVertex moved: use the copy
+  graph.reserveDegree(v, nearIds_.size() + 1);
   edges.clear();
   const double fromCost = context.objective.edgeCost(graph.state(from), xs);
   graph.addEdge(from, v, fromCost);

@@ -1,7 +1,10 @@
 #include "lesplan/core/pool_allocator.h"
 
+#include <sys/mman.h>
+
 #include <bit>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 namespace lesplan::detail {
@@ -10,7 +13,19 @@ namespace {
 constexpr std::size_t kMinBlock = 16;
 constexpr std::size_t kMaxBlock = 64 * 1024;
 constexpr int kClasses = 13;  // 16 B .. 64 KiB
-constexpr std::size_t kChunk = 1 << 20;
+/// Chunks are 2 MiB and 2 MiB-aligned, and the kernel is asked to back them with one transparent
+/// huge page each (MADV_HUGEPAGE; a hint, ignored where THP is off): a growing graph then takes one
+/// page fault per chunk instead of 512, which matters when most new memory is adjacency.
+constexpr std::size_t kChunk = std::size_t{1} << 21;
+
+void* newChunk() {
+  void* p = std::aligned_alloc(kChunk, kChunk);
+  if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  ::madvise(p, kChunk, MADV_HUGEPAGE);
+#endif
+  return p;
+}
 
 struct FreeBlock {
   FreeBlock* next;
@@ -25,7 +40,7 @@ struct ThreadPool {
 
   ~ThreadPool() {
     if (live != 0) return;  // blocks still in use elsewhere: keep the chunks (see the contract)
-    for (void* c : chunks) ::operator delete(c);
+    for (void* c : chunks) std::free(c);
   }
 };
 
@@ -48,7 +63,7 @@ void* BlockPool::allocate(std::size_t bytes) {
   }
   const std::size_t size = kMinBlock << c;
   if (static_cast<std::size_t>(pool.end - pool.cursor) < size) {
-    pool.cursor = static_cast<char*>(::operator new(kChunk));
+    pool.cursor = static_cast<char*>(newChunk());
     pool.end = pool.cursor + kChunk;
     pool.chunks.push_back(pool.cursor);
   }

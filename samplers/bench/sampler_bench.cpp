@@ -2,9 +2,12 @@
 //  - per sample: les (depth 1, 2, 3, exact; analytic and numerical gradients) and relevant-region
 //    against informed, all sampling repeatedly from one tree of 10,000 vertices grown by
 //    rrt-sharp with informed sampling (each sampler is set up on that tree, then sampled);
-//  - per iteration (sample + extend + process + update): a planner per sampler grown to 10,000
-//    vertices with that sampler, then timed for 2,000 more iterations.
-// Run:  sampler_bench --benchmark_min_time=0.5
+//  - per iteration (sample + extend + process + update), on potential-6d, -4d and -2d: a planner
+//    per sampler grown to 10,000 vertices with that sampler (not timed), then timed for 2,000 more
+//    iterations; 5 repetitions, each from a freshly grown planner, reported as mean/median/stddev.
+// Run:  sampler_bench --benchmark_min_time=0.5 --benchmark_enable_random_interleaving=true
+// (random interleaving spreads the repetitions of all benchmarks over the run, so a burst of load
+// on the machine does not land on one sampler's repetitions only).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -19,28 +22,35 @@ namespace lesplan {
 namespace {
 
 constexpr std::size_t kTreeSize = 10000;
+constexpr int kTimedIterations = 2000;
+constexpr int kRepetitions = 5;
 
 const Registries& builtins() { return builtinRegistries(); }
 
-const Environment& potential6d() {
-  static std::unique_ptr<Environment> env = builtins().environments.create("potential-6d", {});
+const Environment& environment(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Environment>> envs;
+  auto& env = envs[name];
+  if (!env) env = builtins().environments.create(name, {});
   return *env;
 }
 
-std::unique_ptr<Planner> grownPlanner(const std::string& sampler, const Params& params) {
+const Environment& potential6d() { return environment("potential-6d"); }
+
+std::unique_ptr<Planner> grownPlanner(const Environment& env, const std::string& sampler,
+                                      const Params& params) {
   PipelineSpec spec;
   spec.sampler = {sampler, params};
   spec.processing = {"rrt-sharp", {}};
   spec.goalBias = 0.05;
   spec.seed = 1;
-  auto planner = buildPlanner(builtins(), potential6d(), spec);
+  auto planner = buildPlanner(builtins(), env, spec);
   while (planner->graph().numVertices() < kTreeSize) planner->iterate();
   return planner;
 }
 
 /// The shared tree for the per-sample benchmarks.
 Planner& sharedTree() {
-  static std::unique_ptr<Planner> planner = grownPlanner("informed", {});
+  static std::unique_ptr<Planner> planner = grownPlanner(potential6d(), "informed", {});
   return *planner;
 }
 
@@ -67,12 +77,21 @@ void samplePerCall(benchmark::State& state, const std::string& name, const Param
   state.counters["tree_vertices"] = static_cast<double>(view.graph.numVertices());
 }
 
-void iterationPerCall(benchmark::State& state, const std::string& label, const std::string& name,
+/// One repetition: a fresh planner grown to kTreeSize vertices (not timed), then the timed
+/// iterations. Every repetition replays the same seed, so repetitions differ only by the machine.
+void iterationPerCall(benchmark::State& state, const std::string& env, const std::string& name,
                       const Params& params) {
-  static std::map<std::string, std::unique_ptr<Planner>> planners;
-  auto& planner = planners[label];
-  if (!planner) planner = grownPlanner(name, params);
+  std::unique_ptr<Planner> planner = grownPlanner(environment(env), name, params);
+  const std::size_t edges0 = planner->graph().numEdges();
+  const std::uint64_t rewirings0 = planner->graph().rewirings();
   for (auto _ : state) planner->iterate();
+  const auto perIteration = [&](double total) {
+    return benchmark::Counter(total, benchmark::Counter::kAvgIterations);
+  };
+  state.counters["edges_per_it"] =
+      perIteration(static_cast<double>(planner->graph().numEdges() - edges0));
+  state.counters["rewirings_per_it"] =
+      perIteration(static_cast<double>(planner->graph().rewirings() - rewirings0));
   state.counters["tree_vertices"] = static_cast<double>(planner->graph().numVertices());
 }
 
@@ -92,17 +111,26 @@ void registerAll() {
       sample(std::string("les/") + gradient + "/depth:" + depth, "les", les(depth, gradient));
     }
   }
-  const auto iteration = [](const std::string& label, const std::string& name, Params p) {
-    benchmark::RegisterBenchmark(("iteration/" + label).c_str(), [label, name,
-                                                                  p](benchmark::State& s) {
-      iterationPerCall(s, label, name, p);
-    })->Iterations(2000);
+  const auto iteration = [](const std::string& env, const std::string& label,
+                            const std::string& name, Params p) {
+    benchmark::RegisterBenchmark(("iteration/" + env + "/" + label).c_str(),
+                                 [env, name, p](benchmark::State& s) {
+                                   iterationPerCall(s, env, name, p);
+                                 })
+        ->Iterations(kTimedIterations)
+        ->Repetitions(kRepetitions)
+        ->ReportAggregatesOnly(true)
+        ->Unit(benchmark::kMicrosecond);
   };
-  iteration("informed", "informed", {});
-  iteration("relevant-region", "relevant-region", {});
-  iteration("les/analytic/depth:2", "les", les("2", "analytic"));
-  iteration("les/analytic/depth:exact", "les", les("exact", "analytic"));
-  iteration("les/numeric/depth:2", "les", les("2", "numeric"));
+  for (const char* env : {"potential-6d", "potential-4d", "potential-2d"}) {
+    iteration(env, "informed", "informed", {});
+    iteration(env, "relevant-region", "relevant-region", {});
+    iteration(env, "les/analytic/depth:2", "les", les("2", "analytic"));
+    if (std::string(env) == "potential-6d") {
+      iteration(env, "les/analytic/depth:exact", "les", les("exact", "analytic"));
+      iteration(env, "les/numeric/depth:2", "les", les("2", "numeric"));
+    }
+  }
 }
 
 }  // namespace

@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/connected_components.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/graph_concepts.hpp>
 #include <set>
 
 #include "lesplan/core/connectivity_graph.h"
+#include "lesplan/core/connectivity_graph_bgl.h"
 #include "lesplan/core/rng.h"
 #include "tree_checks.h"
 
@@ -70,6 +74,79 @@ TEST(ConnectivityGraph, DijkstraThroughBgl) {
   const auto dist = testing::dijkstra(g, VertexId(0));
   EXPECT_DOUBLE_EQ(dist[2], 2.0);
   EXPECT_DOUBLE_EQ(dist[3], 2.5);
+}
+
+// The graph models BGL's concepts itself (no copy into an adjacency_list).
+BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<ConnectivityGraph>));
+BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<ConnectivityGraph>));
+BOOST_CONCEPT_ASSERT((boost::AdjacencyGraphConcept<ConnectivityGraph>));
+BOOST_CONCEPT_ASSERT((boost::EdgeListGraphConcept<ConnectivityGraph>));
+BOOST_CONCEPT_ASSERT((boost::ReadablePropertyMapConcept<
+                      boost::property_map<ConnectivityGraph, boost::edge_weight_t>::const_type,
+                      boost::graph_traits<ConnectivityGraph>::edge_descriptor>));
+
+TEST(ConnectivityGraph, BglViewMatchesTheGraphsOwnApi) {
+  ConnectivityGraph g(1);
+  Rng rng(3);
+  const int n = 60;
+  for (int i = 0; i < n; ++i) g.addVertex(State::Constant(1, i));
+  std::set<std::pair<std::uint32_t, std::uint32_t>> added;
+  for (int k = 0; k < 150; ++k) {
+    auto a = static_cast<std::uint32_t>(rng.uniformIndex(n));
+    auto b = static_cast<std::uint32_t>(rng.uniformIndex(n));
+    if (a == b) continue;
+    if (a > b) std::swap(a, b);
+    if (!added.insert({a, b}).second) continue;
+    g.addEdge(VertexId(a), VertexId(b), 0.5 + 0.01 * k);
+  }
+  EXPECT_EQ(boost::num_edges(g), added.size());
+  EXPECT_EQ(boost::num_vertices(g), static_cast<std::size_t>(n));
+  // Every out-edge is a graph edge with the cached cost, seen from its source.
+  const auto weight = boost::get(boost::edge_weight, g);
+  std::size_t outEdges = 0;
+  for (auto [v, vEnd] = boost::vertices(g); v != vEnd; ++v) {
+    EXPECT_EQ(boost::out_degree(*v, g), g.degree(VertexId(*v)));
+    for (auto [e, eEnd] = boost::out_edges(*v, g); e != eEnd; ++e, ++outEdges) {
+      EXPECT_EQ(boost::source(*e, g), *v);
+      EXPECT_EQ(boost::get(weight, *e), g.edgeCost(VertexId(*v), VertexId(boost::target(*e, g))));
+    }
+    std::size_t adjacent = 0;
+    for (auto [u, uEnd] = boost::adjacent_vertices(*v, g); u != uEnd; ++u, ++adjacent) {
+      EXPECT_TRUE(g.edgeCost(VertexId(*v), VertexId(*u)).has_value());
+    }
+    EXPECT_EQ(adjacent, g.degree(VertexId(*v)));
+  }
+  EXPECT_EQ(outEdges, 2 * added.size());
+  // The edge list names each undirected edge once, from its lower end.
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  for (auto [e, eEnd] = boost::edges(g); e != eEnd; ++e) {
+    EXPECT_LT(boost::source(*e, g), boost::target(*e, g));
+    EXPECT_TRUE(listed.insert({boost::source(*e, g), boost::target(*e, g)}).second);
+  }
+  EXPECT_EQ(listed, added);
+}
+
+TEST(ConnectivityGraph, BglAlgorithmsRunOnTheGraph) {
+  // Two components: a path 0-1-2 and an edge 3-4; vertex 5 isolated.
+  ConnectivityGraph g(1);
+  for (int i = 0; i < 6; ++i) g.addVertex(State::Constant(1, i));
+  g.addEdge(VertexId(0), VertexId(1), 1.0);
+  g.addEdge(VertexId(1), VertexId(2), 1.0);
+  g.addEdge(VertexId(3), VertexId(4), 1.0);
+  std::vector<int> component(g.numVertices());
+  const int count = boost::connected_components(
+      g, boost::make_iterator_property_map(component.begin(), boost::get(boost::vertex_index, g)));
+  EXPECT_EQ(count, 3);
+  EXPECT_EQ(component[0], component[2]);
+  EXPECT_NE(component[0], component[3]);
+  std::vector<std::uint32_t> order;
+  struct Recorder : boost::default_bfs_visitor {
+    std::vector<std::uint32_t>* order;
+    void discover_vertex(std::uint32_t v, const ConnectivityGraph&) const { order->push_back(v); }
+  } recorder;
+  recorder.order = &order;
+  boost::breadth_first_search(g, 2u, boost::visitor(recorder));
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{2, 1, 0}));
 }
 
 }  // namespace

@@ -2,29 +2,18 @@
 /// @file connectivity_graph.h
 /// The planner's connectivity graph G = (V, E) (an RRG) with its embedded spanning tree.
 ///
-/// The graph is a boost::adjacency_list; this header is the only public header of the project that
-/// names a BGL type. Modules use the small API below (strong vertex ids, per-vertex arrays). Tests
-/// and tools that want a BGL algorithm (Dijkstra as an oracle) call bgl() and edgeCost().
+/// Modules use the small API below (strong vertex ids, per-vertex arrays) and never name a BGL
+/// type. The graph is a Boost Graph Library graph all the same: connectivity_graph_bgl.h makes it
+/// model BGL's VertexListGraph, IncidenceGraph, AdjacencyGraph and EdgeListGraph concepts with
+/// vertex_index and edge_weight property maps, so that tests and tools run BGL algorithms
+/// (Dijkstra as an oracle) on it directly, one include away.
 
-#include <boost/graph/adjacency_list.hpp>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 #include "lesplan/core/pool_allocator.h"
 #include "lesplan/core/types.h"
-
-namespace boost {
-/// Out-edge lists of the connectivity graph: vectors whose blocks come from the BlockPool.
-template <class ValueType>
-struct container_gen<lesplan::detail::PooledVecS, ValueType> {
-  using type = std::vector<ValueType, lesplan::detail::PoolAllocator<ValueType>>;
-};
-template <>
-struct parallel_edge_traits<lesplan::detail::PooledVecS> {
-  using type = allow_parallel_edge_tag;
-};
-}  // namespace boost
 
 namespace lesplan {
 
@@ -62,17 +51,16 @@ struct ChangeLog {
 /// one rewiring (the LES paper's "number of tree rewirings").
 class ConnectivityGraph final {
  public:
-  /// Undirected adjacency with the edge list in one vector (EdgeListS = vecS): adding an edge
-  /// allocates nothing beyond amortised vector growth (a directedS adjacency_list would heap-allocate
-  /// every edge's property). The edge weight is the cached edge cost; the graph also keeps the
-  /// costs in per-vertex arrays aligned with the out-edge order, so that neighbour iteration on
-  /// the hot path reads them contiguously.
-  /// Out-edge lists draw from a pool (detail::BlockPool), so a new vertex's adjacency costs no
-  /// system allocation in steady state.
-  using Bgl = boost::adjacency_list<detail::PooledVecS, boost::vecS, boost::undirectedS,
-                                    boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>,
-                                    boost::no_property, boost::vecS>;
+  /// One entry of a vertex's adjacency: the neighbour and the cached cost of the edge. An
+  /// undirected edge {a, b} is an entry in a's list and one in b's, so that neighbour iteration
+  /// on the hot path (RRT# expansion, rewiring) reads one contiguous array per vertex.
+  struct Neighbor {
+    VertexId vertex;
+    double cost;
+  };
+  /// A vertex's adjacency, in insertion order. Its blocks come from a thread-local pool
+  /// (detail::BlockPool), so a vertex's list grows without a system allocation in steady state.
+  using NeighborList = std::vector<Neighbor, detail::PoolAllocator<Neighbor>>;
 
   explicit ConnectivityGraph(int dimension);
 
@@ -80,10 +68,13 @@ class ConnectivityGraph final {
   [[nodiscard]] int dimension() const { return dimension_; }
   [[nodiscard]] std::size_t numVertices() const { return g_.size(); }
   /// Number of undirected edges.
-  [[nodiscard]] std::size_t numEdges() const { return boost::num_edges(bgl_); }
+  [[nodiscard]] std::size_t numEdges() const { return numEdges_; }
 
   /// Adds a vertex with g = lmc = infinity and no parent. Precondition: x has size dimension().
   VertexId addVertex(ConstStateRef x);
+  /// Makes room for `edges` edges at v without regrowing its adjacency (a growth module that knows
+  /// the near set of a new vertex calls this before adding the edges).
+  void reserveDegree(VertexId v, std::size_t edges) { adjacency_[index(v)].reserve(edges); }
   /// Adds the undirected edge {a, b} with its cost. Preconditions: a != b, both exist, the edge is
   /// not already present (not checked in release builds), cost >= 0.
   void addEdge(VertexId a, VertexId b, double cost);
@@ -120,16 +111,14 @@ class ConnectivityGraph final {
     for (VertexId c = firstChild(v); c.valid(); c = nextSibling(c)) f(c);
   }
 
-  [[nodiscard]] std::size_t degree(VertexId v) const { return costs_[index(v)].size(); }
+  [[nodiscard]] std::size_t degree(VertexId v) const { return adjacency_[index(v)].size(); }
   /// Calls f(neighbour, edgeCost) for every graph neighbour of v, in insertion order.
   template <class F>
   void forEachNeighbor(VertexId v, F&& f) const {
-    const CostList& costs = costs_[index(v)];
-    auto [it, end] = boost::adjacent_vertices(index(v), bgl_);
-    for (std::size_t i = 0; it != end; ++it, ++i) {
-      f(VertexId(static_cast<std::uint32_t>(*it)), costs[i]);
-    }
+    for (const Neighbor& n : adjacency_[index(v)]) f(n.vertex, n.cost);
   }
+  /// v's adjacency, in insertion order (what forEachNeighbor visits).
+  [[nodiscard]] const NeighborList& neighbors(VertexId v) const { return adjacency_[index(v)]; }
   /// Cost of edge {a, b}, or nullopt when there is none (linear in degree(a); for tests and tools).
   [[nodiscard]] std::optional<double> edgeCost(VertexId a, VertexId b) const;
 
@@ -140,21 +129,17 @@ class ConnectivityGraph final {
   [[nodiscard]] ChangeLog& changes() { return log_; }
   [[nodiscard]] const ChangeLog& changes() const { return log_; }
 
-  /// The underlying BGL graph (vertex descriptor = VertexId::value()).
-  [[nodiscard]] const Bgl& bgl() const { return bgl_; }
-
  private:
   [[nodiscard]] static std::size_t index(VertexId v) { return v.value(); }
   void unlinkChild(VertexId v);
 
   int dimension_;
-  Bgl bgl_;
   std::vector<double> states_;
   std::vector<double> g_, lmc_, parentCost_;
   std::vector<VertexId> parent_, firstChild_, nextSibling_, prevSibling_;
   std::vector<std::uint32_t> numChildren_;
-  using CostList = std::vector<double, detail::PoolAllocator<double>>;
-  std::vector<CostList> costs_;
+  std::vector<NeighborList> adjacency_;
+  std::size_t numEdges_ = 0;
   std::uint64_t rewirings_ = 0;
   ChangeLog log_;
 };

@@ -7,7 +7,8 @@
 
 namespace lesplan::detail {
 
-/// Thread-local pool of power-of-two blocks (16 B .. 64 KiB) carved from 1 MiB chunks; freed
+/// Thread-local pool of power-of-two blocks (16 B .. 64 KiB) carved from 2 MiB chunks (hinted to
+/// the kernel as transparent huge pages); freed
 /// blocks go to per-class free lists and are reused. A growing graph's per-vertex vectors then cost
 /// no call to the system allocator in steady state (one chunk per ~10^4 vertices). Larger blocks go
 /// to ::operator new. Contract: a block is freed on the thread that allocated it (a graph is built
@@ -33,8 +34,5 @@ struct PoolAllocator {
     return true;
   }
 };
-
-/// BGL container selector: std::vector over PoolAllocator (see container_gen below).
-struct PooledVecS {};
 
 }  // namespace lesplan::detail
