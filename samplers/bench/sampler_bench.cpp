@@ -2,14 +2,15 @@
 //  - per sample: les (depth 1, 2, 3, exact; analytic and numerical gradients) and relevant-region
 //    against informed, all sampling repeatedly from one tree of 10,000 vertices grown by
 //    rrt-sharp with informed sampling (each sampler is set up on that tree, then sampled);
-//  - per iteration (sample + extend + process + update), on potential-6d, -4d and -2d: a planner
-//    per sampler grown to 10,000 vertices with that sampler (not timed), then timed for 2,000 more
-//    iterations; 5 repetitions, each from a freshly grown planner, reported as mean/median/stddev.
-// Run:  sampler_bench --benchmark_min_time=0.5 --benchmark_enable_random_interleaving=true
-// (random interleaving spreads the repetitions of all benchmarks over the run, so a burst of load
-// on the machine does not land on one sampler's repetitions only).
+//  - per iteration (sample + extend + process + update), on potential-6d, -4d and -2d, as a ratio
+//    against informed measured in the same repetition: a planner with the sampler and one with
+//    informed, each grown to 10,000 vertices with its own sampler (not timed), then 2,000 more
+//    iterations of each timed in alternating chunks of 250; 7 repetitions from freshly grown
+//    planners, reported as mean/median/stddev (counter vs_informed is the ratio).
+// Run:  sampler_bench --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <map>
 #include <memory>
 
@@ -23,7 +24,8 @@ namespace {
 
 constexpr std::size_t kTreeSize = 10000;
 constexpr int kTimedIterations = 2000;
-constexpr int kRepetitions = 5;
+constexpr int kChunk = 250;
+constexpr int kRepetitions = 7;
 
 const Registries& builtins() { return builtinRegistries(); }
 
@@ -77,22 +79,44 @@ void samplePerCall(benchmark::State& state, const std::string& name, const Param
   state.counters["tree_vertices"] = static_cast<double>(view.graph.numVertices());
 }
 
-/// One repetition: a fresh planner grown to kTreeSize vertices (not timed), then the timed
-/// iterations. Every repetition replays the same seed, so repetitions differ only by the machine.
-void iterationPerCall(benchmark::State& state, const std::string& env, const std::string& name,
-                      const Params& params) {
+/// Wall time of kChunk iterations of `planner`.
+double timeChunk(Planner& planner) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < kChunk; ++k) planner.iterate();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// One repetition: a fresh planner with the sampler under test and a fresh informed planner, both
+/// grown to kTreeSize vertices (not timed), then kTimedIterations iterations of each, timed in
+/// alternating chunks of kChunk (the order flips every chunk) so that both see the same machine.
+/// Reports the sampler's time per iteration (the benchmark time), informed's, and their ratio.
+/// Every repetition replays the same seeds: repetitions differ only by the machine.
+void iterationVsInformed(benchmark::State& state, const std::string& env, const std::string& name,
+                         const Params& params) {
   std::unique_ptr<Planner> planner = grownPlanner(environment(env), name, params);
+  std::unique_ptr<Planner> informed = grownPlanner(environment(env), "informed", {});
   const std::size_t edges0 = planner->graph().numEdges();
   const std::uint64_t rewirings0 = planner->graph().rewirings();
-  for (auto _ : state) planner->iterate();
-  const auto perIteration = [&](double total) {
-    return benchmark::Counter(total, benchmark::Counter::kAvgIterations);
-  };
-  state.counters["edges_per_it"] =
-      perIteration(static_cast<double>(planner->graph().numEdges() - edges0));
+  double mine = 0.0;
+  double base = 0.0;
+  for (auto _ : state) {
+    for (int c = 0; c < kTimedIterations / kChunk; ++c) {
+      if (c % 2 == 0) {
+        mine += timeChunk(*planner);
+        base += timeChunk(*informed);
+      } else {
+        base += timeChunk(*informed);
+        mine += timeChunk(*planner);
+      }
+    }
+    state.SetIterationTime(mine / kTimedIterations);
+  }
+  const double n = kTimedIterations;
+  state.counters["informed_us_per_it"] = 1e6 * base / n;
+  state.counters["vs_informed"] = mine / base;
+  state.counters["edges_per_it"] = static_cast<double>(planner->graph().numEdges() - edges0) / n;
   state.counters["rewirings_per_it"] =
-      perIteration(static_cast<double>(planner->graph().rewirings() - rewirings0));
-  state.counters["tree_vertices"] = static_cast<double>(planner->graph().numVertices());
+      static_cast<double>(planner->graph().rewirings() - rewirings0) / n;
 }
 
 Params les(const std::string& depth, const std::string& gradient) {
@@ -113,17 +137,16 @@ void registerAll() {
   }
   const auto iteration = [](const std::string& env, const std::string& label,
                             const std::string& name, Params p) {
-    benchmark::RegisterBenchmark(("iteration/" + env + "/" + label).c_str(),
-                                 [env, name, p](benchmark::State& s) {
-                                   iterationPerCall(s, env, name, p);
-                                 })
-        ->Iterations(kTimedIterations)
+    benchmark::RegisterBenchmark(
+        ("iteration/" + env + "/" + label).c_str(),
+        [env, name, p](benchmark::State& s) { iterationVsInformed(s, env, name, p); })
+        ->Iterations(1)
+        ->UseManualTime()
         ->Repetitions(kRepetitions)
         ->ReportAggregatesOnly(true)
         ->Unit(benchmark::kMicrosecond);
   };
   for (const char* env : {"potential-6d", "potential-4d", "potential-2d"}) {
-    iteration(env, "informed", "informed", {});
     iteration(env, "relevant-region", "relevant-region", {});
     iteration(env, "les/analytic/depth:2", "les", les("2", "analytic"));
     if (std::string(env) == "potential-6d") {
