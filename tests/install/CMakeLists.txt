@@ -1,8 +1,15 @@
 # `cmake --install` exports a package: an outside project's find_package(lesplan) and
 # target_link_libraries(x lesplan::lesplan) work against the installed tree.
+# A sanitized build installs sanitized libraries: the consumer must then be built with the same
+# runtime (linked first), or the libraries' code runs before the sanitizer is initialised.
+set(consumer_flags "")
+if(LESPLAN_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME install.ConsumerProjectBuildsAndPlans
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR}
+    "-DCONSUMER_FLAGS=${consumer_flags}"
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
