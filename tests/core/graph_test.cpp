@@ -64,13 +64,21 @@ TEST(ConnectivityGraph, RandomReparentingKeepsChildrenConsistent) {
   testing::expectChildrenConsistent(g);
 }
 
-TEST(ConnectivityGraph, DijkstraThroughBgl) {
+struct TestEdge {
+  std::uint32_t a, b;
+  double cost;
+};
+
+/// A 1-D graph of n vertices (vertex i at x = i) with the given edges.
+ConnectivityGraph smallGraph(int n, std::initializer_list<TestEdge> edges) {
   ConnectivityGraph g(1);
-  for (int i = 0; i < 4; ++i) g.addVertex(State::Constant(1, i));
-  g.addEdge(VertexId(0), VertexId(1), 1.0);
-  g.addEdge(VertexId(1), VertexId(2), 1.0);
-  g.addEdge(VertexId(0), VertexId(2), 3.0);
-  g.addEdge(VertexId(2), VertexId(3), 0.5);
+  for (int i = 0; i < n; ++i) g.addVertex(State::Constant(1, i));
+  for (const TestEdge& e : edges) g.addEdge(VertexId(e.a), VertexId(e.b), e.cost);
+  return g;
+}
+
+TEST(ConnectivityGraph, DijkstraThroughBgl) {
+  const ConnectivityGraph g = smallGraph(4, {{0, 1, 1.0}, {1, 2, 1.0}, {0, 2, 3.0}, {2, 3, 0.5}});
   const auto dist = testing::dijkstra(g, VertexId(0));
   EXPECT_DOUBLE_EQ(dist[2], 2.0);
   EXPECT_DOUBLE_EQ(dist[3], 2.5);
@@ -128,11 +136,7 @@ TEST(ConnectivityGraph, BglViewMatchesTheGraphsOwnApi) {
 
 TEST(ConnectivityGraph, BglAlgorithmsRunOnTheGraph) {
   // Two components: a path 0-1-2 and an edge 3-4; vertex 5 isolated.
-  ConnectivityGraph g(1);
-  for (int i = 0; i < 6; ++i) g.addVertex(State::Constant(1, i));
-  g.addEdge(VertexId(0), VertexId(1), 1.0);
-  g.addEdge(VertexId(1), VertexId(2), 1.0);
-  g.addEdge(VertexId(3), VertexId(4), 1.0);
+  const ConnectivityGraph g = smallGraph(6, {{0, 1, 1.0}, {1, 2, 1.0}, {3, 4, 1.0}});
   std::vector<int> component(g.numVertices());
   const int count = boost::connected_components(
       g, boost::make_iterator_property_map(component.begin(), boost::get(boost::vertex_index, g)));

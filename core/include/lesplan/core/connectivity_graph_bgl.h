@@ -179,41 +179,33 @@ namespace lesplan {
 // declared in namespace boost below for qualified calls (boost::num_vertices(g)).
 // NOLINTBEGIN(readability-identifier-naming): BGL's names.
 
-inline lesplan::bgl::Vertex source(const lesplan::bgl::Edge& e, const lesplan::ConnectivityGraph&) {
-  return e.source;
-}
-inline lesplan::bgl::Vertex target(const lesplan::bgl::Edge& e, const lesplan::ConnectivityGraph&) {
-  return e.target;
-}
+inline bgl::Vertex source(const bgl::Edge& e, const ConnectivityGraph&) { return e.source; }
+inline bgl::Vertex target(const bgl::Edge& e, const ConnectivityGraph&) { return e.target; }
 
-inline std::pair<lesplan::bgl::OutEdgeIterator, lesplan::bgl::OutEdgeIterator> out_edges(
-    lesplan::bgl::Vertex v, const lesplan::ConnectivityGraph& g) {
-  const auto n = static_cast<std::uint32_t>(g.degree(lesplan::VertexId(v)));
-  return {lesplan::bgl::OutEdgeIterator(&g, v, 0), lesplan::bgl::OutEdgeIterator(&g, v, n)};
+inline std::pair<bgl::OutEdgeIterator, bgl::OutEdgeIterator> out_edges(bgl::Vertex v,
+                                                                       const ConnectivityGraph& g) {
+  const auto n = static_cast<std::uint32_t>(g.degree(VertexId(v)));
+  return {bgl::OutEdgeIterator(&g, v, 0), bgl::OutEdgeIterator(&g, v, n)};
 }
-inline std::size_t out_degree(lesplan::bgl::Vertex v, const lesplan::ConnectivityGraph& g) {
-  return g.degree(lesplan::VertexId(v));
+inline std::size_t out_degree(bgl::Vertex v, const ConnectivityGraph& g) {
+  return g.degree(VertexId(v));
 }
-inline std::pair<lesplan::bgl::AdjacencyIterator, lesplan::bgl::AdjacencyIterator>
-adjacent_vertices(lesplan::bgl::Vertex v, const lesplan::ConnectivityGraph& g) {
-  const auto& list = g.neighbors(lesplan::VertexId(v));
-  return {lesplan::bgl::AdjacencyIterator(list.data()),
-          lesplan::bgl::AdjacencyIterator(list.data() + list.size())};
+inline std::pair<bgl::AdjacencyIterator, bgl::AdjacencyIterator> adjacent_vertices(
+    bgl::Vertex v, const ConnectivityGraph& g) {
+  const auto& list = g.neighbors(VertexId(v));
+  return {bgl::AdjacencyIterator(list.data()), bgl::AdjacencyIterator(list.data() + list.size())};
 }
-inline std::pair<boost::counting_iterator<lesplan::bgl::Vertex>,
-                 boost::counting_iterator<lesplan::bgl::Vertex>>
-vertices(const lesplan::ConnectivityGraph& g) {
-  return {boost::counting_iterator<lesplan::bgl::Vertex>(0),
-          boost::counting_iterator<lesplan::bgl::Vertex>(
-              static_cast<lesplan::bgl::Vertex>(g.numVertices()))};
+inline std::pair<boost::counting_iterator<bgl::Vertex>, boost::counting_iterator<bgl::Vertex>>
+vertices(const ConnectivityGraph& g) {
+  return {boost::counting_iterator<bgl::Vertex>(0),
+          boost::counting_iterator<bgl::Vertex>(static_cast<bgl::Vertex>(g.numVertices()))};
 }
-inline std::size_t num_vertices(const lesplan::ConnectivityGraph& g) { return g.numVertices(); }
-inline std::pair<lesplan::bgl::EdgeIterator, lesplan::bgl::EdgeIterator> edges(
-    const lesplan::ConnectivityGraph& g) {
-  return {lesplan::bgl::EdgeIterator(&g, 0),
-          lesplan::bgl::EdgeIterator(&g, static_cast<lesplan::bgl::Vertex>(g.numVertices()))};
+inline std::size_t num_vertices(const ConnectivityGraph& g) { return g.numVertices(); }
+inline std::pair<bgl::EdgeIterator, bgl::EdgeIterator> edges(const ConnectivityGraph& g) {
+  return {bgl::EdgeIterator(&g, 0),
+          bgl::EdgeIterator(&g, static_cast<bgl::Vertex>(g.numVertices()))};
 }
-inline std::size_t num_edges(const lesplan::ConnectivityGraph& g) { return g.numEdges(); }
+inline std::size_t num_edges(const ConnectivityGraph& g) { return g.numEdges(); }
 // NOLINTEND(readability-identifier-naming)
 
 }  // namespace lesplan
