@@ -6,7 +6,8 @@
 //    against informed measured in the same repetition: a planner with the sampler and one with
 //    informed, each grown to 10,000 vertices with its own sampler (not timed), then 2,000 more
 //    iterations of each timed in alternating chunks of 250; 7 repetitions from freshly grown
-//    planners, reported as mean/median/stddev (counter vs_informed is the ratio).
+//    planners with seeds 1..7, reported as mean/median/stddev (counter vs_informed is the
+//    ratio).
 // Run:  sampler_bench --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
@@ -39,12 +40,12 @@ const Environment& environment(const std::string& name) {
 const Environment& potential6d() { return environment("potential-6d"); }
 
 std::unique_ptr<Planner> grownPlanner(const Environment& env, const std::string& sampler,
-                                      const Params& params) {
+                                      const Params& params, std::uint64_t seed = 1) {
   PipelineSpec spec;
   spec.sampler = {sampler, params};
   spec.processing = {"rrt-sharp", {}};
   spec.goalBias = 0.05;
-  spec.seed = 1;
+  spec.seed = seed;
   auto planner = buildPlanner(builtins(), env, spec);
   while (planner->graph().numVertices() < kTreeSize) planner->iterate();
   return planner;
@@ -90,11 +91,14 @@ double timeChunk(Planner& planner) {
 /// grown to kTreeSize vertices (not timed), then kTimedIterations iterations of each, timed in
 /// alternating chunks of kChunk (the order flips every chunk) so that both see the same machine.
 /// Reports the sampler's time per iteration (the benchmark time), informed's, and their ratio.
-/// Every repetition replays the same seeds: repetitions differ only by the machine.
+/// Repetition r uses seed 1 + r for both planners: the ratio over one trajectory's 2,000
+/// iterations varies with the seed, so the median is taken over seeds as well as over the
+/// machine's drift.
 void iterationVsInformed(benchmark::State& state, const std::string& env, const std::string& name,
-                         const Params& params) {
-  std::unique_ptr<Planner> planner = grownPlanner(environment(env), name, params);
-  std::unique_ptr<Planner> informed = grownPlanner(environment(env), "informed", {});
+                         const Params& params, int& repetition) {
+  const auto seed = static_cast<std::uint64_t>(1 + repetition++);
+  std::unique_ptr<Planner> planner = grownPlanner(environment(env), name, params, seed);
+  std::unique_ptr<Planner> informed = grownPlanner(environment(env), "informed", {}, seed);
   const std::size_t edges0 = planner->graph().numEdges();
   const std::uint64_t rewirings0 = planner->graph().rewirings();
   double mine = 0.0;
@@ -137,9 +141,11 @@ void registerAll() {
   }
   const auto iteration = [](const std::string& env, const std::string& label,
                             const std::string& name, Params p) {
-    benchmark::RegisterBenchmark(
-        ("iteration/" + env + "/" + label).c_str(),
-        [env, name, p](benchmark::State& s) { iterationVsInformed(s, env, name, p); })
+    auto repetition = std::make_shared<int>(0);  // this benchmark's repetitions so far
+    benchmark::RegisterBenchmark(("iteration/" + env + "/" + label).c_str(),
+                                 [env, name, p, repetition](benchmark::State& s) {
+                                   iterationVsInformed(s, env, name, p, *repetition);
+                                 })
         ->Iterations(1)
         ->UseManualTime()
         ->Repetitions(kRepetitions)
