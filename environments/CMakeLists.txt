@@ -5,7 +5,8 @@ lesplan_add_library(lesplan_environments environments
   src/environment_file.cpp
   src/yaml_reader.cpp
 )
-target_link_libraries(lesplan_environments PUBLIC lesplan::core PRIVATE yaml-cpp)
+# mvec: glibc's vector math (the AVX2 closed forms of the potential cost-map).
+target_link_libraries(lesplan_environments PUBLIC lesplan::core PRIVATE yaml-cpp mvec)
 # Example environment files (loadEnvironmentFile / the command line's --env-file).
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lesplan/environments)
 

@@ -1,5 +1,7 @@
 #include "lesplan/environments/potential_costmap.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -31,6 +33,22 @@ inline double gaussIntegral(double t0, double t1) {
   if (t1 <= -0.5) return kHalfSqrtPi * (std::erfc(-t1) - std::erfc(-t0));
   return kHalfSqrtPi * (std::erf(t1) - std::erf(t0));
 }
+
+// glibc's vector math (libmvec), AVX2 variants: four doubles per call. Called only from the
+// target("avx2,fma") functions below, and only on a CPU that has both.
+extern "C" {
+__m256d _ZGVdN4v_exp(__m256d x);   // NOLINT(readability-identifier-naming): glibc's ABI names
+__m256d _ZGVdN4v_erf(__m256d x);   // NOLINT(readability-identifier-naming)
+__m256d _ZGVdN4v_erfc(__m256d x);  // NOLINT(readability-identifier-naming)
+}
+
+bool cpuHasAvx2Fma() {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+
+/// A coordinate of the padding centres: far enough that their terms are exactly 0.
+constexpr double kFarAway = 1e6;
 
 std::string centreLabel(std::size_t i) { return "potential cost-map: centre " + std::to_string(i); }
 
@@ -65,6 +83,17 @@ PotentialCostmapObjective::PotentialCostmapObjective(int dimension, Options opti
   // A * exp(-cutoff) <= exp(-37) ~ 8.5e-17: a skipped term changes the cost by less than that
   // times L (the cost is >= L) and the gradient by less than ~1e-15 (the gradient is >= 1).
   cutoff_ = 37.0 + std::log(std::max(amplitude_, 1.0));
+  useVector_ = options_.vectorized && numCentres_ > 0 && cpuHasAvx2Fma();
+  if (useVector_) {
+    numBlocks_ = (numCentres_ + 3) / 4;
+    centreBlocks_.assign(static_cast<std::size_t>(numBlocks_) * dimension * 4, kFarAway);
+    for (int i = 0; i < numCentres_; ++i) {
+      for (int j = 0; j < dimension; ++j) {
+        centreBlocks_[static_cast<std::size_t>(((i / 4) * dimension + j) * 4 + i % 4)] =
+            centres_[static_cast<std::size_t>(i * dimension + j)];
+      }
+    }
+  }
 }
 
 double PotentialCostmapObjective::doStateCost(ConstStateRef x) const {
@@ -125,6 +154,7 @@ double PotentialCostmapObjective::closedFormEdgeCost(const double* u, const doub
   const double invL = 1.0 / l;
   const double delta = l * invSqrtWidth_;
   const bool shortSegment = delta < kShortSegment;
+  if (useVector_ && !shortSegment) return vectorEdgeCost(u, v, l, l2);
 
   double sum = 0.0;
   for (int i = 0; i < numCentres_; ++i) {
@@ -170,6 +200,10 @@ void PotentialCostmapObjective::closedFormGradientTo(const double* u, const doub
   const double invL = 1.0 / l;
   const double delta = l * invSqrtWidth_;
   const bool shortSegment = delta < kShortSegment;
+  if (useVector_ && !shortSegment) {
+    vectorGradientTo(u, v, l, l2, out);
+    return;
+  }
 
   // grad_v c = Dh (1 + A sum E1) + A sum B (r - q Dh), r = u - c
   //          = Dh (1 + A (sum E1 - sum B q)) + A sum B r;  out accumulates sum B r.
@@ -209,6 +243,139 @@ void PotentialCostmapObjective::closedFormGradientTo(const double* u, const doub
     for (int j = 0; j < d; ++j) out[j] += b * (u[j] - c[j]);
   }
   const double along = (1.0 + amplitude_ * (sumE1 - sumBq)) * invL;
+  for (int j = 0; j < d; ++j) out[j] = amplitude_ * out[j] + (v[j] - u[j]) * along;
+}
+
+namespace {
+
+/// Per-centre geometry of a block of four centres (see closedFormEdgeCost): rr = ||u - c||^2,
+/// rd = (u - c).(v - u), and the block's Gaussian integrals
+/// F = integral_t0^t1 exp(-t^2) dt with erfc or erf differences chosen lane by lane as in
+/// gaussIntegral (no cancellation of values near +-1).
+struct BlockTerms {
+  __m256d rr, rd, q, h2w, f;
+  bool near;  ///< false: every centre of the block is beyond the cutoff (f not computed)
+};
+
+/// Whether any centre of the block is within the cutoff of the segment (see closedFormEdgeCost):
+/// a block with none contributes less than exp(-cutoff) per centre and is skipped, as the
+/// scalar path skips such centres one by one.
+__attribute__((target("avx2,fma"))) inline bool blockIsNear(__m256d h2w, __m256d t0, __m256d t1,
+                                                            __m256d cutoff) {
+  const __m256d zero = _mm256_setzero_pd();
+  // tMin = t0 where t0 > 0, t1 where t1 < 0, else 0 (the segment's closest point on the line).
+  const __m256d tMin =
+      _mm256_blendv_pd(_mm256_blendv_pd(zero, t1, _mm256_cmp_pd(t1, zero, _CMP_LT_OQ)), t0,
+                       _mm256_cmp_pd(t0, zero, _CMP_GT_OQ));
+  const __m256d reach = _mm256_add_pd(h2w, _mm256_mul_pd(tMin, tMin));
+  return _mm256_movemask_pd(_mm256_cmp_pd(reach, cutoff, _CMP_LE_OQ)) != 0;
+}
+
+__attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(const double* u, const double* v,
+                                                                 const double* block, int d,
+                                                                 __m256d invL, __m256d invWidth,
+                                                                 __m256d invSqrtWidth,
+                                                                 __m256d delta, __m256d cutoff) {
+  __m256d rr = _mm256_setzero_pd();
+  __m256d rd = _mm256_setzero_pd();
+  for (int j = 0; j < d; ++j) {
+    const __m256d r = _mm256_sub_pd(_mm256_set1_pd(u[j]), _mm256_loadu_pd(block + 4 * j));
+    rr = _mm256_add_pd(rr, _mm256_mul_pd(r, r));
+    rd = _mm256_add_pd(rd, _mm256_mul_pd(r, _mm256_set1_pd(v[j] - u[j])));
+  }
+  BlockTerms t;
+  t.rr = rr;
+  t.rd = rd;
+  t.q = _mm256_mul_pd(rd, invL);
+  t.h2w = _mm256_mul_pd(
+      _mm256_max_pd(_mm256_sub_pd(rr, _mm256_mul_pd(t.q, t.q)), _mm256_setzero_pd()), invWidth);
+  const __m256d t0 = _mm256_mul_pd(t.q, invSqrtWidth);
+  const __m256d t1 = _mm256_add_pd(t0, delta);
+  t.near = blockIsNear(t.h2w, t0, t1, cutoff);
+  if (!t.near) return t;
+  const __m256d upper = _mm256_cmp_pd(t0, _mm256_set1_pd(0.5), _CMP_GE_OQ);
+  const __m256d lower = _mm256_cmp_pd(t1, _mm256_set1_pd(-0.5), _CMP_LE_OQ);
+  const __m256d tails = _mm256_or_pd(upper, lower);
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d f = zero;
+  if (_mm256_movemask_pd(tails) != 0) {
+    // Upper tail: erfc(t0) - erfc(t1); lower tail: erfc(-t1) - erfc(-t0).
+    const __m256d x0 = _mm256_blendv_pd(t0, _mm256_sub_pd(zero, t1), lower);
+    const __m256d x1 = _mm256_blendv_pd(t1, _mm256_sub_pd(zero, t0), lower);
+    f = _mm256_sub_pd(_ZGVdN4v_erfc(x0), _ZGVdN4v_erfc(x1));
+  }
+  if (_mm256_movemask_pd(tails) != 0xF) {
+    const __m256d middle = _mm256_sub_pd(_ZGVdN4v_erf(t1), _ZGVdN4v_erf(t0));
+    f = _mm256_blendv_pd(middle, f, tails);
+  }
+  t.f = _mm256_mul_pd(f, _mm256_set1_pd(kHalfSqrtPi));
+  return t;
+}
+
+__attribute__((target("avx2,fma"))) inline double horizontalSum(__m256d x) {
+  const __m128d pair = _mm_add_pd(_mm256_castpd256_pd128(x), _mm256_extractf128_pd(x, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(pair, _mm_unpackhi_pd(pair, pair)));
+}
+
+}  // namespace
+
+__attribute__((target("avx2,fma"))) double PotentialCostmapObjective::vectorEdgeCost(
+    const double* u, const double* v, double l, double l2) const {
+  (void)l2;
+  const int d = dimension();
+  const __m256d invL = _mm256_set1_pd(1.0 / l);
+  const __m256d invWidth = _mm256_set1_pd(invWidth_);
+  const __m256d invSqrtWidth = _mm256_set1_pd(invSqrtWidth_);
+  const __m256d delta = _mm256_set1_pd(l * invSqrtWidth_);
+  const __m256d cutoff = _mm256_set1_pd(cutoff_);
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d sum = zero;
+  for (int k = 0; k < numBlocks_; ++k) {
+    const double* block = centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4;
+    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff);
+    if (!t.near) continue;
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, t.h2w)), t.f));
+  }
+  return l + amplitude_ * sqrtWidth_ * horizontalSum(sum);
+}
+
+__attribute__((target("avx2,fma"))) void PotentialCostmapObjective::vectorGradientTo(
+    const double* u, const double* v, double l, double l2, double* out) const {
+  const int d = dimension();
+  const double invLs = 1.0 / l;
+  const __m256d invL = _mm256_set1_pd(invLs);
+  const __m256d invWidth = _mm256_set1_pd(invWidth_);
+  const __m256d invSqrtWidth = _mm256_set1_pd(invSqrtWidth_);
+  const __m256d delta = _mm256_set1_pd(l * invSqrtWidth_);
+  const __m256d cutoff = _mm256_set1_pd(cutoff_);
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d two = _mm256_set1_pd(2.0);
+  __m256d sumE1 = zero;
+  __m256d sumBq = zero;
+  for (int j = 0; j < d; ++j) out[j] = 0.0;
+  for (int k = 0; k < numBlocks_; ++k) {
+    const double* block = centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4;
+    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff);
+    if (!t.near) continue;
+    // e1 = exp(-||v - c||^2 / w), e0 = exp(-||u - c||^2 / w), g = sqrt(w) exp(-h2w) F.
+    const __m256d vc2 =
+        _mm256_add_pd(_mm256_add_pd(t.rr, _mm256_mul_pd(two, t.rd)), _mm256_set1_pd(l2));
+    const __m256d e1 = _ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(vc2, invWidth)));
+    const __m256d e0 = _ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(t.rr, invWidth)));
+    const __m256d g = _mm256_mul_pd(
+        _mm256_mul_pd(_mm256_set1_pd(sqrtWidth_), _ZGVdN4v_exp(_mm256_sub_pd(zero, t.h2w))), t.f);
+    const __m256d b = _mm256_mul_pd(
+        _mm256_add_pd(_mm256_sub_pd(e1, e0),
+                      _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(two, t.q), g), invWidth)),
+        invL);
+    sumE1 = _mm256_add_pd(sumE1, e1);
+    sumBq = _mm256_add_pd(sumBq, _mm256_mul_pd(b, t.q));
+    for (int j = 0; j < d; ++j) {
+      const __m256d r = _mm256_sub_pd(_mm256_set1_pd(u[j]), _mm256_loadu_pd(block + 4 * j));
+      out[j] += horizontalSum(_mm256_mul_pd(b, r));
+    }
+  }
+  const double along = (1.0 + amplitude_ * (horizontalSum(sumE1) - horizontalSum(sumBq))) * invLs;
   for (int j = 0; j < d; ++j) out[j] = amplitude_ * out[j] + (v[j] - u[j]) * along;
 }
 

@@ -202,6 +202,32 @@ TEST_P(PotentialMapTest, ClosedFormGradientMatchesFiniteDifferences) {
   RecordProperty("worst_relative_error", scientific(worst));
 }
 
+// The AVX2 path (four centres at a time, libmvec) against the scalar closed forms: the same
+// values up to a few ulp per term. Where the CPU has no AVX2 both objectives are scalar and
+// agree exactly.
+TEST_P(PotentialMapTest, VectorizedClosedFormsAgreeWithScalar) {
+  PotentialCostmapOptions scalarOptions = paperOptions(map());
+  scalarOptions.vectorized = false;
+  const PotentialCostmapObjective vector(map().dimension, paperOptions(map()));
+  const PotentialCostmapObjective scalar(map().dimension, scalarOptions);
+  const int d = map().dimension;
+  State gv(d), gs(d);
+  int edges = 0;
+  for (const Edge& e : testEdges(map(), 41 + GetParam())) {
+    const double cv = vector.edgeCost(e.u, e.v);
+    const double cs = scalar.edgeCost(e.u, e.v);
+    EXPECT_NEAR(cv, cs, 1e-13 * cs) << e.kind << " edge of length " << (e.v - e.u).norm();
+    EXPECT_EQ(cv, vector.edgeCost(e.v, e.u)) << "asymmetric " << e.kind;
+    for (EdgeEnd end : {EdgeEnd::kFrom, EdgeEnd::kTo}) {
+      vector.edgeCostGradient(e.u, e.v, end, gv);
+      scalar.edgeCostGradient(e.u, e.v, end, gs);
+      EXPECT_LE((gv - gs).norm(), 1e-12 * gs.norm()) << e.kind;
+    }
+    ++edges;
+  }
+  EXPECT_GT(edges, 100);
+}
+
 TEST_P(PotentialMapTest, GradientAlongTheEdgeIsTheEndpointStateCost) {
   // d c / d L at the far end is C(v); moving the start along the edge removes C(u) per unit.
   const PotentialCostmapObjective objective(map().dimension, paperOptions(map()));

@@ -25,6 +25,11 @@ struct PotentialCostmapOptions {
   bool closedForm = true;
   /// The numerical rule used when closedForm is false.
   IntegrationOptions integration = {};
+  /// True: on a CPU with AVX2 and FMA, the closed forms evaluate four centres at a time with
+  /// glibc's vector exp, erf and erfc (libmvec, at most 4 ulp each); results then differ from the
+  /// scalar evaluation in the last bits. False: always scalar. Short segments (where the closed
+  /// form switches to Gauss-Legendre) are scalar either way.
+  bool vectorized = true;
 };
 
 /// The state cost of the potential cost-map experiments (paper, Section "Numerical experiments"):
@@ -90,9 +95,17 @@ class PotentialCostmapObjective final : public Objective {
   [[nodiscard]] double closedFormEdgeCost(const double* u, const double* v) const;
   /// Closed-form gradient of c(u, v) with respect to v, written into out (d entries).
   void closedFormGradientTo(const double* u, const double* v, double* out) const;
+  /// The same two closed forms, four centres at a time (AVX2; long segments only).
+  [[nodiscard]] double vectorEdgeCost(const double* u, const double* v, double l, double l2) const;
+  void vectorGradientTo(const double* u, const double* v, double l, double l2, double* out) const;
 
   Options options_;
   std::vector<double> centres_;  ///< Row-major numCentres_ x dimension.
+  /// Column-major copy for the vector path: coordinate j of centres 4k..4k+3 at
+  /// [(k * dimension + j) * 4]; the last block is padded with far-away centres (zero terms).
+  std::vector<double> centreBlocks_;
+  int numBlocks_ = 0;
+  bool useVector_ = false;
   int numCentres_ = 0;
   double width_ = 1.0;
   double amplitude_ = 9.0;
