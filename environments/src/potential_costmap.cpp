@@ -3,8 +3,10 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -47,9 +49,6 @@ bool cpuHasAvx2Fma() {
   return has;
 }
 
-/// A coordinate of the padding centres: far enough that their terms are exactly 0.
-constexpr double kFarAway = 1e6;
-
 std::string centreLabel(std::size_t i) { return "potential cost-map: centre " + std::to_string(i); }
 
 }  // namespace
@@ -86,7 +85,11 @@ PotentialCostmapObjective::PotentialCostmapObjective(int dimension, Options opti
   useVector_ = options_.vectorized && numCentres_ > 0 && cpuHasAvx2Fma();
   if (useVector_) {
     numBlocks_ = (numCentres_ + 3) / 4;
-    centreBlocks_.assign(static_cast<std::size_t>(numBlocks_) * dimension * 4, kFarAway);
+    centreBlocks_.assign(static_cast<std::size_t>(numBlocks_) * dimension * 4, 0.0);
+    laneMasks_.assign(static_cast<std::size_t>(numBlocks_) * 4, 0.0);
+    for (int i = 0; i < numCentres_; ++i) {
+      laneMasks_[static_cast<std::size_t>(i)] = std::bit_cast<double>(~std::uint64_t{0});
+    }
     for (int i = 0; i < numCentres_; ++i) {
       for (int j = 0; j < dimension; ++j) {
         centreBlocks_[static_cast<std::size_t>(((i / 4) * dimension + j) * 4 + i % 4)] =
@@ -261,21 +264,19 @@ struct BlockTerms {
 /// a block with none contributes less than exp(-cutoff) per centre and is skipped, as the
 /// scalar path skips such centres one by one.
 __attribute__((target("avx2,fma"))) inline bool blockIsNear(__m256d h2w, __m256d t0, __m256d t1,
-                                                            __m256d cutoff) {
+                                                            __m256d cutoff, __m256d lanes) {
   const __m256d zero = _mm256_setzero_pd();
   // tMin = t0 where t0 > 0, t1 where t1 < 0, else 0 (the segment's closest point on the line).
   const __m256d tMin =
       _mm256_blendv_pd(_mm256_blendv_pd(zero, t1, _mm256_cmp_pd(t1, zero, _CMP_LT_OQ)), t0,
                        _mm256_cmp_pd(t0, zero, _CMP_GT_OQ));
   const __m256d reach = _mm256_add_pd(h2w, _mm256_mul_pd(tMin, tMin));
-  return _mm256_movemask_pd(_mm256_cmp_pd(reach, cutoff, _CMP_LE_OQ)) != 0;
+  return _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(reach, cutoff, _CMP_LE_OQ), lanes)) != 0;
 }
 
-__attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(const double* u, const double* v,
-                                                                 const double* block, int d,
-                                                                 __m256d invL, __m256d invWidth,
-                                                                 __m256d invSqrtWidth,
-                                                                 __m256d delta, __m256d cutoff) {
+__attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(
+    const double* u, const double* v, const double* block, int d, __m256d invL, __m256d invWidth,
+    __m256d invSqrtWidth, __m256d delta, __m256d cutoff, __m256d lanes) {
   __m256d rr = _mm256_setzero_pd();
   __m256d rd = _mm256_setzero_pd();
   for (int j = 0; j < d; ++j) {
@@ -291,7 +292,7 @@ __attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(const double* u
       _mm256_max_pd(_mm256_sub_pd(rr, _mm256_mul_pd(t.q, t.q)), _mm256_setzero_pd()), invWidth);
   const __m256d t0 = _mm256_mul_pd(t.q, invSqrtWidth);
   const __m256d t1 = _mm256_add_pd(t0, delta);
-  t.near = blockIsNear(t.h2w, t0, t1, cutoff);
+  t.near = blockIsNear(t.h2w, t0, t1, cutoff, lanes);
   if (!t.near) return t;
   const __m256d upper = _mm256_cmp_pd(t0, _mm256_set1_pd(0.5), _CMP_GE_OQ);
   const __m256d lower = _mm256_cmp_pd(t1, _mm256_set1_pd(-0.5), _CMP_LE_OQ);
@@ -308,7 +309,7 @@ __attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(const double* u
     const __m256d middle = _mm256_sub_pd(_ZGVdN4v_erf(t1), _ZGVdN4v_erf(t0));
     f = _mm256_blendv_pd(middle, f, tails);
   }
-  t.f = _mm256_mul_pd(f, _mm256_set1_pd(kHalfSqrtPi));
+  t.f = _mm256_and_pd(_mm256_mul_pd(f, _mm256_set1_pd(kHalfSqrtPi)), lanes);
   return t;
 }
 
@@ -332,7 +333,8 @@ __attribute__((target("avx2,fma"))) double PotentialCostmapObjective::vectorEdge
   __m256d sum = zero;
   for (int k = 0; k < numBlocks_; ++k) {
     const double* block = centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4;
-    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff);
+    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff,
+                                    _mm256_loadu_pd(laneMasks_.data() + 4 * k));
     if (!t.near) continue;
     sum = _mm256_add_pd(sum, _mm256_mul_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, t.h2w)), t.f));
   }
@@ -355,13 +357,17 @@ __attribute__((target("avx2,fma"))) void PotentialCostmapObjective::vectorGradie
   for (int j = 0; j < d; ++j) out[j] = 0.0;
   for (int k = 0; k < numBlocks_; ++k) {
     const double* block = centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4;
-    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff);
+    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff,
+                                    _mm256_loadu_pd(laneMasks_.data() + 4 * k));
     if (!t.near) continue;
     // e1 = exp(-||v - c||^2 / w), e0 = exp(-||u - c||^2 / w), g = sqrt(w) exp(-h2w) F.
     const __m256d vc2 =
         _mm256_add_pd(_mm256_add_pd(t.rr, _mm256_mul_pd(two, t.rd)), _mm256_set1_pd(l2));
-    const __m256d e1 = _ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(vc2, invWidth)));
-    const __m256d e0 = _ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(t.rr, invWidth)));
+    const __m256d lanes = _mm256_loadu_pd(laneMasks_.data() + 4 * k);  // padding lanes: 0
+    const __m256d e1 =
+        _mm256_and_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(vc2, invWidth))), lanes);
+    const __m256d e0 =
+        _mm256_and_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(t.rr, invWidth))), lanes);
     const __m256d g = _mm256_mul_pd(
         _mm256_mul_pd(_mm256_set1_pd(sqrtWidth_), _ZGVdN4v_exp(_mm256_sub_pd(zero, t.h2w))), t.f);
     const __m256d b = _mm256_mul_pd(

@@ -228,6 +228,35 @@ TEST_P(PotentialMapTest, VectorizedClosedFormsAgreeWithScalar) {
   EXPECT_GT(edges, 100);
 }
 
+// The vector path pads the last block of centres; the padding must contribute nothing wherever
+// the map lies (here five centres, so three padding lanes, around (0, 0, 0) and around 1e6).
+TEST(PotentialCostmapObjective, VectorizedPaddingIsInert) {
+  for (const double origin : {0.0, 1e6}) {
+    PotentialCostmapOptions options;
+    for (int i = 0; i < 5; ++i) options.centres.push_back(State::Constant(3, origin + i));
+    options.width = 2.0;
+    PotentialCostmapOptions scalarOptions = options;
+    scalarOptions.vectorized = false;
+    const PotentialCostmapObjective vector(3, options);
+    const PotentialCostmapObjective scalar(3, scalarOptions);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> unit(-1.0, 6.0);
+    State gv(3), gs(3);
+    for (int k = 0; k < 200; ++k) {
+      State u(3), v(3);
+      for (int j = 0; j < 3; ++j) {
+        u[j] = origin + unit(rng);
+        v[j] = origin + unit(rng);
+      }
+      const double cs = scalar.edgeCost(u, v);
+      EXPECT_NEAR(vector.edgeCost(u, v), cs, 1e-13 * cs) << "origin " << origin;
+      vector.edgeCostGradient(u, v, EdgeEnd::kTo, gv);
+      scalar.edgeCostGradient(u, v, EdgeEnd::kTo, gs);
+      EXPECT_LE((gv - gs).norm(), 1e-12 * gs.norm()) << "origin " << origin;
+    }
+  }
+}
+
 TEST_P(PotentialMapTest, GradientAlongTheEdgeIsTheEndpointStateCost) {
   // d c / d L at the far end is C(v); moving the start along the edge removes C(u) per unit.
   const PotentialCostmapObjective objective(map().dimension, paperOptions(map()));

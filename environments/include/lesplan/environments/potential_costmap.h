@@ -102,8 +102,11 @@ class PotentialCostmapObjective final : public Objective {
   Options options_;
   std::vector<double> centres_;  ///< Row-major numCentres_ x dimension.
   /// Column-major copy for the vector path: coordinate j of centres 4k..4k+3 at
-  /// [(k * dimension + j) * 4]; the last block is padded with far-away centres (zero terms).
+  /// [(k * dimension + j) * 4]; the last block is padded (with zeros) to four centres.
   std::vector<double> centreBlocks_;
+  /// Per block, four lane masks: all bits set for a real centre, 0 for padding (its terms are
+  /// masked to 0).
+  std::vector<double> laneMasks_;
   int numBlocks_ = 0;
   bool useVector_ = false;
   int numCentres_ = 0;
