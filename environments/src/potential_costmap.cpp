@@ -89,8 +89,6 @@ PotentialCostmapObjective::PotentialCostmapObjective(int dimension, Options opti
     laneMasks_.assign(static_cast<std::size_t>(numBlocks_) * 4, 0.0);
     for (int i = 0; i < numCentres_; ++i) {
       laneMasks_[static_cast<std::size_t>(i)] = std::bit_cast<double>(~std::uint64_t{0});
-    }
-    for (int i = 0; i < numCentres_; ++i) {
       for (int j = 0; j < dimension; ++j) {
         centreBlocks_[static_cast<std::size_t>(((i / 4) * dimension + j) * 4 + i % 4)] =
             centres_[static_cast<std::size_t>(i * dimension + j)];
@@ -157,7 +155,7 @@ double PotentialCostmapObjective::closedFormEdgeCost(const double* u, const doub
   const double invL = 1.0 / l;
   const double delta = l * invSqrtWidth_;
   const bool shortSegment = delta < kShortSegment;
-  if (useVector_ && !shortSegment) return vectorEdgeCost(u, v, l, l2);
+  if (useVector_ && !shortSegment) return vectorEdgeCost(u, v, l);
 
   double sum = 0.0;
   for (int i = 0; i < numCentres_; ++i) {
@@ -257,7 +255,13 @@ namespace {
 /// gaussIntegral (no cancellation of values near +-1).
 struct BlockTerms {
   __m256d rr, rd, q, h2w, f;
-  bool near;  ///< false: every centre of the block is beyond the cutoff (f not computed)
+  __m256d lanes;  ///< all bits set for a real centre, 0 for a padding lane
+  bool near;      ///< false: every centre of the block is beyond the cutoff (f not computed)
+};
+
+/// What every block of one segment shares, broadcast to the four lanes.
+struct SegmentLanes {
+  __m256d invL, invWidth, invSqrtWidth, delta, cutoff;
 };
 
 /// Whether any centre of the block is within the cutoff of the segment (see closedFormEdgeCost):
@@ -274,9 +278,10 @@ __attribute__((target("avx2,fma"))) inline bool blockIsNear(__m256d h2w, __m256d
   return _mm256_movemask_pd(_mm256_and_pd(_mm256_cmp_pd(reach, cutoff, _CMP_LE_OQ), lanes)) != 0;
 }
 
-__attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(
-    const double* u, const double* v, const double* block, int d, __m256d invL, __m256d invWidth,
-    __m256d invSqrtWidth, __m256d delta, __m256d cutoff, __m256d lanes) {
+__attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(const double* u, const double* v,
+                                                                 const double* block, int d,
+                                                                 const SegmentLanes& seg,
+                                                                 __m256d lanes) {
   __m256d rr = _mm256_setzero_pd();
   __m256d rd = _mm256_setzero_pd();
   for (int j = 0; j < d; ++j) {
@@ -287,25 +292,29 @@ __attribute__((target("avx2,fma"))) inline BlockTerms blockTerms(
   BlockTerms t;
   t.rr = rr;
   t.rd = rd;
-  t.q = _mm256_mul_pd(rd, invL);
+  t.lanes = lanes;
+  t.q = _mm256_mul_pd(rd, seg.invL);
   t.h2w = _mm256_mul_pd(
-      _mm256_max_pd(_mm256_sub_pd(rr, _mm256_mul_pd(t.q, t.q)), _mm256_setzero_pd()), invWidth);
-  const __m256d t0 = _mm256_mul_pd(t.q, invSqrtWidth);
-  const __m256d t1 = _mm256_add_pd(t0, delta);
-  t.near = blockIsNear(t.h2w, t0, t1, cutoff, lanes);
+      _mm256_max_pd(_mm256_sub_pd(rr, _mm256_mul_pd(t.q, t.q)), _mm256_setzero_pd()), seg.invWidth);
+  const __m256d t0 = _mm256_mul_pd(t.q, seg.invSqrtWidth);
+  const __m256d t1 = _mm256_add_pd(t0, seg.delta);
+  t.near = blockIsNear(t.h2w, t0, t1, seg.cutoff, lanes);
   if (!t.near) return t;
   const __m256d upper = _mm256_cmp_pd(t0, _mm256_set1_pd(0.5), _CMP_GE_OQ);
   const __m256d lower = _mm256_cmp_pd(t1, _mm256_set1_pd(-0.5), _CMP_LE_OQ);
   const __m256d tails = _mm256_or_pd(upper, lower);
   const __m256d zero = _mm256_setzero_pd();
+  // Padding lanes count as tails, so that they never force the erf branch by themselves.
+  const int tailMask = _mm256_movemask_pd(_mm256_and_pd(tails, lanes));
+  const int realMask = _mm256_movemask_pd(lanes);
   __m256d f = zero;
-  if (_mm256_movemask_pd(tails) != 0) {
+  if (tailMask != 0) {
     // Upper tail: erfc(t0) - erfc(t1); lower tail: erfc(-t1) - erfc(-t0).
     const __m256d x0 = _mm256_blendv_pd(t0, _mm256_sub_pd(zero, t1), lower);
     const __m256d x1 = _mm256_blendv_pd(t1, _mm256_sub_pd(zero, t0), lower);
     f = _mm256_sub_pd(_ZGVdN4v_erfc(x0), _ZGVdN4v_erfc(x1));
   }
-  if (_mm256_movemask_pd(tails) != 0xF) {
+  if (tailMask != realMask) {
     const __m256d middle = _mm256_sub_pd(_ZGVdN4v_erf(t1), _ZGVdN4v_erf(t0));
     f = _mm256_blendv_pd(middle, f, tails);
   }
@@ -321,20 +330,17 @@ __attribute__((target("avx2,fma"))) inline double horizontalSum(__m256d x) {
 }  // namespace
 
 __attribute__((target("avx2,fma"))) double PotentialCostmapObjective::vectorEdgeCost(
-    const double* u, const double* v, double l, double l2) const {
-  (void)l2;
+    const double* u, const double* v, double l) const {
   const int d = dimension();
-  const __m256d invL = _mm256_set1_pd(1.0 / l);
-  const __m256d invWidth = _mm256_set1_pd(invWidth_);
-  const __m256d invSqrtWidth = _mm256_set1_pd(invSqrtWidth_);
-  const __m256d delta = _mm256_set1_pd(l * invSqrtWidth_);
-  const __m256d cutoff = _mm256_set1_pd(cutoff_);
+  const SegmentLanes seg{_mm256_set1_pd(1.0 / l), _mm256_set1_pd(invWidth_),
+                         _mm256_set1_pd(invSqrtWidth_), _mm256_set1_pd(l * invSqrtWidth_),
+                         _mm256_set1_pd(cutoff_)};
   const __m256d zero = _mm256_setzero_pd();
   __m256d sum = zero;
   for (int k = 0; k < numBlocks_; ++k) {
-    const double* block = centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4;
-    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff,
-                                    _mm256_loadu_pd(laneMasks_.data() + 4 * k));
+    const BlockTerms t =
+        blockTerms(u, v, centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4, d, seg,
+                   _mm256_loadu_pd(laneMasks_.data() + 4 * k));
     if (!t.near) continue;
     sum = _mm256_add_pd(sum, _mm256_mul_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, t.h2w)), t.f));
   }
@@ -344,12 +350,10 @@ __attribute__((target("avx2,fma"))) double PotentialCostmapObjective::vectorEdge
 __attribute__((target("avx2,fma"))) void PotentialCostmapObjective::vectorGradientTo(
     const double* u, const double* v, double l, double l2, double* out) const {
   const int d = dimension();
-  const double invLs = 1.0 / l;
-  const __m256d invL = _mm256_set1_pd(invLs);
-  const __m256d invWidth = _mm256_set1_pd(invWidth_);
-  const __m256d invSqrtWidth = _mm256_set1_pd(invSqrtWidth_);
-  const __m256d delta = _mm256_set1_pd(l * invSqrtWidth_);
-  const __m256d cutoff = _mm256_set1_pd(cutoff_);
+  const double invL = 1.0 / l;
+  const SegmentLanes seg{_mm256_set1_pd(invL), _mm256_set1_pd(invWidth_),
+                         _mm256_set1_pd(invSqrtWidth_), _mm256_set1_pd(l * invSqrtWidth_),
+                         _mm256_set1_pd(cutoff_)};
   const __m256d zero = _mm256_setzero_pd();
   const __m256d two = _mm256_set1_pd(2.0);
   __m256d sumE1 = zero;
@@ -357,23 +361,23 @@ __attribute__((target("avx2,fma"))) void PotentialCostmapObjective::vectorGradie
   for (int j = 0; j < d; ++j) out[j] = 0.0;
   for (int k = 0; k < numBlocks_; ++k) {
     const double* block = centreBlocks_.data() + static_cast<std::ptrdiff_t>(k) * d * 4;
-    const BlockTerms t = blockTerms(u, v, block, d, invL, invWidth, invSqrtWidth, delta, cutoff,
-                                    _mm256_loadu_pd(laneMasks_.data() + 4 * k));
+    const BlockTerms t =
+        blockTerms(u, v, block, d, seg, _mm256_loadu_pd(laneMasks_.data() + 4 * k));
     if (!t.near) continue;
-    // e1 = exp(-||v - c||^2 / w), e0 = exp(-||u - c||^2 / w), g = sqrt(w) exp(-h2w) F.
+    // e1 = exp(-||v - c||^2 / w), e0 = exp(-||u - c||^2 / w), g = sqrt(w) exp(-h2w) F; padding
+    // lanes are masked to 0 (F already is).
     const __m256d vc2 =
         _mm256_add_pd(_mm256_add_pd(t.rr, _mm256_mul_pd(two, t.rd)), _mm256_set1_pd(l2));
-    const __m256d lanes = _mm256_loadu_pd(laneMasks_.data() + 4 * k);  // padding lanes: 0
     const __m256d e1 =
-        _mm256_and_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(vc2, invWidth))), lanes);
-    const __m256d e0 =
-        _mm256_and_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(t.rr, invWidth))), lanes);
+        _mm256_and_pd(_ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(vc2, seg.invWidth))), t.lanes);
+    const __m256d e0 = _mm256_and_pd(
+        _ZGVdN4v_exp(_mm256_sub_pd(zero, _mm256_mul_pd(t.rr, seg.invWidth))), t.lanes);
     const __m256d g = _mm256_mul_pd(
         _mm256_mul_pd(_mm256_set1_pd(sqrtWidth_), _ZGVdN4v_exp(_mm256_sub_pd(zero, t.h2w))), t.f);
     const __m256d b = _mm256_mul_pd(
         _mm256_add_pd(_mm256_sub_pd(e1, e0),
-                      _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(two, t.q), g), invWidth)),
-        invL);
+                      _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(two, t.q), g), seg.invWidth)),
+        seg.invL);
     sumE1 = _mm256_add_pd(sumE1, e1);
     sumBq = _mm256_add_pd(sumBq, _mm256_mul_pd(b, t.q));
     for (int j = 0; j < d; ++j) {
@@ -381,7 +385,7 @@ __attribute__((target("avx2,fma"))) void PotentialCostmapObjective::vectorGradie
       out[j] += horizontalSum(_mm256_mul_pd(b, r));
     }
   }
-  const double along = (1.0 + amplitude_ * (horizontalSum(sumE1) - horizontalSum(sumBq))) * invLs;
+  const double along = (1.0 + amplitude_ * (horizontalSum(sumE1) - horizontalSum(sumBq))) * invL;
   for (int j = 0; j < d; ++j) out[j] = amplitude_ * out[j] + (v[j] - u[j]) * along;
 }
 

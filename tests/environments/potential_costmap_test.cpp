@@ -203,13 +203,14 @@ TEST_P(PotentialMapTest, ClosedFormGradientMatchesFiniteDifferences) {
 }
 
 // The AVX2 path (four centres at a time, libmvec) against the scalar closed forms: the same
-// values up to a few ulp per term. Where the CPU has no AVX2 both objectives are scalar and
-// agree exactly.
+// values up to a few ulp per term.
 TEST_P(PotentialMapTest, VectorizedClosedFormsAgreeWithScalar) {
   PotentialCostmapOptions scalarOptions = paperOptions(map());
   scalarOptions.vectorized = false;
   const PotentialCostmapObjective vector(map().dimension, paperOptions(map()));
   const PotentialCostmapObjective scalar(map().dimension, scalarOptions);
+  if (!vector.vectorized()) GTEST_SKIP() << "this CPU has no AVX2 and FMA: no vector path";
+  EXPECT_FALSE(scalar.vectorized());
   const int d = map().dimension;
   State gv(d), gs(d);
   int edges = 0;
@@ -239,6 +240,7 @@ TEST(PotentialCostmapObjective, VectorizedPaddingIsInert) {
     scalarOptions.vectorized = false;
     const PotentialCostmapObjective vector(3, options);
     const PotentialCostmapObjective scalar(3, scalarOptions);
+    if (!vector.vectorized()) GTEST_SKIP() << "this CPU has no AVX2 and FMA: no vector path";
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> unit(-1.0, 6.0);
     State gv(3), gs(3);

@@ -82,6 +82,8 @@ class PotentialCostmapObjective final : public Objective {
   [[nodiscard]] std::string name() const override { return "potential"; }
   [[nodiscard]] const Options& options() const { return options_; }
   [[nodiscard]] int numCentres() const { return numCentres_; }
+  /// True when the closed forms take the AVX2 path (options().vectorized and the CPU has it).
+  [[nodiscard]] bool vectorized() const { return useVector_; }
 
  protected:
   double doStateCost(ConstStateRef x) const override;
@@ -96,7 +98,7 @@ class PotentialCostmapObjective final : public Objective {
   /// Closed-form gradient of c(u, v) with respect to v, written into out (d entries).
   void closedFormGradientTo(const double* u, const double* v, double* out) const;
   /// The same two closed forms, four centres at a time (AVX2; long segments only).
-  [[nodiscard]] double vectorEdgeCost(const double* u, const double* v, double l, double l2) const;
+  [[nodiscard]] double vectorEdgeCost(const double* u, const double* v, double l) const;
   void vectorGradientTo(const double* u, const double* v, double l, double l2, double* out) const;
 
   Options options_;
