@@ -1,0 +1,186 @@
+// Every shipped experiment's lesplan pipelines, run under an iteration budget, against fingerprints
+// recorded in tests/tools/data/shipped_experiment_fingerprints.txt: a refactoring that changes no
+// behaviour leaves every graph (states, costs, parents, edges), every module counter and the
+// stats the same bit for bit.
+//
+// The regular test checks a few pipelines; the disabled one checks every pipeline of every
+// experiment (minutes). To record the fingerprints anew after a deliberate change of behaviour:
+//   LESPLAN_WRITE_FINGERPRINTS=tests/tools/data/shipped_experiment_fingerprints.txt \
+//     build/release/tests/tools/shipped_fingerprint_test --gtest_also_run_disabled_tests \
+//     --gtest_filter='*EveryPipeline*'
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench_lib/experiment_config.h"
+#include "lesplan/lesplan.h"
+
+namespace lesplan {
+namespace {
+
+/// 64-bit FNV-1a over the bytes of what it is fed.
+class Fnv1a {
+ public:
+  void add(std::uint64_t word) {
+    for (int i = 0; i < 8; ++i) {
+      hash_ ^= (word >> (8 * i)) & 0xffU;
+      hash_ *= 1099511628211ULL;
+    }
+  }
+  void add(double x) { add(std::bit_cast<std::uint64_t>(x)); }
+  void add(const std::string& s) {
+    for (char c : s) add(static_cast<std::uint64_t>(static_cast<unsigned char>(c)));
+  }
+  [[nodiscard]] std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ULL;
+};
+
+/// The planner's whole observable result: graph, tree, costs, counters and stats.
+std::uint64_t fingerprint(const Planner& planner) {
+  Fnv1a h;
+  const ConnectivityGraph& g = planner.graph();
+  for (std::uint32_t i = 0; i < g.numVertices(); ++i) {
+    const VertexId v(i);
+    for (double x : g.state(v)) h.add(x);
+    h.add(g.g(v));
+    h.add(g.lmc(v));
+    h.add(static_cast<std::uint64_t>(g.parent(v).value()));
+    g.forEachNeighbor(v, [&](VertexId n, double c) {
+      h.add(static_cast<std::uint64_t>(n.value()));
+      h.add(c);
+    });
+  }
+  const PlannerStats& s = planner.stats();
+  h.add(s.iterations);
+  h.add(s.rewirings);
+  h.add(s.stateChecks);
+  h.add(s.motionChecks);
+  h.add(s.bestCost);
+  h.add(s.firstSolutionIteration);
+  // Counters by name: a module may list them in another order.
+  CounterList counters = planner.moduleCounters();
+  std::sort(counters.begin(), counters.end());
+  for (const auto& [name, value] : counters) {
+    h.add(name);
+    h.add(static_cast<std::uint64_t>(value));
+  }
+  return h.value();
+}
+
+struct FingerprintRun {
+  std::string key;   ///< experiment/environment/pipeline
+  std::string line;  ///< key, iterations, fingerprint, best cost
+};
+
+std::uint64_t iterationsFor(const std::string& environment) {
+  if (environment == "baxter-pillar") return 600;
+  if (environment == "panda-shelf") return 8000;
+  return 2500;
+}
+
+/// Runs trial 0 of each selected lesplan pipeline of the experiment file under an iteration budget.
+std::vector<FingerprintRun> runExperiment(const std::string& file, const Registries& registries,
+                                          const std::vector<std::string>& environments,
+                                          const std::vector<std::string>& pipelines) {
+  const bench::ExperimentConfig config =
+      bench::loadExperimentFile(std::string(LESPLAN_EXPERIMENTS_DIR) + "/" + file);
+  auto selected = [](const std::vector<std::string>& list, const std::string& name) {
+    if (list.empty()) return true;
+    for (const std::string& s : list) {
+      if (s == name) return true;
+    }
+    return false;
+  };
+  std::vector<FingerprintRun> runs;
+  for (const bench::EnvironmentConfig& e : config.environments) {
+    if (!selected(environments, e.name)) continue;
+    const auto env = registries.environments.create(e.name, e.params);
+    for (const bench::PipelineConfig& p : config.pipelines) {
+      if (p.isOmpl() || !selected(pipelines, p.name)) continue;
+      PipelineSpec spec = p.spec;
+      spec.seed = config.seed;
+      spec.eta = bench::resolvedEta(p, e, env->defaultEta);
+      const auto planner = buildPlanner(registries, *env, spec);
+      Termination t;
+      t.iterations = iterationsFor(e.name);
+      planner->run(t);
+      std::ostringstream line;
+      const std::string key = config.name + "/" + e.name + "/" + p.name;
+      line << key << ' ' << t.iterations << ' ' << std::hex << fingerprint(*planner) << ' '
+           << std::hexfloat << planner->stats().bestCost;
+      runs.push_back({key, line.str()});
+    }
+  }
+  return runs;
+}
+
+std::map<std::string, std::string> recordedFingerprints() {
+  std::ifstream in(LESPLAN_FINGERPRINTS_FILE);
+  std::map<std::string, std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    out[line.substr(0, line.find(' '))] = line;
+  }
+  return out;
+}
+
+void expectRecorded(const std::vector<FingerprintRun>& runs) {
+  const auto recorded = recordedFingerprints();
+  ASSERT_FALSE(recorded.empty()) << LESPLAN_FINGERPRINTS_FILE;
+  for (const FingerprintRun& r : runs) {
+    const auto it = recorded.find(r.key);
+    ASSERT_NE(it, recorded.end()) << "no recorded fingerprint for " << r.key;
+    EXPECT_EQ(r.line, it->second);
+  }
+}
+
+Registries builtins() {
+  Registries r;
+  registerBuiltins(r);
+  return r;
+}
+
+TEST(ShippedExperiments, AFewPipelinesGiveTheRecordedResultsBitForBit) {
+  const Registries registries = builtins();
+  std::vector<FingerprintRun> runs = runExperiment("quick.yaml", registries, {}, {});
+  for (FingerprintRun& r :
+       runExperiment("les-paper.yaml", registries, {"potential-2d", "panda-shelf"}, {})) {
+    runs.push_back(std::move(r));
+  }
+  for (FingerprintRun& r : runExperiment(
+           "ablation-les.yaml", registries, {},
+           {"les-pk[p_les=0.25,depth=exact]", "les-impl[children_subset=all,gradient=numeric]"})) {
+    runs.push_back(std::move(r));
+  }
+  ASSERT_EQ(runs.size(), 3u + 6u + 2u);
+  expectRecorded(runs);
+}
+
+TEST(ShippedExperiments, DISABLED_EveryPipelineGivesTheRecordedResultsBitForBit) {
+  const Registries registries = builtins();
+  std::vector<FingerprintRun> runs;
+  for (const char* file : {"quick.yaml", "les-paper.yaml", "ablation-les.yaml", "vs-ompl.yaml"}) {
+    for (FingerprintRun& r : runExperiment(file, registries, {}, {})) runs.push_back(std::move(r));
+  }
+  if (const char* out = std::getenv("LESPLAN_WRITE_FINGERPRINTS"); out && *out) {
+    std::ofstream file(out);
+    file << "# experiment/environment/pipeline iterations fingerprint best-cost (trial 0)\n";
+    for (const FingerprintRun& r : runs) file << r.line << '\n';
+    GTEST_SKIP() << "wrote " << runs.size() << " fingerprints to " << out;
+  }
+  expectRecorded(runs);
+}
+
+}  // namespace
+}  // namespace lesplan
