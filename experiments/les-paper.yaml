@@ -1,5 +1,5 @@
-# The full protocol of the LES paper (Section "Numerical experiments"; facts in
-# shared/reference/experiments.md): Informed, Relevant Region and LES samplers, all with RRT#'s
+# The full protocol of the LES paper (Joshi, Hutchinson & Tsiotras, "LES: Locally Exploitative
+# Sampling for Robot Path Planning", Section "Numerical experiments"): Informed, Relevant Region and LES samplers, all with RRT#'s
 # global rewiring; goal bias 5 %; p_LES = p_rel = 0.5; delta = 1e-4; 100 trials per experiment;
 # Figure 4 plots mean and standard deviation of best cost, rewirings and iterations vs time.
 #

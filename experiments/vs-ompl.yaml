@@ -1,5 +1,5 @@
 # This project's RRT# (informed / relevant-region / les) against OMPL 1.5.2's optimal planners on
-# the same problems (issue 6): same state costs, edge costs, heuristics and collision checks (the
+# the same problems: same state costs, edge costs, heuristics and collision checks (the
 # OMPL planners run through tools/ompl's adapter), same time budgets, seeds (trial i = seed + i),
 # range eta (each environment's default), goal bias 5 % and the same connection rule where the
 # planner has one (radius rule, rewire factor 1.1: OMPL's use_k_nearest = 0, rewire_factor = 1.1,

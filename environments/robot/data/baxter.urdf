@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
-  Rethink Baxter, authored for lesplan from the published kinematic facts
-  (/work/shared/reference/experiments.md, section "Robots"):
+  Rethink Baxter, authored for lesplan from the published kinematic facts (Rethink Robotics'
+  Baxter robot description: its DH parameters, link lengths and joint limits):
   - Each arm: fixed mount on the torso (left (0.024645, 0.219645, 0.118588) yaw +pi/4, right
     (0.024645, -0.219645, 0.118588) yaw -pi/4), then s0 at (0.055695, 0, 0.011038) in the mount;
     the s0 joint frame is DH frame 0. Joints follow the standard DH table

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
-  Franka Emika Panda, authored for lesplan from the published kinematic facts
-  (/work/shared/reference/experiments.md, section "Robots"):
+  Franka Emika Panda, authored for lesplan from the published kinematic facts (Franka Emika's
+  robot description: the Panda's DH parameters and joint limits):
   - Joints 1..7 follow the modified (Craig) DH table: joint i has origin
     xyz = (a, -d sin(alpha), d cos(alpha)), rpy = (alpha, 0, 0) and rotates about its local z,
     so that T(i-1, i) = RotX(alpha) TransX(a) RotZ(q_i) TransZ(d). The flange (link8) is 0.107 m
