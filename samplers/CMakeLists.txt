@@ -8,7 +8,3 @@ lesplan_add_library(lesplan_samplers samplers
   src/les_sampler.cpp
 )
 target_link_libraries(lesplan_samplers PUBLIC lesplan::core)
-
-if(LESPLAN_BUILD_BENCHMARKS)
-  add_subdirectory(bench)
-endif()

@@ -7,3 +7,9 @@ lesplan_warnings(lesplan_bench)
 # Heap allocations per iteration in steady state (see BENCHMARKS.md).
 add_executable(lesplan_allocation_count allocation_count.cpp)
 target_link_libraries(lesplan_allocation_count PRIVATE lesplan::lesplan)
+
+# Per-sample and per-iteration cost of the samplers on potential-6d (see BENCHMARKS.md).
+#   cmake --build <build> --target sampler_bench && <build>/tools/bench/sampler_bench
+add_executable(sampler_bench sampler_bench.cpp)
+target_link_libraries(sampler_bench PRIVATE lesplan::lesplan benchmark::benchmark)
+lesplan_warnings(sampler_bench)
