@@ -13,6 +13,7 @@ add_library(lesplan_benchtools STATIC
   report_writer.cpp
   plot_runner.cpp
   ompl_trial.cpp
+  write_file_atomically.cpp
 )
 target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan yaml-cpp SQLite::SQLite3

@@ -4,8 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
+
+#include "bench_lib/write_file_atomically.h"
 
 namespace lesplan::bench {
 namespace {
@@ -159,13 +160,7 @@ std::vector<std::string> exportOmplLogs(BenchmarkDatabase& db, const std::string
     std::string file = e.name;
     std::replace(file.begin(), file.end(), '/', '_');
     const std::filesystem::path path = std::filesystem::path(directory) / (file + ".log");
-    const std::filesystem::path tmp = path.string() + ".tmp";
-    {
-      std::ofstream f(tmp);
-      f << omplLogText(db, e);
-      if (!f) throw Error("cannot write '" + tmp.string() + "'");
-    }
-    std::filesystem::rename(tmp, path);
+    writeFileAtomically(path, omplLogText(db, e));
     paths.push_back(path.string());
   }
   return paths;

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include "bench_lib/statistics.h"
+#include "bench_lib/write_file_atomically.h"
 
 namespace lesplan::bench {
 
@@ -188,16 +188,6 @@ std::vector<ExperimentRecord> latestExperiments(BenchmarkDatabase& db, const std
   return out;
 }
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw Error("cannot write '" + tmp.string() + "'");
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 }  // namespace
 
 std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
@@ -227,9 +217,9 @@ std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
   }
   std::filesystem::create_directories(directory);
   const std::filesystem::path dir(directory);
-  writeText(dir / "report.md", md);
-  writeText(dir / "summary.csv", csv);
-  writeText(dir / "mann_whitney.csv", mw);
+  writeFileAtomically(dir / "report.md", md);
+  writeFileAtomically(dir / "summary.csv", csv);
+  writeFileAtomically(dir / "mann_whitney.csv", mw);
   return md;
 }
 

@@ -2,14 +2,16 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
 
 namespace lesplan::cli {
 namespace {
+
+using bench::writeFileAtomically;
 
 struct PlanOptions {
   std::string env = "potential-2d";
@@ -34,19 +36,6 @@ struct PlanOptions {
   bool quiet = false;
 };
 
-/// Writes `text` to `path` through a temporary file and a rename, so that a crash never leaves a
-/// half-written file in place of a complete one.
-void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw Error("cannot write '" + tmp.string() + "'");
-    f << text;
-    if (!f) throw Error("error writing '" + tmp.string() + "'");
-  }
-  std::filesystem::rename(tmp, path);
-}
-
 std::string stateHeader(int d, const std::string& prefix = "x") {
   std::string s;
   for (int i = 0; i < d; ++i) s += (i ? "," : "") + prefix + std::to_string(i);
@@ -66,14 +55,15 @@ nlohmann::json jsonNumber(double v) {
   return nullptr;  // JSON has no infinity: "no solution" is null
 }
 
-void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
-                  const Planner& planner, const PipelineSpec& spec) {
-  std::filesystem::create_directories(dir);
+std::vector<double> toVector(const State& x) { return {x.data(), x.data() + x.size()}; }
+
+/// summary.json: the run's settings, statistics, module counters and best-cost trace.
+nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const Planner& planner,
+                           const PipelineSpec& spec) {
   const PlannerStats& s = planner.stats();
-  const int d = env.problem.space.dimension();
   nlohmann::json j;
   j["env"] = env.name;
-  j["dimension"] = d;
+  j["dimension"] = env.problem.space.dimension();
   j["sampler"] = o.sampler;
   j["growth"] = o.growth;
   j["processing"] = o.processing;
@@ -95,11 +85,10 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
   j["state_checks"] = s.stateChecks;
   j["motion_checks"] = s.motionChecks;
   j["planning_time"] = s.planningTime;
-  j["start"] = std::vector<double>(env.problem.start.data(), env.problem.start.data() + d);
-  const State& goal = env.problem.goal->representative();
-  j["goal"] = std::vector<double>(goal.data(), goal.data() + d);
-  j["lower"] = std::vector<double>(env.problem.space.lower().data(), env.problem.space.lower().data() + d);
-  j["upper"] = std::vector<double>(env.problem.space.upper().data(), env.problem.space.upper().data() + d);
+  j["start"] = toVector(env.problem.start);
+  j["goal"] = toVector(env.problem.goal->representative());
+  j["lower"] = toVector(env.problem.space.lower());
+  j["upper"] = toVector(env.problem.space.upper());
   nlohmann::json counters = nlohmann::json::object();
   for (const auto& [name, value] : planner.moduleCounters()) counters[name] = value;
   j["counters"] = counters;
@@ -108,16 +97,21 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
     trace.push_back({{"time", p.time}, {"iteration", p.iteration}, {"cost", p.cost}});
   }
   j["trace"] = trace;
-  writeFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+  return j;
+}
 
+/// path.csv: the solution path, one state per line.
+std::string pathCsv(const Planner& planner, int d) {
   std::string path = stateHeader(d) + "\n";
   for (const State& x : planner.solutionPath()) {
     appendState(path, x);
     path += "\n";
   }
-  writeFileAtomically(dir / "path.csv", path);
+  return path;
+}
 
-  const ConnectivityGraph& g = planner.graph();
+/// tree.csv: every vertex with its parent (-1 for none), cost-to-come g, lmc and state.
+std::string treeCsv(const ConnectivityGraph& g, int d) {
   std::string tree = "id,parent,g,lmc," + stateHeader(d) + "\n";
   char buf[96];
   for (std::uint32_t i = 0; i < g.numVertices(); ++i) {
@@ -129,25 +123,38 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
     appendState(tree, g.state(v));
     tree += "\n";
   }
-  writeFileAtomically(dir / "tree.csv", tree);
+  return tree;
+}
 
-  if (d == 2) {
-    // The state cost on a 200 x 200 grid, for the picture of the cost-map.
-    const int n = 200;
-    const State& lo = env.problem.space.lower();
-    const State& hi = env.problem.space.upper();
-    std::string grid = "x0,x1,cost\n";
-    State x(2);
-    for (int a = 0; a < n; ++a) {
-      for (int b = 0; b < n; ++b) {
-        x << lo[0] + (hi[0] - lo[0]) * (a + 0.5) / n, lo[1] + (hi[1] - lo[1]) * (b + 0.5) / n;
-        std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g\n", x[0], x[1],
-                      env.problem.objective->stateCost(x));
-        grid += buf;
-      }
+/// costmap.csv of a 2-D environment: the state cost on a 200 x 200 grid of cell centres, for the
+/// picture of the cost-map.
+std::string costmapCsv(const Environment& env) {
+  const int n = 200;
+  const State& lo = env.problem.space.lower();
+  const State& hi = env.problem.space.upper();
+  std::string grid = "x0,x1,cost\n";
+  char buf[96];
+  State x(2);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      x << lo[0] + (hi[0] - lo[0]) * (a + 0.5) / n, lo[1] + (hi[1] - lo[1]) * (b + 0.5) / n;
+      std::snprintf(buf, sizeof buf, "%.9g,%.9g,%.9g\n", x[0], x[1],
+                    env.problem.objective->stateCost(x));
+      grid += buf;
     }
-    writeFileAtomically(dir / "costmap.csv", grid);
   }
+  return grid;
+}
+
+/// Writes summary.json, path.csv, tree.csv and, in 2-D, costmap.csv into `dir` (created).
+void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
+                  const Planner& planner, const PipelineSpec& spec) {
+  std::filesystem::create_directories(dir);
+  const int d = env.problem.space.dimension();
+  writeFileAtomically(dir / "summary.json", summaryJson(o, env, planner, spec).dump(2) + "\n");
+  writeFileAtomically(dir / "path.csv", pathCsv(planner, d));
+  writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), d));
+  if (d == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
 }
 
 void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner) {
@@ -169,13 +176,13 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
     std::printf("  %10.4f s  iteration %8llu  cost %.6f\n", s.trace[i].time,
                 static_cast<unsigned long long>(s.trace[i].iteration), s.trace[i].cost);
   }
-  std::printf("best cost %.6f  iterations %llu  rewirings %llu  vertices %llu  edges %llu  "
-              "time %.3f s  (%.0f iterations/s)\n",
-              s.bestCost, static_cast<unsigned long long>(s.iterations),
-              static_cast<unsigned long long>(s.rewirings),
-              static_cast<unsigned long long>(s.vertices),
-              static_cast<unsigned long long>(s.edges), s.planningTime,
-              s.planningTime > 0 ? static_cast<double>(s.iterations) / s.planningTime : 0.0);
+  std::printf(
+      "best cost %.6f  iterations %llu  rewirings %llu  vertices %llu  edges %llu  "
+      "time %.3f s  (%.0f iterations/s)\n",
+      s.bestCost, static_cast<unsigned long long>(s.iterations),
+      static_cast<unsigned long long>(s.rewirings), static_cast<unsigned long long>(s.vertices),
+      static_cast<unsigned long long>(s.edges), s.planningTime,
+      s.planningTime > 0 ? static_cast<double>(s.iterations) / s.planningTime : 0.0);
 }
 
 void runPlan(const PlanOptions& o) {
@@ -200,8 +207,9 @@ void runPlan(const PlanOptions& o) {
   if (!o.quiet) printSummary(*env, o, *planner);
   if (!o.out.empty()) {
     writeOutputs(o.out, o, *env, *planner, spec);
-    if (!o.quiet) std::printf("wrote %s/{summary.json,path.csv,tree.csv%s}\n", o.out.c_str(),
-                              env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
+    if (!o.quiet)
+      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s}\n", o.out.c_str(),
+                  env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
   }
 }
 
