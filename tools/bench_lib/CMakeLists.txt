@@ -8,6 +8,8 @@ add_library(lesplan_benchtools STATIC
   benchmark_database.cpp
   trial_runner.cpp
   bench_runner.cpp
+  worker_pool.cpp
+  progress_display.cpp
   ompl_log_writer.cpp
   statistics.cpp
   report_writer.cpp

@@ -4,21 +4,17 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
-#include <deque>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <memory>
-#include <mutex>
 #include <thread>
 
 #include "bench_lib/benchmark_database.h"
 #include "bench_lib/ompl_trial.h"
-#include "bench_lib/trial_runner.h"
+#include "bench_lib/progress_display.h"
+#include "bench_lib/worker_pool.h"
 
 namespace lesplan::bench {
 namespace {
@@ -32,20 +28,6 @@ extern "C" void onSigint(int) {
     std::_Exit(130);
   }
 }
-
-/// One trial to run.
-struct Task {
-  std::size_t environment;
-  std::size_t pipeline;
-  int trial;
-  std::int64_t experimentId;
-  std::int64_t plannerId;
-};
-
-struct EnvironmentPlan {
-  std::int64_t experimentId = 0;
-  double defaultEta = 1.0;
-};
 
 std::string hostName() {
   char buf[256] = {0};
@@ -88,32 +70,40 @@ std::string setupText(const ExperimentConfig& c, const EnvironmentConfig& e) {
   return s;
 }
 
+/// The experiments row of environment `env` of the experiment `c` (`made`: the environment).
+ExperimentRecord experimentRecord(const ExperimentConfig& c, const EnvironmentConfig& env,
+                                  const Environment& made, const Registries& registries,
+                                  const std::string& host, const std::string& cpu) {
+  ExperimentRecord r;
+  r.name = c.name + "/" + env.name;
+  r.benchName = c.name;
+  r.environment = env.name;
+  r.config = resolvedConfigJson(c, env, registries);
+  r.configHash = configHash(r.config);
+  r.timeLimit = env.seconds;
+  r.runCount = c.trials;
+  r.version = "lesplan 0.1.0";
+  r.hostname = host;
+  r.cpuinfo = cpu;
+  r.date = nowText();
+  r.seed = std::to_string(c.seed);
+  r.setup = setupText(c, env);
+  r.period = c.period;
+  r.dimension = made.problem.space.dimension();
+  return r;
+}
+
 /// Creates the experiments and plannerConfigs rows and lists the missing trials.
-std::vector<Task> planTasks(const ExperimentConfig& c, const Registries& registries,
-                            BenchmarkDatabase& db, BenchSummary& summary) {
-  std::vector<Task> tasks;
+std::vector<BenchTask> planTasks(const ExperimentConfig& c, const Registries& registries,
+                                 BenchmarkDatabase& db, BenchSummary& summary) {
+  std::vector<BenchTask> tasks;
   const std::string host = hostName();
   const std::string cpu = cpuInfo();
   for (std::size_t e = 0; e < c.environments.size(); ++e) {
     const EnvironmentConfig& env = c.environments[e];
     const auto made = registries.environments.create(env.name, env.params);
-    ExperimentRecord r;
-    r.name = c.name + "/" + env.name;
-    r.benchName = c.name;
-    r.environment = env.name;
-    r.config = resolvedConfigJson(c, env, registries);
-    r.configHash = configHash(r.config);
-    r.timeLimit = env.seconds;
-    r.runCount = c.trials;
-    r.version = "lesplan 0.1.0";
-    r.hostname = host;
-    r.cpuinfo = cpu;
-    r.date = nowText();
-    r.seed = std::to_string(c.seed);
-    r.setup = setupText(c, env);
-    r.period = c.period;
-    r.dimension = made->problem.space.dimension();
-    const std::int64_t experimentId = db.findOrCreateExperiment(r);
+    const std::int64_t experimentId =
+        db.findOrCreateExperiment(experimentRecord(c, env, *made, registries, host, cpu));
     for (std::size_t p = 0; p < c.pipelines.size(); ++p) {
       const PipelineConfig& pipe = c.pipelines[p];
       const double eta = resolvedEta(pipe, env, made->defaultEta);
@@ -135,160 +125,6 @@ std::vector<Task> planTasks(const ExperimentConfig& c, const Registries& registr
   return tasks;
 }
 
-/// Finished trials, handed from the workers to the writer (the calling thread).
-class ResultQueue final {
- public:
-  void push(Task task, TrialResult result) {
-    {
-      std::lock_guard lock(mutex_);
-      items_.emplace_back(task, std::move(result));
-    }
-    cv_.notify_one();
-  }
-  /// Waits up to `timeout` for a result.
-  bool pop(std::pair<Task, TrialResult>& out, std::chrono::milliseconds timeout) {
-    std::unique_lock lock(mutex_);
-    if (!cv_.wait_for(lock, timeout, [this] { return !items_.empty(); })) return false;
-    out = std::move(items_.front());
-    items_.pop_front();
-    return true;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  std::deque<std::pair<Task, TrialResult>> items_;
-};
-
-/// The workers: each takes the next task, runs it single-threaded, and queues its result. Each
-/// worker creates its own environments, so that no planner shares mutable state with another.
-class WorkerPool final {
- public:
-  WorkerPool(const ExperimentConfig& c, const Registries& registries,
-             const std::vector<Task>& tasks, ResultQueue& results)
-      : config_(c), registries_(registries), tasks_(tasks), results_(results) {}
-
-  void start(unsigned jobs) {
-    for (unsigned i = 0; i < jobs; ++i) threads_.emplace_back([this] { work(); });
-  }
-  void join() {
-    for (std::thread& t : threads_) t.join();
-    threads_.clear();
-  }
-  [[nodiscard]] std::size_t dispatched() const { return std::min(next_.load(), tasks_.size()); }
-  [[nodiscard]] int running() const { return running_.load(); }
-
- private:
-  void work() {
-    std::map<std::size_t, std::unique_ptr<Environment>> environments;
-    for (;;) {
-      if (gInterrupts.load() > 0) return;
-      const std::size_t i = next_.fetch_add(1);
-      if (i >= tasks_.size()) return;
-      ++running_;
-      const Task& task = tasks_[i];
-      const EnvironmentConfig& env = config_.environments[task.environment];
-      const PipelineConfig& pipe = config_.pipelines[task.pipeline];
-      PipelineSpec spec = pipe.spec;
-      spec.seed = config_.seed + static_cast<std::uint64_t>(task.trial);
-      TrialResult r;
-      try {
-        auto& made = environments[task.environment];
-        if (!made) made = registries_.environments.create(env.name, env.params);
-        spec.eta = resolvedEta(pipe, env, made->defaultEta);
-        r = pipe.isOmpl() ? runOmplTrial(registries_, *made, pipe, spec.seed, *spec.eta,
-                                         env.seconds, config_.period)
-                          : runTrial(registries_, *made, spec, env.seconds, config_.period);
-      } catch (const std::exception& e) {
-        r.status = RunStatus::kCrash;
-        r.seed = spec.seed;
-        r.error = e.what();
-      }
-      r.pipeline = task.pipeline;
-      r.trial = task.trial;
-      results_.push(task, std::move(r));
-      --running_;
-    }
-  }
-
-  const ExperimentConfig& config_;
-  const Registries& registries_;
-  const std::vector<Task>& tasks_;
-  ResultQueue& results_;
-  std::vector<std::thread> threads_;
-  std::atomic<std::size_t> next_{0};
-  std::atomic<int> running_{0};
-};
-
-std::string formatDuration(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
-  char buf[32];
-  if (s >= 3600) {
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  }
-  return buf;
-}
-
-/// The progress display: a bar with ETA on a terminal, one plain line per trial otherwise.
-class ProgressDisplay final {
- public:
-  ProgressDisplay(std::size_t total, bool quiet)
-      : total_(total),
-        quiet_(quiet),
-        tty_(isatty(STDERR_FILENO) == 1),
-        start_(std::chrono::steady_clock::now()) {}
-
-  void trialDone(const ExperimentConfig& c, const Task& task, const TrialResult& r) {
-    ++done_;
-    if (quiet_) return;
-    if (tty_) return draw();
-    const double eta = etaSeconds();
-    std::fprintf(stderr,
-                 "[%zu/%zu] %s %s trial %d (seed %llu): %s, cost %.6g, first solution "
-                 "%.3g s, %llu iterations; ETA %s\n",
-                 done_, total_, c.environments[task.environment].name.c_str(),
-                 c.pipelines[task.pipeline].name.c_str(), task.trial,
-                 static_cast<unsigned long long>(r.seed),
-                 statusEnumDescriptions()[static_cast<std::size_t>(r.status)].c_str(),
-                 r.stats.bestCost, r.stats.firstSolutionTime,
-                 static_cast<unsigned long long>(r.stats.iterations), formatDuration(eta).c_str());
-  }
-  void tick() {
-    if (!quiet_ && tty_) draw();
-  }
-  void finish() {
-    if (!quiet_ && tty_) std::fprintf(stderr, "\n");
-  }
-  [[nodiscard]] double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  [[nodiscard]] double etaSeconds() const {
-    if (done_ == 0) return 0.0;
-    return elapsed() / static_cast<double>(done_) * static_cast<double>(total_ - done_);
-  }
-  void draw() {
-    const int width = 40;
-    const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
-    std::string bar(static_cast<std::size_t>(filled), '#');
-    bar.resize(width, '.');
-    std::fprintf(stderr, "\r[%s] %zu/%zu trials  elapsed %s  ETA %s%s ", bar.c_str(), done_, total_,
-                 formatDuration(elapsed()).c_str(),
-                 done_ ? formatDuration(etaSeconds()).c_str() : "?",
-                 gInterrupts.load() ? "  (interrupted: finishing running trials)" : "");
-    std::fflush(stderr);
-  }
-
-  std::size_t total_;
-  std::size_t done_ = 0;
-  bool quiet_;
-  bool tty_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 void printPlan(const ExperimentConfig& c, const BenchSummary& s, unsigned jobs) {
   std::fprintf(stderr,
                "lesplan bench: %s: %zu environment(s) x %zu pipeline(s) x %d trial(s); "
@@ -303,7 +139,7 @@ void writeResults(const ExperimentConfig& c, BenchmarkDatabase& db, WorkerPool& 
                   BenchSummary& summary, std::size_t total) {
   bool announced = false;
   while (summary.completed < total) {
-    std::pair<Task, TrialResult> item;
+    std::pair<BenchTask, TrialResult> item;
     if (queue.pop(item, std::chrono::milliseconds(250))) {
       db.insertRun(item.first.experimentId, item.first.plannerId, item.second);
       db.addTotalTime(item.first.experimentId, item.second.wallTime / jobs);
@@ -358,15 +194,15 @@ BenchSummary runBenchmark(ExperimentConfig config, const Registries& registries,
   // A dry run leaves no database behind when there is none yet.
   const bool scratch = options.dryRun && !std::filesystem::exists(options.database);
   BenchmarkDatabase db(scratch ? std::string(":memory:") : options.database, true);
-  const std::vector<Task> tasks = planTasks(config, registries, db, summary);
+  const std::vector<BenchTask> tasks = planTasks(config, registries, db, summary);
   if (!options.quiet || options.dryRun) printPlan(config, summary, jobs);
   if (options.dryRun || tasks.empty()) return summary;
 
   gInterrupts.store(0);
   const auto previous = std::signal(SIGINT, onSigint);
   ResultQueue queue;
-  WorkerPool pool(config, registries, tasks, queue);
-  ProgressDisplay display(tasks.size(), options.quiet);
+  WorkerPool pool(config, registries, tasks, queue, gInterrupts);
+  ProgressDisplay display(tasks.size(), options.quiet, gInterrupts);
   pool.start(std::min<unsigned>(jobs, static_cast<unsigned>(tasks.size())));
   writeResults(config, db, pool, queue, display, jobs, summary, tasks.size());
   pool.join();

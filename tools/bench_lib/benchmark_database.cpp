@@ -182,6 +182,39 @@ void insertProgress(SqliteConnection& db, std::int64_t runId, const TrialResult&
   }
 }
 
+/// The values of a runs row in the column order of BenchmarkDatabase::insertRun (before the
+/// module counters).
+std::vector<SqlValue> runValues(std::int64_t experimentId, std::int64_t plannerId,
+                                const TrialResult& r) {
+  const PlannerStats& st = r.stats;
+  const bool solved = r.status == RunStatus::kExactSolution;
+  return {experimentId,
+          plannerId,
+          st.bestCost,
+          i64(st.stateChecks + st.motionChecks),
+          i64(st.edges),
+          r.error.empty() ? SqlValue{} : SqlValue{r.error},
+          st.firstSolutionCost,
+          i64(st.firstSolutionIteration),
+          st.firstSolutionTime,
+          i64(st.edges),
+          i64(st.vertices),
+          r.iterationsKnown ? SqlValue{i64(st.iterations)} : SqlValue{},
+          i64(st.motionChecks),
+          r.pathCost,
+          st.planningTime,
+          r.rewiringsKnown ? SqlValue{i64(st.rewirings)} : SqlValue{},
+          i64(r.seed),
+          solved ? SqlValue{r.solutionLength} : SqlValue{},
+          solved ? SqlValue{r.solutionSegments} : SqlValue{},
+          std::int64_t{solved ? 1 : 0},
+          i64(st.stateChecks),
+          static_cast<std::int64_t>(r.status),
+          st.planningTime,
+          std::int64_t{r.trial},
+          r.wallTime};
+}
+
 }  // namespace
 
 void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t plannerId,
@@ -201,33 +234,7 @@ void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t planne
     values += ", ?";
   }
   SqliteStatement s = db_.prepare("INSERT INTO runs (" + columns + ") VALUES (" + values + ")");
-  const PlannerStats& st = r.stats;
-  const bool solved = r.status == RunStatus::kExactSolution;
-  std::vector<SqlValue> v{experimentId,
-                          plannerId,
-                          st.bestCost,
-                          i64(st.stateChecks + st.motionChecks),
-                          i64(st.edges),
-                          r.error.empty() ? SqlValue{} : SqlValue{r.error},
-                          st.firstSolutionCost,
-                          i64(st.firstSolutionIteration),
-                          st.firstSolutionTime,
-                          i64(st.edges),
-                          i64(st.vertices),
-                          r.iterationsKnown ? SqlValue{i64(st.iterations)} : SqlValue{},
-                          i64(st.motionChecks),
-                          r.pathCost,
-                          st.planningTime,
-                          r.rewiringsKnown ? SqlValue{i64(st.rewirings)} : SqlValue{},
-                          i64(r.seed),
-                          solved ? SqlValue{r.solutionLength} : SqlValue{},
-                          solved ? SqlValue{r.solutionSegments} : SqlValue{},
-                          std::int64_t{solved ? 1 : 0},
-                          i64(st.stateChecks),
-                          static_cast<std::int64_t>(r.status),
-                          st.planningTime,
-                          std::int64_t{r.trial},
-                          r.wallTime};
+  std::vector<SqlValue> v = runValues(experimentId, plannerId, r);
   for (const auto& [name, value] : r.counters) v.emplace_back(value);
   for (std::size_t i = 0; i < v.size(); ++i) s.bind(static_cast<int>(i) + 1, v[i]);
   s.run();
