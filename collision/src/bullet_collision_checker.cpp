@@ -63,21 +63,23 @@ std::unique_ptr<btCollisionShape> makeShape(const CollisionPrimitive& p, double 
   return s;
 }
 
-/// The Bullet world of a robot (or point) and its scene; poses and queries it.
+/// The Bullet world of a moving body (robot link volumes or a point's sphere) and its static
+/// obstacles; queries it at the body's current pose. Subclasses build the world and pose the body.
 ///
 /// Obstacles live in a btCollisionWorld whose btDbvtBroadphase (dynamic AABB tree) culls them:
-/// each robot volume's AABB is queried against the tree (aabbTest). Robot volumes are
-/// btCollisionObjects posed from forward kinematics at each check; they are not inserted in the
-/// broadphase, so teleporting between unrelated states never churns Bullet's pair cache. Link
-/// pairs to check for self-collision are listed once from the allowed-collision matrix and culled
-/// by their AABBs. Narrowphase algorithms (GJK/EPA, sphere-box, ...) are created once per
-/// volume pair and reused.
+/// each body volume's AABB is queried against the tree (aabbTest). Body volumes are
+/// btCollisionObjects posed at each check; they are not inserted in the broadphase, so
+/// teleporting between unrelated states never churns Bullet's pair cache. Volume pairs to check
+/// for self-collision are listed once (addSelfPair) and culled by their AABBs. Narrowphase
+/// algorithms (GJK/EPA, sphere-box, ...) are created once per volume pair and reused.
 class BulletScene {
  public:
   BulletScene()
       : dispatcher_(&configuration_), world_(&dispatcher_, &broadphase_, &configuration_) {}
+  BulletScene(const BulletScene&) = delete;
+  BulletScene& operator=(const BulletScene&) = delete;
 
-  ~BulletScene() {
+  virtual ~BulletScene() {
     auto release = [&](btCollisionAlgorithm* a) {
       if (a) {
         a->~btCollisionAlgorithm();
@@ -89,104 +91,8 @@ class BulletScene {
     for (auto& o : obstacles_) world_.removeCollisionObject(o.get());
   }
 
-  /// Robot mode. `allowed` is read here only.
-  void buildRobot(const RobotModel& robot, const AllowedCollisionMatrix& allowed,
-                  const Scene* scene, double padding) {
-    robot_ = &robot;
-    poses_.assign(static_cast<std::size_t>(robot.numLinks()), Eigen::Isometry3d::Identity());
-    // Links rigidly attached to the root never move: posed once, never updated.
-    std::vector<char> moves(static_cast<std::size_t>(robot.numLinks()), 0);
-    for (int i = 0; i < robot.numLinks(); ++i) {
-      const auto& l = robot.links()[static_cast<std::size_t>(i)];
-      moves[static_cast<std::size_t>(i)] =
-          l.parent >= 0 && (l.variable >= 0 || moves[static_cast<std::size_t>(l.parent)]);
-    }
-    robot.forwardKinematics(State::Zero(robot.dof()), poses_);
-    for (int i = 0; i < robot.numLinks(); ++i) {
-      const auto& link = robot.links()[static_cast<std::size_t>(i)];
-      for (const auto& c : link.collisions) {
-        addElement(makeShape(c, 0.0), i, c.origin, moves[static_cast<std::size_t>(i)] != 0,
-                   link.name);
-        setPose(elements_.back(), poses_[static_cast<std::size_t>(i)] * c.origin);
-      }
-    }
-    for (std::size_t a = 0; a < elements_.size(); ++a) {
-      for (std::size_t b = a + 1; b < elements_.size(); ++b) {
-        const Element& ea = elements_[a];
-        const Element& eb = elements_[b];
-        if ((ea.moving || eb.moving) && !allowed.allowed(ea.link, eb.link)) {
-          selfPairs_.push_back({static_cast<int>(a), static_cast<int>(b), nullptr});
-        }
-      }
-    }
-    if (scene) {
-      for (const auto& obstacle : scene->obstacles) {
-        addObstacle(makeShape(obstacle.shape, padding), obstacle.shape.origin, obstacle.name);
-      }
-    }
-    finish();
-  }
-
-  /// Point mode: one sphere robot; obstacles as boxes / prisms (2-D: z in [-1, 1]).
-  void buildPoint(const PointWorld& world, double radius) {
-    dimension_ = world.dimension();
-    addElement(std::make_unique<btSphereShape>(static_cast<btScalar>(radius)), 0,
-               Eigen::Isometry3d::Identity(), true, "robot");
-    for (std::size_t i = 0; i < world.boxes().size(); ++i) {
-      const auto& b = world.boxes()[i];
-      CollisionPrimitive p;
-      p.type = CollisionPrimitive::Type::kBox;
-      Eigen::Vector3d lo(b.lower[0], b.lower[1], dimension_ == 3 ? b.lower[2] : -1.0);
-      Eigen::Vector3d hi(b.upper[0], b.upper[1], dimension_ == 3 ? b.upper[2] : 1.0);
-      p.size = hi - lo;
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.translation() = (lo + hi) / 2;
-      addObstacle(makeShape(p, 0.0), pose, "box " + std::to_string(i));
-    }
-    for (std::size_t i = 0; i < world.polygons().size(); ++i) {
-      const auto& poly = world.polygons()[i];
-      double sign = 0;
-      for (std::size_t k = 0; k < poly.size(); ++k) {
-        const Eigen::Vector2d e1 = poly[(k + 1) % poly.size()] - poly[k];
-        const Eigen::Vector2d e2 = poly[(k + 2) % poly.size()] - poly[(k + 1) % poly.size()];
-        const double cross = e1.x() * e2.y() - e1.y() * e2.x();
-        if (cross == 0) continue;
-        if (sign == 0) sign = cross;
-        if (cross * sign < 0) {
-          throw Error("collision 'bullet': polygon " + std::to_string(i) +
-                      " is not convex (only the cgal backend handles non-convex polygons)");
-        }
-      }
-      CollisionPrimitive p;
-      p.type = CollisionPrimitive::Type::kConvexMesh;
-      for (const auto& v : poly) {
-        p.vertices.emplace_back(v.x(), v.y(), -1.0);
-        p.vertices.emplace_back(v.x(), v.y(), 1.0);
-      }
-      auto shape = makeShape(p, 0.0);
-      shape->setMargin(1e-9);
-      addObstacle(std::move(shape), Eigen::Isometry3d::Identity(), "polygon " + std::to_string(i));
-    }
-    finish();
-  }
-
-  /// Poses the robot volumes at q (forward kinematics, world transforms, AABBs).
-  void pose(ConstStateRef q) {
-    if (robot_) {
-      robot_->forwardKinematics(q, poses_);
-      for (Element& e : elements_) {
-        if (e.moving) setPose(e, poses_[static_cast<std::size_t>(e.link)] * e.local);
-      }
-    } else {
-      if (q.size() != dimension_) {
-        throw Error("collision 'bullet': state has " + std::to_string(q.size()) +
-                    " values, the point world has dimension " + std::to_string(dimension_));
-      }
-      Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-      t.translation() = Eigen::Vector3d(q[0], q[1], dimension_ == 3 ? q[2] : 0.0);
-      setPose(elements_.front(), t);
-    }
-  }
+  /// Poses the body volumes at q (world transforms and AABBs).
+  virtual void pose(ConstStateRef q) = 0;
 
   /// Broadphase then narrowphase at the current pose: calls onHit(nameA, nameB, linkA, linkB)
   /// for each penetrating pair (linkB = -1 for an obstacle) until it returns true (stop).
@@ -254,7 +160,7 @@ class BulletScene {
     return n;
   }
 
- private:
+ protected:
   struct Element {
     std::unique_ptr<btCollisionObject> object;
     int link;
@@ -339,17 +245,24 @@ class BulletScene {
     hits_.reserve(obstacles_.size());
   }
 
+  /// Checks the volumes a and b (indices of addElement calls) against each other.
+  void addSelfPair(std::size_t a, std::size_t b) {
+    selfPairs_.push_back({static_cast<int>(a), static_cast<int>(b), nullptr});
+  }
+
   static void setPose(Element& e, const Eigen::Isometry3d& pose) {
     e.object->setWorldTransform(toBullet(pose));
     e.object->getCollisionShape()->getAabb(e.object->getWorldTransform(), e.aabbMin, e.aabbMax);
   }
 
+  std::vector<Element> elements_;
+
+ private:
   btDefaultCollisionConfiguration configuration_;
   btCollisionDispatcher dispatcher_;
   btDbvtBroadphase broadphase_;
   btCollisionWorld world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<Element> elements_;
   std::vector<SelfPair> selfPairs_;
   std::vector<std::unique_ptr<btCollisionObject>> obstacles_;
   std::vector<std::string> obstacleNames_;
@@ -357,48 +270,182 @@ class BulletScene {
   btVector3 sceneMin_, sceneMax_;
   btNodeStack stack_;
   std::vector<int> hits_;
-  const RobotModel* robot_ = nullptr;
-  int dimension_ = 0;
+};
+
+/// A robot's link volumes (posed by forward kinematics) against a scene's obstacles inflated by
+/// the padding, and self-collision between the link pairs outside the allowed-collision matrix.
+/// The robot must outlive the scene; `allowed` and `scene` are read in the constructor only.
+class RobotBulletScene final : public BulletScene {
+ public:
+  RobotBulletScene(const RobotModel& robot, const AllowedCollisionMatrix& allowed,
+                   const Scene* scene, double padding)
+      : robot_(robot),
+        poses_(static_cast<std::size_t>(robot.numLinks()), Eigen::Isometry3d::Identity()) {
+    addLinkVolumes();
+    addSelfPairs(allowed);
+    if (scene) {
+      for (const auto& obstacle : scene->obstacles) {
+        addObstacle(makeShape(obstacle.shape, padding), obstacle.shape.origin, obstacle.name);
+      }
+    }
+    finish();
+  }
+
+  void pose(ConstStateRef q) override {
+    robot_.forwardKinematics(q, poses_);
+    for (Element& e : elements_) {
+      if (e.moving) setPose(e, poses_[static_cast<std::size_t>(e.link)] * e.local);
+    }
+  }
+
+ private:
+  /// One volume per collision primitive of each link, posed at the zero configuration. Links
+  /// rigidly attached to the root never move: posed once, never updated.
+  void addLinkVolumes() {
+    const int n = robot_.numLinks();
+    std::vector<char> moves(static_cast<std::size_t>(n), 0);
+    for (int i = 0; i < n; ++i) {
+      const auto& l = robot_.links()[static_cast<std::size_t>(i)];
+      moves[static_cast<std::size_t>(i)] =
+          l.parent >= 0 && (l.variable >= 0 || moves[static_cast<std::size_t>(l.parent)]);
+    }
+    robot_.forwardKinematics(State::Zero(robot_.dof()), poses_);
+    for (int i = 0; i < n; ++i) {
+      const auto& link = robot_.links()[static_cast<std::size_t>(i)];
+      for (const auto& c : link.collisions) {
+        addElement(makeShape(c, 0.0), i, c.origin, moves[static_cast<std::size_t>(i)] != 0,
+                   link.name);
+        setPose(elements_.back(), poses_[static_cast<std::size_t>(i)] * c.origin);
+      }
+    }
+  }
+
+  /// Every volume pair with a moving volume whose links are not allowed to collide.
+  void addSelfPairs(const AllowedCollisionMatrix& allowed) {
+    for (std::size_t a = 0; a < elements_.size(); ++a) {
+      for (std::size_t b = a + 1; b < elements_.size(); ++b) {
+        const Element& ea = elements_[a];
+        const Element& eb = elements_[b];
+        if ((ea.moving || eb.moving) && !allowed.allowed(ea.link, eb.link)) addSelfPair(a, b);
+      }
+    }
+  }
+
+  const RobotModel& robot_;
   std::vector<Eigen::Isometry3d> poses_;
+};
+
+/// Throws unless the polygon `index` of a point world is convex (collinear edges allowed).
+void requireConvex(const std::vector<Eigen::Vector2d>& poly, std::size_t index) {
+  double sign = 0;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const Eigen::Vector2d e1 = poly[(k + 1) % poly.size()] - poly[k];
+    const Eigen::Vector2d e2 = poly[(k + 2) % poly.size()] - poly[(k + 1) % poly.size()];
+    const double cross = e1.x() * e2.y() - e1.y() * e2.x();
+    if (cross == 0) continue;
+    if (sign == 0) sign = cross;
+    if (cross * sign < 0) {
+      throw Error("collision 'bullet': polygon " + std::to_string(index) +
+                  " is not convex (only the cgal backend handles non-convex polygons)");
+    }
+  }
+}
+
+/// A point world: one sphere at the state (z = 0 in 2-D) against its boxes and convex polygons
+/// (2-D obstacles are prisms with z in [-1, 1]).
+class PointBulletScene final : public BulletScene {
+ public:
+  PointBulletScene(const PointWorld& world, double radius) : dimension_(world.dimension()) {
+    addElement(std::make_unique<btSphereShape>(static_cast<btScalar>(radius)), 0,
+               Eigen::Isometry3d::Identity(), true, "robot");
+    for (std::size_t i = 0; i < world.boxes().size(); ++i) addBox(world.boxes()[i], i);
+    for (std::size_t i = 0; i < world.polygons().size(); ++i) {
+      addPolygon(world.polygons()[i], i);
+    }
+    finish();
+  }
+
+  void pose(ConstStateRef q) override {
+    if (q.size() != dimension_) {
+      throw Error("collision 'bullet': state has " + std::to_string(q.size()) +
+                  " values, the point world has dimension " + std::to_string(dimension_));
+    }
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation() = Eigen::Vector3d(q[0], q[1], dimension_ == 3 ? q[2] : 0.0);
+    setPose(elements_.front(), t);
+  }
+
+ private:
+  void addBox(const AxisBox& b, std::size_t index) {
+    CollisionPrimitive p;
+    p.type = CollisionPrimitive::Type::kBox;
+    Eigen::Vector3d lo(b.lower[0], b.lower[1], dimension_ == 3 ? b.lower[2] : -1.0);
+    Eigen::Vector3d hi(b.upper[0], b.upper[1], dimension_ == 3 ? b.upper[2] : 1.0);
+    p.size = hi - lo;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = (lo + hi) / 2;
+    addObstacle(makeShape(p, 0.0), pose, "box " + std::to_string(index));
+  }
+
+  void addPolygon(const std::vector<Eigen::Vector2d>& poly, std::size_t index) {
+    requireConvex(poly, index);
+    CollisionPrimitive p;
+    p.type = CollisionPrimitive::Type::kConvexMesh;
+    for (const auto& v : poly) {
+      p.vertices.emplace_back(v.x(), v.y(), -1.0);
+      p.vertices.emplace_back(v.x(), v.y(), 1.0);
+    }
+    auto shape = makeShape(p, 0.0);
+    shape->setMargin(1e-9);
+    addObstacle(std::move(shape), Eigen::Isometry3d::Identity(),
+                "polygon " + std::to_string(index));
+  }
+
+  int dimension_;
 };
 
 }  // namespace
 
-class BulletCollisionChecker::Impl final : public BulletScene {};
+/// The checker's scene: a RobotBulletScene or a PointBulletScene.
+class BulletCollisionChecker::Impl final {
+ public:
+  std::unique_ptr<BulletScene> scene;
+};
 
 BulletCollisionChecker::BulletCollisionChecker(const RobotWorld& world, double resolution)
-    : CollisionChecker(resolution), impl_(std::make_unique<Impl>()) {
+    : CollisionChecker(resolution) {
   const AllowedCollisionMatrix& allowed = world.allowedCollisions([](const RobotModel& robot) {
     return computeAllowedCollisions(robot, kAllowedCollisionSamples, kAllowedCollisionSeed);
   });
-  impl_->buildRobot(world.robot(), allowed, &world.scene(), world.padding());
+  impl_ = std::make_unique<Impl>(Impl{
+      std::make_unique<RobotBulletScene>(world.robot(), allowed, &world.scene(), world.padding())});
 }
 
 BulletCollisionChecker::BulletCollisionChecker(const PointWorld& world, double resolution,
                                                double pointRadius)
-    : CollisionChecker(resolution), impl_(std::make_unique<Impl>()) {
+    : CollisionChecker(resolution) {
   if (!(pointRadius >= 0) || !std::isfinite(pointRadius)) {
     throw Error("collision 'bullet': point_radius must be >= 0");
   }
-  impl_->buildPoint(world, pointRadius);
+  impl_ = std::make_unique<Impl>(Impl{std::make_unique<PointBulletScene>(world, pointRadius)});
 }
 
 BulletCollisionChecker::~BulletCollisionChecker() = default;
 
-bool BulletCollisionChecker::doIsValid(ConstStateRef x) { return impl_->valid(x); }
+bool BulletCollisionChecker::doIsValid(ConstStateRef x) { return impl_->scene->valid(x); }
 
-int BulletCollisionChecker::numObjects() const { return impl_->numObjects(); }
+int BulletCollisionChecker::numObjects() const { return impl_->scene->numObjects(); }
 
 int BulletCollisionChecker::updateBroadphase(ConstStateRef q) {
-  impl_->pose(q);
-  return impl_->countCandidates();
+  impl_->scene->pose(q);
+  return impl_->scene->countCandidates();
 }
 
 std::optional<std::pair<std::string, std::string>> BulletCollisionChecker::findContact(
     ConstStateRef q) {
-  impl_->pose(q);
+  impl_->scene->pose(q);
   std::optional<std::pair<std::string, std::string>> out;
-  impl_->narrowphase([&](const std::string& a, const std::string& b, int, int) {
+  impl_->scene->narrowphase([&](const std::string& a, const std::string& b, int, int) {
     out.emplace(a, b);
     return true;
   });
@@ -412,8 +459,7 @@ AllowedCollisionMatrix computeAllowedCollisions(const RobotModel& robot, int sam
   const int n = robot.numLinks();
   std::vector<int> hits(static_cast<std::size_t>(n * n), 0);
   {
-    BulletScene impl;
-    impl.buildRobot(robot, allowed, nullptr, 0.0);
+    RobotBulletScene impl(robot, allowed, nullptr, 0.0);
     Rng rng(seed);
     State q(robot.dof());
     for (int s = 0; s < samples; ++s) {
