@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,72 +97,92 @@ void printRun(const char* env, const char* config, std::uint64_t seed, const Run
   std::fflush(stdout);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The command line: --seconds S, --seeds N, --env NAME (repeatable), --no-ompl-informed.
+struct Options {
   double seconds = 5.0;
   int seeds = 3;
   bool omplInformed = true;
   std::vector<std::string> envs;
+};
+
+/// The options, or nullopt (after printing the usage) for an unknown argument.
+std::optional<Options> parseOptions(int argc, char** argv) {
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seconds" && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
+      o.seconds = std::atof(argv[++i]);
     } else if (a == "--seeds" && i + 1 < argc) {
-      seeds = std::atoi(argv[++i]);
+      o.seeds = std::atoi(argv[++i]);
     } else if (a == "--env" && i + 1 < argc) {
-      envs.emplace_back(argv[++i]);
+      o.envs.emplace_back(argv[++i]);
     } else if (a == "--no-ompl-informed") {
-      omplInformed = false;
+      o.omplInformed = false;
     } else {
       std::fprintf(stderr,
                    "usage: ompl_vs_lesplan [--seconds S] [--seeds N] [--env NAME]... "
                    "[--no-ompl-informed]\n");
-      return 2;
+      return std::nullopt;
     }
   }
-  if (envs.empty()) envs = {"potential-2d", "potential-6d"};
+  if (o.envs.empty()) o.envs = {"potential-2d", "potential-6d"};
+  return o;
+}
 
+using Results = std::map<std::string, std::map<std::string, Summary>>;
+
+/// Every configuration on environment `name` for each seed, printed and added to `all`.
+void runEnvironment(const lesplan::Registries& registries, const std::string& name,
+                    const Options& o, Results& all) {
+  const auto env = registries.environments.create(name, lesplan::Params{});
+  for (int k = 0; k < o.seeds; ++k) {
+    const std::uint64_t seed = static_cast<std::uint64_t>(k) + 1;
+    // Rotate the order per seed so no configuration always runs first.
+    std::vector<std::string> order{"lesplan rrt-sharp+inf", "ompl RRTsharp"};
+    if (o.omplInformed) order.emplace_back("ompl RRTsharp+inf");
+    std::rotate(order.begin(), order.begin() + (k % static_cast<int>(order.size())), order.end());
+    for (const std::string& config : order) {
+      Run r;
+      if (config == "lesplan rrt-sharp+inf") {
+        r = runLesplan(registries, *env, o.seconds, seed);
+      } else {
+        r = runOmpl(registries, *env, o.seconds, seed, config == "ompl RRTsharp+inf");
+      }
+      printRun(name.c_str(), config.c_str(), seed, r);
+      all[name][config].runs.push_back(r);
+    }
+  }
+}
+
+void printSummary(const Results& all) {
+  std::printf("\nsummary (means over seeds)\n");
+  std::printf("%-13s %-22s %12s %8s %10s %10s %12s\n", "environment", "configuration", "it/s",
+              "solved", "first (s)", "cost", "ratio les/x");
+  for (const auto& [name, configs] : all) {
+    const double les = configs.at("lesplan rrt-sharp+inf").meanRate();
+    for (const auto& [config, s] : configs) {
+      std::printf("%-13s %-22s %12.0f %5d/%-2zu %10.3f %10.4f %12.2f\n", name.c_str(),
+                  config.c_str(), s.meanRate(), s.solved(), s.runs.size(), s.mean(&Run::firstTime),
+                  s.mean(&Run::finalCost), les / s.meanRate());
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::optional<Options> o = parseOptions(argc, argv);
+  if (!o) return 2;
   try {
     lesplan::Registries registries;
     lesplan::registerBuiltins(registries);
     std::printf(
         "ompl_vs_lesplan: %.1f s per run, %d seeds, same eta, goal bias 0.05, radius "
         "rule with rewire factor 1.1\n",
-        seconds, seeds);
-    std::map<std::string, std::map<std::string, Summary>> all;
-    for (const std::string& name : envs) {
-      const auto env = registries.environments.create(name, lesplan::Params{});
-      for (int k = 0; k < seeds; ++k) {
-        const std::uint64_t seed = static_cast<std::uint64_t>(k) + 1;
-        // Rotate the order per seed so no configuration always runs first.
-        std::vector<std::string> order{"lesplan rrt-sharp+inf", "ompl RRTsharp"};
-        if (omplInformed) order.emplace_back("ompl RRTsharp+inf");
-        std::rotate(order.begin(), order.begin() + (k % static_cast<int>(order.size())),
-                    order.end());
-        for (const std::string& config : order) {
-          Run r;
-          if (config == "lesplan rrt-sharp+inf") {
-            r = runLesplan(registries, *env, seconds, seed);
-          } else {
-            r = runOmpl(registries, *env, seconds, seed, config == "ompl RRTsharp+inf");
-          }
-          printRun(name.c_str(), config.c_str(), seed, r);
-          all[name][config].runs.push_back(r);
-        }
-      }
-    }
-    std::printf("\nsummary (means over seeds)\n");
-    std::printf("%-13s %-22s %12s %8s %10s %10s %12s\n", "environment", "configuration", "it/s",
-                "solved", "first (s)", "cost", "ratio les/x");
-    for (const auto& [name, configs] : all) {
-      const double les = configs.at("lesplan rrt-sharp+inf").meanRate();
-      for (const auto& [config, s] : configs) {
-        std::printf("%-13s %-22s %12.0f %5d/%-2zu %10.3f %10.4f %12.2f\n", name.c_str(),
-                    config.c_str(), s.meanRate(), s.solved(), s.runs.size(),
-                    s.mean(&Run::firstTime), s.mean(&Run::finalCost), les / s.meanRate());
-      }
-    }
+        o->seconds, o->seeds);
+    Results all;
+    for (const std::string& name : o->envs) runEnvironment(registries, name, *o, all);
+    printSummary(all);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ompl_vs_lesplan: %s\n", e.what());
     return 1;

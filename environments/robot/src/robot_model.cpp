@@ -98,6 +98,76 @@ JointType toJointType(const urdf::Joint& j) {
   }
 }
 
+urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml) {
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    throw Error(std::string("malformed URDF: ") + e.what());
+  }
+  if (!model || !model->getRoot()) {
+    throw Error("malformed URDF (urdfdom could not parse it; see its log above)");
+  }
+  return model;
+}
+
+/// Active joint name -> its index in the state; throws for a name listed twice.
+std::map<std::string, int> variableIndices(const std::vector<std::string>& activeJoints) {
+  std::map<std::string, int> variableOf;
+  for (std::size_t i = 0; i < activeJoints.size(); ++i) {
+    if (!variableOf.emplace(activeJoints[i], static_cast<int>(i)).second) {
+      throw Error("active joint '" + activeJoints[i] + "' is listed twice");
+    }
+  }
+  return variableOf;
+}
+
+/// Throws unless the joint can be a state variable: not fixed, continuous or mimic, and with
+/// limits lower < upper.
+void requireActiveJoint(const urdf::Joint& j, JointType type) {
+  if (type == JointType::kFixed) throw Error("active joint '" + j.name + "' is a fixed joint");
+  if (j.type == urdf::Joint::CONTINUOUS) {
+    throw Error("active joint '" + j.name +
+                "' is continuous: it has no limits for the state-space bounds");
+  }
+  if (j.mimic) throw Error("active joint '" + j.name + "' is a mimic joint");
+  if (!j.limits || !(j.limits->lower < j.limits->upper)) {
+    throw Error("active joint '" + j.name + "' has no limits with lower < upper");
+  }
+}
+
+/// The joint fields of `out` from the link's parent joint `j`: name, type, origin, unit axis
+/// and, for an active joint (in `variableOf`), its state index.
+void readParentJoint(const urdf::Joint& j, const std::map<std::string, int>& variableOf,
+                     RobotLink& out) {
+  out.jointName = j.name;
+  out.jointType = toJointType(j);
+  out.jointOrigin = toIsometry(j.parent_to_joint_origin_transform);
+  if (out.jointType != JointType::kFixed) {
+    Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+    if (!(axis.norm() > 1e-12)) throw Error("joint '" + j.name + "': zero axis");
+    out.axis = axis.normalized();
+  }
+  const auto it = variableOf.find(j.name);
+  if (it == variableOf.end()) return;
+  requireActiveJoint(j, out.jointType);
+  out.variable = it->second;
+}
+
+/// The link `link` with parent index `parent` (-1 for the root): its joint and collision volumes
+/// (mesh paths relative to `baseDir`).
+RobotLink toRobotLink(const urdf::Link& link, int parent,
+                      const std::map<std::string, int>& variableOf, const std::string& baseDir) {
+  RobotLink out;
+  out.name = link.name;
+  out.parent = parent;
+  if (link.parent_joint) readParentJoint(*link.parent_joint, variableOf, out);
+  for (const auto& c : link.collision_array) {
+    if (c) out.collisions.push_back(toPrimitive(*c, baseDir, out.name));
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path,
@@ -117,25 +187,11 @@ RobotModel RobotModel::fromUrdfFile(const std::string& path,
 RobotModel RobotModel::fromUrdfString(const std::string& xml,
                                       const std::vector<std::string>& activeJoints,
                                       const std::string& baseDir) {
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    throw Error(std::string("malformed URDF: ") + e.what());
-  }
-  if (!model || !model->getRoot()) {
-    throw Error("malformed URDF (urdfdom could not parse it; see its log above)");
-  }
+  const urdf::ModelInterfaceSharedPtr model = parseUrdf(xml);
   if (activeJoints.empty()) throw Error("robot '" + model->getName() + "': no active joints");
-
   RobotModel robot;
   robot.name_ = model->getName();
-  std::map<std::string, int> variableOf;
-  for (std::size_t i = 0; i < activeJoints.size(); ++i) {
-    if (!variableOf.emplace(activeJoints[i], static_cast<int>(i)).second) {
-      throw Error("active joint '" + activeJoints[i] + "' is listed twice");
-    }
-  }
+  const std::map<std::string, int> variableOf = variableIndices(activeJoints);
   robot.jointNames_ = activeJoints;
   robot.lower_ = State::Zero(static_cast<Eigen::Index>(activeJoints.size()));
   robot.upper_ = robot.lower_;
@@ -148,41 +204,13 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml,
   };
   std::vector<Item> stack{{model->getRoot(), -1}};
   while (!stack.empty()) {
-    Item item = stack.back();
+    const Item item = stack.back();
     stack.pop_back();
-    RobotLink out;
-    out.name = item.link->name;
-    out.parent = item.parent;
-    if (const auto& j = item.link->parent_joint) {
-      out.jointName = j->name;
-      out.jointType = toJointType(*j);
-      out.jointOrigin = toIsometry(j->parent_to_joint_origin_transform);
-      if (out.jointType != JointType::kFixed) {
-        Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-        if (!(axis.norm() > 1e-12)) throw Error("joint '" + j->name + "': zero axis");
-        out.axis = axis.normalized();
-      }
-      auto it = variableOf.find(j->name);
-      if (it != variableOf.end()) {
-        if (out.jointType == JointType::kFixed) {
-          throw Error("active joint '" + j->name + "' is a fixed joint");
-        }
-        if (j->type == urdf::Joint::CONTINUOUS) {
-          throw Error("active joint '" + j->name +
-                      "' is continuous: it has no limits for the state-space bounds");
-        }
-        if (j->mimic) throw Error("active joint '" + j->name + "' is a mimic joint");
-        if (!j->limits || !(j->limits->lower < j->limits->upper)) {
-          throw Error("active joint '" + j->name + "' has no limits with lower < upper");
-        }
-        out.variable = it->second;
-        robot.lower_[it->second] = j->limits->lower;
-        robot.upper_[it->second] = j->limits->upper;
-        seen.insert(j->name);
-      }
-    }
-    for (const auto& c : item.link->collision_array) {
-      if (c) out.collisions.push_back(toPrimitive(*c, baseDir, out.name));
+    RobotLink out = toRobotLink(*item.link, item.parent, variableOf, baseDir);
+    if (out.variable >= 0) {
+      robot.lower_[out.variable] = item.link->parent_joint->limits->lower;
+      robot.upper_[out.variable] = item.link->parent_joint->limits->upper;
+      seen.insert(out.jointName);
     }
     const int index = static_cast<int>(robot.links_.size());
     robot.links_.push_back(std::move(out));

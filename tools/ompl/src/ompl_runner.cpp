@@ -230,6 +230,159 @@ ob::PlannerPtr configuredPlanner(OmplAdapter& adapter, const OmplTrialSpec& spec
   return planner;
 }
 
+/// Throws unless the planner is known and the time budget and progress period are positive.
+void requireRunnable(const OmplTrialSpec& spec) {
+  requireKnownPlanner(spec.planner);
+  if (!(spec.seconds > 0.0) || std::isnan(spec.seconds)) {
+    throw Error("ompl:" + spec.planner + ": the time budget must be positive");
+  }
+  if (!(spec.period > 0.0) || !std::isfinite(spec.period)) {
+    throw Error("ompl:" + spec.planner + ": the progress period must be positive");
+  }
+}
+
+/// The adapter and the configured, set-up planner of one run.
+struct SeededPlanner {
+  std::unique_ptr<OmplAdapter> adapter;
+  ob::PlannerPtr planner;
+};
+
+/// Seeds OMPL with `omplSeed`, then creates everything that owns an OMPL RNG (see the header's
+/// caveat), under the process-wide seeding lock.
+SeededPlanner seededPlanner(const Registries& registries, const Environment& environment,
+                            const OmplTrialSpec& spec, double eta, std::uint32_t omplSeed) {
+  std::lock_guard<std::mutex> lock(gSeedMutex);
+  seedOmpl(omplSeed);
+  SeededPlanner out;
+  out.adapter = std::make_unique<OmplAdapter>(environment,
+                                              makeChecker(registries, environment, spec.collision));
+  out.planner = configuredPlanner(*out.adapter, spec, eta);
+  out.adapter->simpleSetup().setPlanner(out.planner);
+  out.adapter->simpleSetup().setup();
+  return out;
+}
+
+/// Runs solve() for spec.seconds of planning time, sampling progress on the spec.period grid
+/// (and once at the end) into `result.progress` and `progress`; the planning-time stopwatch is
+/// paused while a sample is taken. Records the first solution (from the intermediate-solution
+/// callback, or first seen on the grid), the planning time and the status.
+class SampledSolve final {
+ public:
+  SampledSolve(const SeededPlanner& run, const OmplTrialSpec& spec, const OmplProgressFn& progress,
+               OmplRunResult& result)
+      : run_(run),
+        spec_(spec),
+        progress_(progress),
+        result_(result),
+        readers_(*run.planner),
+        checker_(run.adapter->collision()) {}
+
+  void solve() {
+    const ob::ProblemDefinitionPtr& pdef = run_.adapter->problemDefinition();
+    pdef->setIntermediateSolutionCallback(
+        [this](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+          if (!std::isfinite(result_.firstSolutionCost) && std::isfinite(cost.value())) {
+            result_.firstSolutionTime = planningTime();
+            result_.firstSolutionCost = cost.value();
+          }
+        });
+    const ob::PlannerTerminationCondition ptc([this]() -> bool { return stopAt(planningTime()); });
+    result_.progress.reserve(static_cast<std::size_t>(std::ceil(spec_.seconds / spec_.period)) + 8);
+    start_ = Clock::now();
+    ob::PlannerStatus status;
+    try {
+      status = run_.planner->solve(ptc);
+    } catch (const ::ompl::Exception& e) {
+      pdef->setIntermediateSolutionCallback({});
+      throw Error("ompl:" + spec_.planner + ": " + e.what());
+    }
+    result_.planningTime = planningTime();
+    takeSample(result_.planningTime);
+    pdef->setIntermediateSolutionCallback({});
+    result_.status =
+        static_cast<OmplStatus>(static_cast<int>(ob::PlannerStatus::StatusType(status)));
+  }
+
+ private:
+  [[nodiscard]] double planningTime() const {
+    return std::chrono::duration<double>(Clock::now() - start_ - paused_).count();
+  }
+
+  /// The termination condition at planning time `t`: samples when `t` reached the grid.
+  bool stopAt(double t) {
+    if (t >= nextSample_) {
+      takeSample(t);
+      nextSample_ = (std::floor(t / spec_.period) + 1.0) * spec_.period;
+    }
+    return t >= spec_.seconds;
+  }
+
+  void takeSample(double time) {
+    const Clock::time_point t0 = Clock::now();
+    OmplProgress p = readers_.sample(time, checker_);
+    if (std::isfinite(p.bestCost) && !std::isfinite(result_.firstSolutionCost)) {
+      // Planners that do not report intermediate solutions: first seen on the grid.
+      result_.firstSolutionTime = time;
+      result_.firstSolutionCost = p.bestCost;
+    }
+    result_.progress.push_back(p);
+    if (progress_) progress_(p);
+    paused_ += Clock::now() - t0;
+  }
+
+  const SeededPlanner& run_;
+  const OmplTrialSpec& spec_;
+  const OmplProgressFn& progress_;
+  OmplRunResult& result_;
+  const ProgressReaders readers_;
+  CollisionChecker& checker_;
+  Clock::time_point start_;
+  Clock::duration paused_{0};
+  double nextSample_ = spec_.period;
+};
+
+/// Iterations, vertices, edges and collision counters of the finished run.
+void recordGraphSize(const SeededPlanner& run, OmplRunResult& result) {
+  result.iterations = result.progress.back().iterations;
+  ob::PlannerData data(run.adapter->spaceInformation());
+  run.planner->getPlannerData(data);
+  result.vertices = data.numVertices();
+  result.edges = data.numEdges();
+  if (!result.progress.back().vertices) result.progress.back().vertices = result.vertices;
+  result.collision = run.adapter->collision().counters();
+}
+
+/// The exact solution, if any: its states, its cost under the environment's objective and its
+/// length; the last progress sample and the first solution account for it.
+void recordSolution(const SeededPlanner& run, const Environment& environment,
+                    OmplRunResult& result) {
+  const ob::ProblemDefinitionPtr& pdef = run.adapter->problemDefinition();
+  if (!pdef->hasExactSolution()) return;
+  const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+  if (!path) return;
+  const Objective& objective = *environment.problem.objective;
+  double cost = 0.0;
+  double length = 0.0;
+  for (const ob::State* s : path->getStates()) {
+    result.solutionPath.push_back(run.adapter->fromOmpl(s));
+    const std::size_t n = result.solutionPath.size();
+    if (n >= 2) {
+      cost += objective.edgeCost(result.solutionPath[n - 2], result.solutionPath[n - 1]);
+      length += (result.solutionPath[n - 1] - result.solutionPath[n - 2]).norm();
+    }
+  }
+  result.finalCost = cost;
+  result.solutionLength = length;
+  // RRTXstatic/RRT# update their best-cost member lazily; the final sample reports the
+  // solution actually returned.
+  OmplProgress& last = result.progress.back();
+  last.bestCost = std::min(last.bestCost, cost);
+  if (!std::isfinite(result.firstSolutionCost)) {
+    result.firstSolutionTime = result.planningTime;
+    result.firstSolutionCost = cost;
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& omplPlannerNames() {
@@ -272,120 +425,17 @@ std::vector<std::pair<std::string, std::string>> validateOmplPlanner(const Regis
 
 OmplRunResult runOmplPlanner(const Registries& registries, const Environment& environment,
                              const OmplTrialSpec& spec, const OmplProgressFn& progress) {
-  requireKnownPlanner(spec.planner);
-  if (!(spec.seconds > 0.0) || std::isnan(spec.seconds)) {
-    throw Error("ompl:" + spec.planner + ": the time budget must be positive");
-  }
-  if (!(spec.period > 0.0) || !std::isfinite(spec.period)) {
-    throw Error("ompl:" + spec.planner + ": the progress period must be positive");
-  }
+  requireRunnable(spec);
   const double eta = resolveEta(environment, spec.eta);
   quietOmplOnce();
-
   OmplRunResult result;
   result.planner = spec.planner;
   result.omplSeed = omplSeed(spec.seed);
-
-  std::unique_ptr<OmplAdapter> adapter;
-  ob::PlannerPtr planner;
-  {
-    // Seed first, then create everything that owns an OMPL RNG (see the header's caveat).
-    std::lock_guard<std::mutex> lock(gSeedMutex);
-    seedOmpl(result.omplSeed);
-    adapter = std::make_unique<OmplAdapter>(environment,
-                                            makeChecker(registries, environment, spec.collision));
-    planner = configuredPlanner(*adapter, spec, eta);
-    adapter->simpleSetup().setPlanner(planner);
-    adapter->simpleSetup().setup();
-  }
-  result.settings = settingsOf(*planner);
-  const ob::ProblemDefinitionPtr& pdef = adapter->problemDefinition();
-  const ProgressReaders readers(*planner);
-  CollisionChecker& checker = adapter->collision();
-
-  // Planning-time stopwatch, paused while the progress callback runs.
-  Clock::time_point start;
-  Clock::duration paused{0};
-  const auto planningTime = [&] {
-    return std::chrono::duration<double>(Clock::now() - start - paused).count();
-  };
-  double nextSample = spec.period;
-  const auto takeSample = [&](double time) {
-    const Clock::time_point t0 = Clock::now();
-    OmplProgress p = readers.sample(time, checker);
-    if (std::isfinite(p.bestCost) && !std::isfinite(result.firstSolutionCost)) {
-      // Planners that do not report intermediate solutions: first seen on the grid.
-      result.firstSolutionTime = time;
-      result.firstSolutionCost = p.bestCost;
-    }
-    result.progress.push_back(p);
-    if (progress) progress(p);
-    paused += Clock::now() - t0;
-  };
-
-  pdef->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        if (!std::isfinite(result.firstSolutionCost) && std::isfinite(cost.value())) {
-          result.firstSolutionTime = planningTime();
-          result.firstSolutionCost = cost.value();
-        }
-      });
-  const ob::PlannerTerminationCondition ptc([&]() -> bool {
-    const double t = planningTime();
-    if (t >= nextSample) {
-      takeSample(t);
-      nextSample = (std::floor(t / spec.period) + 1.0) * spec.period;
-    }
-    return t >= spec.seconds;
-  });
-
-  result.progress.reserve(static_cast<std::size_t>(std::ceil(spec.seconds / spec.period)) + 8);
-  start = Clock::now();
-  ob::PlannerStatus status;
-  try {
-    status = planner->solve(ptc);
-  } catch (const ::ompl::Exception& e) {
-    pdef->setIntermediateSolutionCallback({});
-    throw Error("ompl:" + spec.planner + ": " + e.what());
-  }
-  result.planningTime = planningTime();
-  takeSample(result.planningTime);
-  pdef->setIntermediateSolutionCallback({});
-
-  result.status = static_cast<OmplStatus>(static_cast<int>(ob::PlannerStatus::StatusType(status)));
-  result.iterations = result.progress.back().iterations;
-  ob::PlannerData data(adapter->spaceInformation());
-  planner->getPlannerData(data);
-  result.vertices = data.numVertices();
-  result.edges = data.numEdges();
-  if (!result.progress.back().vertices) result.progress.back().vertices = result.vertices;
-  result.collision = checker.counters();
-
-  if (pdef->hasExactSolution()) {
-    if (const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath())) {
-      const Objective& objective = *environment.problem.objective;
-      double cost = 0.0;
-      double length = 0.0;
-      for (const ob::State* s : path->getStates()) {
-        result.solutionPath.push_back(adapter->fromOmpl(s));
-        const std::size_t n = result.solutionPath.size();
-        if (n >= 2) {
-          cost += objective.edgeCost(result.solutionPath[n - 2], result.solutionPath[n - 1]);
-          length += (result.solutionPath[n - 1] - result.solutionPath[n - 2]).norm();
-        }
-      }
-      result.finalCost = cost;
-      result.solutionLength = length;
-      // RRTXstatic/RRT# update their best-cost member lazily; the final sample reports the
-      // solution actually returned.
-      OmplProgress& last = result.progress.back();
-      last.bestCost = std::min(last.bestCost, cost);
-      if (!std::isfinite(result.firstSolutionCost)) {
-        result.firstSolutionTime = result.planningTime;
-        result.firstSolutionCost = cost;
-      }
-    }
-  }
+  const SeededPlanner run = seededPlanner(registries, environment, spec, eta, result.omplSeed);
+  result.settings = settingsOf(*run.planner);
+  SampledSolve(run, spec, progress, result).solve();
+  recordGraphSize(run, result);
+  recordSolution(run, environment, result);
   return result;
 }
 
