@@ -13,7 +13,7 @@ lesplan_add_library(lesplan_robot robot
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model yaml-cpp)
+  PRIVATE urdfdom::urdfdom_model lesplan::yaml)
 target_compile_definitions(lesplan_robot PRIVATE
   LESPLAN_ROBOT_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LESPLAN_ROBOT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lesplan/robot")

@@ -1,5 +1,4 @@
 #include "lesplan/environments/environment_file.h"
-#include "lesplan/robot/register_robot_environments.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,7 +11,8 @@
 #include "lesplan/core/goal.h"
 #include "lesplan/core/state_space.h"
 #include "lesplan/environments/potential_costmap.h"
-#include "yaml_reader.h"
+#include "lesplan/environments/yaml_reader.h"
+#include "lesplan/robot/register_robot_environments.h"
 
 namespace lesplan {
 
@@ -27,7 +27,7 @@ using TypeLoader = std::unique_ptr<Environment> (*)(const YAML::Node& root,
 /// The space from `bounds: {lower: [...], upper: [...]}`.
 RealVectorSpace readBounds(const YAML::Node& node, const YamlReader& reader, int dimension) {
   const std::string key = "bounds";
-  reader.checkMap(node, key, {"lower", "upper"});
+  reader.checkKeys(node, key, {"lower", "upper"});
   const YAML::Node lowerNode = reader.require(node, key, "lower");
   const YAML::Node upperNode = reader.require(node, key, "upper");
   const State lower = reader.readVector(lowerNode, "bounds.lower", dimension);
@@ -63,7 +63,7 @@ State readStateInside(const YAML::Node& node, const YamlReader& reader, const st
 std::unique_ptr<Goal> readGoal(const YAML::Node& node, const YamlReader& reader,
                                const RealVectorSpace& space) {
   const std::string key = "goal";
-  reader.checkMap(node, key, {"state", "tolerance", "lower", "upper"});
+  reader.checkKeys(node, key, {"state", "tolerance", "lower", "upper"});
   const bool isState = YamlReader::has(node, "state");
   const bool isBox = YamlReader::has(node, "lower") || YamlReader::has(node, "upper");
   if (isState == isBox) {
@@ -98,7 +98,7 @@ std::unique_ptr<Goal> readGoal(const YAML::Node& node, const YamlReader& reader,
 std::unique_ptr<Objective> readPotentialCost(const YAML::Node& node, const YamlReader& reader,
                                              int dimension) {
   const std::string key = "cost";
-  reader.checkMap(node, key, {"amplitude", "width", "centres", "closed_form"});
+  reader.checkKeys(node, key, {"amplitude", "width", "centres", "closed_form"});
   PotentialCostmapOptions options;
   if (YamlReader::has(node, "amplitude")) {
     options.amplitude = reader.readDouble(node["amplitude"], "cost.amplitude");
@@ -123,8 +123,8 @@ std::unique_ptr<Objective> readPotentialCost(const YAML::Node& node, const YamlR
 
 std::unique_ptr<Environment> loadPotential(const YAML::Node& root, const YamlReader& reader,
                                            const std::string& defaultName) {
-  reader.checkMap(root, "",
-                  {"name", "type", "dimension", "bounds", "start", "goal", "eta", "cost"});
+  reader.checkKeys(root, "",
+                   {"name", "type", "dimension", "bounds", "start", "goal", "eta", "cost"});
   const std::string name =
       YamlReader::has(root, "name") ? reader.readString(root["name"], "name") : defaultName;
   const YAML::Node dimensionNode = reader.require(root, "", "dimension");
@@ -189,8 +189,9 @@ std::unique_ptr<Environment> parseEnvironmentYaml(const std::string& text,
     }
     const auto it = typeLoaders().find(type);
     if (it == typeLoaders().end()) {
-      reader.fail(typeNode, "type",
-                  "unknown environment type '" + type + "' (known: " + knownTypes() + ", point, robot)");
+      reader.fail(
+          typeNode, "type",
+          "unknown environment type '" + type + "' (known: " + knownTypes() + ", point, robot)");
     }
     env = it->second(root, reader, std::filesystem::path(source).stem().string());
   } catch (const YAML::Exception& e) {

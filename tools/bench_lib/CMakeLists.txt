@@ -18,7 +18,7 @@ add_library(lesplan_benchtools STATIC
   write_file_atomically.cpp
 )
 target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan yaml-cpp SQLite::SQLite3
+target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan lesplan::yaml SQLite::SQLite3
   nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(lesplan_benchtools PRIVATE
   LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")

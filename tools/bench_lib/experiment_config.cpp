@@ -12,95 +12,66 @@
 #include <string_view>
 
 #include "bench_lib/ompl_trial.h"
+#include "lesplan/environments/yaml_reader.h"
 
 namespace lesplan::bench {
 namespace {
 
-/// Error messages of one file: "FILE:LINE: key 'KEY': problem".
-class Context final {
- public:
-  explicit Context(std::string file) : file_(std::move(file)) {}
+/// The reader of experiment file `file`: messages "FILE:LINE: key 'KEY': problem".
+YamlReader contextOf(const std::string& file) {
+  return YamlReader(file, YamlReader::KeyStyle::kQuoted);
+}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& problem) const {
-    failAt(node.Mark().line + 1, key, problem);
-  }
-  [[noreturn]] void failAt(int line, const std::string& key, const std::string& problem) const {
-    throw Error(file_ + ":" + std::to_string(line) + ": key '" + key + "': " + problem);
-  }
-  /// Throws for any key of the map `node` not in `valid`.
-  void checkKeys(const YAML::Node& node, const std::string& where,
-                 const std::vector<std::string>& valid) const {
-    if (!node.IsMap()) fail(node, where, "expected a mapping");
-    for (const auto& item : node) {
-      const std::string key = item.first.as<std::string>();
-      if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
-      std::string list;
-      for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
-      fail(item.first, where.empty() ? key : where + "." + key,
-           "unknown key (valid keys: " + list + ")");
-    }
-  }
-  [[nodiscard]] std::string scalar(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) fail(node, key, "expected a scalar value");
-    return node.Scalar();
-  }
-  [[nodiscard]] double positiveDouble(const YAML::Node& node, const std::string& key) const {
-    const std::string s = scalar(node, key);
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end == s.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) {
-      fail(node, key, "expected a positive number, got '" + s + "'");
-    }
-    return v;
-  }
-  [[nodiscard]] double probability(const YAML::Node& node, const std::string& key) const {
-    const std::string s = scalar(node, key);
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end == s.c_str() || *end != '\0' || !(v >= 0.0 && v <= 1.0)) {
-      fail(node, key, "expected a probability in [0, 1], got '" + s + "'");
-    }
-    return v;
-  }
-  [[nodiscard]] std::int64_t integer(const YAML::Node& node, const std::string& key,
-                                     std::int64_t min) const {
-    const std::string s = scalar(node, key);
-    char* end = nullptr;
-    const long long v = std::strtoll(s.c_str(), &end, 10);
-    if (end == s.c_str() || *end != '\0' || v < min) {
-      fail(node, key, "expected an integer >= " + std::to_string(min) + ", got '" + s + "'");
-    }
-    return v;
-  }
-  [[nodiscard]] const std::string& file() const { return file_; }
+[[nodiscard]] double positiveDouble(const YamlReader& ctx, const YAML::Node& node,
+                                    const std::string& key) {
+  const std::string s = ctx.readScalar(node, key);
+  const std::optional<double> v = YamlReader::toNumber(node);
+  if (!v || *v <= 0.0) ctx.fail(node, key, "expected a positive number, got '" + s + "'");
+  return *v;
+}
 
- private:
-  std::string file_;
-};
+[[nodiscard]] double probability(const YamlReader& ctx, const YAML::Node& node,
+                                 const std::string& key) {
+  const std::string s = ctx.readScalar(node, key);
+  const std::optional<double> v = YamlReader::toNumber(node);
+  if (!v || !(*v >= 0.0 && *v <= 1.0)) {
+    ctx.fail(node, key, "expected a probability in [0, 1], got '" + s + "'");
+  }
+  return *v;
+}
 
-Params parseParams(const Context& ctx, const YAML::Node& node, const std::string& key) {
+[[nodiscard]] std::int64_t integer(const YamlReader& ctx, const YAML::Node& node,
+                                   const std::string& key, std::int64_t min) {
+  const std::string s = ctx.readScalar(node, key);
+  const std::optional<std::int64_t> v = YamlReader::toInteger(node);
+  if (!v || *v < min) {
+    ctx.fail(node, key, "expected an integer >= " + std::to_string(min) + ", got '" + s + "'");
+  }
+  return *v;
+}
+
+Params parseParams(const YamlReader& ctx, const YAML::Node& node, const std::string& key) {
   if (!node.IsMap()) ctx.fail(node, key, "expected a mapping of parameter names to values");
   Params params;
   for (const auto& item : node) {
     const std::string name = item.first.as<std::string>();
     // Kept as strings: resolveParams() converts them to the declared types.
-    params.set(name, ctx.scalar(item.second, key + "." + name));
+    params.set(name, ctx.readScalar(item.second, key + "." + name));
   }
   return params;
 }
 
 /// `sampler: informed` or `sampler: {name: informed, params: {...}}`.
-ModuleSpec parseModule(const Context& ctx, const YAML::Node& node, const std::string& key) {
+ModuleSpec parseModule(const YamlReader& ctx, const YAML::Node& node, const std::string& key) {
   if (node.IsScalar()) return {node.Scalar(), {}};
   ctx.checkKeys(node, key, {"name", "params"});
   if (!node["name"]) ctx.fail(node, key + ".name", "missing (the module's registered name)");
-  ModuleSpec m{ctx.scalar(node["name"], key + ".name"), {}};
+  ModuleSpec m{ctx.readScalar(node["name"], key + ".name"), {}};
   if (node["params"]) m.params = parseParams(ctx, node["params"], key + ".params");
   return m;
 }
 
-EnvironmentConfig parseEnvironment(const Context& ctx, const YAML::Node& node, double seconds,
+EnvironmentConfig parseEnvironment(const YamlReader& ctx, const YAML::Node& node, double seconds,
                                    std::optional<double> eta) {
   EnvironmentConfig env;
   env.line = node.Mark().line + 1;
@@ -111,11 +82,10 @@ EnvironmentConfig parseEnvironment(const Context& ctx, const YAML::Node& node, d
     return env;
   }
   ctx.checkKeys(node, "environments[]", {"name", "params", "time", "eta"});
-  if (!node["name"]) ctx.fail(node, "environments[].name", "missing");
-  env.name = ctx.scalar(node["name"], "environments[].name");
+  env.name = ctx.readScalar(ctx.require(node, "environments[]", "name"), "environments[].name");
   if (node["params"]) env.params = parseParams(ctx, node["params"], "environments[].params");
-  if (node["time"]) env.seconds = ctx.positiveDouble(node["time"], "environments[].time");
-  if (node["eta"]) env.eta = ctx.positiveDouble(node["eta"], "environments[].eta");
+  if (node["time"]) env.seconds = positiveDouble(ctx, node["time"], "environments[].time");
+  if (node["eta"]) env.eta = positiveDouble(ctx, node["eta"], "environments[].eta");
   return env;
 }
 
@@ -143,7 +113,7 @@ struct SweepAxis {
 /// The sweep axis of an OMPL pipeline's `params` (a pseudo module index).
 constexpr int kOmplParamsAxis = 4;
 
-std::vector<SweepAxis> parseSweep(const Context& ctx, const YAML::Node& node, bool ompl) {
+std::vector<SweepAxis> parseSweep(const YamlReader& ctx, const YAML::Node& node, bool ompl) {
   if (!node.IsMap()) ctx.fail(node, "sweep", "expected a mapping 'module.param: [values]'");
   std::vector<SweepAxis> axes;
   for (const auto& item : node) {
@@ -167,7 +137,7 @@ std::vector<SweepAxis> parseSweep(const Context& ctx, const YAML::Node& node, bo
     if (!values.IsSequence() || values.size() == 0) {
       ctx.fail(values, "sweep." + key, "expected a non-empty list of values");
     }
-    for (const auto& v : values) axis.values.push_back(ctx.scalar(v, "sweep." + key));
+    for (const auto& v : values) axis.values.push_back(ctx.readScalar(v, "sweep." + key));
     axes.push_back(std::move(axis));
   }
   return axes;
@@ -203,7 +173,7 @@ constexpr std::string_view kOmplPrefix = "ompl:";
 bool isOmplName(const std::string& name) { return name.rfind(kOmplPrefix, 0) == 0; }
 
 /// `- name: ompl:PLANNER` with optional planner, params, collision, goal_bias, eta, sweep.
-std::vector<PipelineConfig> parseOmplPipeline(const Context& ctx, const YAML::Node& node,
+std::vector<PipelineConfig> parseOmplPipeline(const YamlReader& ctx, const YAML::Node& node,
                                               double goalBias) {
   ctx.checkKeys(node, "pipelines[]",
                 {"name", "planner", "params", "collision", "goal_bias", "eta", "sweep"});
@@ -211,12 +181,12 @@ std::vector<PipelineConfig> parseOmplPipeline(const Context& ctx, const YAML::No
   p.line = node.Mark().line + 1;
   for (int& line : p.moduleLines) line = p.line;
   p.spec.goalBias = goalBias;
-  p.name = ctx.scalar(node["name"], "pipelines[].name");
+  p.name = ctx.readScalar(node["name"], "pipelines[].name");
   if (p.name.size() == kOmplPrefix.size() || p.name.find_first_of(" \t\n;|") != std::string::npos) {
     ctx.fail(node["name"], "pipelines[].name",
              "expected ompl:PLANNER without spaces, ';' or '|', got '" + p.name + "'");
   }
-  p.omplPlanner = node["planner"] ? ctx.scalar(node["planner"], "pipelines[].planner")
+  p.omplPlanner = node["planner"] ? ctx.readScalar(node["planner"], "pipelines[].planner")
                                   : p.name.substr(kOmplPrefix.size());
   if (p.omplPlanner.empty()) ctx.fail(node["planner"], "pipelines[].planner", "empty");
   if (node["params"]) p.omplParams = parseParams(ctx, node["params"], "pipelines[].params");
@@ -225,13 +195,13 @@ std::vector<PipelineConfig> parseOmplPipeline(const Context& ctx, const YAML::No
     p.moduleLines[3] = n.Mark().line + 1;
   }
   if (node["goal_bias"])
-    p.spec.goalBias = ctx.probability(node["goal_bias"], "pipelines[].goal_bias");
-  if (node["eta"]) p.spec.eta = ctx.positiveDouble(node["eta"], "pipelines[].eta");
+    p.spec.goalBias = probability(ctx, node["goal_bias"], "pipelines[].goal_bias");
+  if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
   if (!node["sweep"]) return {p};
   return expandSweep(p, parseSweep(ctx, node["sweep"], true));
 }
 
-std::vector<PipelineConfig> parsePipeline(const Context& ctx, const YAML::Node& node,
+std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Node& node,
                                           double goalBias) {
   if (node.IsMap() && node["name"] && node["name"].IsScalar() &&
       isOmplName(node["name"].Scalar())) {
@@ -250,38 +220,38 @@ std::vector<PipelineConfig> parsePipeline(const Context& ctx, const YAML::Node& 
       p.moduleLines[m] = n.Mark().line + 1;
     }
   }
-  p.name = node["name"] ? ctx.scalar(node["name"], "pipelines[].name") : p.spec.sampler.name;
+  p.name = node["name"] ? ctx.readScalar(node["name"], "pipelines[].name") : p.spec.sampler.name;
   if (p.name.empty() || p.name.find_first_of(" \t\n;|") != std::string::npos) {
     ctx.fail(node, "pipelines[].name", "must be non-empty without spaces, ';' or '|'");
   }
   if (node["goal_bias"])
-    p.spec.goalBias = ctx.probability(node["goal_bias"], "pipelines[].goal_bias");
-  if (node["eta"]) p.spec.eta = ctx.positiveDouble(node["eta"], "pipelines[].eta");
+    p.spec.goalBias = probability(ctx, node["goal_bias"], "pipelines[].goal_bias");
+  if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
   if (!node["sweep"]) return {p};
   return expandSweep(p, parseSweep(ctx, node["sweep"], false));
 }
 
-void parseTopLevel(const Context& ctx, const YAML::Node& root, ExperimentConfig& config) {
+void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConfig& config) {
   ctx.checkKeys(root, "",
                 {"name", "time", "trials", "seed", "goal_bias", "eta", "period", "environments",
                  "pipelines"});
   for (const char* required : {"name", "time", "environments", "pipelines"}) {
-    if (!root[required]) ctx.fail(root, required, "missing (required)");
+    (void)ctx.require(root, "", required);
   }
-  config.name = ctx.scalar(root["name"], "name");
+  config.name = ctx.readScalar(root["name"], "name");
   if (config.name.empty() || config.name.find_first_of(" \t\n|/;") != std::string::npos) {
     ctx.fail(root["name"], "name", "must be non-empty, without spaces, '/', ';' or '|'");
   }
-  config.seconds = ctx.positiveDouble(root["time"], "time");
-  if (root["trials"]) config.trials = static_cast<int>(ctx.integer(root["trials"], "trials", 1));
-  if (root["seed"]) config.seed = static_cast<std::uint64_t>(ctx.integer(root["seed"], "seed", 0));
-  if (root["period"]) config.period = ctx.positiveDouble(root["period"], "period");
+  config.seconds = positiveDouble(ctx, root["time"], "time");
+  if (root["trials"]) config.trials = static_cast<int>(integer(ctx, root["trials"], "trials", 1));
+  if (root["seed"]) config.seed = static_cast<std::uint64_t>(integer(ctx, root["seed"], "seed", 0));
+  if (root["period"]) config.period = positiveDouble(ctx, root["period"], "period");
 }
 
 }  // namespace
 
 ExperimentConfig parseExperiment(const std::string& yaml, const std::string& file) {
-  const Context ctx(file);
+  const YamlReader ctx = contextOf(file);
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -293,9 +263,9 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
   config.file = file;
   parseTopLevel(ctx, root, config);
   const double goalBias =
-      root["goal_bias"] ? ctx.probability(root["goal_bias"], "goal_bias") : 0.05;
+      root["goal_bias"] ? probability(ctx, root["goal_bias"], "goal_bias") : 0.05;
   std::optional<double> eta;
-  if (root["eta"]) eta = ctx.positiveDouble(root["eta"], "eta");
+  if (root["eta"]) eta = positiveDouble(ctx, root["eta"], "eta");
   const YAML::Node envs = root["environments"];
   if (!envs.IsSequence() || envs.size() == 0)
     ctx.fail(envs, "environments", "expected a non-empty list");
@@ -331,7 +301,7 @@ ExperimentConfig loadExperimentFile(const std::string& path) {
 namespace {
 
 template <class R>
-void validateModule(const Context& ctx, const R& registry, const ModuleSpec& m, int line,
+void validateModule(const YamlReader& ctx, const R& registry, const ModuleSpec& m, int line,
                     const std::string& key) {
   try {
     const auto& entry = registry.entry(m.name);
@@ -344,7 +314,7 @@ void validateModule(const Context& ctx, const R& registry, const ModuleSpec& m, 
 }  // namespace
 
 void validateExperiment(const ExperimentConfig& config, const Registries& registries) {
-  const Context ctx(config.file);
+  const YamlReader ctx = contextOf(config.file);
   for (const PipelineConfig& p : config.pipelines) {
     const std::string k = "pipelines[" + p.name + "].";
     // OMPL pipelines are checked per environment below (omplPipelineSettings, which also says

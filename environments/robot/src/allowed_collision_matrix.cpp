@@ -3,7 +3,7 @@
 #include <fstream>
 #include <map>
 
-#include "yaml_util.h"
+#include "lesplan/environments/yaml_reader.h"
 
 namespace lesplan {
 
@@ -35,6 +35,7 @@ AllowedCollisionMatrix AllowedCollisionMatrix::fromYamlFile(const std::string& p
   if (list && !list.IsSequence()) {
     throw Error("allowed-collision file '" + path + "': 'allowed' must be a list");
   }
+  const YamlReader reader;  // messages "<entry>: <problem>", prefixed with the file below
   try {
     for (std::size_t k = 0; list && k < list.size(); ++k) {
       const YAML::Node e = list[k];
@@ -42,9 +43,9 @@ AllowedCollisionMatrix AllowedCollisionMatrix::fromYamlFile(const std::string& p
         throw Error("entry " + std::to_string(k) + " must be [link_a, link_b, reason]");
       }
       const std::string what = "entry " + std::to_string(k);
-      acm.allow(robot.linkIndex(yaml_util::string(e[0], what)),
-                robot.linkIndex(yaml_util::string(e[1], what)),
-                e.size() > 2 ? yaml_util::string(e[2], what) : "");
+      acm.allow(robot.linkIndex(reader.readScalar(e[0], what)),
+                robot.linkIndex(reader.readScalar(e[1], what)),
+                e.size() > 2 ? reader.readScalar(e[2], what) : "");
     }
   } catch (const Error& e) {
     throw Error("allowed-collision file '" + path + "': " + e.what());

@@ -7,9 +7,9 @@
 
 #include "lesplan/core/goal.h"
 #include "lesplan/core/objective.h"
+#include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/point_world.h"
 #include "lesplan/robot/robot_world.h"
-#include "yaml_util.h"
 
 #ifndef LESPLAN_ROBOT_SOURCE_DATA_DIR
 #define LESPLAN_ROBOT_SOURCE_DATA_DIR ""
@@ -21,8 +21,10 @@
 namespace lesplan {
 namespace {
 
-using namespace yaml_util;
 namespace fs = std::filesystem;
+
+/// Messages "<key>: <problem>"; parseRobotEnvironmentYaml() prefixes the file.
+const YamlReader kYaml;
 
 std::string resolve(const std::string& file, const fs::path& dir) {
   fs::path p(file);
@@ -33,7 +35,7 @@ std::string resolve(const std::string& file, const fs::path& dir) {
 std::vector<std::string> strings(const YAML::Node& n, const std::string& what) {
   if (!n || !n.IsSequence()) throw Error(what + ": expected a list of names");
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(string(n[i], what));
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(kYaml.readScalar(n[i], what));
   return out;
 }
 
@@ -41,8 +43,9 @@ std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::
                                               State& lower, State& upper) {
   const YAML::Node r = root["robot"];
   if (!r.IsMap()) throw Error("'robot' must be a map with urdf and joints");
-  RobotModel robot = RobotModel::fromUrdfFile(resolve(string(r["urdf"], "robot.urdf"), dir),
-                                              strings(r["joints"], "robot.joints"));
+  RobotModel robot =
+      RobotModel::fromUrdfFile(resolve(kYaml.readScalar(r["urdf"], "robot.urdf"), dir),
+                               strings(r["joints"], "robot.joints"));
   Scene scene;
   if (const YAML::Node s = root["scene"]) {
     if (s.IsScalar()) {
@@ -53,11 +56,12 @@ std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::
   }
   std::optional<AllowedCollisionMatrix> acm;
   if (r["allowed_collisions"]) {
-    const std::string acmPath = resolve(string(r["allowed_collisions"], "allowed_collisions"), dir);
+    const std::string acmPath =
+        resolve(kYaml.readScalar(r["allowed_collisions"], "allowed_collisions"), dir);
     if (fs::exists(acmPath)) acm = AllowedCollisionMatrix::fromYamlFile(acmPath, robot);
   }
-  const double padding = root["padding"] ? number(root["padding"], "padding") : 0.0;
-  const double resolution = number(root["resolution"], "resolution");
+  const double padding = root["padding"] ? kYaml.readDouble(root["padding"], "padding") : 0.0;
+  const double resolution = kYaml.readDouble(root["resolution"], "resolution");
   lower = robot.lower();
   upper = robot.upper();
   return std::make_unique<RobotWorld>(std::move(robot), std::move(scene), padding, resolution,
@@ -67,8 +71,8 @@ std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::
 std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& lower, State& upper) {
   const YAML::Node b = root["bounds"];
   if (!b || !b.IsMap()) throw Error("'bounds' must be a map {lower: [...], upper: [...]}");
-  lower = state(b["lower"], "bounds.lower");
-  upper = state(b["upper"], "bounds.upper");
+  lower = kYaml.readVector(b["lower"], "bounds.lower");
+  upper = kYaml.readVector(b["upper"], "bounds.upper");
   std::vector<AxisBox> boxes;
   std::vector<std::vector<Eigen::Vector2d>> polygons;
   const YAML::Node list = root["obstacles"];
@@ -76,15 +80,16 @@ std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& low
   for (std::size_t i = 0; list && i < list.size(); ++i) {
     const YAML::Node o = list[i];
     const std::string what = "obstacles[" + std::to_string(i) + "]";
-    const std::string type = string(o["type"], what + ".type");
+    const std::string type = kYaml.readScalar(o["type"], what + ".type");
     if (type == "box") {
-      boxes.push_back({state(o["lower"], what + ".lower"), state(o["upper"], what + ".upper")});
+      boxes.push_back({kYaml.readVector(o["lower"], what + ".lower"),
+                       kYaml.readVector(o["upper"], what + ".upper")});
     } else if (type == "polygon") {
       const YAML::Node vs = o["vertices"];
       if (!vs || !vs.IsSequence()) throw Error(what + ".vertices: expected a list of [x, y]");
       std::vector<Eigen::Vector2d> poly;
       for (std::size_t k = 0; k < vs.size(); ++k) {
-        const auto v = numbers(vs[k], what + ".vertices");
+        const auto v = kYaml.readVector(vs[k], what + ".vertices");
         if (v.size() != 2) throw Error(what + ".vertices: each vertex needs 2 numbers");
         poly.emplace_back(v[0], v[1]);
       }
@@ -95,16 +100,16 @@ std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& low
   }
   return std::make_unique<PointWorld>(static_cast<int>(lower.size()), std::move(boxes),
                                       std::move(polygons),
-                                      number(root["resolution"], "resolution"));
+                                      kYaml.readDouble(root["resolution"], "resolution"));
 }
 
 void readGoal(const YAML::Node& n, State& goal, double& tolerance) {
   tolerance = 0.0;
   if (n && n.IsMap()) {
-    goal = state(n["state"], "goal.state");
-    if (n["tolerance"]) tolerance = number(n["tolerance"], "goal.tolerance");
+    goal = kYaml.readVector(n["state"], "goal.state");
+    if (n["tolerance"]) tolerance = kYaml.readDouble(n["tolerance"], "goal.tolerance");
   } else {
-    goal = state(n, "goal");
+    goal = kYaml.readVector(n, "goal");
   }
 }
 
@@ -136,7 +141,7 @@ std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
     }
     if (!root.IsMap()) throw Error("expected a YAML map");
     const fs::path dir = fs::path(source).parent_path();
-    const std::string type = string(root["type"], "type");
+    const std::string type = kYaml.readScalar(root["type"], "type");
     State lower, upper;
     std::unique_ptr<WorldGeometry> geometry;
     if (type == "robot") {
@@ -147,19 +152,19 @@ std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
       throw Error("unknown type '" + type + "' (known: robot, point)");
     }
     RealVectorSpace space(lower, upper);
-    const State start = state(root["start"], "start");
+    const State start = kYaml.readVector(root["start"], "start");
     State goal;
     double tolerance = 0;
     readGoal(root["goal"], goal, tolerance);
     const int d = space.dimension();
-    auto env = std::make_unique<Environment>(
-        Environment{root["name"] ? string(root["name"], "name") : fs::path(source).stem().string(),
-                    Problem{std::move(space), start, std::make_unique<GoalState>(goal, tolerance),
-                            std::make_unique<PathLengthObjective>(d)},
-                    number(root["eta"], "eta"),
-                    root["collision"] ? string(root["collision"], "collision")
-                                      : std::string(type == "robot" ? "bullet" : "cgal"),
-                    std::move(geometry)});
+    auto env = std::make_unique<Environment>(Environment{
+        root["name"] ? kYaml.readScalar(root["name"], "name") : fs::path(source).stem().string(),
+        Problem{std::move(space), start, std::make_unique<GoalState>(goal, tolerance),
+                std::make_unique<PathLengthObjective>(d)},
+        kYaml.readDouble(root["eta"], "eta"),
+        root["collision"] ? kYaml.readScalar(root["collision"], "collision")
+                          : std::string(type == "robot" ? "bullet" : "cgal"),
+        std::move(geometry)});
     env->problem.validate();
     if (!(env->defaultEta > 0)) throw Error("eta must be > 0");
     return env;

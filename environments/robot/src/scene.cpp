@@ -1,22 +1,38 @@
 #include "lesplan/robot/scene.h"
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/mesh_file.h"
-#include "yaml_util.h"
 
 namespace lesplan {
 namespace {
 
-using namespace yaml_util;
+/// Messages "<key>: <problem>"; the callers prefix "scene" or the file.
+const YamlReader kYaml;
+
+Eigen::Vector3d vec3(const YAML::Node& n, const std::string& what) {
+  const State v = kYaml.readVector(n, what);
+  if (v.size() != 3) throw Error(what + ": expected 3 numbers, got " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+/// URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
 
 Obstacle parseObstacle(const YAML::Node& n, const std::string& what, const std::string& baseDir) {
   if (!n.IsMap()) throw Error(what + ": expected a map");
   Obstacle o;
-  o.name = n["name"] ? string(n["name"], what + ".name") : what;
-  const std::string type = string(n["type"], what + ".type");
+  o.name = n["name"] ? kYaml.readScalar(n["name"], what + ".name") : what;
+  const std::string type = kYaml.readScalar(n["type"], what + ".type");
   const YAML::Node centre = n["centre"] ? n["centre"] : n["center"];
   o.shape.origin = Eigen::Isometry3d::Identity();
   o.shape.origin.translation() = vec3(centre, what + ".centre");
@@ -31,14 +47,14 @@ Obstacle parseObstacle(const YAML::Node& n, const std::string& what, const std::
     if (!(o.shape.size.minCoeff() > 0)) throw Error(what + ".size must be > 0");
   } else if (type == "sphere") {
     o.shape.type = CollisionPrimitive::Type::kSphere;
-    o.shape.size = {positive(number(n["radius"], what + ".radius"), "radius"), 0, 0};
+    o.shape.size = {positive(kYaml.readDouble(n["radius"], what + ".radius"), "radius"), 0, 0};
   } else if (type == "cylinder") {
     o.shape.type = CollisionPrimitive::Type::kCylinder;
-    o.shape.size = {positive(number(n["radius"], what + ".radius"), "radius"),
-                    positive(number(n["length"], what + ".length"), "length"), 0};
+    o.shape.size = {positive(kYaml.readDouble(n["radius"], what + ".radius"), "radius"),
+                    positive(kYaml.readDouble(n["length"], what + ".length"), "length"), 0};
   } else if (type == "mesh") {
     o.shape.type = CollisionPrimitive::Type::kConvexMesh;
-    std::filesystem::path p(string(n["file"], what + ".file"));
+    std::filesystem::path p(kYaml.readScalar(n["file"], what + ".file"));
     if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
     o.shape.vertices = readMeshVertices(p.lexically_normal().string());
     const Eigen::Vector3d scale =

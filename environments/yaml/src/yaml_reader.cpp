@@ -1,9 +1,20 @@
-#include "yaml_reader.h"
+#include "lesplan/environments/yaml_reader.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <set>
 
 namespace lesplan {
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
 
 std::string YamlReader::child(const std::string& parent, std::string_view name) {
   return parent.empty() ? std::string(name) : parent + "." + std::string(name);
@@ -13,14 +24,23 @@ std::string YamlReader::element(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
 }
 
+int YamlReader::line(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? 0 : mark.line + 1;
+}
+
 void YamlReader::fail(const YAML::Node& at, const std::string& key,
                       const std::string& message) const {
+  failAt(line(at), key, message);
+}
+
+void YamlReader::failAt(int line, const std::string& key, const std::string& message) const {
   std::string where = source_;
-  if (at.IsDefined()) {
-    const YAML::Mark mark = at.Mark();
-    if (!mark.is_null()) where += ":" + std::to_string(mark.line + 1);
-  }
-  throw Error(where + ": " + (key.empty() ? "" : key + ": ") + message);
+  if (!where.empty() && line > 0) where += ":" + std::to_string(line);
+  if (!where.empty()) where += ": ";
+  if (!key.empty()) where += style_ == KeyStyle::kQuoted ? "key '" + key + "': " : key + ": ";
+  throw Error(where + message);
 }
 
 std::string YamlReader::describe(const YAML::Node& node) {
@@ -38,21 +58,17 @@ std::string YamlReader::describe(const YAML::Node& node) {
   }
 }
 
-void YamlReader::checkMap(const YAML::Node& node, const std::string& key,
-                          const std::vector<std::string>& valid) const {
+void YamlReader::checkKeys(const YAML::Node& node, const std::string& key,
+                           const std::vector<std::string>& valid) const {
   if (!node.IsMap()) fail(node, key, "expected a map, got " + describe(node));
-  std::string validList;
-  for (const std::string& v : valid) validList += (validList.empty() ? "" : ", ") + v;
+  const std::string validList = joined(valid);
   std::set<std::string> seen;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const YAML::Node k = it->first;  // a copy: operator-> returns a temporary proxy
     if (!k.IsScalar()) fail(k, key, "map keys must be plain names (valid: " + validList + ")");
     const std::string& name = k.Scalar();
-    bool known = false;
-    for (const std::string& v : valid) known = known || v == name;
-    if (!known) {
-      fail(k, child(key, name),
-           "unknown key (valid keys" + (key.empty() ? "" : " of " + key) + ": " + validList + ")");
+    if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
+      fail(k, child(key, name), "unknown key (valid keys: " + validList + ")");
     }
     if (!seen.insert(name).second) fail(k, child(key, name), "duplicate key");
   }
@@ -70,7 +86,32 @@ YAML::Node YamlReader::require(const YAML::Node& node, const std::string& key,
   return node[name];
 }
 
+void YamlReader::requireDefined(const YAML::Node& node, const std::string& key) const {
+  if (!node.IsDefined()) fail(node, key, "missing key");
+}
+
+std::optional<double> YamlReader::toNumber(const YAML::Node& node) {
+  double value = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::int64_t> YamlReader::toInteger(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  const std::string& s = node.Scalar();
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;
+  std::int64_t value = 0;
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || end != last || first == last) return std::nullopt;
+  return value;
+}
+
 double YamlReader::readDouble(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
   double value = 0.0;
   if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
     fail(node, key, "expected a number, got " + describe(node));
@@ -80,14 +121,14 @@ double YamlReader::readDouble(const YAML::Node& node, const std::string& key) co
 }
 
 std::int64_t YamlReader::readInt(const YAML::Node& node, const std::string& key) const {
-  long long value = 0;
-  if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value)) {
-    fail(node, key, "expected an integer, got " + describe(node));
-  }
-  return static_cast<std::int64_t>(value);
+  requireDefined(node, key);
+  const std::optional<std::int64_t> value = toInteger(node);
+  if (!value) fail(node, key, "expected an integer, got " + describe(node));
+  return *value;
 }
 
 bool YamlReader::readBool(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
   bool value = false;
   if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
     fail(node, key, "expected true or false, got " + describe(node));
@@ -95,15 +136,33 @@ bool YamlReader::readBool(const YAML::Node& node, const std::string& key) const 
   return value;
 }
 
+std::string YamlReader::readScalar(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
+  if (!node.IsScalar()) fail(node, key, "expected a scalar value, got " + describe(node));
+  return node.Scalar();
+}
+
 std::string YamlReader::readString(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
   if (!node.IsScalar() || node.Scalar().empty()) {
     fail(node, key, "expected a non-empty string, got " + describe(node));
   }
   return node.Scalar();
 }
 
+State YamlReader::readVector(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
+  if (!node.IsSequence()) fail(node, key, "expected a list of numbers, got " + describe(node));
+  State out(static_cast<Eigen::Index>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out[static_cast<Eigen::Index>(i)] = readDouble(node[i], element(key, i));
+  }
+  return out;
+}
+
 State YamlReader::readVector(const YAML::Node& node, const std::string& key,
                              Eigen::Index size) const {
+  requireDefined(node, key);
   if (!node.IsSequence()) {
     fail(node, key,
          "expected a list of " + std::to_string(size) + " numbers, got " + describe(node));
@@ -113,11 +172,7 @@ State YamlReader::readVector(const YAML::Node& node, const std::string& key,
          "expected " + std::to_string(size) + " numbers (the dimension), got " +
              std::to_string(node.size()));
   }
-  State out(size);
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    out[static_cast<Eigen::Index>(i)] = readDouble(node[i], element(key, i));
-  }
-  return out;
+  return readVector(node, key);
 }
 
 }  // namespace lesplan
