@@ -8,14 +8,17 @@ add_library(lesplan_benchtools STATIC
   benchmark_database.cpp
   trial_runner.cpp
   bench_runner.cpp
+  worker_pool.cpp
+  progress_display.cpp
   ompl_log_writer.cpp
   statistics.cpp
   report_writer.cpp
   plot_runner.cpp
   ompl_trial.cpp
+  write_file_atomically.cpp
 )
 target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan yaml-cpp SQLite::SQLite3
+target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan lesplan::yaml SQLite::SQLite3
   nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(lesplan_benchtools PRIVATE
   LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
