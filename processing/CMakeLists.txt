@@ -1,5 +1,6 @@
 lesplan_add_library(lesplan_processing processing
   src/register_processing.cpp
+  src/rrt_processing.cpp
   src/rrt_star_processing.cpp
   src/rrt_sharp_processing.cpp
 )

@@ -4,6 +4,7 @@ lesplan_add_library(lesplan_samplers samplers
   src/relevant_vertex_set.cpp
   src/subtree_sizes.cpp
   src/les_objective.cpp
+  src/local_sampling.cpp
   src/relevant_region_sampler.cpp
   src/les_sampler.cpp
 )

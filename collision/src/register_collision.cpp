@@ -14,6 +14,36 @@ std::string geometryKind(const Environment& env) {
   return env.geometry ? env.geometry->kind() : std::string("none");
 }
 
+/// The parameters of the `bullet` backend.
+struct BulletBackendOptions {
+  double resolution = 0.0;   ///< resolution (0: the environment's)
+  double pointRadius = 0.0;  ///< point_radius
+
+  static const ParamSet<BulletBackendOptions>& paramSet() {
+    static const ParamSet<BulletBackendOptions> set =
+        ParamSet<BulletBackendOptions>("collision 'bullet'")
+            .add("resolution", &BulletBackendOptions::resolution, ParamRange::atLeast(0.0),
+                 "edge-check spacing; 0 = the environment's stated resolution", "state units")
+            .add("point_radius", &BulletBackendOptions::pointRadius, ParamRange::atLeast(0.0),
+                 "point worlds: radius of the robot sphere", "state units");
+    return set;
+  }
+};
+
+std::unique_ptr<CollisionChecker> makeBullet(const BulletBackendOptions& o,
+                                             const Environment& env) {
+  if (const auto* robot = dynamic_cast<const RobotWorld*>(env.geometry.get())) {
+    return std::make_unique<BulletCollisionChecker>(
+        *robot, o.resolution > 0 ? o.resolution : robot->resolution());
+  }
+  if (const auto* point = dynamic_cast<const PointWorld*>(env.geometry.get())) {
+    return std::make_unique<BulletCollisionChecker>(
+        *point, o.resolution > 0 ? o.resolution : point->resolution(), o.pointRadius);
+  }
+  throw Error("collision 'bullet' needs robot or point geometry; environment '" + env.name +
+              "' has " + geometryKind(env));
+}
+
 }  // namespace
 
 void registerCollisionBackends(Registries& registries) {
@@ -22,27 +52,15 @@ void registerCollisionBackends(Registries& registries) {
        "obstacle-free space: every state and motion is valid",
        {},
        [](const Params&, const Environment&) { return std::make_unique<NoCollisionChecker>(); }});
+  const auto& bullet = BulletBackendOptions::paramSet();
   registries.collision.add(
       {"bullet",
        "Bullet: robot link volumes (URDF primitives, convex meshes) posed by forward kinematics "
        "against the scene, self-collision with an allowed-collision matrix; point robots as "
        "spheres; motions by bisection at `resolution`",
-       {{"resolution", ParamType::kDouble, 0.0,
-         "edge-check spacing in state units; 0 = the environment's stated resolution"},
-        {"point_radius", ParamType::kDouble, 0.0, "point worlds: radius of the robot sphere"}},
-       [](const Params& p, const Environment& env) -> std::unique_ptr<CollisionChecker> {
-         const double given = p.getDouble("resolution");
-         if (given < 0) throw Error("collision 'bullet': resolution must be >= 0 (0 = default)");
-         if (const auto* robot = dynamic_cast<const RobotWorld*>(env.geometry.get())) {
-           return std::make_unique<BulletCollisionChecker>(*robot,
-                                                           given > 0 ? given : robot->resolution());
-         }
-         if (const auto* point = dynamic_cast<const PointWorld*>(env.geometry.get())) {
-           return std::make_unique<BulletCollisionChecker>(
-               *point, given > 0 ? given : point->resolution(), p.getDouble("point_radius"));
-         }
-         throw Error("collision 'bullet' needs robot or point geometry; environment '" + env.name +
-                     "' has " + geometryKind(env));
+       bullet.specs(),
+       [&bullet](const Params& p, const Environment& env) -> std::unique_ptr<CollisionChecker> {
+         return makeBullet(bullet.read(p), env);
        }});
   registries.collision.add(
       {"cgal",

@@ -1,5 +1,7 @@
 #include "lesplan/core/params.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -19,8 +21,45 @@ std::string_view toString(ParamType type) {
       return "double";
     case ParamType::kString:
       return "string";
+    case ParamType::kEnum:
+      return "enum";
   }
   return "?";
+}
+
+bool ParamRange::contains(double x) const {
+  if (std::isnan(x)) return false;
+  if (lowerOpen ? !(x > lower) : !(x >= lower)) return false;
+  if (upperOpen ? !(x < upper) : !(x <= upper)) return false;
+  return true;
+}
+
+bool ParamRange::isAny() const {
+  return lower == -kInfinity && upper == kInfinity && !lowerOpen && !upperOpen;
+}
+
+std::string ParamRange::toString() const {
+  auto number = [](double x) {
+    if (x == kInfinity) return std::string("inf");
+    if (x == -kInfinity) return std::string("-inf");
+    return displayParamValue(x);
+  };
+  return std::string(lowerOpen ? "(" : "[") + number(lower) + ", " + number(upper) +
+         (upperOpen ? ")" : "]");
+}
+
+std::string ParamSpec::typeSummary() const {
+  std::string out(lesplan::toString(type));
+  if (type == ParamType::kEnum) {
+    out += " {";
+    for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + choices[i];
+    out += "}";
+  }
+  if ((type == ParamType::kInt || type == ParamType::kDouble) && !range.isAny()) {
+    out += " in " + range.toString();
+  }
+  if (!unit.empty()) out += " [" + unit + "]";
+  return out;
 }
 
 std::string formatParamValue(const ParamValue& value) {
@@ -36,6 +75,15 @@ std::string formatParamValue(const ParamValue& value) {
     std::string operator()(const std::string& s) const { return s; }
   };
   return std::visit(Visitor{}, value);
+}
+
+std::string displayParamValue(const ParamValue& value) {
+  if (const auto* d = std::get_if<double>(&value)) {
+    std::array<char, 64> buffer{};
+    const auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), *d);
+    if (ec == std::errc()) return std::string(buffer.data(), end);
+  }
+  return formatParamValue(value);
 }
 
 namespace {
@@ -80,6 +128,7 @@ std::optional<ParamValue> convert(const ParamValue& value, ParamType type) {
   if (const auto* s = std::get_if<std::string>(&value)) {
     switch (type) {
       case ParamType::kString:
+      case ParamType::kEnum:
         return value;
       case ParamType::kBool:
         if (auto b = parseBool(*s)) return ParamValue(*b);
@@ -109,6 +158,7 @@ std::optional<ParamValue> convert(const ParamValue& value, ParamType type) {
       }
       return std::nullopt;
     case ParamType::kString:
+    case ParamType::kEnum:
       // A number or a bool where a string is declared (e.g. depth: 3 beside depth: exact).
       return ParamValue(formatParamValue(value));
   }
@@ -159,32 +209,70 @@ void Params::parseAssignment(std::string_view assignment, Params& into) {
   into.set(std::string(assignment.substr(0, eq)), std::string(assignment.substr(eq + 1)));
 }
 
+ParamValue checkParamValue(const ParamSpec& spec, const ParamValue& value) {
+  const std::string key = "parameter '" + spec.name + "'";
+  auto converted = convert(value, spec.type);
+  if (!converted) {
+    throw Error(key + " expects a " + std::string(toString(spec.type)) + ", got '" +
+                displayParamValue(value) + "'");
+  }
+  if (const auto* d = std::get_if<double>(&*converted); d && std::isnan(*d)) {
+    throw Error(key + " is NaN");
+  }
+  if (spec.type == ParamType::kInt || spec.type == ParamType::kDouble) {
+    const double x = spec.type == ParamType::kInt
+                         ? static_cast<double>(std::get<std::int64_t>(*converted))
+                         : std::get<double>(*converted);
+    if (!spec.range.contains(x)) {
+      throw Error(key + " must be in " + spec.range.toString() + ", got " +
+                  displayParamValue(*converted));
+    }
+  }
+  if (spec.type == ParamType::kEnum) {
+    const std::string& text = std::get<std::string>(*converted);
+    if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
+      std::string valid;
+      for (const std::string& c : spec.choices) valid += (valid.empty() ? "" : ", ") + c;
+      throw Error(key + " must be one of " + valid + "; got '" + text + "'");
+    }
+  }
+  if (spec.check) {
+    if (const std::string problem = spec.check(*converted); !problem.empty()) {
+      throw Error(key + " " + problem);
+    }
+  }
+  return *converted;
+}
+
 Params resolveParams(const std::vector<ParamSpec>& specs, const Params& given,
                      std::string_view context) {
   Params out;
   for (const ParamSpec& spec : specs) out.set(spec.name, spec.defaultValue);
   for (const auto& [key, value] : given.values()) {
-    const ParamSpec* spec = nullptr;
-    for (const ParamSpec& s : specs) {
-      if (s.name == key) spec = &s;
-    }
-    if (spec == nullptr) {
+    const auto spec = std::find_if(specs.begin(), specs.end(),
+                                   [&key](const ParamSpec& s) { return s.name == key; });
+    if (spec == specs.end()) {
       std::string valid;
       for (const ParamSpec& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
       throw Error(std::string(context) + ": unknown parameter '" + key + "' (valid: " +
                   (valid.empty() ? "none" : valid) + ")");
     }
-    auto converted = convert(value, spec->type);
-    if (!converted) {
-      throw Error(std::string(context) + ": parameter '" + key + "' expects a " +
-                  std::string(toString(spec->type)) + ", got '" + formatParamValue(value) + "'");
+    try {
+      out.set(key, checkParamValue(*spec, value));
+    } catch (const Error& e) {
+      throw Error(std::string(context) + ": " + e.what());
     }
-    if (const auto* d = std::get_if<double>(&*converted); d && std::isnan(*d)) {
-      throw Error(std::string(context) + ": parameter '" + key + "' is NaN");
-    }
-    out.set(key, *converted);
   }
   return out;
+}
+
+std::string errorTextOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return {};
 }
 
 }  // namespace lesplan

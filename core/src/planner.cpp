@@ -21,7 +21,7 @@ Planner::Planner(const Problem& problem, PlannerModules modules, PlannerOptions 
   start_ = graph_.addVertex(problem_.start);
   nearest_->add(start_);
   sample_.resize(problem_.space.dimension());
-  lowerBound_ = problem_.objective->minStateCost() * problem_.goal->distance(problem_.start);
+  lowerBound_ = view().heuristic(problem_.start);
   GraphContext ctx = context();
   modules_.processing->setup(ctx);
   if (problem_.goal->isSatisfied(problem_.start)) goalVertices_.push_back(start_);
@@ -47,11 +47,7 @@ void Planner::validateInputs() const {
   }
 }
 
-GraphContext Planner::context() {
-  return GraphContext{graph_,         *nearest_,     *modules_.collision, problem_.space,
-                      *problem_.objective, *problem_.goal, goalVertices_,   start_,
-                      options_.eta};
-}
+GraphContext Planner::context() { return GraphContext{graph_, *nearest_, *modules_.collision, view()}; }
 
 PlannerView Planner::view() const {
   return PlannerView{problem_.space, *problem_.objective, *problem_.goal, graph_,
@@ -66,16 +62,9 @@ void Planner::registerGoalVertices(std::span<const NewVertex> added) {
 }
 
 void Planner::updateBestCost() {
-  double best = kInfinity;
-  VertexId bestGoal;
-  for (VertexId g : goalVertices_) {
-    const double c = graph_.lmc(g);
-    if (c < best) {
-      best = c;
-      bestGoal = g;
-    }
-  }
-  bestGoal_ = bestGoal;
+  const BestGoal current = view().currentBestGoal();
+  bestGoal_ = current.vertex;
+  const double best = current.cost;
   if (best < stats_.bestCost) {
     const double now = stopwatchSeconds();
     if (!std::isfinite(stats_.bestCost)) {
@@ -85,9 +74,6 @@ void Planner::updateBestCost() {
     }
     stats_.bestCost = best;
     stats_.trace.push_back({now, stats_.iterations, best});
-    ChangeLog& log = graph_.changes();
-    log.bestCostImproved = true;
-    log.bestCost = best;
   }
 }
 

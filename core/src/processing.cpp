@@ -3,8 +3,8 @@
 namespace lesplan {
 
 void Processing::doSetup(GraphContext& context) {
-  context.graph.setG(context.start, 0.0);
-  context.graph.setLmc(context.start, 0.0);
+  context.graph.setG(context.view.start, 0.0);
+  context.graph.setLmc(context.view.start, 0.0);
 }
 
 }  // namespace lesplan

@@ -53,16 +53,21 @@ std::string centreLabel(std::size_t i) { return "potential cost-map: centre " + 
 
 }  // namespace
 
+const ParamSet<PotentialCostmapOptions>& PotentialCostmapOptions::paramSet() {
+  static const ParamSet<PotentialCostmapOptions> set =
+      ParamSet<PotentialCostmapOptions>("potential cost-map")
+          .add("closed_form", &PotentialCostmapOptions::closedForm,
+               "exact edge costs and gradients (false: numerical Simpson / central differences)")
+          .add("width", &PotentialCostmapOptions::width, ParamRange::greaterThan(0.0),
+               "Gaussian width w")
+          .add("amplitude", &PotentialCostmapOptions::amplitude, ParamRange::atLeast(0.0),
+               "Gaussian amplitude A");
+  return set;
+}
+
 PotentialCostmapObjective::PotentialCostmapObjective(int dimension, Options options)
     : Objective(dimension, 1.0, options.integration), options_(std::move(options)) {
-  if (!std::isfinite(options_.width) || options_.width <= 0.0) {
-    throw Error("potential cost-map: width must be finite and > 0, got " +
-                std::to_string(options_.width));
-  }
-  if (!std::isfinite(options_.amplitude) || options_.amplitude < 0.0) {
-    throw Error("potential cost-map: amplitude must be finite and >= 0, got " +
-                std::to_string(options_.amplitude));
-  }
+  PotentialCostmapOptions::paramSet().validate(options_);
   centres_.reserve(options_.centres.size() * static_cast<std::size_t>(dimension));
   for (std::size_t i = 0; i < options_.centres.size(); ++i) {
     const State& c = options_.centres[i];

@@ -8,23 +8,18 @@
 namespace lesplan {
 
 void registerEnvironments(Registries& registries) {
+  const auto& set = PotentialCostmapOptions::paramSet();
   for (const PaperPotentialMap& map : paperPotentialMaps()) {
     const std::string d = std::to_string(map.dimension);
+    PotentialCostmapOptions defaults;
+    defaults.width = map.width;
     registries.environments.add(
         {map.name,
          "potential cost-map of the LES paper, " + d +
              "-D: C(x) = 1 + A sum_i exp(-||x - c_i||^2 / w), bounds [0,10]^" + d +
              ", start (1,...,1), goal (9,...,9)",
-         {{"closed_form", ParamType::kBool, true,
-           "exact edge costs and gradients (false: numerical Simpson / central differences)"},
-          {"width", ParamType::kDouble, map.width, "Gaussian width w"},
-          {"amplitude", ParamType::kDouble, 9.0, "Gaussian amplitude A"}},
-         [&map](const Params& params) {
-           PotentialCostmapOptions cost;
-           cost.closedForm = params.getBool("closed_form");
-           cost.width = params.getDouble("width");
-           cost.amplitude = params.getDouble("amplitude");
-           return makePaperPotentialEnvironment(map, std::move(cost));
+         set.specs(defaults), [&map, &set, defaults](const Params& params) {
+           return makePaperPotentialEnvironment(map, set.read(params, defaults));
          }});
   }
 }

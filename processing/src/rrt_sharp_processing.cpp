@@ -6,23 +6,15 @@ void RrtSharpProcessing::doSetup(GraphContext& context) {
   Processing::doSetup(context);
   h_.assign(context.graph.numVertices(), 0.0);
   for (std::size_t i = 0; i < h_.size(); ++i) {
-    h_[i] = context.heuristic(VertexId(static_cast<std::uint32_t>(i)));
+    h_[i] = context.view.heuristic(VertexId(static_cast<std::uint32_t>(i)));
   }
 }
 
 void RrtSharpProcessing::updateLmcFromNearSet(const NewVertex& nv, ConnectivityGraph& graph) {
-  double best = kInfinity;
-  const NearEdge* bestEdge = nullptr;
-  for (const NearEdge& e : nv.near) {
-    const double c = graph.g(e.vertex) + e.cost;
-    if (c < best) {
-      best = c;
-      bestEdge = &e;
-    }
-  }
-  if (bestEdge == nullptr) return;
-  graph.setParent(nv.id, bestEdge->vertex, bestEdge->cost);
-  graph.setLmc(nv.id, best);
+  const BestParent best = bestParent(nv, graph);
+  if (best.edge == nullptr) return;
+  graph.setParent(nv.id, best.edge->vertex, best.edge->cost);
+  graph.setLmc(nv.id, best.cost);
 }
 
 void RrtSharpProcessing::updateQueue(VertexId v, double bestCost, const ConnectivityGraph& graph) {
@@ -38,7 +30,7 @@ void RrtSharpProcessing::updateQueue(VertexId v, double bestCost, const Connecti
 void RrtSharpProcessing::replan(GraphContext& context) {
   ConnectivityGraph& graph = context.graph;
   while (!queue_.empty()) {
-    const double bestCost = context.bestGoalLmc();
+    const double bestCost = context.view.currentBestGoal().cost;
     if (!(queue_.topKey() < Key{bestCost, bestCost})) break;
     const VertexId v = queue_.pop();
     ++expansions_;
@@ -59,10 +51,10 @@ void RrtSharpProcessing::doProcess(std::span<const NewVertex> added, GraphContex
   ConnectivityGraph& graph = context.graph;
   for (const NewVertex& nv : added) {
     if (h_.size() <= nv.id.value()) h_.resize(nv.id.value() + 1, 0.0);
-    h_[nv.id.value()] = context.heuristic(nv.id);
+    h_[nv.id.value()] = context.view.heuristic(nv.id);
     updateLmcFromNearSet(nv, graph);
   }
-  const double bestCost = context.bestGoalLmc();
+  const double bestCost = context.view.currentBestGoal().cost;
   for (const NewVertex& nv : added) updateQueue(nv.id, bestCost, graph);
   replan(context);
 }

@@ -2,31 +2,12 @@
 
 namespace lesplan {
 
-void NoProcessing::doProcess(std::span<const NewVertex> added, GraphContext& context) {
-  ConnectivityGraph& graph = context.graph;
-  for (const NewVertex& nv : added) {
-    // near[0] is always the edge to `from`.
-    const double g = graph.g(nv.from) + nv.near.front().cost;
-    graph.setParent(nv.id, nv.from, nv.near.front().cost);
-    graph.setG(nv.id, g);
-    graph.setLmc(nv.id, g);
-  }
-}
-
 void RrtStarProcessing::chooseParent(const NewVertex& nv, ConnectivityGraph& graph) {
-  double best = kInfinity;
-  const NearEdge* bestEdge = nullptr;
-  for (const NearEdge& e : nv.near) {
-    const double c = graph.g(e.vertex) + e.cost;
-    if (c < best) {
-      best = c;
-      bestEdge = &e;
-    }
-  }
-  if (bestEdge == nullptr) return;
-  graph.setParent(nv.id, bestEdge->vertex, bestEdge->cost);
-  graph.setG(nv.id, best);
-  graph.setLmc(nv.id, best);
+  const BestParent best = bestParent(nv, graph);
+  if (best.edge == nullptr) return;
+  graph.setParent(nv.id, best.edge->vertex, best.edge->cost);
+  graph.setG(nv.id, best.cost);
+  graph.setLmc(nv.id, best.cost);
 }
 
 void RrtStarProcessing::rewireNeighbours(const NewVertex& nv, ConnectivityGraph& graph) {

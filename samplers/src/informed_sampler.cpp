@@ -3,9 +3,23 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace lesplan {
+
+const ParamSet<InformedOptions>& InformedOptions::paramSet() {
+  static const ParamSet<InformedOptions> set =
+      ParamSet<InformedOptions>("sampler 'informed'")
+          .add("max_attempts", &InformedOptions::maxAttempts,
+               ParamRange::closed(1, std::numeric_limits<int>::max()),
+               "rejections at the bounds before one sample falls back to a uniform sample of the "
+               "bounds (counted as a fallback)");
+  return set;
+}
+
+InformedSampler::InformedSampler(InformedOptions options)
+    : options_(InformedOptions::paramSet().validated(options)) {}
 
 void InformedSampler::doSetup(const PlannerView& view) {
   const int d = view.space.dimension();

@@ -10,9 +10,13 @@ int parseLesDepth(const std::string& text) {
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, depth);
   if (ec != std::errc() || ptr != end || depth < 1) {
-    throw Error("sampler 'les': depth must be an integer >= 1 or 'exact', got '" + text + "'");
+    throw Error("must be an integer >= 1 or 'exact', got '" + text + "'");
   }
   return depth;
+}
+
+std::string formatLesDepth(int depth) {
+  return depth == kExactDepth ? std::string("exact") : std::to_string(depth);
 }
 
 std::uint32_t descendantsWithinDepth(const ConnectivityGraph& graph, VertexId u, int k) {

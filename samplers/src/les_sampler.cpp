@@ -5,31 +5,37 @@
 
 namespace lesplan {
 
-void LesOptions::validate() const {
-  if (!(probability >= 0.0 && probability <= 1.0)) {
-    throw Error("sampler 'les': p_les must be in [0, 1], got " + std::to_string(probability));
-  }
-  if (!(epsilonFactor > 0.0) || !std::isfinite(epsilonFactor)) {
-    throw Error("sampler 'les': epsilon_factor must be positive and finite, got " +
-                std::to_string(epsilonFactor));
-  }
-  if (depth != kExactDepth && depth < 1) {
-    throw Error("sampler 'les': depth must be >= 1 or exact, got " + std::to_string(depth));
-  }
-  if (!(delta > 0.0) || !std::isfinite(delta)) {
-    throw Error("sampler 'les': delta must be positive and finite, got " + std::to_string(delta));
-  }
-  if (heapSlots < 1) throw Error("sampler 'les': heap_slots must be >= 1");
+const ParamSet<LesOptions>& LesOptions::paramSet() {
+  static const ParamSet<LesOptions> set =
+      ParamSet<LesOptions>("sampler 'les'")
+          .add("p_les", &LesOptions::probability, ParamRange::closed(0.0, 1.0),
+               "probability of an LES sample once a solution exists")
+          .add("depth", &LesOptions::depth, ParamCodec<int>{formatLesDepth, parseLesDepth},
+               "depth k of the objective J-hat: '1', '2' (the paper's), '3', ... or 'exact' "
+               "(J_T(v))")
+          .add("gradient", &LesOptions::gradient,
+               {{"auto", GradientChoice::kAuto},
+                {"analytic", GradientChoice::kAnalytic},
+                {"numeric", GradientChoice::kNumeric}},
+               "'auto' (analytic where the objective has it), 'analytic' or 'numeric' (central "
+               "differences)")
+          .add("delta", &LesOptions::delta, ParamRange::greaterThan(0.0),
+               "the step search stops when gamma_max <= delta", "state units")
+          .add("children_subset", &LesOptions::childrenSubset,
+               {{"contiguous", ChildrenSubset::kContiguous},
+                {"all", ChildrenSubset::kAll},
+                {"bernoulli", ChildrenSubset::kBernoulli}},
+               "'contiguous' (the published code's index range), 'all' or 'bernoulli'")
+          .include(&LesOptions::local, LocalSamplingOptions::paramSet());
+  return set;
 }
 
 LesSampler::LesSampler(LesOptions options)
-    : options_(options), set_(RelevantVertexSetOptions{options.heapSlots, true, options.stepForm}) {
-  options_.validate();
-}
+    : options_(LesOptions::paramSet().validated(options)),
+      local_(options.local, /*skipStartGoalLeaves=*/true, "les_") {}
 
 void LesSampler::doSetup(const PlannerView& view) {
-  informed_.setup(view);
-  set_.setup(view);
+  local_.setup(view);
   if (options_.depth == kExactDepth) sizes_.setup(view.graph);
   const int d = view.space.dimension();
   direction_.resize(d);
@@ -56,7 +62,7 @@ void LesSampler::doSetup(const PlannerView& view) {
 
 void LesSampler::doUpdate(const PlannerView& view, const ChangeLog& changes) {
   if (options_.depth == kExactDepth) sizes_.update(view.graph, changes);
-  set_.update(view, changes);
+  local_.update(view, changes);
 }
 
 void LesSampler::chooseChildren(const PlannerView& view, VertexId v, Rng& rng) {
@@ -103,8 +109,8 @@ void LesSampler::stepSize(const PlannerView& view, Rng& rng, LesSearchRecord& re
   const auto x = view.graph.state(v);
   const double invD = 1.0 / static_cast<double>(view.space.dimension());
   minusDirection_ = -direction_;
-  const double epsilon = options_.epsilonFactor * view.eta;
-  record.gammaRel = std::min(set_.maxStep(view, v, minusDirection_).gamma, epsilon);
+  record.gammaRel =
+      std::min(local_.vertices().maxStep(view, v, minusDirection_).gamma, local_.epsilon(view));
   record.jAtVertex = objective_.valueAtVertex(view.graph);
   double gammaMax = record.gammaRel;
   while (gammaMax > options_.delta) {
@@ -126,29 +132,30 @@ void LesSampler::stepSize(const PlannerView& view, Rng& rng, LesSearchRecord& re
 }
 
 bool LesSampler::sampleLes(const PlannerView& view, Rng& rng, StateRef out) {
-  const VertexId v = set_.chooseVertex(view, rng);
+  const VertexId v = local_.chooseVertex(view, rng);
   if (!v.valid()) return false;
   chooseChildren(view, v, rng);
   objective_.assign(view.graph, v, subset_, options_.depth,
                     options_.depth == kExactDepth ? &sizes_ : nullptr);
   LesSearchRecord record;
   record.vertex = v;
-  const auto x = view.graph.state(v);
   if (gradientDirection(view)) {
     stepSize(view, rng, record);
-    out = x - record.gamma * direction_;
+    out = view.graph.state(v) - record.gamma * direction_;
+    view.space.clamp(out);
   } else {
-    // No descent direction: a relevant-region sample around v instead.
-    rng.unitDirection(direction_);
-    const double epsilon = options_.epsilonFactor * view.eta;
-    record.gammaRel = std::min(set_.maxStep(view, v, direction_).gamma, epsilon);
-    record.gamma = std::pow(rng.uniform01(), 1.0 / static_cast<double>(view.space.dimension())) *
-                   record.gammaRel;
+    // No descent direction: a relevant-ball sample around v instead.
+    const RelevantBallStep step = local_.sampleRelevantBall(view, v, rng, out);
+    record.gammaRel = step.gammaRel;
+    record.gamma = step.gamma;
     record.outcome = LesStepOutcome::kFallback;
-    out = x + record.gamma * direction_;
   }
-  view.space.clamp(out);
   if (!out.allFinite()) return false;
+  this->record(record);
+  return true;
+}
+
+void LesSampler::record(const LesSearchRecord& record) {
   evaluations_ += record.trials;
   switch (record.outcome) {
     case LesStepOutcome::kSuccess:
@@ -162,35 +169,20 @@ bool LesSampler::sampleLes(const PlannerView& view, Rng& rng, StateRef out) {
       break;
   }
   last_ = record;
-  return true;
 }
 
 void LesSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
-  // No draw before the first solution: all samplers are uniform then, and with paired seeds they
-  // grow the same tree up to the same first solution (a paired comparison starts there).
-  const bool useLes = view.hasSolution() && rng.uniform01() < options_.probability;
-  if (useLes) {
-    if (sampleLes(view, rng, out)) {
-      ++lesSamples_;
-      return;
-    }
-    ++noVertex_;
-  }
-  ++informedSamples_;
-  informed_.sampleInformed(view, view.bestCost, rng, out);
+  local_.sample(view, rng, out, options_.probability,
+                [&](StateRef x) { return sampleLes(view, rng, x); });
 }
 
 void LesSampler::doCounters(CounterList& out) const {
-  out.emplace_back("les_samples", lesSamples_);
-  out.emplace_back("les_informed_samples", informedSamples_);
-  out.emplace_back("les_no_vertex", noVertex_);
+  local_.counters(out);
   out.emplace_back("les_step_success", success_);
   out.emplace_back("les_step_hit_delta", hitDelta_);
   out.emplace_back("les_step_fallback", fallback_);
   out.emplace_back("les_j_evaluations", evaluations_);
   if (options_.depth == kExactDepth) out.emplace_back("les_subtree_recounts", sizes_.recounts());
-  set_.counters("les_", out);
-  informed_.counters(out);
 }
 
 }  // namespace lesplan

@@ -34,8 +34,9 @@ RelevantStep maxRelevantStep(const RelevantStepInput& in, double fallback, Relev
   return {gamma, RelevantStepGuard::kNone};
 }
 
-RelevantVertexSet::RelevantVertexSet(RelevantVertexSetOptions options) : options_(options) {
-  if (options_.heapSlots < 1) throw Error("relevant vertex set: heap_slots must be >= 1");
+RelevantVertexSet::RelevantVertexSet(const LocalSamplingOptions& options, bool skipStartGoalLeaves)
+    : options_(options), skipStartGoalLeaves_(skipStartGoalLeaves) {
+  LocalSamplingOptions::paramSet().validate(options_);
 }
 
 void RelevantVertexSet::growTo(const PlannerView& view, std::size_t n) {
@@ -84,7 +85,7 @@ bool RelevantVertexSet::isRelevant(const PlannerView& view, VertexId v) const {
 
 bool RelevantVertexSet::isEligible(const PlannerView& view, VertexId v) const {
   if (!isRelevant(view, v)) return false;
-  if (!options_.skipStartGoalLeaves) return true;
+  if (!skipStartGoalLeaves_) return true;
   return v != view.start && isGoal_[v.value()] == 0 && view.graph.numChildren(v) > 0 &&
          view.graph.parent(v).valid();
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "lesplan/processing/rrt_processing.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/processing/rrt_star_processing.h"
 #include "lesplan/samplers/informed_sampler.h"
@@ -15,7 +16,7 @@ namespace lesplan {
 namespace {
 
 std::unique_ptr<Processing> makeProcessing(const std::string& name) {
-  if (name == "none") return std::make_unique<NoProcessing>();
+  if (name == "none") return std::make_unique<RrtProcessing>();
   if (name == "rrt-star") return std::make_unique<RrtStarProcessing>();
   return std::make_unique<RrtSharpProcessing>();
 }

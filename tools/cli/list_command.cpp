@@ -1,4 +1,5 @@
-// `lesplan list`: every registered module and environment with its parameters and defaults.
+// `lesplan list`: every registered module and environment with its parameters: type, range or
+// choices, unit, default and doc.
 #include <iostream>
 
 #include "cli_common.h"
@@ -12,9 +13,8 @@ void printRegistry(const R& registry) {
   for (const auto& [name, entry] : registry.entries()) {
     std::cout << "  " << name << "  " << entry.description << "\n";
     for (const ParamSpec& p : entry.params) {
-      std::cout << "      " << p.name << " (" << toString(p.type)
-                << ", default " << formatParamValue(p.defaultValue) << ")  " << p.description
-                << "\n";
+      std::cout << "      " << p.name << " (" << p.typeSummary() << ", default "
+                << displayParamValue(p.defaultValue) << ")  " << p.description << "\n";
     }
   }
 }

@@ -25,20 +25,18 @@ struct ParentChange {
 };
 
 /// What changed in the graph since the last clear(): delivered to samplers once per iteration as
-/// one batch (no per-element virtual call). Buffers keep their capacity across iterations.
+/// one batch (no per-element virtual call). Buffers keep their capacity across iterations. (The
+/// best cost is the planner's: PlannerView::bestCost.)
 struct ChangeLog {
   std::vector<VertexId> added;
   std::vector<ParentChange> reparented;
   /// Vertices whose g changed (a vertex may appear more than once).
   std::vector<VertexId> costChanged;
-  bool bestCostImproved = false;
-  double bestCost = kInfinity;
 
   void clear() {
     added.clear();
     reparented.clear();
     costChanged.clear();
-    bestCostImproved = false;
   }
 };
 

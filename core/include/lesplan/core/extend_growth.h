@@ -5,18 +5,20 @@
 #include <vector>
 
 #include "lesplan/core/growth.h"
+#include "lesplan/core/params.h"
 
 namespace lesplan {
 
 /// How the near set of a new vertex is chosen.
 enum class NearRule { kRadius, kKNearest };
 
+/// The parameters of ExtendGrowth; names, ranges and docs in paramSet() (`lesplan list`).
 struct ExtendOptions {
-  NearRule rule = NearRule::kRadius;
-  /// OMPL's rewire factor rf (>= 1): r_rrt and k_rrt are scaled by it.
-  double rewireFactor = 1.1;
-  /// Try to connect the goal state once a new vertex lies within eta of it (point goals).
-  bool goalConnection = true;
+  NearRule rule = NearRule::kRadius;  ///< near
+  double rewireFactor = 1.1;          ///< rewire_factor
+  bool goalConnection = true;         ///< goal_connection
+
+  [[nodiscard]] static const ParamSet<ExtendOptions>& paramSet();
 };
 
 /// Extend (Karaman & Frazzoli 2011, RRG): nearest vertex -> steer towards the sample by at most eta
@@ -28,6 +30,8 @@ struct ExtendOptions {
 /// No allocation in steady state: all buffers are members reused across calls.
 class ExtendGrowth final : public Growth {
  public:
+  using Options = ExtendOptions;
+  /// Throws Error when an option is out of its declared range.
   explicit ExtendGrowth(ExtendOptions options = {});
 
   /// The near-set radius for n vertices in dimension d over a space of measure mu (before the
@@ -41,7 +45,7 @@ class ExtendGrowth final : public Growth {
                                       Rng& rng) override;
 
  private:
-  bool addVertexWithNearSet(ConstStateRef x, VertexId from, std::vector<NearEdge>& edges,
+  void addVertexWithNearSet(ConstStateRef x, VertexId from, std::vector<NearEdge>& edges,
                             GraphContext& context);
 
   ExtendOptions options_;

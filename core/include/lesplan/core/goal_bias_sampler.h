@@ -15,7 +15,6 @@ class GoalBiasSampler final : public Sampler {
  public:
   /// Throws Error unless inner is non-null and probability is in [0, 1].
   GoalBiasSampler(std::unique_ptr<Sampler> inner, double probability);
-  [[nodiscard]] Sampler& inner() { return *inner_; }
 
  protected:
   void doSetup(const PlannerView& view) override { inner_->setup(view); }

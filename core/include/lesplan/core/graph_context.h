@@ -2,16 +2,12 @@
 /// @file graph_context.h
 /// What graph-growth and graph-processing modules work on.
 
-#include <algorithm>
 #include <span>
-#include <vector>
 
 #include "lesplan/core/collision_checker.h"
 #include "lesplan/core/connectivity_graph.h"
-#include "lesplan/core/goal.h"
 #include "lesplan/core/nearest_neighbors.h"
-#include "lesplan/core/objective.h"
-#include "lesplan/core/state_space.h"
+#include "lesplan/core/planner_view.h"
 
 namespace lesplan {
 
@@ -30,29 +26,31 @@ struct NewVertex {
   std::span<const NearEdge> near;
 };
 
-/// The planner's mutable state as modules see it. The planner owns everything referenced here.
+/// The near-set edge of a new vertex through which it is reached most cheaply, and that
+/// cost-to-come g(u) + c(u, v): the first of equal ones; {nullptr, infinity} when no near vertex
+/// has a finite g. (RRT*'s choose-parent and RRT#'s lmc update.)
+struct BestParent {
+  const NearEdge* edge = nullptr;
+  double cost = kInfinity;
+};
+[[nodiscard]] inline BestParent bestParent(const NewVertex& nv, const ConnectivityGraph& graph) {
+  BestParent best;
+  for (const NearEdge& e : nv.near) {
+    const double c = graph.g(e.vertex) + e.cost;
+    if (c < best.cost) best = {&e, c};
+  }
+  return best;
+}
+
+/// The planner's state as growth and processing modules see it: the graph, the nearest-neighbour
+/// structure and the collision checker to change, and the same read-only view the sampler gets
+/// (space, objective, goal, start, goal vertices, c_best, eta, the heuristic). The planner owns
+/// everything referenced here.
 struct GraphContext {
   ConnectivityGraph& graph;
   NearestNeighbors& nearest;
   CollisionChecker& collision;
-  const RealVectorSpace& space;
-  const Objective& objective;
-  const Goal& goal;
-  /// Vertices that satisfy the goal, in the order they were added.
-  const std::vector<VertexId>& goalVertices;
-  VertexId start;
-  double eta;
-
-  /// Admissible cost-to-go of a vertex.
-  [[nodiscard]] double heuristic(VertexId v) const {
-    return objective.minStateCost() * goal.distance(graph.state(v));
-  }
-  /// min lmc over the goal vertices (the best solution cost); infinity without one.
-  [[nodiscard]] double bestGoalLmc() const {
-    double best = kInfinity;
-    for (VertexId g : goalVertices) best = std::min(best, graph.lmc(g));
-    return best;
-  }
+  PlannerView view;
 };
 
 }  // namespace lesplan

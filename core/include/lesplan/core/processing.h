@@ -4,8 +4,8 @@
 
 #include <span>
 
+#include "lesplan/core/counters.h"
 #include "lesplan/core/graph_context.h"
-#include "lesplan/core/sampler.h"
 
 namespace lesplan {
 

@@ -37,6 +37,23 @@ class Registry {
     auto [it, inserted] = entries_.emplace(entry.name, std::move(entry));
     if (!inserted) throw Error(kind_ + " '" + it->first + "' is already registered");
   }
+  /// Registers Module under `name`, its parameters declared once by Module::Options::paramSet()
+  /// (defaults from the options struct); the factory constructs Module from the options read from
+  /// the resolved parameters. A Module without an Options type has no parameters.
+  template <class Module>
+    requires(sizeof...(Args) == 0)
+  void addModule(std::string name, std::string description) {
+    if constexpr (requires { typename Module::Options; }) {
+      const auto& set = Module::Options::paramSet();
+      add({std::move(name), std::move(description), set.specs(),
+           [&set](const Params& p) -> std::unique_ptr<T> {
+             return std::make_unique<Module>(set.read(p));
+           }});
+    } else {
+      add({std::move(name), std::move(description), {},
+           [](const Params&) -> std::unique_ptr<T> { return std::make_unique<Module>(); }});
+    }
+  }
   [[nodiscard]] bool contains(std::string_view name) const {
     return entries_.find(std::string(name)) != entries_.end();
   }

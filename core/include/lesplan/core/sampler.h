@@ -2,18 +2,11 @@
 /// @file sampler.h
 /// The sampler interface: where the next sample x_rand comes from.
 
-#include <cstdint>
-#include <string>
-#include <utility>
-#include <vector>
-
+#include "lesplan/core/counters.h"
 #include "lesplan/core/planner_view.h"
 #include "lesplan/core/rng.h"
 
 namespace lesplan {
-
-/// Named counters a module reports (e.g. LES step-search outcomes).
-using CounterList = std::vector<std::pair<std::string, std::int64_t>>;
 
 /// A sampler produces one state per planner iteration. It may read the whole planner state through
 /// the PlannerView and keeps whatever bookkeeping it needs in step with the planner through

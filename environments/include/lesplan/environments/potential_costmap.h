@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lesplan/core/objective.h"
+#include "lesplan/core/params.h"
 #include "lesplan/core/types.h"
 
 namespace lesplan {
@@ -30,6 +31,9 @@ struct PotentialCostmapOptions {
   /// scalar evaluation in the last bits. False: always scalar. Short segments (where the closed
   /// form switches to Gauss-Legendre) are scalar either way.
   bool vectorized = true;
+
+  /// The parameters an environment exposes (closed_form, width, amplitude), with their ranges.
+  [[nodiscard]] static const ParamSet<PotentialCostmapOptions>& paramSet();
 };
 
 /// The state cost of the potential cost-map experiments (paper, Section "Numerical experiments"):

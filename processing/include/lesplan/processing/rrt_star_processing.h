@@ -1,19 +1,12 @@
 #pragma once
 /// @file rrt_star_processing.h
-/// Plain RRT (no processing) and RRT* local rewiring.
+/// RRT* local rewiring.
 
 #include <vector>
 
 #include "lesplan/core/processing.h"
 
 namespace lesplan {
-
-/// Plain RRT: the new vertex's parent is the vertex it was steered from; nothing is rewired.
-/// Reference: LaValle & Kuffner 2001.
-class NoProcessing final : public Processing {
- protected:
-  void doProcess(std::span<const NewVertex> added, GraphContext& context) override;
-};
 
 /// RRT* local rewiring: choose the best parent of the new vertex among its near set, then make it
 /// the parent of every near vertex whose cost-to-come it improves, propagating the change of g to

@@ -4,14 +4,16 @@
 
 #include <cstdint>
 
+#include "lesplan/core/params.h"
 #include "lesplan/core/sampler.h"
 
 namespace lesplan {
 
+/// The parameters of InformedSampler; names, ranges and docs in paramSet() (`lesplan list`).
 struct InformedOptions {
-  /// Rejections (samples outside the bounds) before giving up on one sample and returning a
-  /// uniform sample of the bounds instead (counted as a fallback).
-  int maxAttempts = 10000;
+  int maxAttempts = 10000;  ///< max_attempts
+
+  [[nodiscard]] static const ParamSet<InformedOptions>& paramSet();
 };
 
 /// Informed sampling. Before the first solution: uniform in the bounds. After: uniform in the
@@ -25,7 +27,9 @@ struct InformedOptions {
 /// planning", IEEE T-RO 2018.
 class InformedSampler final : public Sampler {
  public:
-  explicit InformedSampler(InformedOptions options = {}) : options_(options) {}
+  using Options = InformedOptions;
+  /// Throws Error when an option is out of its declared range.
+  explicit InformedSampler(InformedOptions options = {});
 
   /// A sample of the informed set for cost bound `cost` (used by samplers that mix informed
   /// sampling with their own, such as Relevant Region and LES). Precondition: setup() was called.

@@ -19,6 +19,8 @@ inline constexpr int kExactDepth = -1;
 
 /// Parses a depth parameter: "1", "2", ... or "exact"; throws Error otherwise.
 [[nodiscard]] int parseLesDepth(const std::string& text);
+/// The inverse of parseLesDepth().
+[[nodiscard]] std::string formatLesDepth(int depth);
 
 /// Number of descendants of u within depth k of u (D_k(u): 0 for k = 0, n_u for k = 1, ...),
 /// by a walk of the children lists.

@@ -6,10 +6,10 @@
 #include <optional>
 #include <vector>
 
+#include "lesplan/core/params.h"
 #include "lesplan/core/sampler.h"
-#include "lesplan/samplers/informed_sampler.h"
 #include "lesplan/samplers/les_objective.h"
-#include "lesplan/samplers/relevant_vertex_set.h"
+#include "lesplan/samplers/local_sampling.h"
 #include "lesplan/samplers/subtree_sizes.h"
 
 namespace lesplan {
@@ -26,22 +26,16 @@ enum class ChildrenSubset {
 /// How the gradient is chosen: analytic where the objective has it (kAuto), or forced.
 enum class GradientChoice { kAuto, kAnalytic, kNumeric };
 
+/// The parameters of LesSampler; names, ranges and docs in paramSet() (`lesplan list`).
 struct LesOptions {
-  /// p_LES: probability of an LES sample once a solution exists (in [0, 1]).
-  double probability = 0.5;
-  /// epsilon = epsilonFactor * eta caps gamma_rel (> 0).
-  double epsilonFactor = 1.5;
-  /// Depth k >= 1 of J-hat (2 = the paper's), or kExactDepth for J_T(v).
-  int depth = 2;
-  GradientChoice gradient = GradientChoice::kAuto;
-  /// delta: the step search stops when gamma_max <= delta (> 0).
-  double delta = 1e-4;
-  ChildrenSubset childrenSubset = ChildrenSubset::kContiguous;
-  std::size_t heapSlots = 10;
-  RelevantStepForm stepForm = RelevantStepForm::kPublished;
+  double probability = 0.5;                                     ///< p_les
+  int depth = 2;                                                ///< depth (kExactDepth: exact)
+  GradientChoice gradient = GradientChoice::kAuto;              ///< gradient
+  double delta = 1e-4;                                          ///< delta
+  ChildrenSubset childrenSubset = ChildrenSubset::kContiguous;  ///< children_subset
+  LocalSamplingOptions local;  ///< epsilon_factor, heap_slots, gamma_rel_form
 
-  /// Throws Error (one line, naming the parameter) on a bad value.
-  void validate() const;
+  [[nodiscard]] static const ParamSet<LesOptions>& paramSet();
 };
 
 /// How one LES step search ended.
@@ -71,16 +65,19 @@ struct LesSearchRecord {
 ///     failed gamma; when gamma_max <= delta return u^(1/d) gamma_max0 instead);
 ///   x = v - gamma e, clamped to the bounds (the candidates of the search are clamped before
 ///   J-hat is evaluated, so a successful sample improves J-hat as returned).
-/// Otherwise (and when no vertex is eligible) an Informed sample. Bookkeeping through the
-/// ChangeLog only (RelevantVertexSet; SubtreeSizes for depth exact). Allocation-free per sample
-/// in steady state (member buffers).
+/// Otherwise (and when no vertex is eligible) an Informed sample; without a descent direction, a
+/// relevant-ball sample around v. The mixture, V_rel and the relevant-ball step are
+/// LocalSampling's. Bookkeeping through the ChangeLog only (RelevantVertexSet; SubtreeSizes for
+/// depth exact). Allocation-free per sample in steady state (member buffers).
 /// Reference: Joshi, Hutchinson & Tsiotras, "LES: Locally Exploitative Sampling for Robot Path
 /// Planning", Algorithms 1-3.
 class LesSampler final : public Sampler {
  public:
+  using Options = LesOptions;
+  /// Throws Error when an option is out of its declared range.
   explicit LesSampler(LesOptions options = {});
   [[nodiscard]] const LesOptions& options() const { return options_; }
-  [[nodiscard]] const RelevantVertexSet& relevantVertices() const { return set_; }
+  [[nodiscard]] const RelevantVertexSet& relevantVertices() const { return local_.vertices(); }
   /// The incremental subtree sizes (depth exact only; null otherwise).
   [[nodiscard]] const SubtreeSizes* subtreeSizes() const {
     return options_.depth == kExactDepth ? &sizes_ : nullptr;
@@ -103,16 +100,16 @@ class LesSampler final : public Sampler {
   bool gradientDirection(const PlannerView& view);
   void stepSize(const PlannerView& view, Rng& rng, LesSearchRecord& record);
 
+  void record(const LesSearchRecord& record);
+
   LesOptions options_;
-  RelevantVertexSet set_;
+  LocalSampling local_;
   SubtreeSizes sizes_;
   LesObjective objective_;
-  InformedSampler informed_;
   GradientMode mode_ = GradientMode::kAnalytic;
   std::vector<VertexId> children_, subset_;
   State direction_, candidate_, minusDirection_;
   std::optional<LesSearchRecord> last_;
-  std::int64_t lesSamples_ = 0, informedSamples_ = 0, noVertex_ = 0;
   std::int64_t success_ = 0, hitDelta_ = 0, fallback_ = 0, evaluations_ = 0;
 };
 

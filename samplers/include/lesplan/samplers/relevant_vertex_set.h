@@ -11,18 +11,9 @@
 #include "lesplan/core/planner_view.h"
 #include "lesplan/core/rng.h"
 #include "lesplan/core/sampler.h"
+#include "lesplan/samplers/local_sampling_options.h"
 
 namespace lesplan {
-
-/// How gamma_rel is evaluated.
-enum class RelevantStepForm {
-  /// The published code: the linear formula when |c - 1| < 0.1 (exact only for c = 1), the
-  /// quadratic root (b - sqrt(b^2 - a k)) / a otherwise.
-  kPublished,
-  /// The same root written as k / (b + sqrt(b^2 - a k)): exact for every c (including the flat
-  /// band) and free of cancellation.
-  kStable,
-};
 
 /// Which guard of maxRelevantStep() replaced the closed form by the fallback step.
 enum class RelevantStepGuard { kNone, kNegativeDiscriminant, kZeroDenominator, kNegativeStep };
@@ -53,15 +44,6 @@ struct RelevantStep {
 [[nodiscard]] RelevantStep maxRelevantStep(const RelevantStepInput& in, double fallback,
                                            RelevantStepForm form = RelevantStepForm::kPublished);
 
-/// Options of RelevantVertexSet.
-struct RelevantVertexSetOptions {
-  /// chooseVertex picks uniformly among the first min(heapSlots, |heap|) slots (>= 1).
-  std::size_t heapSlots = 10;
-  /// LES: the start, goal vertices and leaves are not eligible (dropped from the heap).
-  bool skipStartGoalLeaves = false;
-  RelevantStepForm stepForm = RelevantStepForm::kPublished;
-};
-
 /// The relevant vertices V_rel = {v : g(v) + h(v) < c_best} in a binary min-heap keyed by
 ///   q_v = 10 n_expanded(v) + 5 |neighbours(v)| + 100 (g(v) + h(v)) / c_best
 /// (the published Relevant Region code), kept in step with the planner through the ChangeLog:
@@ -76,7 +58,11 @@ struct RelevantVertexSetOptions {
 /// Amortised cost per sample: O(heapSlots + log n), no allocation in steady state.
 class RelevantVertexSet final {
  public:
-  explicit RelevantVertexSet(RelevantVertexSetOptions options = {});
+  /// chooseVertex picks uniformly among the first min(heap_slots, |heap|) slots; gamma_rel uses
+  /// gamma_rel_form. With skipStartGoalLeaves (LES), the start, goal vertices and leaves are not
+  /// eligible (dropped from the heap). Throws Error when an option is out of its declared range.
+  explicit RelevantVertexSet(const LocalSamplingOptions& options = {},
+                             bool skipStartGoalLeaves = false);
 
   void setup(const PlannerView& view);
   void update(const PlannerView& view, const ChangeLog& changes);
@@ -110,7 +96,8 @@ class RelevantVertexSet final {
   void rebuild(const PlannerView& view);
   bool pruneFirstSlots(const PlannerView& view);
 
-  RelevantVertexSetOptions options_;
+  LocalSamplingOptions options_;
+  bool skipStartGoalLeaves_;
   IndexedMinHeap<double> heap_;
   std::vector<double> h_;          ///< h(v), cached when v is added
   std::vector<double> stateCost_;  ///< C(v) / C_min, cached when v is added
