@@ -75,6 +75,20 @@ if(LESPLAN_WITH_OMPL)
   add_subdirectory(tools/ompl)
 endif()
 
+# lesplan::testing (the conformance suites for plugin authors, tests/testing) needs GoogleTest: it
+# is built and installed whenever the tests are built, and otherwise when GoogleTest is found.
+if(LESPLAN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+else()
+  find_package(GTest QUIET)
+endif()
+if(GTest_FOUND)
+  set(LESPLAN_WITH_TESTING ON)
+  add_subdirectory(tests/testing)
+else()
+  set(LESPLAN_WITH_TESTING OFF)
+endif()
+
 if(LESPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -3,7 +3,7 @@ lesplan_add_test(collision_robot_model_test
   LIBS lesplan::robot)
 lesplan_add_test(collision_conformance_test
   SOURCES collision_conformance_test.cpp
-  LIBS lesplan::collision)
+  LIBS lesplan::testing)
 lesplan_add_test(collision_bullet_robot_test
   SOURCES bullet_robot_test.cpp
   LIBS lesplan::collision)

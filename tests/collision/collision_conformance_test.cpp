@@ -1,32 +1,17 @@
-// Every built-in backend that handles point worlds passes the conformance suite.
-#include "lesplan/collision/collision_conformance.h"
+// Every built-in backend that handles point worlds passes the collision conformance suite, created
+// through the registry like any plugin's backend.
+#include "lesplan/testing/collision_conformance.h"
 
-#include "lesplan/collision/bullet_collision_checker.h"
-#include "lesplan/collision/cgal_collision_checker.h"
+#include "lesplan/lesplan.h"
 
 namespace {
 
-using lesplan::Environment;
-using lesplan::PointWorld;
-using lesplan::conformance::Backend;
-
-const PointWorld& pointWorld(const Environment& env) {
-  return dynamic_cast<const PointWorld&>(*env.geometry);
-}
+const lesplan::Registries& builtins() { return lesplan::builtinRegistries(); }
 
 }  // namespace
 
-LESPLAN_INSTANTIATE_COLLISION_CONFORMANCE(
-    Builtin,
-    Backend{"bullet",
-            [](const Environment& env, double resolution) {
-              return std::make_unique<lesplan::BulletCollisionChecker>(pointWorld(env), resolution);
-            }},
-    Backend{"bullet_sphere",
-            [](const Environment& env, double resolution) {
-              return std::make_unique<lesplan::BulletCollisionChecker>(pointWorld(env), resolution,
-                                                                       0.001);
-            }},
-    Backend{"cgal", [](const Environment& env, double) {
-              return std::make_unique<lesplan::CgalCollisionChecker>(pointWorld(env));
-            }});
+using lesplan::testing::CollisionCase;
+
+LESPLAN_COLLISION_CONFORMANCE(Builtin, builtins, CollisionCase{"bullet"},
+                              CollisionCase{"bullet", {{"point_radius", 0.001}}, "bullet_sphere"},
+                              CollisionCase{"cgal"});

@@ -9,7 +9,7 @@
 #include "lesplan/core/connectivity_graph.h"
 #include "lesplan/core/connectivity_graph_bgl.h"
 #include "lesplan/core/rng.h"
-#include "tree_checks.h"
+#include "lesplan/testing/tree_checks.h"
 
 namespace lesplan {
 namespace {

@@ -6,7 +6,7 @@
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/samplers/informed_sampler.h"
-#include "test_problems.h"
+#include "lesplan/testing/test_problems.h"
 #include "test_util.h"
 
 namespace lesplan {

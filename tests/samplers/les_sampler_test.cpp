@@ -13,8 +13,8 @@
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/processing/rrt_star_processing.h"
-#include "sampler_test_util.h"
-#include "test_problems.h"
+#include "lesplan/testing/hand_made_tree.h"
+#include "lesplan/testing/test_problems.h"
 
 namespace lesplan {
 namespace {

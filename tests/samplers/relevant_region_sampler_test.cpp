@@ -10,8 +10,8 @@
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/processing/rrt_star_processing.h"
 #include "lesplan/samplers/les_sampler.h"
-#include "sampler_test_util.h"
-#include "test_problems.h"
+#include "lesplan/testing/hand_made_tree.h"
+#include "lesplan/testing/test_problems.h"
 
 namespace lesplan {
 namespace {

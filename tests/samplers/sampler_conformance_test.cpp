@@ -1,6 +1,6 @@
 // Every registered sampler (and the out-of-tree plugin) passes the conformance suite; the plugin
 // plans through the registry like a built-in sampler.
-#include "sampler_conformance.h"
+#include "lesplan/testing/sampler_conformance.h"
 
 #include "lesplan/lesplan.h"
 
@@ -16,11 +16,6 @@ Registries& registries() {
     return x;
   }();
   return r;
-}
-
-SamplerCase registered(const std::string& caseName, const std::string& sampler,
-                       Params params = {}) {
-  return {caseName, [sampler, params] { return registries().samplers.create(sampler, params); }};
 }
 
 TEST(SamplerPlugin, LoadsAndPlansThroughTheRegistry) {
@@ -48,14 +43,18 @@ TEST(SamplerPlugin, LoadsAndPlansThroughTheRegistry) {
 }  // namespace
 }  // namespace lesplan::testing
 
+/// The registries the conformance cases are created from.
+const lesplan::Registries& conformanceRegistries() { return lesplan::testing::registries(); }
+
+using lesplan::testing::SamplerCase;
+
 LESPLAN_SAMPLER_CONFORMANCE(
-    Registered, registered("uniform", "uniform"), registered("informed", "informed"),
-    registered("relevant_region", "relevant-region"), registered("les", "les"),
-    registered("les_exact_numeric", "les",
-               {{"depth", std::string("exact")}, {"gradient", std::string("numeric")}}),
-    registered("les_depth3_all", "les",
-               {{"depth", std::string("3")}, {"children_subset", std::string("all")}}),
-    registered("les_bernoulli_stable", "les",
-               {{"children_subset", std::string("bernoulli")},
-                {"gamma_rel_form", std::string("stable")}}),
-    registered("plugin_example_path_ball", "example-path-ball"))
+    Registered, conformanceRegistries, SamplerCase{"uniform"}, SamplerCase{"informed"},
+    SamplerCase{"relevant-region"}, SamplerCase{"les"},
+    SamplerCase{"les", {{"depth", std::string("exact")}, {"gradient", std::string("numeric")}}},
+    SamplerCase{"les", {{"depth", std::string("3")}, {"children_subset", std::string("all")}}},
+    SamplerCase{
+        "les",
+        {{"children_subset", std::string("bernoulli")}, {"gamma_rel_form", std::string("stable")}}},
+    SamplerCase{"example-path-ball", {}, "plugin_example_path_ball"},
+    SamplerCase{"example-path-ball", {{"probability", 0.9}, {"radius_factor", 0.5}}})

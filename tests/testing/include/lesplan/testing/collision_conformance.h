@@ -1,0 +1,113 @@
+#pragma once
+/// @file collision_conformance.h
+/// The collision conformance suite every collision backend for point worlds passes: the same
+/// point-robot scenes (2-D and 3-D), the same expected answers, as a value-parameterised
+/// GoogleTest over registered backends.
+///
+/// Use, in exactly one .cpp file of a test executable linking lesplan::testing (and
+/// GTest::gtest_main), at global namespace scope:
+/// ```
+/// #include "lesplan/testing/collision_conformance.h"
+///
+/// const lesplan::Registries& myRegistries();  // registerBuiltins() + my backend
+///
+/// LESPLAN_COLLISION_CONFORMANCE(Mine, myRegistries, lesplan::testing::CollisionCase{"mine"});
+/// ```
+/// Backends are created by registries.collision.create(name, params, environment) for
+/// pointScene2d() and pointScene3d() (lesplan::PointWorld geometry, kind "point": axis-aligned
+/// boxes and, in 2-D, one convex polygon); a backend's motion-check resolution is its
+/// "resolution" parameter (0.01) when it declares one. Every tested state and segment keeps
+/// >= 0.01 clearance from obstacle boundaries except where it crosses them, so exact and sampling
+/// backends agree. Checked: free and colliding states, motions (also through a wall thinner than
+/// a segment's length, found at the stated resolution), zero-length motions, counters and a
+/// positive resolution().
+
+#include <gtest/gtest.h>
+
+#include "lesplan/testing/collision_case.h"
+#include "lesplan/testing/test_problems.h"
+
+namespace lesplan::testing {
+
+TEST_P(CollisionConformance, FreeAndCollidingStates2d) {
+  const auto env = pointScene2d();
+  auto c = GetParam().make(*env, 0.01);
+  for (const State& x : {state2(0, 0), state2(-3, 0), state2(4, 0), state2(1.5, 1.5),
+                         state2(-2.5, -2.5), state2(-3, -1.9)}) {
+    EXPECT_TRUE(c->isValid(x)) << x.transpose();
+  }
+  for (const State& x :
+       {state2(0, 1.5), state2(-0.99, 1.01), state2(2.01, 0), state2(-3, -3.5), state2(-3, -2.1)}) {
+    EXPECT_FALSE(c->isValid(x)) << x.transpose();
+  }
+}
+
+TEST_P(CollisionConformance, Motions2d) {
+  const auto env = pointScene2d();
+  auto c = GetParam().make(*env, 0.01);
+  EXPECT_TRUE(c->isValidMotion(state2(0, 0), state2(-3, 0)));
+  EXPECT_TRUE(
+      c->isValidMotion(state2(-4.5, -1.5), state2(-1.5, -1.5)));   // passes above the triangle
+  EXPECT_TRUE(c->isValidMotion(state2(1.5, -4), state2(1.5, 4)));  // between box A and the wall
+  EXPECT_FALSE(c->isValidMotion(state2(0, 0), state2(0, 3)));      // through box A
+  EXPECT_FALSE(c->isValidMotion(state2(-4, -3), state2(-2, -3)));  // through the triangle
+  EXPECT_FALSE(c->isValidMotion(state2(0, 0), state2(4, 0)));      // through the thin wall
+}
+
+// The thin wall (0.02 wide) lies strictly between the endpoints of a segment of length 1: a
+// check of the endpoints alone misses it; the stated resolution 0.01 finds it.
+TEST_P(CollisionConformance, ThinWallFoundAtStatedResolution) {
+  const auto env = pointScene2d();
+  auto c = GetParam().make(*env, 0.01);
+  ASSERT_TRUE(c->isValid(state2(1.5, 0.3)));
+  ASSERT_TRUE(c->isValid(state2(2.5, 0.3)));
+  EXPECT_FALSE(c->isValidMotion(state2(1.5, 0.3), state2(2.5, 0.3)));
+  EXPECT_FALSE(c->isValidMotion(state2(2.5, 0.3), state2(1.5, 0.3)));
+}
+
+TEST_P(CollisionConformance, ZeroLengthMotion) {
+  const auto env = pointScene2d();
+  auto c = GetParam().make(*env, 0.01);
+  EXPECT_TRUE(c->isValidMotion(state2(-3, 0), state2(-3, 0)));
+  EXPECT_FALSE(c->isValidMotion(state2(0, 1.5), state2(0, 1.5)));
+}
+
+TEST_P(CollisionConformance, CountersIncrease) {
+  const auto env = pointScene2d();
+  auto c = GetParam().make(*env, 0.01);
+  const CollisionCounters before = c->counters();
+  (void)c->isValid(state2(0, 0));
+  EXPECT_EQ(c->counters().stateChecks, before.stateChecks + 1);
+  (void)c->isValidMotion(state2(0, 0), state2(-3, 0));
+  EXPECT_EQ(c->counters().motionChecks, before.motionChecks + 1);
+  EXPECT_GE(c->counters().stateChecks, before.stateChecks + 1);
+  EXPECT_GT(c->resolution(), 0.0);
+}
+
+TEST_P(CollisionConformance, StatesAndMotions3d) {
+  const auto env = pointScene3d();
+  auto c = GetParam().make(*env, 0.01);
+  EXPECT_TRUE(c->isValid(state3(0, 0, 0)));
+  EXPECT_TRUE(c->isValid(state3(0, 0, 2.5)));
+  EXPECT_TRUE(c->isValid(state3(0, 0, 4)));
+  EXPECT_FALSE(c->isValid(state3(0.5, -0.5, 1.5)));
+  EXPECT_FALSE(c->isValid(state3(4, 4, 3.01)));
+  EXPECT_TRUE(c->isValidMotion(state3(-2, 2, 0), state3(2, 2, 2.5)));  // passes beside box A
+  EXPECT_FALSE(c->isValidMotion(state3(0, 0, 0), state3(0, 0, 2.5)));  // through box A
+  EXPECT_FALSE(
+      c->isValidMotion(state3(0, 0, 2.5), state3(0.2, 0.1, 3.5)));  // through the thin slab
+}
+
+}  // namespace lesplan::testing
+
+/// Instantiates the collision conformance suite under `Prefix` for the given CollisionCase values,
+/// created through the registries `registriesProvider()` returns (a RegistriesProvider). Use at
+/// global namespace scope, in one source file (the expansion opens namespace lesplan::testing).
+#define LESPLAN_COLLISION_CONFORMANCE(Prefix, registriesProvider, ...)                        \
+  namespace lesplan::testing {                                                                \
+  INSTANTIATE_TEST_SUITE_P(                                                                   \
+      Prefix, CollisionConformance,                                                           \
+      ::testing::ValuesIn(bindRegistries(registriesProvider,                                  \
+                                         std::vector<CollisionCase>{__VA_ARGS__})),           \
+      [](const ::testing::TestParamInfo<CollisionCase>& info) { return info.param.name(); }); \
+  }
