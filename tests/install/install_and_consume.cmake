@@ -1,4 +1,5 @@
-# Installs the build tree into PREFIX, then configures, builds and runs the consumer project.
+# Installs the build tree into PREFIX, then configures, builds and runs the consumer project: its
+# sampler through the conformance suite (lesplan::testing), then its planning program.
 file(REMOVE_RECURSE ${PREFIX} ${CONSUMER_BUILD})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX}
   RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -15,6 +16,12 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} --build ${CONSUMER_BUILD} -j2 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the consumer project failed (${rc})")
+endif()
+# The conformance suite first: the test passes on the consumer program's "best cost" line, which
+# must not be printed when the suite fails.
+execute_process(COMMAND ${CONSUMER_BUILD}/consumer_conformance RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the consumer's sampler failed lesplan's conformance suite (${rc})")
 endif()
 execute_process(COMMAND ${CONSUMER_BUILD}/consumer RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
