@@ -29,7 +29,7 @@ std::span<const NewVertex> ContractCheckingGrowth::doExtend(ConstStateRef sample
   const std::span<const NewVertex> added = inner_->extend(sample, context, rng);
   ++calls_;
   newVertices_ += added.size();
-  const double etaBound = context.eta * (1.0 + 1e-9);
+  const double etaBound = context.view.eta * (1.0 + 1e-9);
   if (graph.numVertices() != verticesBefore + added.size()) {
     violation("the graph grew by " + std::to_string(graph.numVertices() - verticesBefore) +
               " vertices, the span lists " + std::to_string(added.size()));
@@ -51,7 +51,7 @@ std::span<const NewVertex> ContractCheckingGrowth::doExtend(ConstStateRef sample
     if (graph.numChildren(nv.id) != 0) violation(name + " has children");
     if (graph.g(nv.id) != kInfinity) violation(name + " has finite g");
     if (graph.lmc(nv.id) != kInfinity) violation(name + " has finite lmc");
-    if (!x.allFinite() || !context.space.contains(x)) violation(name + " is outside the bounds");
+    if (!x.allFinite() || !context.view.space.contains(x)) violation(name + " is outside the bounds");
     if (!isFreeState_(x)) violation(name + " is in collision");
     if (context.nearest.size() > nv.id.value() &&
         (graph.state(context.nearest.nearest(x)) - x).norm() != 0.0) {
@@ -82,7 +82,7 @@ std::span<const NewVertex> ContractCheckingGrowth::doExtend(ConstStateRef sample
         violation(edge + " is not in the graph with the listed cost");
       }
       const auto y = graph.state(e.vertex);
-      const double cost = context.objective.edgeCost(y, x);
+      const double cost = context.view.objective.edgeCost(y, x);
       if (!(std::abs(cost - e.cost) <= 1e-12 * (1.0 + cost))) {
         violation(edge + " caches cost " + std::to_string(e.cost) + ", the objective says " +
                   std::to_string(cost));
