@@ -24,14 +24,16 @@ ExtendGrowth::ExtendGrowth(ExtendOptions options)
 double ExtendGrowth::nearRadius(std::size_t n, int d, double mu) const {
   const double dd = static_cast<double>(d);
   const double zeta = std::pow(std::numbers::pi, dd / 2.0) / std::tgamma(dd / 2.0 + 1.0);
-  const double rRrt = options_.rewireFactor * std::pow(2.0 * (1.0 + 1.0 / dd) * mu / zeta, 1.0 / dd);
+  const double rRrt =
+      options_.rewireFactor * std::pow(2.0 * (1.0 + 1.0 / dd) * mu / zeta, 1.0 / dd);
   const double nn = static_cast<double>(std::max<std::size_t>(n, 2));
   return rRrt * std::pow(std::log(nn) / nn, 1.0 / dd);
 }
 
 std::size_t ExtendGrowth::nearCount(std::size_t n, int d) const {
   const double dd = static_cast<double>(d);
-  const double kRrt = options_.rewireFactor * std::pow(2.0, dd + 1.0) * std::numbers::e * (1.0 + 1.0 / dd);
+  const double kRrt =
+      options_.rewireFactor * std::pow(2.0, dd + 1.0) * std::numbers::e * (1.0 + 1.0 / dd);
   const double nn = static_cast<double>(std::max<std::size_t>(n, 2));
   return static_cast<std::size_t>(std::ceil(kRrt * std::log(nn)));
 }

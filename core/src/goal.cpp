@@ -4,7 +4,8 @@
 
 namespace lesplan {
 
-GoalState::GoalState(State state, double tolerance) : state_(std::move(state)), tolerance_(tolerance) {
+GoalState::GoalState(State state, double tolerance)
+    : state_(std::move(state)), tolerance_(tolerance) {
   requireFiniteState(state_, state_.size(), "goal state");
   if (state_.size() == 0) throw Error("goal state: empty state");
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {

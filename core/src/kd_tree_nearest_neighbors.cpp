@@ -27,8 +27,9 @@ struct GraphDataset {
 /// buffer in a std::array instead of allocating a std::vector in every sub-tree of every query.
 template <int Dim>
 class KdTreeNearestNeighbors final : public NearestNeighbors {
-  using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<
-      nanoflann::L2_Simple_Adaptor<double, GraphDataset>, GraphDataset, Dim, std::size_t>;
+  using Tree =
+      nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, GraphDataset>,
+                                                 GraphDataset, Dim, std::size_t>;
 
  public:
   explicit KdTreeNearestNeighbors(const ConnectivityGraph& graph)

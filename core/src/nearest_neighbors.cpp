@@ -63,7 +63,8 @@ void BruteForceNearestNeighbors::doNearestK(ConstStateRef x, std::size_t k,
   const std::size_t d = static_cast<std::size_t>(x.size());
   scratch_.clear();
   for (std::size_t i = 0; i < size(); ++i) {
-    scratch_.emplace_back(squaredDistance(data + i * d, x), VertexId(static_cast<std::uint32_t>(i)));
+    scratch_.emplace_back(squaredDistance(data + i * d, x),
+                          VertexId(static_cast<std::uint32_t>(i)));
   }
   std::partial_sort(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(k),
                     scratch_.end());

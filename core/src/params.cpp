@@ -148,7 +148,8 @@ std::optional<ParamValue> convert(const ParamValue& value, ParamType type) {
     case ParamType::kInt:
       if (std::holds_alternative<std::int64_t>(value)) return value;
       if (const auto* d = std::get_if<double>(&value)) {
-        if (std::floor(*d) == *d && std::abs(*d) < 9e15) return ParamValue(static_cast<std::int64_t>(*d));
+        if (std::floor(*d) == *d && std::abs(*d) < 9e15)
+          return ParamValue(static_cast<std::int64_t>(*d));
       }
       return std::nullopt;
     case ParamType::kDouble:
@@ -254,8 +255,8 @@ Params resolveParams(const std::vector<ParamSpec>& specs, const Params& given,
     if (spec == specs.end()) {
       std::string valid;
       for (const ParamSpec& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
-      throw Error(std::string(context) + ": unknown parameter '" + key + "' (valid: " +
-                  (valid.empty() ? "none" : valid) + ")");
+      throw Error(std::string(context) + ": unknown parameter '" + key +
+                  "' (valid: " + (valid.empty() ? "none" : valid) + ")");
     }
     try {
       out.set(key, checkParamValue(*spec, value));

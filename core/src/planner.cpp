@@ -42,17 +42,20 @@ void Planner::validateInputs() const {
     throw Error("eta (range) must be positive and finite, got " + std::to_string(options_.eta));
   }
   if (!modules_.collision->isValid(problem_.start)) throw Error("start state is in collision");
-  if (problem_.goal->isPointGoal() && !modules_.collision->isValid(problem_.goal->representative())) {
+  if (problem_.goal->isPointGoal() &&
+      !modules_.collision->isValid(problem_.goal->representative())) {
     throw Error("goal state is in collision");
   }
 }
 
-GraphContext Planner::context() { return GraphContext{graph_, *nearest_, *modules_.collision, view()}; }
+GraphContext Planner::context() {
+  return GraphContext{graph_, *nearest_, *modules_.collision, view()};
+}
 
 PlannerView Planner::view() const {
-  return PlannerView{problem_.space, *problem_.objective, *problem_.goal, graph_,
-                     problem_.start, start_,              goalVertices_,  bestGoal_,
-                     stats_.bestCost, options_.eta};
+  return PlannerView{
+      problem_.space, *problem_.objective, *problem_.goal, graph_,          problem_.start,
+      start_,         goalVertices_,       bestGoal_,      stats_.bestCost, options_.eta};
 }
 
 void Planner::registerGoalVertices(std::span<const NewVertex> added) {

@@ -76,8 +76,7 @@ bool InformedSampler::sampleBoxRejection(const PlannerView& view, double cost, R
   return false;
 }
 
-void InformedSampler::sampleInformed(const PlannerView& view, double cost, Rng& rng,
-                                     StateRef out) {
+void InformedSampler::sampleInformed(const PlannerView& view, double cost, Rng& rng, StateRef out) {
   if (!(cost < kInfinity)) {
     view.space.sampleUniform(rng, out);
     return;

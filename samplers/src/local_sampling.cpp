@@ -8,11 +8,9 @@ namespace lesplan {
 const ParamSet<LocalSamplingOptions>& LocalSamplingOptions::paramSet() {
   static const ParamSet<LocalSamplingOptions> set =
       ParamSet<LocalSamplingOptions>("local sampling")
-          .add("epsilon_factor", &LocalSamplingOptions::epsilonFactor,
-               ParamRange::greaterThan(0.0),
+          .add("epsilon_factor", &LocalSamplingOptions::epsilonFactor, ParamRange::greaterThan(0.0),
                "epsilon = epsilon_factor * eta caps the step gamma_rel", "eta")
-          .add("heap_slots", &LocalSamplingOptions::heapSlots,
-               ParamRange::atLeast(1),
+          .add("heap_slots", &LocalSamplingOptions::heapSlots, ParamRange::atLeast(1),
                "chooseVertex picks uniformly among the first min(heap_slots, |heap|) slots of "
                "the q_v heap")
           .add("gamma_rel_form", &LocalSamplingOptions::stepForm,

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "lesplan/core/collision_checker.h"
+
+#include <gtest/gtest.h>
 
 namespace lesplan {
 namespace {
@@ -32,7 +32,7 @@ TEST(CollisionChecker, ThinObstacleFoundAtTheResolution) {
 TEST(CollisionChecker, BisectionOrderChecksEndThenMidpointFirst) {
   State a = State::Zero(1), b = State::Ones(1);
   SlabChecker c(0.0625);  // 0.49 / 0.0625 = 7.84: eight segments
-  b[0] = 0.49;  // the whole segment [0, 0.49] is outside the slab
+  b[0] = 0.49;            // the whole segment [0, 0.49] is outside the slab
   EXPECT_TRUE(c.isValidMotion(a, b));
   ASSERT_EQ(c.checked.size(), 8u);
   EXPECT_DOUBLE_EQ(c.checked[0], 0.49);        // the end state

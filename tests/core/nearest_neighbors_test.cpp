@@ -1,6 +1,7 @@
+#include "lesplan/core/nearest_neighbors.h"
+
 #include <gtest/gtest.h>
 
-#include "lesplan/core/nearest_neighbors.h"
 #include "lesplan/core/rng.h"
 
 namespace lesplan {
@@ -38,7 +39,8 @@ TEST_P(NearestNeighborsOracle, KdTreeMatchesBruteForce) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Dimensions, NearestNeighborsOracle, ::testing::Values(1, 2, 3, 6, 7, 14, 16));
+INSTANTIATE_TEST_SUITE_P(Dimensions, NearestNeighborsOracle,
+                         ::testing::Values(1, 2, 3, 6, 7, 14, 16));
 
 TEST(NearestNeighbors, EmptyAndBoundaryCases) {
   ConnectivityGraph graph(2);

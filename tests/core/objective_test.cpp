@@ -1,8 +1,9 @@
+#include "lesplan/core/objective.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "lesplan/core/objective.h"
 #include "lesplan/core/rng.h"
 
 namespace lesplan {

@@ -164,7 +164,8 @@ TEST(Registry, EveryBuiltinParameterIsDeclaredConsistently) {
         Params text;
         Params::parseAssignment(spec.name + "=" + formatParamValue(spec.defaultValue), text);
         const Params resolved = resolveParams(entry.params, text, context);
-        EXPECT_EQ(resolved.values().at(spec.name), spec.defaultValue) << context << " " << spec.name;
+        EXPECT_EQ(resolved.values().at(spec.name), spec.defaultValue)
+            << context << " " << spec.name;
       }
     }
   };
@@ -197,13 +198,15 @@ TEST(Registry, DefaultsAreTheOptionsStructsDefaults) {
   EXPECT_EQ(dynamic_cast<const LesSampler&>(*les).options().depth, kExactDepth);
   EXPECT_EQ(dynamic_cast<const LesSampler&>(*les).options().local.heapSlots,
             LesOptions{}.local.heapSlots);
-  EXPECT_NE(errorOf([&] { (void)r.samplers.create("les", {{"depth", std::string("0")}}); })
-                .find("sampler 'les': parameter 'depth' must be an integer >= 1 or 'exact'"),
+  EXPECT_NE(errorOf([&] {
+              (void)r.samplers.create("les", {{"depth", std::string("0")}});
+            }).find("sampler 'les': parameter 'depth' must be an integer >= 1 or 'exact'"),
             std::string::npos);
   LesOptions bad;
   bad.probability = 2.0;
-  EXPECT_NE(errorOf([&] { (void)LesSampler(bad); })
-                .find("sampler 'les': parameter 'p_les' must be in [0, 1], got 2"),
+  EXPECT_NE(errorOf([&] {
+              (void)LesSampler(bad);
+            }).find("sampler 'les': parameter 'p_les' must be in [0, 1], got 2"),
             std::string::npos);
 }
 

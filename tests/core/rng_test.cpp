@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "lesplan/core/rng.h"
+
+#include <gtest/gtest.h>
 
 namespace lesplan {
 namespace {

@@ -1,4 +1,4 @@
-// Tests of the OMPL adapter (issue 6): the OMPL objective, validity checker and motion validator
+// Tests of the OMPL adapter: the OMPL objective, validity checker and motion validator
 // call lesplan's objective and collision checker and return the same values.
 
 #include "lesplan/ompl/ompl_adapter.h"

@@ -1,4 +1,4 @@
-// `lesplan bench` with OMPL pipelines (issue 6), end to end through the built binary: OMPL
+// `lesplan bench` with OMPL pipelines, end to end through the built binary: OMPL
 // trials land in the same database as lesplan's, on the same progress grid, and the report
 // compares iteration rates against OMPL's RRT# from the same run.
 #include <gtest/gtest.h>

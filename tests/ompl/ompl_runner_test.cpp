@@ -1,4 +1,4 @@
-// Tests of the OMPL trial runner (issue 6): a short OMPL RRT# run through the adapter solves
+// Tests of the OMPL trial runner: a short OMPL RRT# run through the adapter solves
 // potential-2d; bad planner names and parameters are lesplan::Error naming what is valid.
 
 #include "lesplan/ompl/ompl_runner.h"

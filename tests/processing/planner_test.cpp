@@ -173,7 +173,9 @@ TEST(Planner, BuildPlannerReportsUnknownNamesAndKeys) {
             std::string::npos);
   spec.sampler = {"informed", {}};
   spec.growth = {"extend", {{"near", std::string("kk")}}};
-  EXPECT_NE(errorOf([&] { (void)buildPlanner(builtins(), *env, spec); }).find("parameter 'near' must be one of radius, k; got 'kk'"),
+  EXPECT_NE(errorOf([&] {
+              (void)buildPlanner(builtins(), *env, spec);
+            }).find("parameter 'near' must be one of radius, k; got 'kk'"),
             std::string::npos);
   spec.growth = {"extend", {}};
   spec.eta = -1.0;

@@ -6,9 +6,25 @@
 
 namespace {
 
+// Each parameter is declared once: its default in the struct, its name, range, unit and doc in
+// paramSet(). The registry entry and `lesplan list` are generated from them.
+struct PathBiasOptions {
+  double sigma = 0.1;
+
+  static const lesplan::ParamSet<PathBiasOptions>& paramSet() {
+    static const lesplan::ParamSet<PathBiasOptions> set =
+        lesplan::ParamSet<PathBiasOptions>("sampler 'path-bias'")
+            .add("sigma", &PathBiasOptions::sigma, lesplan::ParamRange::greaterThan(0.0),
+                 "standard deviation of the noise", "state units");
+    return set;
+  }
+};
+
 class PathBiasSampler final : public lesplan::Sampler {
  public:
-  explicit PathBiasSampler(double sigma) : sigma_(sigma) {}
+  using Options = PathBiasOptions;
+  explicit PathBiasSampler(PathBiasOptions options)
+      : options_(PathBiasOptions::paramSet().validated(options)) {}
 
  protected:
   void doSetup(const lesplan::PlannerView& view) override { informed_.setup(view); }
@@ -25,22 +41,18 @@ class PathBiasSampler final : public lesplan::Sampler {
       v = view.graph.parent(v);
     }
     for (Eigen::Index i = 0; i < out.size(); ++i)
-      out[i] = view.graph.state(v)[i] + sigma_ * rng.normal();
+      out[i] = view.graph.state(v)[i] + options_.sigma * rng.normal();
     view.space.clamp(out);
   }
 
  private:
-  double sigma_;
+  PathBiasOptions options_;
   lesplan::InformedSampler informed_;
 };
 
 }  // namespace
 
 extern "C" void lesplan_register_plugin(lesplan::Registries& registries) {
-  registries.samplers.add(
-      {"path-bias", "Gaussian samples around the best path, else Informed",
-       {{"sigma", lesplan::ParamType::kDouble, 0.1, "standard deviation of the noise"}},
-       [](const lesplan::Params& p) -> std::unique_ptr<lesplan::Sampler> {
-         return std::make_unique<PathBiasSampler>(p.getDouble("sigma"));
-       }});
+  registries.samplers.addModule<PathBiasSampler>(
+      "path-bias", "Gaussian samples around the best path, else Informed");
 }

@@ -10,15 +10,14 @@
 namespace {
 
 TEST(Readme, PipelineExampleRuns) {
-
   lesplan::Registries registries;
   lesplan::registerBuiltins(registries);
-  auto env = registries.environments.create("potential-6d", {});   // problem + paper defaults
+  auto env = registries.environments.create("potential-6d", {});  // problem + paper defaults
 
   lesplan::PlannerModules modules;
   modules.sampler = std::make_unique<lesplan::GoalBiasSampler>(
       std::make_unique<lesplan::InformedSampler>(), 0.05);
-  modules.growth = std::make_unique<lesplan::ExtendGrowth>();      // radius rule, OMPL constants
+  modules.growth = std::make_unique<lesplan::ExtendGrowth>();  // radius rule, OMPL constants
   modules.processing = std::make_unique<lesplan::RrtSharpProcessing>();
   modules.collision = std::make_unique<lesplan::NoCollisionChecker>();
 

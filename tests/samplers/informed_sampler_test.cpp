@@ -1,10 +1,10 @@
 // Informed samples lie in the prolate hyperspheroid and are uniform there (fixed seeds).
+#include "lesplan/samplers/informed_sampler.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include "lesplan/samplers/informed_sampler.h"
 
 namespace lesplan {
 namespace {
@@ -21,7 +21,8 @@ struct ViewFixture {
     graph.addVertex(startState);
   }
   PlannerView view() const {
-    return PlannerView{space, objective, goalSet, graph, startState, VertexId(0), {}, kNoVertex, best, 1.0};
+    return PlannerView{space,       objective, goalSet,   graph, startState,
+                       VertexId(0), {},        kNoVertex, best,  1.0};
   }
   RealVectorSpace space;
   PathLengthObjective objective;

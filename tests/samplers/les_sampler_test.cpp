@@ -12,7 +12,6 @@
 #include "lesplan/environments/potential_environments.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
-#include "lesplan/processing/rrt_star_processing.h"
 #include "lesplan/testing/hand_made_tree.h"
 #include "lesplan/testing/test_problems.h"
 
@@ -147,8 +146,7 @@ TEST(LesObjective, ExactDepthEqualsBruteForceJTvUpToAConstant) {
 }
 
 std::unique_ptr<Processing> makeProcessing(const std::string& name) {
-  if (name == "rrt-star") return std::make_unique<RrtStarProcessing>();
-  return std::make_unique<RrtSharpProcessing>();
+  return builtinRegistries().processing.create(name, {});
 }
 
 class LesWithProcessing : public ::testing::TestWithParam<std::string> {};

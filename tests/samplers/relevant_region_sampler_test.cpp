@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "lesplan/environments/potential_environments.h"
+#include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
-#include "lesplan/processing/rrt_star_processing.h"
 #include "lesplan/samplers/les_sampler.h"
 #include "lesplan/testing/hand_made_tree.h"
 #include "lesplan/testing/test_problems.h"
@@ -145,12 +145,7 @@ TEST_P(HeapWithProcessing, RelevantVerticesStayInStepWithThePlanner) {
   PlannerOptions options;
   options.eta = env->defaultEta;
   for (bool les : {false, true}) {
-    std::unique_ptr<Processing> processing;
-    if (GetParam() == "rrt-star") {
-      processing = std::make_unique<RrtStarProcessing>();
-    } else {
-      processing = std::make_unique<RrtSharpProcessing>();
-    }
+    std::unique_ptr<Processing> processing = builtinRegistries().processing.create(GetParam(), {});
     std::unique_ptr<Sampler> sampler;
     if (les) {
       sampler = std::make_unique<LesSampler>();

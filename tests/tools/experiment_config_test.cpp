@@ -1,13 +1,12 @@
 #include "bench_lib/experiment_config.h"
 
-#include "bench_lib/ompl_trial.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <string>
 
+#include "bench_lib/ompl_trial.h"
 #include "lesplan/lesplan.h"
 
 namespace lesplan::bench {

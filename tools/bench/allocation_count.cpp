@@ -31,8 +31,8 @@ int main(int argc, char** argv) {
   const char* processings[] = {"rrt-star", "rrt-sharp"};
   const std::uint64_t warmup = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 10000;
   const std::uint64_t measured = 2000;
-  std::printf("%-14s %-16s %-10s %12s %14s %12s\n", "env", "sampler", "processing",
-              "allocs/iter", "vertices/iter", "edges/iter");
+  std::printf("%-14s %-16s %-10s %12s %14s %12s\n", "env", "sampler", "processing", "allocs/iter",
+              "vertices/iter", "edges/iter");
   for (const char* env : envs) {
     for (const char* sampler : samplers) {
       if (!registries.samplers.contains(sampler)) continue;

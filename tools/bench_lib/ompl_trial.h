@@ -1,6 +1,6 @@
 #pragma once
 /// @file ompl_trial.h
-/// OMPL pipelines of `lesplan bench` (issue 6): an experiment pipeline whose name starts with
+/// OMPL pipelines of `lesplan bench`: an experiment pipeline whose name starts with
 /// `ompl:` runs one of OMPL 1.5's planners through tools/ompl's adapter instead of a lesplan
 /// pipeline, and its trials land in the same database, on the same progress grid.
 ///

@@ -89,7 +89,7 @@ double meanIterationRate(const PlannerData& p) {
 }
 
 /// The pipeline that iteration rates are compared against when the experiment has it: OMPL's
-/// RRT# run in the same experiment (issue 6).
+/// RRT# run in the same experiment.
 constexpr const char* kRateReference = "ompl:RRTsharp";
 
 /// "a / b" as "1.23x", or "n/a".

@@ -26,7 +26,8 @@ Params parseAssignments(const std::vector<std::string>& assignments) {
 std::unique_ptr<Environment> makeEnvironment(const std::string& name, const std::string& file,
                                              const Params& params) {
   if (!file.empty()) {
-    if (!params.empty()) throw Error("--env-param applies to registered environments, not --env-file");
+    if (!params.empty())
+      throw Error("--env-param applies to registered environments, not --env-file");
     return loadEnvironmentFile(file);
   }
   return registries().environments.create(name, params);

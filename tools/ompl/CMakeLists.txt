@@ -1,4 +1,4 @@
-# lesplan_ompl (lesplan::ompl): the optional OMPL 1.5 comparison backend (issue 6). Only this
+# lesplan_ompl (lesplan::ompl): the optional OMPL 1.5 comparison backend. Only this
 # library links OMPL; the core libraries stay OMPL-free. Built when LESPLAN_WITH_OMPL is ON.
 # Not installed or exported: it is a benchmarking tool, and consumers of find_package(lesplan)
 # must not need OMPL.

@@ -1,7 +1,7 @@
 // ompl_vs_lesplan: OMPL 1.5's RRT# against lesplan's rrt-sharp + informed on the same problems,
 // in the same process, with the same time budget, seeds, range, goal bias (0.05) and connection
-// rule (radius, rewire factor 1.1): iterations per second of each and their ratio (the issue 2
-// target is lesplan >= 10x OMPL), best cost at the end and time to first solution.
+// rule (radius, rewire factor 1.1): iterations per second of each and their ratio, best cost at
+// the end and time to first solution.
 //
 //   ompl_vs_lesplan [--seconds S] [--seeds N] [--env NAME]... [--no-ompl-informed]
 //

@@ -57,21 +57,22 @@ class PathBallSampler final : public lesplan::Sampler {
 
 extern "C" __attribute__((visibility("default"))) void lesplan_register_plugin(
     lesplan::Registries& registries) {
+  // The lower-level form of a registration: the specs written out (with their ranges, so the
+  // registry refuses bad values) and a factory reading the resolved values.
+  using lesplan::ParamRange;
   using lesplan::ParamType;
+  lesplan::ParamSpec probability{"probability", ParamType::kDouble, 0.3,
+                                 "probability of a path-ball sample"};
+  probability.range = ParamRange::closed(0.0, 1.0);
+  lesplan::ParamSpec radius{"radius_factor", ParamType::kDouble, 1.0,
+                            "ball radius in units of eta"};
+  radius.range = ParamRange::greaterThan(0.0);
   registries.samplers.add(
       {"example-path-ball",
        "plugin example: uniform in a ball around a random vertex of the best path, else uniform",
-       {{"probability", ParamType::kDouble, 0.3, "probability of a path-ball sample"},
-        {"radius_factor", ParamType::kDouble, 1.0, "ball radius in units of eta"}},
+       {probability, radius},
        [](const lesplan::Params& p) -> std::unique_ptr<lesplan::Sampler> {
-         const double probability = p.getDouble("probability");
-         const double radius = p.getDouble("radius_factor");
-         if (!(probability >= 0.0 && probability <= 1.0)) {
-           throw lesplan::Error("sampler 'example-path-ball': probability must be in [0, 1]");
-         }
-         if (!(radius > 0.0) || !std::isfinite(radius)) {
-           throw lesplan::Error("sampler 'example-path-ball': radius_factor must be positive");
-         }
-         return std::make_unique<example::PathBallSampler>(probability, radius);
+         return std::make_unique<example::PathBallSampler>(p.getDouble("probability"),
+                                                           p.getDouble("radius_factor"));
        }});
 }

@@ -51,7 +51,8 @@ std::span<const NewVertex> ContractCheckingGrowth::doExtend(ConstStateRef sample
     if (graph.numChildren(nv.id) != 0) violation(name + " has children");
     if (graph.g(nv.id) != kInfinity) violation(name + " has finite g");
     if (graph.lmc(nv.id) != kInfinity) violation(name + " has finite lmc");
-    if (!x.allFinite() || !context.view.space.contains(x)) violation(name + " is outside the bounds");
+    if (!x.allFinite() || !context.view.space.contains(x))
+      violation(name + " is outside the bounds");
     if (!isFreeState_(x)) violation(name + " is in collision");
     if (context.nearest.size() > nv.id.value() &&
         (graph.state(context.nearest.nearest(x)) - x).norm() != 0.0) {

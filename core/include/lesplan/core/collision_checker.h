@@ -21,8 +21,8 @@ struct CollisionCounters {
 ///   the caller (b is checked too, a is not). The default orders the checks by bisection
 ///   (VAMP-style raking: midpoint first, then quarter points, ...) so that a collision is found
 ///   early.
-/// Thread safety: a checker is used by one planner thread (counters and scratch are unsynchronised);
-/// make one per trial.
+/// Thread safety: a checker is used by one planner thread (counters and scratch are
+/// unsynchronised); make one per trial.
 class CollisionChecker {
  public:
   virtual ~CollisionChecker() = default;

@@ -39,8 +39,7 @@ class NearestNeighbors {
   virtual void doAdd(VertexId v) = 0;
   virtual VertexId doNearest(ConstStateRef x) const = 0;
   virtual void doNearestK(ConstStateRef x, std::size_t k, std::vector<VertexId>& out) const = 0;
-  virtual void doWithinRadius(ConstStateRef x, double radius,
-                              std::vector<VertexId>& out) const = 0;
+  virtual void doWithinRadius(ConstStateRef x, double radius, std::vector<VertexId>& out) const = 0;
 
  private:
   const ConnectivityGraph& graph_;

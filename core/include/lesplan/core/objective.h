@@ -57,8 +57,7 @@ class Objective {
 
   /// The generic rules, available to every objective for comparison with exact overrides.
   [[nodiscard]] double numericalEdgeCost(ConstStateRef a, ConstStateRef b) const;
-  void numericalEdgeCostGradient(ConstStateRef a, ConstStateRef b, EdgeEnd end,
-                                 StateRef out) const;
+  void numericalEdgeCostGradient(ConstStateRef a, ConstStateRef b, EdgeEnd end, StateRef out) const;
   [[nodiscard]] const IntegrationOptions& integration() const { return integration_; }
 
  protected:

@@ -148,27 +148,29 @@ class ParamSet {
                       std::move(unit));
   }
   template <class I>
-    requires(std::is_integral_v<I> && !std::is_same_v<I, bool>)
-  ParamSet&& add(std::string name, I Options::*field, ParamRange range, std::string doc,
-                 std::string unit = {}) && {
+  requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) ParamSet &&
+      add(std::string name, I Options::*field, ParamRange range, std::string doc,
+          std::string unit = {}) && {
     return bindNumber(std::move(name), field, ParamType::kInt, range, std::move(doc),
                       std::move(unit));
   }
   ParamSet&& add(std::string name, bool Options::*field, std::string doc) && {
     ParamSpec spec{std::move(name), ParamType::kBool, false, std::move(doc)};
-    return bind(std::move(spec), [field](const Options& o) { return ParamValue(o.*field); },
-                [field](Options& o, const ParamValue& v) { o.*field = std::get<bool>(v); });
+    return bind(
+        std::move(spec), [field](const Options& o) { return ParamValue(o.*field); },
+        [field](Options& o, const ParamValue& v) { o.*field = std::get<bool>(v); });
   }
   ParamSet&& add(std::string name, std::string Options::*field, std::string doc) && {
     ParamSpec spec{std::move(name), ParamType::kString, std::string(), std::move(doc)};
-    return bind(std::move(spec), [field](const Options& o) { return ParamValue(o.*field); },
-                [field](Options& o, const ParamValue& v) { o.*field = std::get<std::string>(v); });
+    return bind(
+        std::move(spec), [field](const Options& o) { return ParamValue(o.*field); },
+        [field](Options& o, const ParamValue& v) { o.*field = std::get<std::string>(v); });
   }
   /// An enumeration, by the names in `choices`.
   template <class E>
-    requires std::is_enum_v<E>
-  ParamSet&& add(std::string name, E Options::*field,
-                 std::vector<std::pair<std::string, E>> choices, std::string doc) && {
+  requires std::is_enum_v<E> ParamSet &&
+      add(std::string name, E Options::*field, std::vector<std::pair<std::string, E>> choices,
+          std::string doc) && {
     ParamSpec spec{std::move(name), ParamType::kEnum, std::string(), std::move(doc)};
     for (const auto& c : choices) spec.choices.push_back(c.first);
     auto get = [field, choices](const Options& o) {
@@ -192,7 +194,8 @@ class ParamSet {
       return parseError(parse, std::get<std::string>(v));
     };
     return bind(
-        std::move(spec), [field, codec](const Options& o) { return ParamValue(codec.format(o.*field)); },
+        std::move(spec),
+        [field, codec](const Options& o) { return ParamValue(codec.format(o.*field)); },
         [field, codec](Options& o, const ParamValue& v) {
           o.*field = codec.parse(std::get<std::string>(v));
         });
@@ -201,10 +204,9 @@ class ParamSet {
   template <class Inner>
   ParamSet&& include(Inner Options::*member, const ParamSet<Inner>& inner) && {
     for (const auto& b : inner.bindings_) {
-      bindings_.push_back({b.spec, [member, get = b.get](const Options& o) { return get(o.*member); },
-                           [member, set = b.set](Options& o, const ParamValue& v) {
-                             set(o.*member, v);
-                           }});
+      bindings_.push_back(
+          {b.spec, [member, get = b.get](const Options& o) { return get(o.*member); },
+           [member, set = b.set](Options& o, const ParamValue& v) { set(o.*member, v); }});
     }
     return std::move(*this);
   }

@@ -41,8 +41,7 @@ class Registry {
   /// (defaults from the options struct); the factory constructs Module from the options read from
   /// the resolved parameters. A Module without an Options type has no parameters.
   template <class Module>
-    requires(sizeof...(Args) == 0)
-  void addModule(std::string name, std::string description) {
+  requires(sizeof...(Args) == 0) void addModule(std::string name, std::string description) {
     if constexpr (requires { typename Module::Options; }) {
       const auto& set = Module::Options::paramSet();
       add({std::move(name), std::move(description), set.specs(),
@@ -50,8 +49,9 @@ class Registry {
              return std::make_unique<Module>(set.read(p));
            }});
     } else {
-      add({std::move(name), std::move(description), {},
-           [](const Params&) -> std::unique_ptr<T> { return std::make_unique<Module>(); }});
+      add({std::move(name), std::move(description), {}, [](const Params&) -> std::unique_ptr<T> {
+             return std::make_unique<Module>();
+           }});
     }
   }
   [[nodiscard]] bool contains(std::string_view name) const {

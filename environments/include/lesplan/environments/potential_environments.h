@@ -12,7 +12,8 @@
 
 namespace lesplan {
 
-/// One of the paper's potential cost-maps (values of /work/shared/reference/experiments.md):
+/// One of the potential cost-maps of the LES paper's experiments (Joshi, Hutchinson & Tsiotras,
+/// Section "Numerical experiments", and its published code):
 /// bounds [0, 10]^d, start (1, ..., 1), goal state (9, ..., 9) with tolerance 0, A = 9.
 struct PaperPotentialMap {
   std::string name;  ///< "potential-2d", ...

@@ -17,9 +17,9 @@ namespace lesplan {
 /// and every neighbour s with g(v) + c(v, s) < lmc(s) gets lmc(s), parent(s) = v and is re-keyed.
 /// Postcondition of every process(): each promising vertex has g = lmc = its shortest-path
 /// distance from the start in the graph (Dijkstra is the oracle in the tests).
-/// Unlike OMPL-derived RRT# queues (ordered with !isCostBetterThan, a max-heap), this is a min-heap.
-/// Reference: Arslan & Tsiotras, "Use of relaxation methods in sampling-based algorithms for
-/// optimal motion planning", ICRA 2013.
+/// Unlike OMPL-derived RRT# queues (ordered with !isCostBetterThan, a max-heap), this is a
+/// min-heap. Reference: Arslan & Tsiotras, "Use of relaxation methods in sampling-based algorithms
+/// for optimal motion planning", ICRA 2013.
 class RrtSharpProcessing final : public Processing {
  public:
   /// The queue key (lmc + h, lmc).

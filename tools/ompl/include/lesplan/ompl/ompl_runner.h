@@ -1,6 +1,6 @@
 #pragma once
 /// @file ompl_runner.h
-/// One OMPL 1.5 planner trial on a lesplan environment (issue 6): what `lesplan bench` calls for
+/// One OMPL 1.5 planner trial on a lesplan environment: what `lesplan bench` calls for
 /// the pipelines named `ompl:RRTsharp`, `ompl:RRTXstatic`, ... This header includes no OMPL
 /// header: the bench runner only needs lesplan types and to link lesplan::ompl.
 ///
@@ -137,7 +137,7 @@ std::vector<std::pair<std::string, std::string>> validateOmplPlanner(const Regis
                                            const OmplTrialSpec& spec,
                                            const OmplProgressFn& progress = {});
 
-/// The convenience form of the brief: the environment's default collision backend, created
+/// The convenience form: the environment's default collision backend, created
 /// through a process-wide Registries filled by registerBuiltins() (built once, thread-safe).
 /// eta <= 0 means the environment's defaultEta.
 [[nodiscard]] OmplRunResult runOmplPlanner(const Environment& environment,
