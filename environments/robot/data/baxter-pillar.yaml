@@ -1,5 +1,5 @@
 # LES paper, Baxter 14-DOF (both arms): path length in joint space around the pillar
-# (experiments.md). Configuration order: left arm s0..w2, then right arm s0..w2.
+# (the LES paper, Section "Numerical experiments"). Configuration order: left arm s0..w2, then right arm s0..w2.
 type: robot
 name: baxter-pillar
 robot:

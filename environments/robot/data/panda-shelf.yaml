@@ -1,4 +1,4 @@
-# LES paper, Panda 7-DOF: path length in joint space among the shelf (experiments.md).
+# LES paper, Panda 7-DOF: path length in joint space among the shelf (the LES paper, Section "Numerical experiments").
 type: robot
 name: panda-shelf
 robot:

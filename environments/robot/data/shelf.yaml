@@ -1,4 +1,4 @@
-# Scene "shelf" of the LES paper's Panda experiment (experiments.md, "Panda 7-DOF").
+# Scene "shelf" of the LES paper's Panda experiment (Joshi, Hutchinson & Tsiotras, Section "Numerical experiments").
 # World frame = Panda base frame, metres; boxes given by full size and centre.
 # Four shelves 0.6 x 1.1 x 0.02 at (0.65, 0, z), z = 0.2, 0.6, 1.0, 1.4, and two side walls
 # 0.6 x 0.02 x 1.4 at (0.65, +-0.55, 0.7). Padding (0.004) is set in panda-shelf.yaml.
