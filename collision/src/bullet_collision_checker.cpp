@@ -50,6 +50,14 @@ std::unique_ptr<btCollisionShape> makeShape(const CollisionPrimitive& p, double 
           btVector3(p.size.x() + inflate, p.size.x() + inflate, p.size.y() / 2 + inflate));
       s->setMargin(kMargin);
       break;
+    case T::kCone:
+      // btConeShapeZ is centred at half height with its apex at +z, as SolidPrimitive CONE. Its
+      // margin lies outside the cone (as a hull's), so the padding goes there: the shape is the
+      // exact Minkowski sum of the cone and a ball of radius `inflate`. Growing the radius and
+      // height instead, as for the cylinder, would not cover the ball around the apex.
+      s = std::make_unique<btConeShapeZ>(p.size.x(), p.size.y());
+      s->setMargin(kMargin + inflate);
+      break;
     case T::kConvexMesh: {
       auto hull = std::make_unique<btConvexHullShape>();
       for (const auto& v : p.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);

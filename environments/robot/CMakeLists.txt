@@ -1,19 +1,25 @@
-# lesplan::robot: URDF robot models (urdfdom), scenes, point worlds and the environments built
-# from YAML files (panda-shelf, baxter-pillar, boxes-2d, scene-file).
+# lesplan::robot: URDF robot models (urdfdom), scenes, point worlds, the MoveIt formats (SRDF
+# with tinyxml2, planning scenes and motion-plan requests) and the environments built from YAML
+# files (panda-shelf, baxter-pillar, boxes-2d, scene-file).
 find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 lesplan_add_library(lesplan_robot robot
   src/robot_model.cpp
   src/mesh_file.cpp
   src/scene.cpp
   src/allowed_collision_matrix.cpp
+  src/srdf.cpp
+  src/moveit_yaml.cpp
+  src/moveit_scene.cpp
+  src/motion_plan_request.cpp
   src/robot_world.cpp
   src/point_world.cpp
   src/register_robot_environments.cpp
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model lesplan::yaml)
+  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 lesplan::yaml)
 target_compile_definitions(lesplan_robot PRIVATE
   LESPLAN_ROBOT_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LESPLAN_ROBOT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lesplan/robot")

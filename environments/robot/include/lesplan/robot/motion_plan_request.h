@@ -1,0 +1,75 @@
+#pragma once
+/// @file motion_plan_request.h
+/// MoveIt motion-plan requests (moveit_msgs/MotionPlanRequest) written as YAML, as MoveIt and
+/// MotionBenchMaker (Chamzas et al., RA-L 2022) save them: a start state and a joint-space goal.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lesplan/core/types.h"
+
+namespace lesplan {
+
+/// One moveit_msgs/JointConstraint: the goal region position - toleranceBelow <= q <= position +
+/// toleranceAbove of joint `joint` (`weight` is ignored).
+struct JointGoal {
+  std::string joint;
+  double position = 0.0;
+  double toleranceAbove = 0.0;
+  double toleranceBelow = 0.0;
+  /// Line of the constraint in the source (1-based; 0 when unknown), for messages.
+  int line = 0;
+};
+
+/// A moveit_msgs/MotionPlanRequest restricted to what a joint-space planner uses:
+/// - `group_name` (required), `allowed_planning_time` (optional, > 0), `num_planning_attempts`
+///   and `planner_id` (optional; kept for reporting);
+/// - `start_state.joint_state` name[i] -> position[i] (moveit_msgs/RobotState; a length
+///   mismatch or a repeated name is an error; multi_dof_joint_state is ignored, non-empty
+///   attached_collision_objects are an error);
+/// - `goal_constraints`: exactly one moveit_msgs/Constraints entry (more: "only one goal
+///   constraint set is supported") whose `joint_constraints` are the goal (non-empty; each
+///   joint once; tolerances >= 0, a missing one is kDefaultJointTolerance). Non-empty
+///   position_constraints, orientation_constraints or visibility_constraints are errors naming
+///   the kind, as are any constraint in `path_constraints` or `trajectory_constraints`.
+/// workspace_parameters, scaling factors and other fields are ignored. Errors are
+/// lesplan::Error, one line: "<source>:<line>: <key>: <message>".
+struct MotionPlanRequest {
+  /// Tolerance of a JointConstraint that gives none (either side): 1e-3, the scale of MoveIt's
+  /// default joint goal tolerance (its planning pipelines' default goal_joint_tolerance is 1e-4;
+  /// MotionBenchMaker writes 1e-3 explicitly).
+  static constexpr double kDefaultJointTolerance = 1e-3;
+
+  /// The file or description the request was read from (starts every message).
+  std::string source;
+  std::string groupName;
+  std::optional<double> allowedPlanningTime;
+  std::optional<int> numPlanningAttempts;
+  std::string plannerId;
+  std::map<std::string, double> startJoints;
+  std::vector<JointGoal> goal;
+
+  /// Reads the request file at `path`; messages start with the path.
+  static MotionPlanRequest fromYamlFile(const std::string& path);
+  /// Parses YAML text; `source` starts every message.
+  static MotionPlanRequest fromYamlString(const std::string& text,
+                                          const std::string& source = "motion plan request");
+
+  /// Checks that every goal joint is one of `groupJoints` (the planning group's joints, e.g.
+  /// Srdf::groupJoints); throws "<source>:<line>: goal_constraints[0]...: joint 'x' is not a
+  /// joint of group '<groupName>'" otherwise.
+  void checkGoalJoints(const std::vector<std::string>& groupJoints) const;
+  /// Checks that every start joint is one of `knownJoints` (the robot's joints: a start state
+  /// usually lists joints outside the group, such as the fingers); throws naming the joint.
+  void checkStartJoints(const std::vector<std::string>& knownJoints) const;
+  /// The goal positions in the order of `groupJoints`; throws naming a group joint the goal does
+  /// not constrain (and, by checkGoalJoints, a goal joint outside the group).
+  [[nodiscard]] State goalState(const std::vector<std::string>& groupJoints) const;
+  /// The start positions in the order of `groupJoints`; throws naming a group joint the start
+  /// state does not give.
+  [[nodiscard]] State startState(const std::vector<std::string>& groupJoints) const;
+};
+
+}  // namespace lesplan

@@ -1,0 +1,68 @@
+#pragma once
+/// @file moveit_scene.h
+/// MoveIt planning scenes (moveit_msgs/PlanningScene) written as YAML, as MoveIt and
+/// MotionBenchMaker (Chamzas et al., RA-L 2022) save them, read into lesplan's Scene.
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lesplan/robot/allowed_collision_matrix.h"
+#include "lesplan/robot/robot_model.h"
+#include "lesplan/robot/scene.h"
+
+namespace lesplan {
+
+/// A moveit_msgs/PlanningScene read against a robot. The fields read:
+/// - `world.collision_objects` (moveit_msgs/CollisionObject): each object's shapes become
+///   obstacles posed in the robot's root frame. The frame `header.frame_id` is resolved as
+///   (1) the root link or a link rigidly fixed to it (no movable joint on the way; a link behind
+///   a movable joint is an error naming it), (2) a `fixed_frame_transforms` frame
+///   (geometry_msgs/TransformStamped: `child_frame_id` posed relative to `header.frame_id`, a
+///   known frame; given the other way round, a known child defines its unknown parent), (3)
+///   "world" or "" as the root frame when not defined otherwise; any other frame is an error
+///   naming it. A shape's pose is frame * `pose` (optional; identity) * its
+///   `primitive_poses[k]` / `mesh_poses[k]` (one per shape). shape_msgs/SolidPrimitive `type`
+///   is 1..4 or box/sphere/cylinder/cone (any case); `dimensions` are BOX [x, y, z] (full
+///   lengths), SPHERE [radius], CYLINDER and CONE [height, radius] (axis z, centred at half
+///   height), all > 0. A shape_msgs/Mesh (`vertices`, `triangles[].vertex_indices`) becomes a
+///   convex-mesh primitive of the vertices its triangles use: lesplan checks against its convex
+///   hull; no triangles or fewer than 4 distinct vertices is an error. `operation` (0 ADD,
+///   1 REMOVE, 2 APPEND, 3 MOVE, or add/remove/append/move; default ADD): ADD adds the object,
+///   replacing one with the same id; APPEND adds shapes to it (or adds it); REMOVE removes it (an
+///   unknown id is an error; an empty id removes every object); MOVE is an error ("not
+///   supported"). Planes and octomaps are errors ("not supported"); subframes are ignored.
+///   Obstacles are named `<id>` when the object has one shape, else `<id>/<k>` (k from 0,
+///   primitives before meshes, in order), in the order objects were first added.
+/// - `robot_state` (moveit_msgs/RobotState): `joint_state` name[i] -> position[i]
+///   (sensor_msgs/JointState); a length mismatch or a repeated name is an error. Names are not
+///   checked against the robot (a scene lists every joint, fingers included).
+///   multi_dof_joint_state is ignored; attached_collision_objects are an error.
+/// - `allowed_collision_matrix` (moveit_msgs/AllowedCollisionMatrix): `entry_names` and the
+///   square, symmetric `entry_values` (rows as lists of booleans or as {enabled: [...]}, the
+///   ROS form); each true entry off the diagonal is an allowed link pair. `default_entry_values`
+///   true allows the name with every other link. Every name must be a link of the robot.
+/// - `name`, `robot_model_name`, `is_diff`, `link_padding`, `link_scale`, `object_colors` are
+///   read or ignored; other top-level keys are ignored too (later message revisions add fields).
+/// Errors are lesplan::Error, one line: "<source>:<line>: <key>: <message>".
+struct MoveItScene {
+  /// `robot_model_name` as written (not checked against the robot's name).
+  std::string robotModelName;
+  Scene scene;
+  std::map<std::string, double> jointPositions;
+  /// Allowed pairs of robot link names, each once, in matrix order (row < column).
+  std::vector<std::pair<std::string, std::string>> allowedPairs;
+
+  /// Reads the scene file at `path`; messages start with the path.
+  static MoveItScene fromYamlFile(const std::string& path, const RobotModel& robot);
+  /// Parses YAML text; `source` starts every message.
+  static MoveItScene fromYamlString(const std::string& text, const RobotModel& robot,
+                                    const std::string& source = "moveit scene");
+
+  /// Allows every pair of allowedPairs in `acm` (sized for `robot`) with reason "moveit scene".
+  /// Throws Error for a link `robot` does not have or a matrix of another size.
+  void addAllowedPairs(AllowedCollisionMatrix& acm, const RobotModel& robot) const;
+};
+
+}  // namespace lesplan

@@ -1,0 +1,183 @@
+#include "lesplan/robot/motion_plan_request.h"
+
+#include <algorithm>
+
+#include "moveit_yaml.h"
+
+namespace lesplan {
+namespace {
+
+using moveit_yaml::emptyList;
+
+/// Fails when the moveit_msgs/Constraints map `c` (at `key`) holds a constraint of a kind other
+/// than joint constraints, or (with `jointsToo`) any constraint at all.
+void rejectUnsupported(const YAML::Node& c, const std::string& key, const YamlReader& reader,
+                       bool jointsToo) {
+  if (!c.IsDefined() || c.IsNull()) return;
+  reader.checkKeys(c, key,
+                   {"name", "joint_constraints", "position_constraints", "orientation_constraints",
+                    "visibility_constraints"});
+  std::vector<std::string> kinds = {"position_constraints", "orientation_constraints",
+                                    "visibility_constraints"};
+  if (jointsToo) kinds.insert(kinds.begin(), "joint_constraints");
+  for (const std::string& kind : kinds) {
+    if (!emptyList(c[kind])) {
+      reader.fail(c[kind], YamlReader::child(key, kind),
+                  kind + " are not supported (only joint-space goals are)");
+    }
+  }
+}
+
+/// Tolerance `name` of a joint constraint: >= 0; missing is the default.
+double readTolerance(const YAML::Node& jc, const std::string& key, const std::string& name,
+                     const YamlReader& reader) {
+  if (!YamlReader::has(jc, name)) return MotionPlanRequest::kDefaultJointTolerance;
+  const std::string k = YamlReader::child(key, name);
+  const double t = reader.readDouble(jc[name], k);
+  if (t < 0) reader.fail(jc[name], k, "a tolerance must be >= 0, got " + jc[name].Scalar());
+  return t;
+}
+
+std::vector<JointGoal> readGoal(const YAML::Node& root, const YamlReader& reader) {
+  const std::string key = "goal_constraints";
+  const YAML::Node list = root[key];
+  if (emptyList(list)) reader.fail(list.IsDefined() ? list : root, key, "empty goal");
+  if (!list.IsSequence()) reader.fail(list, key, "expected a list of constraint sets");
+  if (list.size() > 1) {
+    reader.fail(list[1], YamlReader::element(key, 1),
+                "only one goal constraint set is supported, got " + std::to_string(list.size()));
+  }
+  const std::string ck = YamlReader::element(key, 0);
+  const YAML::Node c = list[0];
+  rejectUnsupported(c, ck, reader, false);
+  const std::string jk = YamlReader::child(ck, "joint_constraints");
+  const YAML::Node joints = c["joint_constraints"];
+  if (emptyList(joints)) reader.fail(joints.IsDefined() ? joints : c, jk, "empty goal");
+  if (!joints.IsSequence()) reader.fail(joints, jk, "expected a list of joint constraints");
+  std::vector<JointGoal> goal;
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const std::string k = YamlReader::element(jk, i);
+    const YAML::Node jc = joints[i];
+    reader.checkKeys(jc, k,
+                     {"joint_name", "position", "tolerance_above", "tolerance_below", "weight"});
+    JointGoal g;
+    g.joint =
+        reader.readString(reader.require(jc, k, "joint_name"), YamlReader::child(k, "joint_name"));
+    g.position =
+        reader.readDouble(reader.require(jc, k, "position"), YamlReader::child(k, "position"));
+    g.toleranceAbove = readTolerance(jc, k, "tolerance_above", reader);
+    g.toleranceBelow = readTolerance(jc, k, "tolerance_below", reader);
+    g.line = YamlReader::line(jc);
+    for (const JointGoal& other : goal) {
+      if (other.joint == g.joint) {
+        reader.fail(
+            jc, YamlReader::child(k, "joint_name"),
+            "duplicate joint '" + g.joint + "' (also on line " + std::to_string(other.line) + ")");
+      }
+    }
+    goal.push_back(std::move(g));
+  }
+  return goal;
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
+                                                    const std::string& source) {
+  const YamlReader reader(source);
+  const YAML::Node root = moveit_yaml::load(text, reader);
+  if (!root.IsMap()) reader.fail(root, "", "a motion plan request must be a map");
+  MotionPlanRequest r;
+  r.source = source;
+  r.groupName = reader.readString(reader.require(root, "", "group_name"), "group_name");
+  if (YamlReader::has(root, "allowed_planning_time")) {
+    const double t = reader.readDouble(root["allowed_planning_time"], "allowed_planning_time");
+    if (!(t > 0)) {
+      reader.fail(root["allowed_planning_time"], "allowed_planning_time", "must be > 0");
+    }
+    r.allowedPlanningTime = t;
+  }
+  if (YamlReader::has(root, "num_planning_attempts")) {
+    const auto n = reader.readInt(root["num_planning_attempts"], "num_planning_attempts");
+    if (n < 0 || n > 1000000) {
+      reader.fail(root["num_planning_attempts"], "num_planning_attempts", "out of range");
+    }
+    r.numPlanningAttempts = static_cast<int>(n);
+  }
+  if (YamlReader::has(root, "planner_id")) {
+    r.plannerId = reader.readScalar(root["planner_id"], "planner_id");
+  }
+  r.startJoints = moveit_yaml::readRobotState(root["start_state"], "start_state", reader);
+  r.goal = readGoal(root, reader);
+  rejectUnsupported(root["path_constraints"], "path_constraints", reader, true);
+  const YAML::Node trajectory = root["trajectory_constraints"];
+  if (trajectory.IsDefined() && !trajectory.IsNull()) {
+    reader.checkKeys(trajectory, "trajectory_constraints", {"constraints"});
+    if (!emptyList(trajectory["constraints"])) {
+      reader.fail(trajectory["constraints"], "trajectory_constraints.constraints",
+                  "trajectory_constraints are not supported");
+    }
+  }
+  return r;
+}
+
+MotionPlanRequest MotionPlanRequest::fromYamlFile(const std::string& path) {
+  return fromYamlString(moveit_yaml::readFile(path, "motion plan request file"), path);
+}
+
+void MotionPlanRequest::checkGoalJoints(const std::vector<std::string>& groupJoints) const {
+  const YamlReader reader(source);
+  for (std::size_t i = 0; i < goal.size(); ++i) {
+    if (!contains(groupJoints, goal[i].joint)) {
+      reader.failAt(goal[i].line,
+                    "goal_constraints[0].joint_constraints[" + std::to_string(i) + "]",
+                    "joint '" + goal[i].joint + "' is not a joint of group '" + groupName + "'");
+    }
+  }
+}
+
+void MotionPlanRequest::checkStartJoints(const std::vector<std::string>& knownJoints) const {
+  const YamlReader reader(source);
+  for (const auto& [joint, position] : startJoints) {
+    if (!contains(knownJoints, joint)) {
+      reader.failAt(0, "start_state.joint_state.name", "unknown joint '" + joint + "'");
+    }
+  }
+}
+
+State MotionPlanRequest::goalState(const std::vector<std::string>& groupJoints) const {
+  checkGoalJoints(groupJoints);
+  const YamlReader reader(source);
+  State q(static_cast<Eigen::Index>(groupJoints.size()));
+  for (std::size_t j = 0; j < groupJoints.size(); ++j) {
+    const auto it = std::find_if(goal.begin(), goal.end(),
+                                 [&](const JointGoal& g) { return g.joint == groupJoints[j]; });
+    if (it == goal.end()) {
+      reader.failAt(
+          0, "goal_constraints[0].joint_constraints",
+          "no constraint for joint '" + groupJoints[j] + "' of group '" + groupName + "'");
+    }
+    q[static_cast<Eigen::Index>(j)] = it->position;
+  }
+  return q;
+}
+
+State MotionPlanRequest::startState(const std::vector<std::string>& groupJoints) const {
+  const YamlReader reader(source);
+  State q(static_cast<Eigen::Index>(groupJoints.size()));
+  for (std::size_t j = 0; j < groupJoints.size(); ++j) {
+    const auto it = startJoints.find(groupJoints[j]);
+    if (it == startJoints.end()) {
+      reader.failAt(0, "start_state.joint_state",
+                    "no position for joint '" + groupJoints[j] + "' of group '" + groupName + "'");
+    }
+    q[static_cast<Eigen::Index>(j)] = it->second;
+  }
+  return q;
+}
+
+}  // namespace lesplan

@@ -1,0 +1,522 @@
+#include "lesplan/robot/moveit_scene.h"
+
+#include <algorithm>
+#include <cctype>
+#include <optional>
+
+#include "moveit_yaml.h"
+
+namespace lesplan {
+namespace {
+
+using moveit_yaml::emptyList;
+
+/// The frames an obstacle header may name, each posed in the robot root frame.
+class Frames final {
+ public:
+  Frames(const RobotModel& robot, const YAML::Node& fixedFrameTransforms, const YamlReader& reader)
+      : robot_(robot), reader_(reader) {
+    const auto& links = robot.links();
+    linkPoses_.resize(links.size(), Eigen::Isometry3d::Identity());
+    movingJoint_.resize(links.size());
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const RobotLink& l = links[i];
+      if (l.parent < 0) continue;
+      const auto p = static_cast<std::size_t>(l.parent);
+      linkPoses_[i] = linkPoses_[p] * l.jointOrigin;
+      movingJoint_[i] = !movingJoint_[p].empty()           ? movingJoint_[p]
+                        : l.jointType != JointType::kFixed ? l.jointName
+                                                           : "";
+    }
+    readFixedFrames(fixedFrameTransforms);
+  }
+
+  /// The pose of `frame` in the root frame; throws naming the frame (at `node`, key `key`).
+  [[nodiscard]] Eigen::Isometry3d pose(const std::string& frame, const YAML::Node& node,
+                                       const std::string& key) const {
+    if (const auto p = known(frame)) return *p;
+    const auto& links = robot_.links();
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      if (links[i].name == frame) {
+        reader_.fail(node, key,
+                     "frame '" + frame + "' is a link that moves with joint '" + movingJoint_[i] +
+                         "'; obstacles must be posed in a frame fixed to the root link '" +
+                         links.front().name + "'");
+      }
+    }
+    reader_.fail(node, key,
+                 "unknown frame '" + frame + "' (neither a link of robot '" + robot_.name() +
+                     "' fixed to its root, a fixed_frame_transforms frame, nor 'world')");
+  }
+
+ private:
+  /// The pose of a frame defined so far, or nullopt.
+  [[nodiscard]] std::optional<Eigen::Isometry3d> known(const std::string& frame) const {
+    if (const auto it = extra_.find(frame); it != extra_.end()) return it->second;
+    const auto& links = robot_.links();
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      if (links[i].name == frame && movingJoint_[i].empty()) return linkPoses_[i];
+    }
+    return std::nullopt;
+  }
+
+  /// Defines the fixed_frame_transforms frames, each relative to a known frame, in as many
+  /// passes as the chain of definitions needs; then "world" and "" as the root when undefined.
+  void readFixedFrames(const YAML::Node& list) {
+    const std::string key = "fixed_frame_transforms";
+    if (emptyList(list)) {
+      defineWorld();
+      return;
+    }
+    if (!list.IsSequence()) reader_.fail(list, key, "expected a list");
+    struct Entry {
+      std::string parent, child, key;
+      Eigen::Isometry3d transform;
+      YAML::Node node;
+    };
+    std::vector<Entry> pending;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string k = YamlReader::element(key, i);
+      const YAML::Node n = list[i];
+      reader_.checkKeys(n, k, {"header", "child_frame_id", "transform"});
+      Entry e;
+      e.parent = moveit_yaml::readFrameId(n["header"], YamlReader::child(k, "header"), reader_);
+      e.child = reader_.readScalar(reader_.require(n, k, "child_frame_id"),
+                                   YamlReader::child(k, "child_frame_id"));
+      if (!e.child.empty() && e.child.front() == '/') e.child.erase(0, 1);
+      e.transform = moveit_yaml::readTransform(reader_.require(n, k, "transform"),
+                                               YamlReader::child(k, "transform"), reader_);
+      e.key = k;
+      e.node = n;
+      pending.push_back(std::move(e));
+    }
+    bool worldDefined = false;
+    while (!pending.empty()) {
+      bool progress = false;
+      for (auto it = pending.begin(); it != pending.end();) {
+        const auto parent = known(it->parent);
+        const auto child = known(it->child);
+        if (parent && child) {
+          const Eigen::Isometry3d implied = *parent * it->transform;
+          if ((implied.matrix() - child->matrix()).cwiseAbs().maxCoeff() > 1e-6) {
+            reader_.fail(it->node, it->key,
+                         "the transform of '" + it->child + "' relative to '" + it->parent +
+                             "' contradicts the robot's or an earlier one");
+          }
+        } else if (parent) {
+          define(it->child, *parent * it->transform, *it);
+        } else if (child) {
+          define(it->parent, *child * it->transform.inverse(), *it);
+        } else {
+          ++it;
+          continue;
+        }
+        it = pending.erase(it);
+        progress = true;
+      }
+      if (!progress) {
+        if (worldDefined) break;  // the rest names frames unrelated to the robot: unused
+        defineWorld();
+        worldDefined = true;
+      }
+    }
+    if (!worldDefined) defineWorld();
+  }
+
+  template <class Entry>
+  void define(const std::string& frame, const Eigen::Isometry3d& pose, const Entry& e) {
+    for (std::size_t i = 0; i < robot_.links().size(); ++i) {
+      if (robot_.links()[i].name == frame) {
+        reader_.fail(e.node, e.key,
+                     "frame '" + frame + "' is a link that moves with joint '" + movingJoint_[i] +
+                         "' and cannot be a fixed frame");
+      }
+    }
+    extra_[frame] = pose;
+  }
+
+  void defineWorld() {
+    for (const char* w : {"world", ""}) {
+      if (!known(w)) extra_[w] = Eigen::Isometry3d::Identity();
+    }
+  }
+
+  const RobotModel& robot_;
+  const YamlReader& reader_;
+  std::vector<Eigen::Isometry3d> linkPoses_;
+  /// Per link: the first movable joint between the root and it ("" when rigidly fixed).
+  std::vector<std::string> movingJoint_;
+  std::map<std::string, Eigen::Isometry3d> extra_;
+};
+
+std::string lowerCased(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+enum class Operation { kAdd, kRemove, kAppend, kMove };
+
+Operation readOperation(const YAML::Node& node, const std::string& key, const YamlReader& reader) {
+  if (!node.IsDefined() || node.IsNull()) return Operation::kAdd;
+  if (const auto i = YamlReader::toInteger(node)) {
+    if (*i >= 0 && *i <= 3) return static_cast<Operation>(*i);
+  } else if (node.IsScalar()) {
+    const std::string s = lowerCased(node.Scalar());
+    if (s == "add") return Operation::kAdd;
+    if (s == "remove") return Operation::kRemove;
+    if (s == "append") return Operation::kAppend;
+    if (s == "move") return Operation::kMove;
+  }
+  reader.fail(
+      node, key,
+      "expected 0 (ADD), 1 (REMOVE), 2 (APPEND) or 3 (MOVE), got " + YamlReader::describe(node));
+}
+
+/// The poses list `name` of an object with `count` shapes (one pose each).
+std::vector<Eigen::Isometry3d> readPoses(const YAML::Node& object, const std::string& key,
+                                         const std::string& name, std::size_t count,
+                                         const YamlReader& reader) {
+  const std::string k = YamlReader::child(key, name);
+  const YAML::Node list = object[name];
+  if (emptyList(list) && count == 0) return {};
+  if (!list.IsDefined()) reader.fail(object, k, "missing key (one pose per shape)");
+  if (!list.IsSequence() || list.size() != count) {
+    reader.fail(list, k,
+                "expected a list of " + std::to_string(count) + " poses (one per shape), got " +
+                    (list.IsSequence() ? std::to_string(list.size()) + " poses"
+                                       : YamlReader::describe(list)));
+  }
+  std::vector<Eigen::Isometry3d> poses;
+  for (std::size_t i = 0; i < count; ++i) {
+    poses.push_back(moveit_yaml::readPose(list[i], YamlReader::element(k, i), reader));
+  }
+  return poses;
+}
+
+/// A shape_msgs/SolidPrimitive.
+CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
+                                 const YamlReader& reader) {
+  reader.checkKeys(node, key, {"type", "dimensions"});
+  const YAML::Node typeNode = reader.require(node, key, "type");
+  const std::string typeKey = YamlReader::child(key, "type");
+  std::string type;
+  if (const auto i = YamlReader::toInteger(typeNode)) {
+    static const char* kNames[] = {"", "box", "sphere", "cylinder", "cone"};
+    if (*i >= 1 && *i <= 4) type = kNames[*i];
+    if (*i == 5) reader.fail(typeNode, typeKey, "PRISM (5) primitives are not supported");
+  } else {
+    type = lowerCased(reader.readScalar(typeNode, typeKey));
+  }
+  const std::string dimsKey = YamlReader::child(key, "dimensions");
+  const State d = reader.readVector(reader.require(node, key, "dimensions"), dimsKey);
+  auto expect = [&](Eigen::Index n, const std::string& form) {
+    if (d.size() != n) {
+      reader.fail(node["dimensions"], dimsKey,
+                  type + " expects " + form + ", got " + std::to_string(d.size()) + " numbers");
+    }
+    if (!(d.minCoeff() > 0)) reader.fail(node["dimensions"], dimsKey, "dimensions must be > 0");
+  };
+  CollisionPrimitive p;
+  if (type == "box") {
+    expect(3, "[x, y, z]");
+    p.type = CollisionPrimitive::Type::kBox;
+    p.size = {d[0], d[1], d[2]};
+  } else if (type == "sphere") {
+    expect(1, "[radius]");
+    p.type = CollisionPrimitive::Type::kSphere;
+    p.size = {d[0], 0, 0};
+  } else if (type == "cylinder" || type == "cone") {
+    expect(2, "[height, radius]");
+    p.type = type == "cone" ? CollisionPrimitive::Type::kCone : CollisionPrimitive::Type::kCylinder;
+    p.size = {d[1], d[0], 0};  // SolidPrimitive: [HEIGHT, RADIUS]; lesplan: (radius, height)
+  } else {
+    reader.fail(typeNode, typeKey,
+                "unknown primitive type " + YamlReader::describe(typeNode) +
+                    " (known: 1 box, 2 sphere, 3 cylinder, 4 cone)");
+  }
+  return p;
+}
+
+/// A shape_msgs/Mesh as a convex-mesh primitive over the vertices its triangles use.
+CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
+                            const YamlReader& reader) {
+  reader.checkKeys(node, key, {"vertices", "triangles"});
+  const std::string vKey = YamlReader::child(key, "vertices");
+  const std::string tKey = YamlReader::child(key, "triangles");
+  const YAML::Node vertices = reader.require(node, key, "vertices");
+  const YAML::Node triangles = node["triangles"];
+  if (!vertices.IsSequence()) reader.fail(vertices, vKey, "expected a list of points");
+  if (emptyList(triangles)) reader.fail(node, tKey, "a mesh needs at least one triangle");
+  if (!triangles.IsSequence()) reader.fail(triangles, tKey, "expected a list of triangles");
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    points.push_back(moveit_yaml::readPoint(vertices[i], YamlReader::element(vKey, i), reader));
+  }
+  std::vector<char> used(points.size(), 0);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const std::string k = YamlReader::element(tKey, t);
+    YAML::Node indices = triangles[t];  // shape_msgs/MeshTriangle, or a bare list
+    std::string indicesKey = k;
+    if (indices.IsMap()) {
+      reader.checkKeys(indices, k, {"vertex_indices"});
+      indicesKey = YamlReader::child(k, "vertex_indices");
+      indices = reader.require(triangles[t], k, "vertex_indices");
+    }
+    if (!indices.IsSequence() || indices.size() != 3) {
+      reader.fail(indices, indicesKey, "expected 3 vertex indices");
+    }
+    for (std::size_t j = 0; j < 3; ++j) {
+      const std::int64_t v = reader.readInt(indices[j], YamlReader::element(indicesKey, j));
+      if (v < 0 || static_cast<std::size_t>(v) >= points.size()) {
+        reader.fail(indices[j], YamlReader::element(indicesKey, j),
+                    "vertex index " + std::to_string(v) + " out of range (" +
+                        std::to_string(points.size()) + " vertices)");
+      }
+      used[static_cast<std::size_t>(v)] = 1;
+    }
+  }
+  CollisionPrimitive p;
+  p.type = CollisionPrimitive::Type::kConvexMesh;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (used[i] && std::find(p.vertices.begin(), p.vertices.end(), points[i]) == p.vertices.end()) {
+      p.vertices.push_back(points[i]);
+    }
+  }
+  if (p.vertices.size() < 4) {
+    reader.fail(node, key,
+                "a mesh needs at least 4 distinct vertices for a convex hull, got " +
+                    std::to_string(p.vertices.size()));
+  }
+  return p;
+}
+
+/// One object's shapes, in the root frame.
+struct ObjectShapes {
+  std::string id;
+  std::vector<CollisionPrimitive> shapes;
+};
+
+void readCollisionObject(const YAML::Node& n, const std::string& key, const Frames& frames,
+                         const YamlReader& reader, std::vector<ObjectShapes>& objects) {
+  reader.checkKeys(
+      n, key,
+      {"header", "pose", "id", "type", "primitives", "primitive_poses", "meshes", "mesh_poses",
+       "planes", "plane_poses", "subframe_names", "subframe_poses", "operation"});
+  const std::string id =
+      YamlReader::has(n, "id") ? reader.readScalar(n["id"], YamlReader::child(key, "id")) : "";
+  const Operation op = readOperation(n["operation"], YamlReader::child(key, "operation"), reader);
+  auto existing = std::find_if(objects.begin(), objects.end(),
+                               [&](const ObjectShapes& o) { return o.id == id; });
+  if (op == Operation::kMove) {
+    reader.fail(n["operation"], YamlReader::child(key, "operation"),
+                "MOVE (3) is not supported: give the object's new pose with ADD");
+  }
+  if (op == Operation::kRemove) {
+    if (id.empty()) {
+      objects.clear();  // MoveIt: REMOVE without an id removes every world object
+    } else if (existing == objects.end()) {
+      reader.fail(n, key, "REMOVE of unknown collision object '" + id + "'");
+    } else {
+      objects.erase(existing);
+    }
+    return;
+  }
+  if (id.empty()) reader.fail(n, YamlReader::child(key, "id"), "a collision object needs an id");
+  if (!emptyList(n["planes"])) {
+    reader.fail(n["planes"], YamlReader::child(key, "planes"), "planes are not supported");
+  }
+  const std::string frame =
+      moveit_yaml::readFrameId(n["header"], YamlReader::child(key, "header"), reader);
+  const std::string frameKey = YamlReader::child(YamlReader::child(key, "header"), "frame_id");
+  const YAML::Node frameNode =
+      YamlReader::has(n["header"], "frame_id") ? n["header"]["frame_id"] : n;
+  Eigen::Isometry3d base = frames.pose(frame, frameNode, frameKey);
+  if (YamlReader::has(n, "pose")) {
+    base = base * moveit_yaml::readPose(n["pose"], YamlReader::child(key, "pose"), reader);
+  }
+
+  std::vector<CollisionPrimitive> shapes;
+  for (const char* kind : {"primitives", "meshes"}) {
+    const std::string listKey = YamlReader::child(key, kind);
+    const YAML::Node list = n[kind];
+    std::size_t count = 0;
+    if (!emptyList(list)) {
+      if (!list.IsSequence()) reader.fail(list, listKey, "expected a list");
+      count = list.size();
+    }
+    const bool primitives = std::string(kind) == "primitives";
+    const std::vector<Eigen::Isometry3d> poses =
+        readPoses(n, key, primitives ? "primitive_poses" : "mesh_poses", count, reader);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string k = YamlReader::element(listKey, i);
+      CollisionPrimitive p =
+          primitives ? readPrimitive(list[i], k, reader) : readMesh(list[i], k, reader);
+      p.origin = base * poses[i];
+      shapes.push_back(std::move(p));
+    }
+  }
+  if (shapes.empty() && op == Operation::kAdd) {
+    reader.fail(n, key, "collision object '" + id + "' has no primitives or meshes");
+  }
+  if (existing != objects.end() && op == Operation::kAdd) existing->shapes.clear();
+  if (existing == objects.end()) {
+    objects.push_back({id, {}});
+    existing = objects.end() - 1;
+  }
+  for (auto& s : shapes) existing->shapes.push_back(std::move(s));
+}
+
+/// moveit_msgs/PlanningSceneWorld.
+Scene readWorld(const YAML::Node& world, const Frames& frames, const YamlReader& reader) {
+  Scene scene;
+  if (!world.IsDefined() || world.IsNull()) return scene;
+  reader.checkKeys(world, "world", {"collision_objects", "octomap"});
+  const YAML::Node octomap = world["octomap"];
+  if (YamlReader::has(octomap, "octomap") && !emptyList(octomap["octomap"]["data"])) {
+    reader.fail(octomap, "world.octomap", "octomaps are not supported");
+  }
+  const YAML::Node list = world["collision_objects"];
+  if (emptyList(list)) return scene;
+  if (!list.IsSequence()) reader.fail(list, "world.collision_objects", "expected a list");
+  std::vector<ObjectShapes> objects;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    readCollisionObject(list[i], YamlReader::element("world.collision_objects", i), frames, reader,
+                        objects);
+  }
+  for (const ObjectShapes& o : objects) {
+    for (std::size_t k = 0; k < o.shapes.size(); ++k) {
+      scene.obstacles.push_back(
+          {o.shapes.size() == 1 ? o.id : o.id + "/" + std::to_string(k), o.shapes[k]});
+    }
+  }
+  return scene;
+}
+
+/// One row of entry_values: a list of booleans, or {enabled: [...]} (moveit_msgs/
+/// AllowedCollisionEntry).
+YAML::Node acmRow(const YAML::Node& row, const std::string& key, const YamlReader& reader) {
+  if (row.IsMap()) {
+    reader.checkKeys(row, key, {"enabled"});
+    return reader.require(row, key, "enabled");
+  }
+  return row;
+}
+
+std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& acm,
+                                                             const RobotModel& robot,
+                                                             const YamlReader& reader) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  const std::string key = "allowed_collision_matrix";
+  if (!acm.IsDefined() || acm.IsNull()) return pairs;
+  reader.checkKeys(acm, key,
+                   {"entry_names", "entry_values", "default_entry_names", "default_entry_values"});
+  auto readNames = [&](const char* field) {
+    std::vector<std::string> names;
+    const std::string k = YamlReader::child(key, field);
+    const YAML::Node list = acm[field];
+    if (emptyList(list)) return names;
+    if (!list.IsSequence()) reader.fail(list, k, "expected a list of link names");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string name = reader.readString(list[i], YamlReader::element(k, i));
+      const auto& links = robot.links();
+      if (std::none_of(links.begin(), links.end(),
+                       [&](const RobotLink& l) { return l.name == name; })) {
+        reader.fail(list[i], YamlReader::element(k, i),
+                    "'" + name + "' is not a link of robot '" + robot.name() + "'");
+      }
+      names.push_back(name);
+    }
+    return names;
+  };
+  const std::vector<std::string> names = readNames("entry_names");
+  const std::string vKey = YamlReader::child(key, "entry_values");
+  const YAML::Node values = acm["entry_values"];
+  const std::size_t n = names.size();
+  if (!(emptyList(values) && n == 0)) {
+    if (!values.IsSequence() || values.size() != n) {
+      reader.fail(values, vKey,
+                  "expected a square matrix: " + std::to_string(n) + " rows of " +
+                      std::to_string(n) + " booleans");
+    }
+  }
+  std::vector<std::vector<char>> m(n, std::vector<char>(n, 0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string rk = YamlReader::element(vKey, i);
+    const YAML::Node row = acmRow(values[i], rk, reader);
+    if (!row.IsSequence() || row.size() != n) {
+      reader.fail(row, rk,
+                  "expected a square matrix: row of " + std::to_string(n) + " booleans, got " +
+                      (row.IsSequence() ? std::to_string(row.size()) : YamlReader::describe(row)));
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      m[i][j] = reader.readBool(row[j], YamlReader::element(rk, j)) ? 1 : 0;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (m[i][j] != m[j][i]) {
+        reader.fail(values, vKey,
+                    "not symmetric: entry (" + names[i] + ", " + names[j] + ") differs from (" +
+                        names[j] + ", " + names[i] + ")");
+      }
+      if (m[i][j] && names[i] != names[j]) pairs.emplace_back(names[i], names[j]);
+    }
+  }
+  const std::vector<std::string> defaults = readNames("default_entry_names");
+  const std::string dKey = YamlReader::child(key, "default_entry_values");
+  const YAML::Node dv = acm["default_entry_values"];
+  if (!(emptyList(dv) && defaults.empty()) && (!dv.IsSequence() || dv.size() != defaults.size())) {
+    reader.fail(dv, dKey, "expected one boolean per default_entry_names entry");
+  }
+  for (std::size_t i = 0; i < defaults.size(); ++i) {
+    if (!reader.readBool(dv[i], YamlReader::element(dKey, i))) continue;
+    for (const RobotLink& l : robot.links()) {
+      if (l.name != defaults[i]) pairs.emplace_back(defaults[i], l.name);
+    }
+  }
+  // Each unordered pair once (a default entry may repeat a matrix entry).
+  std::vector<std::pair<std::string, std::string>> unique;
+  for (const auto& [a, b] : pairs) {
+    if (std::none_of(unique.begin(), unique.end(), [&](const auto& p) {
+          return (p.first == a && p.second == b) || (p.first == b && p.second == a);
+        })) {
+      unique.emplace_back(a, b);
+    }
+  }
+  return unique;
+}
+
+}  // namespace
+
+MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotModel& robot,
+                                        const std::string& source) {
+  const YamlReader reader(source);
+  const YAML::Node root = moveit_yaml::load(text, reader);
+  if (!root.IsMap()) reader.fail(root, "", "a planning scene must be a map");
+  MoveItScene out;
+  if (YamlReader::has(root, "robot_model_name")) {
+    out.robotModelName = reader.readScalar(root["robot_model_name"], "robot_model_name");
+  }
+  const Frames frames(robot, root["fixed_frame_transforms"], reader);
+  out.scene = readWorld(root["world"], frames, reader);
+  out.jointPositions = moveit_yaml::readRobotState(root["robot_state"], "robot_state", reader);
+  out.allowedPairs = readAllowed(root["allowed_collision_matrix"], robot, reader);
+  return out;
+}
+
+MoveItScene MoveItScene::fromYamlFile(const std::string& path, const RobotModel& robot) {
+  return fromYamlString(moveit_yaml::readFile(path, "MoveIt scene file"), robot, path);
+}
+
+void MoveItScene::addAllowedPairs(AllowedCollisionMatrix& acm, const RobotModel& robot) const {
+  if (acm.numLinks() != robot.numLinks()) {
+    throw Error("moveit scene: allowed-collision matrix has " + std::to_string(acm.numLinks()) +
+                " links, robot '" + robot.name() + "' " + std::to_string(robot.numLinks()));
+  }
+  for (const auto& [a, b] : allowedPairs) {
+    acm.allow(robot.linkIndex(a), robot.linkIndex(b), "moveit scene");
+  }
+}
+
+}  // namespace lesplan

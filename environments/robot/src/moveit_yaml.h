@@ -1,0 +1,56 @@
+#pragma once
+/// @file moveit_yaml.h
+/// Private to lesplan::robot: reading the ROS message types shared by the MoveIt readers
+/// (moveit_scene.cpp, motion_plan_request.cpp) from YAML, as MoveIt and MotionBenchMaker write
+/// them. Every error is a lesplan::Error of one line, "<source>:<line>: <key>: <message>".
+
+#include <Eigen/Geometry>
+#include <map>
+#include <string>
+
+#include "lesplan/environments/yaml_reader.h"
+
+namespace lesplan::moveit_yaml {
+
+/// Loads YAML text; malformed YAML throws "<source>:<line>: malformed YAML: ...".
+[[nodiscard]] YAML::Node load(const std::string& text, const YamlReader& reader);
+/// The text of the file at `path`; throws "cannot read <what> '<path>'".
+[[nodiscard]] std::string readFile(const std::string& path, const std::string& what);
+
+/// A geometry_msgs/Point or Vector3: a list [x, y, z] or a map {x:, y:, z:} (missing map
+/// components are 0, as in a ROS message).
+[[nodiscard]] Eigen::Vector3d readPoint(const YAML::Node& node, const std::string& key,
+                                        const YamlReader& reader);
+/// A geometry_msgs/Quaternion: a list [x, y, z, w] or a map {x:, y:, z:, w:}, normalised. A zero
+/// or non-finite quaternion is an error.
+[[nodiscard]] Eigen::Quaterniond readQuaternion(const YAML::Node& node, const std::string& key,
+                                                const YamlReader& reader);
+/// A geometry_msgs/Pose {position, orientation}; a missing position is 0, a missing orientation
+/// the identity.
+[[nodiscard]] Eigen::Isometry3d readPose(const YAML::Node& node, const std::string& key,
+                                         const YamlReader& reader);
+/// A geometry_msgs/Transform {translation, rotation}, with the defaults of readPose.
+[[nodiscard]] Eigen::Isometry3d readTransform(const YAML::Node& node, const std::string& key,
+                                              const YamlReader& reader);
+
+/// The `frame_id` of a std_msgs/Header map (optional; "" when absent), without a leading '/'.
+[[nodiscard]] std::string readFrameId(const YAML::Node& header, const std::string& key,
+                                      const YamlReader& reader);
+
+/// sensor_msgs/JointState: name[i] -> position[i]. A length mismatch or a repeated name is an
+/// error; velocity, effort and header are ignored. An absent node gives an empty map.
+[[nodiscard]] std::map<std::string, double> readJointState(const YAML::Node& node,
+                                                           const std::string& key,
+                                                           const YamlReader& reader);
+
+/// moveit_msgs/RobotState: its joint_state (readJointState). multi_dof_joint_state and is_diff
+/// are ignored; non-empty attached_collision_objects are an error (lesplan does not attach
+/// objects to links).
+[[nodiscard]] std::map<std::string, double> readRobotState(const YAML::Node& node,
+                                                           const std::string& key,
+                                                           const YamlReader& reader);
+
+/// Whether `node` is an absent/null value or an empty list.
+[[nodiscard]] bool emptyList(const YAML::Node& node);
+
+}  // namespace lesplan::moveit_yaml
