@@ -330,7 +330,7 @@ void readCollisionObject(const YAML::Node& n, const std::string& key, const Fram
       moveit_yaml::readFrameId(n["header"], YamlReader::child(key, "header"), reader);
   const std::string frameKey = YamlReader::child(YamlReader::child(key, "header"), "frame_id");
   const YAML::Node frameNode =
-      YamlReader::has(n["header"], "frame_id") ? n["header"]["frame_id"] : n;
+      moveit_yaml::has(n["header"], "frame_id") ? n["header"]["frame_id"] : n;
   Eigen::Isometry3d base = frames.pose(frame, frameNode, frameKey);
   if (YamlReader::has(n, "pose")) {
     base = base * moveit_yaml::readPose(n["pose"], YamlReader::child(key, "pose"), reader);
@@ -373,7 +373,7 @@ Scene readWorld(const YAML::Node& world, const Frames& frames, const YamlReader&
   if (!world.IsDefined() || world.IsNull()) return scene;
   reader.checkKeys(world, "world", {"collision_objects", "octomap"});
   const YAML::Node octomap = world["octomap"];
-  if (YamlReader::has(octomap, "octomap") && !emptyList(octomap["octomap"]["data"])) {
+  if (moveit_yaml::has(octomap, "octomap") && !emptyList(octomap["octomap"]["data"])) {
     reader.fail(octomap, "world.octomap", "octomaps are not supported");
   }
   const YAML::Node list = world["collision_objects"];
@@ -434,7 +434,7 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
   const YAML::Node values = acm["entry_values"];
   const std::size_t n = names.size();
   if (!(emptyList(values) && n == 0)) {
-    if (!values.IsSequence() || values.size() != n) {
+    if (!values.IsDefined() || !values.IsSequence() || values.size() != n) {
       reader.fail(values, vKey,
                   "expected a square matrix: " + std::to_string(n) + " rows of " +
                       std::to_string(n) + " booleans");
@@ -466,7 +466,8 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
   const std::vector<std::string> defaults = readNames("default_entry_names");
   const std::string dKey = YamlReader::child(key, "default_entry_values");
   const YAML::Node dv = acm["default_entry_values"];
-  if (!(emptyList(dv) && defaults.empty()) && (!dv.IsSequence() || dv.size() != defaults.size())) {
+  if (!(emptyList(dv) && defaults.empty()) &&
+      (!dv.IsDefined() || !dv.IsSequence() || dv.size() != defaults.size())) {
     reader.fail(dv, dKey, "expected one boolean per default_entry_names entry");
   }
   for (std::size_t i = 0; i < defaults.size(); ++i) {

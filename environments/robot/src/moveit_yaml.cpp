@@ -55,6 +55,10 @@ std::string readFile(const std::string& path, const std::string& what) {
   return ss.str();
 }
 
+bool has(const YAML::Node& node, const std::string& name) {
+  return node.IsDefined() && YamlReader::has(node, name);
+}
+
 bool emptyList(const YAML::Node& node) {
   return !node.IsDefined() || node.IsNull() || (node.IsSequence() && node.size() == 0);
 }
@@ -112,7 +116,7 @@ std::string readFrameId(const YAML::Node& header, const std::string& key,
                         const YamlReader& reader) {
   if (!header.IsDefined() || header.IsNull()) return "";
   reader.checkKeys(header, key, {"seq", "stamp", "frame_id"});
-  if (!YamlReader::has(header, "frame_id")) return "";
+  if (!has(header, "frame_id")) return "";
   std::string frame = reader.readScalar(header["frame_id"], YamlReader::child(key, "frame_id"));
   if (!frame.empty() && frame.front() == '/') frame.erase(0, 1);  // tf1's global prefix
   return frame;
@@ -128,7 +132,8 @@ std::map<std::string, double> readJointState(const YAML::Node& node, const std::
   const YAML::Node names = node["name"];
   const YAML::Node positions = node["position"];
   if (emptyList(names) && emptyList(positions)) return out;
-  if (!names.IsSequence()) reader.fail(names, namesKey, "expected a list of joint names");
+  if (!names.IsDefined() || !names.IsSequence())
+    reader.fail(names, namesKey, "expected a list of joint names");
   const State p = reader.readVector(positions, positionsKey);
   if (static_cast<std::size_t>(p.size()) != names.size()) {
     reader.fail(positions, positionsKey,

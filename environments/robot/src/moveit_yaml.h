@@ -50,6 +50,10 @@ namespace lesplan::moveit_yaml {
                                                            const std::string& key,
                                                            const YamlReader& reader);
 
+/// Whether the map `node` has the key `name`; false for an absent (undefined) node, on which
+/// yaml-cpp's own queries throw.
+[[nodiscard]] bool has(const YAML::Node& node, const std::string& name);
+
 /// Whether `node` is an absent/null value or an empty list.
 [[nodiscard]] bool emptyList(const YAML::Node& node);
 

@@ -20,11 +20,11 @@ namespace lesplan {
 /// State validity by Bullet's broadphase (dynamic AABB tree) and narrowphase (GJK/EPA and the
 /// sphere/box special cases); motion validity by the base's bisection order at resolution().
 /// - Robot worlds: a state is valid when no link volume penetrates an obstacle inflated by the
-///   world's padding (boxes, cylinders and spheres grow by the padding; meshes get it as their
-///   Bullet margin) and no pair of links outside the allowed-collision matrix penetrates
-///   (self-collision uses the bare link volumes). Touching (zero depth) is valid. Volumes get a
-///   Bullet margin of 1 mm: box and cylinder edges are rounded inwards by at most 1 mm, convex
-///   meshes grow by 1 mm.
+///   world's padding (boxes, cylinders and spheres grow by the padding; meshes and cones get it
+///   as their Bullet margin, the exact Minkowski sum with a ball) and no pair of links outside the
+///   allowed-collision matrix penetrates (self-collision uses the bare link volumes). Touching
+///   (zero depth) is valid. Volumes get a Bullet margin of 1 mm: box and cylinder edges are
+///   rounded inwards by at most 1 mm, convex meshes and cones grow by 1 mm.
 /// - Point worlds: the robot is a sphere of radius pointRadius at the state (z = 0 in 2-D;
 ///   obstacles are prisms); polygons must be convex.
 /// Thread safety: one checker per thread (the Bullet world is mutable scratch). The world

@@ -1,0 +1,542 @@
+// The MoveIt formats: SRDF groups, states and collision exemptions of the Panda; planning scenes
+// and motion-plan requests as MotionBenchMaker writes them (tests/data/moveit); their errors; the
+// agreement of MoveIt and lesplan scene files; and the cone primitive in the Bullet backend.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/robot/motion_plan_request.h"
+#include "lesplan/robot/moveit_scene.h"
+#include "lesplan/robot/register_robot_environments.h"
+#include "lesplan/robot/robot_world.h"
+#include "lesplan/robot/srdf.h"
+#include "test_util.h"
+
+namespace lesplan {
+namespace {
+
+using testing::errorOf;
+
+constexpr double kTol = 1e-12;
+const double kS = std::sqrt(0.5);  // cos(pi/4) = sin(pi/4)
+
+std::string dataFile(const std::string& name) {
+  return std::string(LESPLAN_MOVEIT_TEST_DATA_DIR) + "/" + name;
+}
+
+const std::vector<std::string> kArm = {"panda_joint1", "panda_joint2", "panda_joint3",
+                                       "panda_joint4", "panda_joint5", "panda_joint6",
+                                       "panda_joint7"};
+
+const RobotModel& panda() {
+  static const RobotModel robot =
+      RobotModel::fromUrdfFile(robotDataDirectory() + "/panda.urdf", kArm);
+  return robot;
+}
+
+Eigen::Isometry3d pose(const Eigen::Vector3d& t, const Eigen::Quaterniond& q) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() = t;
+  p.linear() = q.toRotationMatrix();
+  return p;
+}
+
+/// Quaternion (w, x, y, z) of the URDF rpy rotation Rz(yaw) Ry(pitch) Rx(roll), written out.
+Eigen::Quaterniond fromRpy(double r, double p, double y) {
+  const double cr = std::cos(r / 2), sr = std::sin(r / 2);
+  const double cp = std::cos(p / 2), sp = std::sin(p / 2);
+  const double cy = std::cos(y / 2), sy = std::sin(y / 2);
+  return {cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+          cr * cp * sy - sr * sp * cy};
+}
+
+void expectPose(const Eigen::Isometry3d& actual, const Eigen::Isometry3d& expected,
+                const std::string& what) {
+  EXPECT_LT((actual.translation() - expected.translation()).norm(), kTol) << what;
+  EXPECT_LT((actual.linear() - expected.linear()).norm(), 1e-12) << what;
+}
+
+const Obstacle& obstacle(const Scene& s, const std::string& name) {
+  for (const Obstacle& o : s.obstacles) {
+    if (o.name == name) return o;
+  }
+  throw Error("no obstacle " + name);
+}
+
+// ---------------------------------------------------------------- SRDF
+
+TEST(Srdf, ReadsGroupsStatesAndDisabledCollisions) {
+  const Srdf srdf = Srdf::fromFile(dataFile("panda.srdf"));
+  EXPECT_EQ(srdf.robotName(), "panda");
+  ASSERT_EQ(srdf.groups().size(), 4u);
+  const Srdf::Group& arm = srdf.group("panda_arm");
+  ASSERT_EQ(arm.chains.size(), 1u);
+  EXPECT_EQ(arm.chains[0].first, "panda_link0");
+  EXPECT_EQ(arm.chains[0].second, "panda_link8");
+  EXPECT_EQ(srdf.group("hand").links.size(), 3u);
+  EXPECT_EQ(srdf.group("hand").joints, std::vector<std::string>{"panda_finger_joint1"});
+  EXPECT_EQ(srdf.group("panda_arm_hand").subgroups,
+            (std::vector<std::string>{"panda_arm", "hand"}));
+  EXPECT_EQ(srdf.groupStates().size(), 3u);
+  ASSERT_EQ(srdf.disabledCollisions().size(), 7u);
+  EXPECT_EQ(srdf.disabledCollisions()[2].link1, "panda_link0");
+  EXPECT_EQ(srdf.disabledCollisions()[2].link2, "panda_link3");
+  EXPECT_EQ(srdf.disabledCollisions()[2].reason, "Never");
+  EXPECT_NO_THROW(srdf.validate(panda()));
+}
+
+TEST(Srdf, GroupJointsInTreeOrder) {
+  const Srdf srdf = Srdf::fromFile(dataFile("panda.srdf"));
+  EXPECT_EQ(srdf.groupJoints("panda_arm", panda()), kArm);
+  EXPECT_EQ(srdf.groupJoints("panda_arm_hand", panda()), kArm);  // the fingers are fixed
+  EXPECT_TRUE(srdf.groupJoints("hand", panda()).empty());
+  // Listed as joint7, link5 (its parent joint5), joint6: reported in tree order.
+  EXPECT_EQ(srdf.groupJoints("wrist", panda()),
+            (std::vector<std::string>{"panda_joint5", "panda_joint6", "panda_joint7"}));
+  EXPECT_NE(errorOf([&] { (void)srdf.groupJoints("legs", panda()); }).find("unknown group 'legs'"),
+            std::string::npos);
+}
+
+TEST(Srdf, NamedStates) {
+  const Srdf srdf = Srdf::fromFile(dataFile("panda.srdf"));
+  const std::map<std::string, double> ready = srdf.namedState("ready", "panda_arm", panda());
+  ASSERT_EQ(ready.size(), 7u);
+  EXPECT_DOUBLE_EQ(ready.at("panda_joint2"), -0.785);
+  EXPECT_DOUBLE_EQ(ready.at("panda_joint4"), -2.356);
+  EXPECT_DOUBLE_EQ(ready.at("panda_joint7"), 0.785);
+  EXPECT_EQ(srdf.namedState("ready", "wrist", panda()).size(), 2u);
+  EXPECT_EQ(srdf.namedState("extended", "", panda()).at("panda_joint4"), -0.1);
+  EXPECT_NE(errorOf([&] { (void)srdf.namedState("ready", "", panda()); }).find("several groups"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)srdf.namedState("sleep", "", panda());
+            }).find("unknown group_state 'sleep'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)srdf.namedState("extended", "hand", panda());
+            }).find("not a state of group 'hand'"),
+            std::string::npos);
+}
+
+TEST(Srdf, DisabledCollisionsWithLowerCasedReasons) {
+  const Srdf srdf = Srdf::fromFile(dataFile("panda.srdf"));
+  AllowedCollisionMatrix acm(panda().numLinks());
+  srdf.addDisabledCollisions(acm, panda());
+  const auto link = [](const char* n) { return panda().linkIndex(n); };
+  EXPECT_TRUE(acm.allowed(link("panda_link0"), link("panda_link3")));
+  EXPECT_TRUE(acm.allowed(link("panda_rightfinger"), link("panda_hand")));
+  EXPECT_FALSE(acm.allowed(link("panda_link0"), link("panda_link4")));
+  std::map<std::string, std::string> reasons;
+  for (const auto& [pair, reason] : acm.entries()) {
+    reasons[panda().links()[static_cast<std::size_t>(pair.first)].name + "-" +
+            panda().links()[static_cast<std::size_t>(pair.second)].name] = reason;
+  }
+  EXPECT_EQ(reasons.at("panda_link0-panda_link1"), "adjacent");
+  EXPECT_EQ(reasons.at("panda_link0-panda_link3"), "never");
+  EXPECT_EQ(reasons.at("panda_hand-panda_rightfinger"), "default");
+  EXPECT_EQ(reasons.at("panda_leftfinger-panda_rightfinger"), "user");
+  EXPECT_EQ(reasons.at("panda_link6-panda_link8"), "srdf");
+}
+
+TEST(Srdf, Errors) {
+  const auto srdf = [](const std::string& body) {
+    return Srdf::fromString("<robot name=\"panda\">" + body + "</robot>", "bad.srdf");
+  };
+  const std::string unknownLink = errorOf([&] {
+    srdf("<disable_collisions link1=\"panda_link0\" link2=\"panda_link9\" reason=\"Never\"/>")
+        .validate(panda());
+  });
+  EXPECT_NE(unknownLink.find("bad.srdf"), std::string::npos) << unknownLink;
+  EXPECT_NE(unknownLink.find("'panda_link9'"), std::string::npos) << unknownLink;
+  const std::string unknownJoint =
+      errorOf([&] { srdf("<group name=\"a\"><joint name=\"elbow\"/></group>").validate(panda()); });
+  EXPECT_NE(unknownJoint.find("joint 'elbow'"), std::string::npos) << unknownJoint;
+  const std::string chainLink = errorOf([&] {
+    srdf("<group name=\"a\"><chain base_link=\"panda_link0\" tip_link=\"tool\"/></group>")
+        .validate(panda());
+  });
+  EXPECT_NE(chainLink.find("link 'tool'"), std::string::npos) << chainLink;
+  const std::string cycle = errorOf([&] {
+    (void)srdf(
+        "<group name=\"a\"><group name=\"b\"/></group><group name=\"b\"><group "
+        "name=\"a\"/></group>")
+        .groupJoints("a", panda());
+  });
+  EXPECT_NE(cycle.find("cycle: a -> b -> a"), std::string::npos) << cycle;
+  const std::string backwards = errorOf([&] {
+    (void)srdf(
+        "<group name=\"a\"><chain base_link=\"panda_link8\" tip_link=\"panda_link0\"/>"
+        "</group>")
+        .groupJoints("a", panda());
+  });
+  EXPECT_NE(backwards.find("does not descend"), std::string::npos) << backwards;
+  EXPECT_NE(errorOf([&] {
+              (void)Srdf::fromString("<robot><group>", "x.srdf");
+            }).find("x.srdf: malformed XML"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)srdf(
+                  "<group_state name=\"s\" group=\"a\"><joint name=\"j\" value=\"1 2\"/>"
+                  "</group_state>");
+            }).find("is not one finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] { (void)Srdf::fromFile("/nonexistent.srdf"); }).find("/nonexistent.srdf"),
+            std::string::npos);
+}
+
+// ---------------------------------------------------------------- planning scenes
+
+TEST(MoveItScene, MotionBenchMakerFormReadAsWritten) {
+  const MoveItScene s = MoveItScene::fromYamlFile(dataFile("scene0001.yaml"), panda());
+  EXPECT_EQ(s.robotModelName, "panda");
+  ASSERT_EQ(s.scene.obstacles.size(), 4u);
+  EXPECT_EQ(s.scene.obstacles[0].name, "shelf/0");
+  EXPECT_EQ(s.scene.obstacles[1].name, "shelf/1");
+  EXPECT_EQ(s.scene.obstacles[2].name, "pillar");
+  EXPECT_EQ(s.scene.obstacles[3].name, "ball");
+
+  // shelf: object pose (0.8, 0, 0.5) with qz90 = (x y z w) (0, 0, s, s).
+  const Eigen::Quaterniond qz90(kS, 0, 0, kS);  // Eigen: (w, x, y, z)
+  const CollisionPrimitive& bottom = s.scene.obstacles[0].shape;
+  EXPECT_EQ(bottom.type, CollisionPrimitive::Type::kBox);
+  EXPECT_EQ(bottom.size, Eigen::Vector3d(1.2, 0.4, 0.04));
+  expectPose(bottom.origin, pose({0.8, 0, 0.2}, qz90), "shelf/0");
+  // shelf/1: primitive pose (0, 0.1, 0.3) with qx90 = (s, 0, 0, s). Rz90 (0, 0.1, 0.3) =
+  // (-0.1, 0, 0.3); qz90 * qx90 by hand: w = s*s - 0 = 0.5, v = s (s,0,0) + s (0,0,s) +
+  // (0,0,s) x (s,0,0) = (0.5, 0.5, 0.5).
+  const CollisionPrimitive& top = s.scene.obstacles[1].shape;
+  expectPose(top.origin, pose({0.7, 0, 0.8}, Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5)), "shelf/1");
+
+  const CollisionPrimitive& pillar = s.scene.obstacles[2].shape;
+  EXPECT_EQ(pillar.type, CollisionPrimitive::Type::kCylinder);
+  EXPECT_EQ(pillar.size, Eigen::Vector3d(0.05, 0.6, 0));  // [height, radius] -> (radius, length)
+  expectPose(pillar.origin, pose({0.4, -0.4, 0.3}, Eigen::Quaterniond(kS, kS, 0, 0)), "pillar");
+
+  const CollisionPrimitive& ball = s.scene.obstacles[3].shape;
+  EXPECT_EQ(ball.type, CollisionPrimitive::Type::kSphere);
+  EXPECT_EQ(ball.size.x(), 0.05);
+  expectPose(ball.origin, pose({0.5, 0.3, 0.8}, Eigen::Quaterniond::Identity()), "ball (w: 2)");
+
+  ASSERT_EQ(s.jointPositions.size(), 9u);
+  EXPECT_EQ(s.jointPositions.at("panda_joint1"), 0.1);
+  EXPECT_EQ(s.jointPositions.at("panda_joint4"), -2.356);
+  EXPECT_EQ(s.jointPositions.at("panda_finger_joint2"), 0.035);
+
+  using P = std::pair<std::string, std::string>;
+  EXPECT_EQ(s.allowedPairs, (std::vector<P>{{"panda_hand", "panda_leftfinger"},
+                                            {"panda_hand", "panda_rightfinger"},
+                                            {"panda_leftfinger", "panda_rightfinger"}}));
+  AllowedCollisionMatrix acm(panda().numLinks());
+  s.addAllowedPairs(acm, panda());
+  EXPECT_EQ(acm.entries().size(), 3u);
+  EXPECT_TRUE(acm.allowed(panda().linkIndex("panda_rightfinger"), panda().linkIndex("panda_hand")));
+  EXPECT_FALSE(acm.allowed(panda().linkIndex("panda_link0"), panda().linkIndex("panda_hand")));
+}
+
+TEST(MoveItScene, CompactFormFramesConeMeshAppendAndRemove) {
+  const MoveItScene s = MoveItScene::fromYamlFile(dataFile("scene0002.yaml"), panda());
+  ASSERT_EQ(s.scene.obstacles.size(), 4u);  // scratch was removed
+  EXPECT_EQ(s.scene.obstacles[0].name, "table_top/0");
+  EXPECT_EQ(s.scene.obstacles[1].name, "table_top/1");
+  EXPECT_EQ(s.scene.obstacles[2].name, "cone");
+  EXPECT_EQ(s.scene.obstacles[3].name, "wedge");
+
+  // Frame "table": (0.6, 0, 0.2), qz90, relative to world (= the root panda_link0).
+  const Eigen::Quaterniond qz90(kS, 0, 0, kS);
+  expectPose(obstacle(s.scene, "table_top/0").shape.origin, pose({0.6, 0, 0.2}, qz90), "table");
+  const CollisionPrimitive& rod = obstacle(s.scene, "table_top/1").shape;  // APPENDed
+  EXPECT_EQ(rod.type, CollisionPrimitive::Type::kCylinder);
+  EXPECT_EQ(rod.size, Eigen::Vector3d(0.02, 0.3, 0));
+  // Rz90 (0.3, 0.2, 0.17) = (-0.2, 0.3, 0.17).
+  expectPose(rod.origin, pose({0.4, 0.3, 0.37}, qz90), "appended rod");
+
+  const CollisionPrimitive& cone = obstacle(s.scene, "cone").shape;
+  EXPECT_EQ(cone.type, CollisionPrimitive::Type::kCone);
+  EXPECT_EQ(cone.size, Eigen::Vector3d(0.05, 0.2, 0));  // [height, radius] -> (radius, height)
+  expectPose(cone.origin, pose({0.5, 0.2, 0.4}, Eigen::Quaterniond(0, 1, 0, 0)), "cone");
+
+  // Mesh: table * pose (0, 0, 0.1) * mesh pose (0.05, 0, 0) = (0.6, 0.05, 0.3), qz90; the
+  // repeated vertex and the unused one are dropped.
+  const CollisionPrimitive& wedge = obstacle(s.scene, "wedge").shape;
+  EXPECT_EQ(wedge.type, CollisionPrimitive::Type::kConvexMesh);
+  expectPose(wedge.origin, pose({0.6, 0.05, 0.3}, qz90), "wedge");
+  EXPECT_EQ(wedge.vertices,
+            (std::vector<Eigen::Vector3d>{{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, {0, 0, 0.1}}));
+
+  EXPECT_EQ(s.jointPositions,
+            (std::map<std::string, double>{{"panda_joint1", 0.5}, {"panda_joint2", -0.5}}));
+  EXPECT_EQ(s.allowedPairs,
+            (std::vector<std::pair<std::string, std::string>>{{"panda_link6", "panda_link8"}}));
+}
+
+/// A scene with one collision object `object` (YAML flow map text) in world.
+std::string withObject(const std::string& object) {
+  return "world:\n  collision_objects:\n    - " + object + "\n";
+}
+
+std::string sceneError(const std::string& text) {
+  return errorOf([&] { (void)MoveItScene::fromYamlString(text, panda(), "s.yaml"); });
+}
+
+TEST(MoveItScene, Errors) {
+  const std::string box = "primitives: [{type: box, dimensions: [1, 1, 1]}], ";
+  const std::string zeroQ = sceneError(withObject(
+      "{id: a, " + box + "primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 0]}]}"));
+  EXPECT_NE(zeroQ.find("s.yaml:3: world.collision_objects[0].primitive_poses[0].orientation"),
+            std::string::npos)
+      << zeroQ;
+  EXPECT_NE(zeroQ.find("zero"), std::string::npos) << zeroQ;
+
+  const std::string frame = sceneError(withObject("{id: a, header: {frame_id: kitchen}, " + box +
+                                                  "primitive_poses: [{position: [0, 0, 0]}]}"));
+  EXPECT_NE(frame.find("unknown frame 'kitchen'"), std::string::npos) << frame;
+  const std::string moving =
+      sceneError(withObject("{id: a, header: {frame_id: panda_hand}, " + box +
+                            "primitive_poses: [{position: [0, 0, 0]}]}"));
+  EXPECT_NE(moving.find("'panda_hand' is a link that moves with joint 'panda_joint1'"),
+            std::string::npos)
+      << moving;
+  // panda_link0's rigidly attached links are frames too: none in lesplan's Panda but the root.
+  EXPECT_TRUE(sceneError(withObject("{id: a, header: {frame_id: panda_link0}, " + box +
+                                    "primitive_poses: [{position: [0, 0, 0]}]}"))
+                  .empty());
+
+  const std::string move = sceneError(withObject("{id: a, operation: 3}"));
+  EXPECT_NE(move.find("MOVE (3) is not supported"), std::string::npos) << move;
+  EXPECT_NE(sceneError(withObject("{id: a, operation: move}")).find("not supported"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: ghost, operation: 1}"))
+                .find("REMOVE of unknown collision object 'ghost'"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: a, " + box + "primitive_poses: []}")).find("one per shape"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: a, primitives: [{type: 5, dimensions: [1]}], "
+                                  "primitive_poses: [{}]}"))
+                .find("PRISM"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: a, primitives: [{type: cylinder, dimensions: [1]}], "
+                                  "primitive_poses: [{}]}"))
+                .find("[height, radius]"),
+            std::string::npos);
+  const std::string flat = sceneError(
+      withObject("{id: a, meshes: [{vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], triangles: "
+                 "[{vertex_indices: [0, 1, 2]}]}], mesh_poses: [{}]}"));
+  EXPECT_NE(flat.find("at least 4 distinct vertices"), std::string::npos) << flat;
+  EXPECT_NE(sceneError(withObject("{id: a, meshes: [{vertices: [[0, 0, 0]], triangles: []}], "
+                                  "mesh_poses: [{}]}"))
+                .find("at least one triangle"),
+            std::string::npos);
+  EXPECT_NE(sceneError("allowed_collision_matrix: {entry_names: [panda_link0, panda_link1], "
+                       "entry_values: [[false, true], [true]]}")
+                .find("square"),
+            std::string::npos);
+  EXPECT_NE(sceneError("allowed_collision_matrix: {entry_names: [panda_link0, table], "
+                       "entry_values: [[false, true], [true, false]]}")
+                .find("'table' is not a link of robot 'panda'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("robot_state: {joint_state: {name: [a, b], position: [1]}}")
+                .find("1 positions for 2 joint names"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: a, primitve_poses: []}")).find("unknown key"),
+            std::string::npos);
+}
+
+// The same obstacle from MoveIt YAML and from lesplan's scene YAML: identical primitives.
+TEST(MoveItScene, AgreesWithLesplanSceneFiles) {
+  const double r = 0.3, p = -0.5, y = 1.2;
+  const Eigen::Quaterniond q = fromRpy(r, p, y);
+  std::ostringstream quat;
+  quat << std::setprecision(17) << "[" << q.x() << ", " << q.y() << ", " << q.z() << ", " << q.w()
+       << "]";
+  // Through the primitive pose, and split between the object pose (rotation) and the primitive
+  // pose (translation in the rotated frame: R^T t).
+  const Eigen::Vector3d t(0.4, -0.2, 0.7);
+  const Eigen::Vector3d local = q.toRotationMatrix().transpose() * t;
+  std::ostringstream localText;
+  localText << std::setprecision(17) << "[" << local.x() << ", " << local.y() << ", " << local.z()
+            << "]";
+  const std::string moveit =
+      "world:\n  collision_objects:\n"
+      "    - {id: b, primitives: [{type: box, dimensions: [0.3, 0.2, 0.1]}], primitive_poses: "
+      "[{position: [0.4, -0.2, 0.7], orientation: " +
+      quat.str() +
+      "}]}\n"
+      "    - {id: s, primitives: [{type: 2, dimensions: [0.15]}], primitive_poses: [{position: "
+      "{x: 0.4, y: -0.2, z: 0.7}, orientation: " +
+      quat.str() +
+      "}]}\n"
+      "    - {id: c, primitives: [{type: cylinder, dimensions: [0.5, 0.08]}], primitive_poses: "
+      "[{position: [0.4, -0.2, 0.7], orientation: " +
+      quat.str() +
+      "}]}\n"
+      "    - {id: c2, pose: {orientation: " +
+      quat.str() +
+      "}, primitives: [{type: 3, "
+      "dimensions: [0.5, 0.08]}], primitive_poses: [{position: " +
+      localText.str() + "}]}\n";
+  const std::string lesplan =
+      "obstacles:\n"
+      "  - {name: b, type: box, size: [0.3, 0.2, 0.1], centre: [0.4, -0.2, 0.7], rpy: [0.3, -0.5, "
+      "1.2]}\n"
+      "  - {name: s, type: sphere, radius: 0.15, centre: [0.4, -0.2, 0.7], rpy: [0.3, -0.5, 1.2]}\n"
+      "  - {name: c, type: cylinder, radius: 0.08, length: 0.5, centre: [0.4, -0.2, 0.7], rpy: "
+      "[0.3, -0.5, 1.2]}\n"
+      "  - {name: c2, type: cylinder, radius: 0.08, length: 0.5, centre: [0.4, -0.2, 0.7], rpy: "
+      "[0.3, -0.5, 1.2]}\n";
+  const Scene a = MoveItScene::fromYamlString(moveit, panda()).scene;
+  const Scene b = Scene::fromYamlString(lesplan);
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
+    const CollisionPrimitive& m = a.obstacles[i].shape;
+    const CollisionPrimitive& l = b.obstacles[i].shape;
+    EXPECT_EQ(a.obstacles[i].name, b.obstacles[i].name);
+    EXPECT_EQ(m.type, l.type) << a.obstacles[i].name;
+    EXPECT_EQ(m.size, l.size) << a.obstacles[i].name;
+    expectPose(m.origin, l.origin, a.obstacles[i].name);
+  }
+}
+
+// ---------------------------------------------------------------- motion-plan requests
+
+TEST(MotionPlanRequest, MotionBenchMakerFormReadAsWritten) {
+  const MotionPlanRequest r = MotionPlanRequest::fromYamlFile(dataFile("request0001.yaml"));
+  EXPECT_EQ(r.groupName, "panda_arm");
+  ASSERT_TRUE(r.allowedPlanningTime);
+  EXPECT_EQ(*r.allowedPlanningTime, 60.0);
+  EXPECT_EQ(r.numPlanningAttempts, 2);
+  EXPECT_EQ(r.plannerId, "RRTConnectkConfigDefault");
+  EXPECT_EQ(r.startJoints.size(), 9u);
+  EXPECT_EQ(r.startJoints.at("panda_joint1"), 0.1);
+  ASSERT_EQ(r.goal.size(), 7u);
+  EXPECT_EQ(r.goal[0].joint, "panda_joint1");
+  EXPECT_EQ(r.goal[0].position, 1.489);
+  EXPECT_EQ(r.goal[1].toleranceBelow, 0.002);
+  EXPECT_EQ(r.goal[6].toleranceAbove, 0.003);
+  EXPECT_EQ(r.goal[6].toleranceBelow, 0.001);
+
+  const Srdf srdf = Srdf::fromFile(dataFile("panda.srdf"));
+  const std::vector<std::string> group = srdf.groupJoints(r.groupName, panda());
+  EXPECT_NO_THROW(r.checkGoalJoints(group));
+  EXPECT_NO_THROW(r.checkStartJoints(
+      {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5",
+       "panda_joint6", "panda_joint7", "panda_finger_joint1", "panda_finger_joint2"}));
+  const State goal = r.goalState(group);
+  ASSERT_EQ(goal.size(), 7);
+  EXPECT_EQ(goal[3], -1.702);
+  EXPECT_EQ(r.startState(group)[1], -0.785);
+  const std::string start = errorOf([&] { r.checkStartJoints(group); });
+  EXPECT_NE(start.find("unknown joint 'panda_finger_joint1'"), std::string::npos) << start;
+}
+
+TEST(MotionPlanRequest, DefaultTolerances) {
+  const MotionPlanRequest r = MotionPlanRequest::fromYamlFile(dataFile("request0002.yaml"));
+  EXPECT_FALSE(r.allowedPlanningTime);
+  ASSERT_EQ(r.goal.size(), 7u);
+  EXPECT_EQ(r.goal[0].toleranceAbove, MotionPlanRequest::kDefaultJointTolerance);
+  EXPECT_EQ(r.goal[0].toleranceBelow, 1e-3);
+  EXPECT_EQ(r.goal[1].toleranceAbove, 0.01);
+  EXPECT_EQ(r.goal[1].toleranceBelow, 1e-3);
+  EXPECT_EQ(r.startState(kArm)[3], -2.356);
+}
+
+std::string requestError(const std::string& goal, const std::string& rest = "") {
+  return errorOf([&] {
+    (void)MotionPlanRequest::fromYamlString(
+        "group_name: panda_arm\ngoal_constraints:\n" + goal + rest, "r.yaml");
+  });
+}
+
+TEST(MotionPlanRequest, Errors) {
+  const std::string one = "  - joint_constraints: [{joint_name: panda_joint1, position: 0}]\n";
+  EXPECT_TRUE(requestError(one).empty());
+  const std::string two = requestError(one + one);
+  EXPECT_NE(two.find("r.yaml:4: goal_constraints[1]: only one goal constraint set is supported"),
+            std::string::npos)
+      << two;
+  const std::string position = requestError(one + "    position_constraints: [{link_name: a}]\n");
+  EXPECT_NE(position.find("goal_constraints[0].position_constraints: position_constraints are not "
+                          "supported"),
+            std::string::npos)
+      << position;
+  EXPECT_NE(
+      requestError(one + "    orientation_constraints: [{}]\n").find("orientation_constraints"),
+      std::string::npos);
+  EXPECT_NE(requestError(one + "    visibility_constraints: [{}]\n").find("visibility_constraints"),
+            std::string::npos);
+  const std::string path =
+      requestError(one, "path_constraints: {joint_constraints: [{joint_name: a, position: 0}]}\n");
+  EXPECT_NE(path.find("r.yaml:4: path_constraints.joint_constraints"), std::string::npos) << path;
+  EXPECT_NE(requestError("  []\n").find("empty goal"), std::string::npos);
+  EXPECT_NE(requestError("  - {joint_constraints: []}\n").find("empty goal"), std::string::npos);
+  const std::string negative =
+      requestError("  - joint_constraints: [{joint_name: a, position: 0, tolerance_below: -1}]\n");
+  EXPECT_NE(negative.find("tolerance_below: a tolerance must be >= 0"), std::string::npos)
+      << negative;
+  const std::string duplicate = requestError(
+      "  - joint_constraints:\n      - {joint_name: a, position: 0}\n      - {joint_name: a, "
+      "position: 1}\n");
+  EXPECT_NE(duplicate.find("r.yaml:5: goal_constraints[0].joint_constraints[1].joint_name: "
+                           "duplicate joint 'a'"),
+            std::string::npos)
+      << duplicate;
+
+  const MotionPlanRequest r = MotionPlanRequest::fromYamlString(
+      "group_name: panda_arm\ngoal_constraints:\n  - joint_constraints:\n"
+      "      - {joint_name: panda_joint1, position: 0}\n      - {joint_name: elbow, position: 0}\n",
+      "r.yaml");
+  const std::string unknown = errorOf([&] { r.checkGoalJoints(kArm); });
+  EXPECT_EQ(unknown,
+            "r.yaml:5: goal_constraints[0].joint_constraints[1]: joint 'elbow' is not a joint of "
+            "group 'panda_arm'");
+  const MotionPlanRequest partial =
+      MotionPlanRequest::fromYamlString("group_name: panda_arm\ngoal_constraints:\n" + one);
+  EXPECT_NE(errorOf([&] {
+              (void)partial.goalState(kArm);
+            }).find("no constraint for joint 'panda_joint2'"),
+            std::string::npos);
+  EXPECT_NE(errorOf([] {
+              (void)MotionPlanRequest::fromYamlString("goal_constraints: []\n");
+            }).find("group_name: missing key"),
+            std::string::npos);
+}
+
+// ---------------------------------------------------------------- the cone in Bullet
+
+TEST(BulletCone, ContactAtTheApexAndPaddingAsMinkowskiSum) {
+  // A cone (radius 0.05, height 0.1) whose apex points at the hand's +x face (hand box half
+  // depth 0.0325 in x, centred 0.03 along the hand's z), `gap` away from it.
+  State q0(7);  // MoveIt's "ready" pose (the zero configuration is in self-collision)
+  q0 << 0, -0.785, 0, -2.356, 0, 1.571, 0.785;
+  const Eigen::Isometry3d hand = panda().linkPose(q0, "panda_hand");
+  auto scene = [&](double gap) {
+    Obstacle cone;
+    cone.name = "cone";
+    cone.shape.type = CollisionPrimitive::Type::kCone;
+    cone.shape.size = {0.05, 0.1, 0};
+    Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+    local.translation() = Eigen::Vector3d(0.0325 + gap + 0.05, 0, 0.03);
+    local.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    cone.shape.origin = hand * local;  // local z (apex) -> hand -x
+    return Scene{{cone}};
+  };
+  auto contact = [&](double gap, double padding) {
+    const RobotWorld world(
+        RobotModel(panda()), scene(gap), padding, 0.01,
+        AllowedCollisionMatrix::fromYamlFile(robotDataDirectory() + "/panda-acm.yaml", panda()));
+    BulletCollisionChecker checker(world, 0.01);
+    return checker.findContact(q0);
+  };
+  const auto touching = contact(-0.01, 0.0);
+  ASSERT_TRUE(touching);
+  EXPECT_EQ(touching->first == "cone" ? touching->second : touching->first, "panda_hand");
+  const auto free = contact(0.01, 0.0);
+  EXPECT_FALSE(free) << free->first << " " << free->second;
+  EXPECT_TRUE(contact(0.01, 0.015));  // the padding reaches past the apex
+  EXPECT_FALSE(contact(0.01, 0.005));
+}
+
+}  // namespace
+}  // namespace lesplan
