@@ -1,10 +1,12 @@
-# lesplan::robot: URDF robot models (urdfdom), scenes, point worlds and the environments built
+# lesplan::robot: URDF robot models (urdfdom; meshes read with assimp, package:// resolved), scenes, point worlds and the environments built
 # from YAML files (panda-shelf, baxter-pillar, boxes-2d, scene-file).
 find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
 
 lesplan_add_library(lesplan_robot robot
   src/robot_model.cpp
   src/mesh_file.cpp
+  src/package_resolver.cpp
   src/scene.cpp
   src/allowed_collision_matrix.cpp
   src/robot_world.cpp
@@ -13,7 +15,7 @@ lesplan_add_library(lesplan_robot robot
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model lesplan::yaml)
+  PRIVATE urdfdom::urdfdom_model assimp::assimp lesplan::yaml)
 target_compile_definitions(lesplan_robot PRIVATE
   LESPLAN_ROBOT_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LESPLAN_ROBOT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lesplan/robot")

@@ -212,7 +212,8 @@ TEST(RobotModel, MeshesAreReadAsVertices) {
   std::filesystem::create_directories(dir);
   {
     std::ofstream obj(dir / "tet.obj");
-    obj << "# tetrahedron\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n";
+    obj << "# tetrahedron\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 4 3\n"
+           "f 2 3 4\n";
     std::ofstream stl(dir / "tet.stl");
     stl << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 2 0 0\nvertex 0 2 0\n"
            "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 0 2\n"
@@ -228,7 +229,7 @@ TEST(RobotModel, MeshesAreReadAsVertices) {
   EXPECT_EQ(c[0].type, CollisionPrimitive::Type::kConvexMesh);
   ASSERT_EQ(c[0].vertices.size(), 4u);
   EXPECT_DOUBLE_EQ(c[0].vertices[1].x(), 2.0);
-  EXPECT_EQ(c[1].vertices.size(), 6u);
+  EXPECT_EQ(c[1].vertices.size(), 4u);  // the distinct vertices of its two triangles
 }
 
 TEST(SceneFile, ShelfSceneAsPublished) {

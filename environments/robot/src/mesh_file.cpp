@@ -1,13 +1,16 @@
 #include "lesplan/robot/mesh_file.h"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <assimp/Importer.hpp>
 #include <cctype>
-#include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <sstream>
+#include <set>
 
 #include "lesplan/core/types.h"
 
@@ -21,75 +24,91 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-std::vector<Eigen::Vector3d> readObj(std::istream& in) {
+/// The assimp matrix in double precision.
+Eigen::Affine3d toAffine(const aiMatrix4x4& m) {
+  Eigen::Matrix4d out;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) out(r, c) = static_cast<double>(m[r][c]);
+  }
+  return Eigen::Affine3d(out);
+}
+
+/// assimp turns COLLADA scenes to Y up (in the root node's transformation, with the unit scale);
+/// this turns them back to the robot convention, Z up: (x, y, z) -> (x, -z, y).
+Eigen::Affine3d yUpToZUp() {
+  Eigen::Matrix3d r;
+  r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return Eigen::Affine3d(Eigen::Matrix3d(r));
+}
+
+/// The distinct vertices of the triangles of `mesh`, placed by `toFile` and scaled, in order of
+/// first use; empty when the mesh has no triangles.
+std::vector<Eigen::Vector3d> triangleVertices(const aiMesh& mesh, const Eigen::Affine3d& toFile,
+                                              const Eigen::Vector3d& scale) {
   std::vector<Eigen::Vector3d> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
-    std::istringstream ls(line.substr(2));
-    Eigen::Vector3d v;
-    if (ls >> v.x() >> v.y() >> v.z()) out.push_back(v);
+  std::set<std::array<double, 3>> seen;
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices != 3) continue;
+    for (unsigned k = 0; k < 3; ++k) {
+      const aiVector3D& a = mesh.mVertices[face.mIndices[k]];
+      const Eigen::Vector3d v =
+          (toFile * Eigen::Vector3d(a.x, a.y, a.z)).cwiseProduct(scale).eval();
+      if (seen.insert({v.x(), v.y(), v.z()}).second) out.push_back(v);
+    }
   }
   return out;
 }
 
-std::vector<Eigen::Vector3d> readStl(const std::string& bytes) {
-  std::vector<Eigen::Vector3d> out;
-  // Binary STL: 80-byte header, uint32 count, 50 bytes per triangle. Decide by size, since
-  // binary files may also begin with "solid".
-  if (bytes.size() >= 84) {
-    std::uint32_t n = 0;
-    std::memcpy(&n, bytes.data() + 80, 4);
-    if (bytes.size() == 84 + 50ull * n) {
-      out.reserve(3ull * n);
-      for (std::uint32_t t = 0; t < n; ++t) {
-        const char* tri = bytes.data() + 84 + 50ull * t + 12;  // skip the normal
-        for (int k = 0; k < 3; ++k) {
-          float f[3];
-          std::memcpy(f, tri + 12 * k, 12);
-          out.emplace_back(f[0], f[1], f[2]);
-        }
-      }
-      return out;
-    }
+/// Depth-first over the node tree (children in file order): appends one part per mesh instance
+/// with triangles, placed by `parent` * the node's transformation.
+void collectParts(const aiScene& scene, const aiNode& node, const Eigen::Affine3d& parent,
+                  const Eigen::Vector3d& scale, std::vector<std::vector<Eigen::Vector3d>>& out) {
+  const Eigen::Affine3d toFile = parent * toAffine(node.mTransformation);
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    auto part = triangleVertices(*scene.mMeshes[node.mMeshes[i]], toFile, scale);
+    if (!part.empty()) out.push_back(std::move(part));
   }
-  std::istringstream in(bytes);
-  std::string word;
-  while (in >> word) {
-    if (word == "vertex") {
-      Eigen::Vector3d v;
-      if (in >> v.x() >> v.y() >> v.z()) out.push_back(v);
-    }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    collectParts(scene, *node.mChildren[c], toFile, scale, out);
   }
-  return out;
 }
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> readMeshVertices(const std::string& path) {
+std::vector<std::vector<Eigen::Vector3d>> readMeshParts(const std::string& path,
+                                                        const Eigen::Vector3d& scale) {
   if (!std::filesystem::is_regular_file(path)) {
     throw Error("mesh file '" + path + "' not found");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read mesh file '" + path + "'");
+  if (!std::ifstream(path, std::ios::binary)) throw Error("cannot read mesh file '" + path + "'");
   const std::string ext = lowerExtension(path);
-  std::vector<Eigen::Vector3d> vertices;
-  if (ext == ".obj") {
-    vertices = readObj(in);
-  } else if (ext == ".stl") {
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    vertices = readStl(bytes);
-  } else {
+  if (ext != ".stl" && ext != ".obj" && ext != ".dae") {
     throw Error("mesh file '" + path + "': unsupported format '" + ext +
-                "' (supported: .stl, .obj)");
+                "' (supported: .stl, .obj, .dae)");
   }
-  if (vertices.size() < 4) {
-    throw Error("mesh file '" + path + "' has fewer than 4 vertices (cannot span a volume)");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  if (!scene || !scene->mRootNode) {
+    std::string why = importer.GetErrorString();
+    std::replace(why.begin(), why.end(), '\n', ' ');
+    throw Error("cannot read mesh file '" + path + "': " + why);
   }
-  for (const auto& v : vertices) {
-    if (!v.allFinite()) throw Error("mesh file '" + path + "' has a non-finite vertex");
+  const Eigen::Affine3d toLink = ext == ".dae" ? yUpToZUp() : Eigen::Affine3d::Identity();
+  std::vector<std::vector<Eigen::Vector3d>> parts;
+  collectParts(*scene, *scene->mRootNode, toLink, scale, parts);
+  if (parts.empty()) throw Error("mesh file '" + path + "' has no triangles");
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string what = "mesh file '" + path + "' part " + std::to_string(i);
+    if (parts[i].size() < 4) {
+      throw Error(what + " has " + std::to_string(parts[i].size()) +
+                  " distinct vertices, fewer than 4 (cannot span a volume)");
+    }
+    for (const auto& v : parts[i]) {
+      if (!v.allFinite()) throw Error(what + " has a non-finite vertex");
+    }
   }
-  return vertices;
+  return parts;
 }
 
 }  // namespace lesplan

@@ -8,6 +8,7 @@
 #include "lesplan/core/goal.h"
 #include "lesplan/core/objective.h"
 #include "lesplan/environments/yaml_reader.h"
+#include "lesplan/robot/package_resolver.h"
 #include "lesplan/robot/point_world.h"
 #include "lesplan/robot/robot_world.h"
 
@@ -39,13 +40,26 @@ std::vector<std::string> strings(const YAML::Node& n, const std::string& what) {
   return out;
 }
 
+/// The optional top-level `package_paths` (directories relative to `dir`), in order.
+std::vector<std::string> packagePaths(const YAML::Node& root, const fs::path& dir) {
+  std::vector<std::string> out;
+  if (const YAML::Node n = root["package_paths"]) {
+    if (!n.IsSequence()) throw Error("package_paths: expected a list of directories");
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      out.push_back(resolve(kYaml.readString(n[i], YamlReader::element("package_paths", i)), dir));
+    }
+  }
+  return out;
+}
+
 std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::path& dir,
                                               State& lower, State& upper) {
   const YAML::Node r = root["robot"];
   if (!r.IsMap()) throw Error("'robot' must be a map with urdf and joints");
-  RobotModel robot =
-      RobotModel::fromUrdfFile(resolve(kYaml.readScalar(r["urdf"], "robot.urdf"), dir),
-                               strings(r["joints"], "robot.joints"));
+  const UrdfLoadOptions options{packagePaths(root, dir)};
+  const std::string urdf = PackageResolver(options.packagePaths)
+                               .resolve(kYaml.readScalar(r["urdf"], "robot.urdf"), dir.string());
+  RobotModel robot = RobotModel::fromUrdfFile(urdf, strings(r["joints"], "robot.joints"), options);
   Scene scene;
   if (const YAML::Node s = root["scene"]) {
     if (s.IsScalar()) {

@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "lesplan/robot/mesh_file.h"
+#include "lesplan/robot/package_resolver.h"
 
 namespace lesplan {
 namespace {
@@ -23,41 +25,25 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return t;
 }
 
-std::string resolveMeshPath(const std::string& filename, const std::string& baseDir,
-                            const std::string& link) {
-  std::string f = filename;
-  if (f.rfind("package://", 0) == 0) {
-    throw Error("mesh '" + f + "' of link '" + link +
-                "': package:// URIs are not supported (use a path relative to the URDF)");
-  }
-  if (f.rfind("file://", 0) == 0) f = f.substr(7);
-  std::filesystem::path p(f);
-  if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
-  return p.lexically_normal().string();
-}
-
-CollisionPrimitive toPrimitive(const urdf::Collision& c, const std::string& baseDir,
-                               const std::string& link) {
-  CollisionPrimitive prim;
-  prim.origin = toIsometry(c.origin);
-  if (!c.geometry) throw Error("link '" + link + "': collision without geometry");
-  switch (c.geometry->type) {
+/// Shape and origin of the primitive `prim` from a URDF box, sphere or cylinder.
+void readBasicShape(const urdf::Geometry& g, const std::string& link, CollisionPrimitive& prim) {
+  switch (g.type) {
     case urdf::Geometry::SPHERE: {
-      const auto& s = static_cast<const urdf::Sphere&>(*c.geometry);
+      const auto& s = static_cast<const urdf::Sphere&>(g);
       prim.type = CollisionPrimitive::Type::kSphere;
       prim.size = Eigen::Vector3d(s.radius, 0, 0);
       if (!(s.radius > 0)) throw Error("link '" + link + "': sphere radius must be > 0");
       break;
     }
     case urdf::Geometry::BOX: {
-      const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+      const auto& b = static_cast<const urdf::Box&>(g);
       prim.type = CollisionPrimitive::Type::kBox;
       prim.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
       if (!(prim.size.minCoeff() > 0)) throw Error("link '" + link + "': box sizes must be > 0");
       break;
     }
     case urdf::Geometry::CYLINDER: {
-      const auto& y = static_cast<const urdf::Cylinder&>(*c.geometry);
+      const auto& y = static_cast<const urdf::Cylinder&>(g);
       prim.type = CollisionPrimitive::Type::kCylinder;
       prim.size = Eigen::Vector3d(y.radius, y.length, 0);
       if (!(y.radius > 0 && y.length > 0)) {
@@ -65,23 +51,35 @@ CollisionPrimitive toPrimitive(const urdf::Collision& c, const std::string& base
       }
       break;
     }
-    case urdf::Geometry::MESH: {
-      const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
-      prim.type = CollisionPrimitive::Type::kConvexMesh;
-      const std::string path = resolveMeshPath(m.filename, baseDir, link);
-      try {
-        prim.vertices = readMeshVertices(path);
-      } catch (const Error& e) {
-        throw Error("link '" + link + "': " + e.what());
-      }
-      const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-      for (auto& v : prim.vertices) v = v.cwiseProduct(scale);
-      break;
-    }
     default:
       throw Error("link '" + link + "': unsupported collision geometry type");
   }
-  return prim;
+}
+
+/// Appends the collision volumes of `c` to `out`: one primitive for a box, sphere or cylinder,
+/// one convex mesh per part of a mesh (its URI resolved by `resolver` against `baseDir`).
+void appendPrimitives(const urdf::Collision& c, const std::string& baseDir,
+                      const PackageResolver& resolver, const std::string& link,
+                      std::vector<CollisionPrimitive>& out) {
+  if (!c.geometry) throw Error("link '" + link + "': collision without geometry");
+  CollisionPrimitive prim;
+  prim.origin = toIsometry(c.origin);
+  if (c.geometry->type != urdf::Geometry::MESH) {
+    readBasicShape(*c.geometry, link, prim);
+    out.push_back(std::move(prim));
+    return;
+  }
+  const auto& m = static_cast<const urdf::Mesh&>(*c.geometry);
+  prim.type = CollisionPrimitive::Type::kConvexMesh;
+  try {
+    const std::string path = resolver.resolve(m.filename, baseDir);
+    for (auto& part : readMeshParts(path, Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z))) {
+      prim.vertices = std::move(part);
+      out.push_back(prim);
+    }
+  } catch (const Error& e) {
+    throw Error("link '" + link + "', mesh '" + m.filename + "': " + e.what());
+  }
 }
 
 JointType toJointType(const urdf::Joint& j) {
@@ -122,81 +120,86 @@ std::map<std::string, int> variableIndices(const std::vector<std::string>& activ
   return variableOf;
 }
 
-/// Throws unless the joint can be a state variable: not fixed, continuous or mimic, and with
-/// limits lower < upper.
-void requireActiveJoint(const urdf::Joint& j, JointType type) {
-  if (type == JointType::kFixed) throw Error("active joint '" + j.name + "' is a fixed joint");
-  if (j.type == urdf::Joint::CONTINUOUS) {
-    throw Error("active joint '" + j.name +
+/// Throws unless the parent joint of `l` can be a state variable: not fixed, continuous or
+/// mimic, and with limits lower < upper.
+void requireActiveJoint(const RobotLink& l) {
+  const std::string& name = l.jointName;
+  if (l.jointType == JointType::kFixed) throw Error("active joint '" + name + "' is a fixed joint");
+  if (l.continuous) {
+    throw Error("active joint '" + name +
                 "' is continuous: it has no limits for the state-space bounds");
   }
-  if (j.mimic) throw Error("active joint '" + j.name + "' is a mimic joint");
-  if (!j.limits || !(j.limits->lower < j.limits->upper)) {
-    throw Error("active joint '" + j.name + "' has no limits with lower < upper");
+  if (l.mimic) throw Error("active joint '" + name + "' is a mimic joint");
+  if (!l.hasLimits || !(l.lower < l.upper)) {
+    throw Error("active joint '" + name + "' has no limits with lower < upper");
   }
 }
 
-/// The joint fields of `out` from the link's parent joint `j`: name, type, origin, unit axis
-/// and, for an active joint (in `variableOf`), its state index.
-void readParentJoint(const urdf::Joint& j, const std::map<std::string, int>& variableOf,
-                     RobotLink& out) {
+/// The joint fields of `out` from the link's parent joint `j`: name, type, origin, unit axis,
+/// limits and whether it is continuous or a mimic joint.
+void readParentJoint(const urdf::Joint& j, RobotLink& out) {
   out.jointName = j.name;
   out.jointType = toJointType(j);
   out.jointOrigin = toIsometry(j.parent_to_joint_origin_transform);
-  if (out.jointType != JointType::kFixed) {
-    Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-    if (!(axis.norm() > 1e-12)) throw Error("joint '" + j.name + "': zero axis");
-    out.axis = axis.normalized();
+  if (out.jointType == JointType::kFixed) return;
+  Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  if (!(axis.norm() > 1e-12)) throw Error("joint '" + j.name + "': zero axis");
+  out.axis = axis.normalized();
+  out.continuous = j.type == urdf::Joint::CONTINUOUS;
+  out.mimic = static_cast<bool>(j.mimic);
+  if (j.limits) {
+    out.hasLimits = true;
+    out.lower = j.limits->lower;
+    out.upper = j.limits->upper;
   }
-  const auto it = variableOf.find(j.name);
-  if (it == variableOf.end()) return;
-  requireActiveJoint(j, out.jointType);
-  out.variable = it->second;
 }
 
 /// The link `link` with parent index `parent` (-1 for the root): its joint and collision volumes
-/// (mesh paths relative to `baseDir`).
-RobotLink toRobotLink(const urdf::Link& link, int parent,
-                      const std::map<std::string, int>& variableOf, const std::string& baseDir) {
+/// (mesh URIs resolved by `resolver` against `baseDir`). Visual geometry is not read.
+RobotLink toRobotLink(const urdf::Link& link, int parent, const std::string& baseDir,
+                      const PackageResolver& resolver) {
   RobotLink out;
   out.name = link.name;
   out.parent = parent;
-  if (link.parent_joint) readParentJoint(*link.parent_joint, variableOf, out);
+  if (link.parent_joint) readParentJoint(*link.parent_joint, out);
   for (const auto& c : link.collision_array) {
-    if (c) out.collisions.push_back(toPrimitive(*c, baseDir, out.name));
+    if (c) appendPrimitives(*c, baseDir, resolver, out.name, out.collisions);
   }
   return out;
 }
 
-}  // namespace
-
-RobotModel RobotModel::fromUrdfFile(const std::string& path,
-                                    const std::vector<std::string>& activeJoints) {
+/// The text of the URDF file at `path`.
+std::string readUrdfText(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error("cannot read URDF file '" + path + "'");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string baseDir = std::filesystem::path(path).parent_path().string();
+  return ss.str();
+}
+
+/// The directory of the file at `path` ("." for a bare file name).
+std::string directoryOf(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
+}  // namespace
+
+RobotModel RobotModel::loadUrdfFile(const std::string& path, const UrdfLoadOptions& options) {
+  const std::string xml = readUrdfText(path);
   try {
-    return fromUrdfString(ss.str(), activeJoints, baseDir.empty() ? "." : baseDir);
+    return loadUrdfString(xml, directoryOf(path), options);
   } catch (const Error& e) {
     throw Error("URDF '" + path + "': " + e.what());
   }
 }
 
-RobotModel RobotModel::fromUrdfString(const std::string& xml,
-                                      const std::vector<std::string>& activeJoints,
-                                      const std::string& baseDir) {
+RobotModel RobotModel::loadUrdfString(const std::string& xml, const std::string& baseDir,
+                                      const UrdfLoadOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = parseUrdf(xml);
-  if (activeJoints.empty()) throw Error("robot '" + model->getName() + "': no active joints");
+  const PackageResolver resolver(options.packagePaths);
   RobotModel robot;
   robot.name_ = model->getName();
-  const std::map<std::string, int> variableOf = variableIndices(activeJoints);
-  robot.jointNames_ = activeJoints;
-  robot.lower_ = State::Zero(static_cast<Eigen::Index>(activeJoints.size()));
-  robot.upper_ = robot.lower_;
-  std::set<std::string> seen;
-
   // Depth-first from the root: parents come before their children.
   struct Item {
     urdf::LinkConstSharedPtr link;
@@ -206,21 +209,76 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml,
   while (!stack.empty()) {
     const Item item = stack.back();
     stack.pop_back();
-    RobotLink out = toRobotLink(*item.link, item.parent, variableOf, baseDir);
-    if (out.variable >= 0) {
-      robot.lower_[out.variable] = item.link->parent_joint->limits->lower;
-      robot.upper_[out.variable] = item.link->parent_joint->limits->upper;
-      seen.insert(out.jointName);
-    }
     const int index = static_cast<int>(robot.links_.size());
-    robot.links_.push_back(std::move(out));
+    robot.links_.push_back(toRobotLink(*item.link, item.parent, baseDir, resolver));
     const auto& children = item.link->child_links;
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back({*it, index});
   }
-  for (const auto& name : activeJoints) {
+  return robot;
+}
+
+RobotModel RobotModel::fromUrdfFile(const std::string& path,
+                                    const std::vector<std::string>& activeJoints,
+                                    const UrdfLoadOptions& options) {
+  const RobotModel model = loadUrdfFile(path, options);
+  try {
+    return model.withActiveJoints(activeJoints);
+  } catch (const Error& e) {
+    throw Error("URDF '" + path + "': " + e.what());
+  }
+}
+
+RobotModel RobotModel::fromUrdfString(const std::string& xml,
+                                      const std::vector<std::string>& activeJoints,
+                                      const std::string& baseDir, const UrdfLoadOptions& options) {
+  return loadUrdfString(xml, baseDir, options).withActiveJoints(activeJoints);
+}
+
+RobotModel RobotModel::withActiveJoints(const std::vector<std::string>& joints) const {
+  if (joints.empty()) throw Error("robot '" + name_ + "': no active joints");
+  const std::map<std::string, int> variableOf = variableIndices(joints);
+  RobotModel robot = *this;
+  robot.jointNames_ = joints;
+  robot.lower_ = State::Zero(static_cast<Eigen::Index>(joints.size()));
+  robot.upper_ = robot.lower_;
+  std::set<std::string> seen;
+  for (RobotLink& l : robot.links_) {
+    l.variable = -1;
+    const auto it = l.parent >= 0 ? variableOf.find(l.jointName) : variableOf.end();
+    if (it == variableOf.end()) continue;
+    requireActiveJoint(l);
+    l.variable = it->second;
+    robot.lower_[l.variable] = l.lower;
+    robot.upper_[l.variable] = l.upper;
+    seen.insert(l.jointName);
+  }
+  for (const auto& name : joints) {
     if (!seen.count(name)) {
       throw Error("unknown joint '" + name + "' in robot '" + robot.name_ + "'");
     }
+  }
+  return robot;
+}
+
+RobotModel RobotModel::withHeldPositions(const std::map<std::string, double>& positions) const {
+  RobotModel robot = *this;
+  std::set<std::string> unknown;
+  for (const auto& [name, value] : positions) unknown.insert(name);
+  for (RobotLink& l : robot.links_) {
+    if (l.parent < 0 || l.jointType == JointType::kFixed) continue;
+    const auto it = positions.find(l.jointName);
+    if (it == positions.end()) continue;
+    unknown.erase(l.jointName);
+    if (!std::isfinite(it->second)) {
+      throw Error("robot '" + name_ + "': held position of joint '" + l.jointName +
+                  "' is not finite");
+    }
+    if (l.variable < 0) l.heldPosition = it->second;
+  }
+  if (!unknown.empty()) {
+    std::string names;
+    for (const auto& n : unknown) names += (names.empty() ? "'" : ", '") + n + "'";
+    throw Error("robot '" + name_ + "': cannot hold " + names + ": not movable joints");
   }
   return robot;
 }
@@ -247,8 +305,10 @@ void RobotModel::forwardKinematics(ConstStateRef q, std::span<Eigen::Isometry3d>
       continue;
     }
     Eigen::Isometry3d t = poses[static_cast<std::size_t>(l.parent)] * l.jointOrigin;
-    if (l.variable >= 0) {
-      const double v = q[l.variable];
+    // An inactive joint held at 0 is skipped, so models without held positions compute exactly
+    // what they always did.
+    if (l.variable >= 0 || l.heldPosition != 0.0) {
+      const double v = l.variable >= 0 ? q[l.variable] : l.heldPosition;
       if (l.jointType == JointType::kRevolute) {
         t.linear() *= Eigen::AngleAxisd(v, l.axis).toRotationMatrix();
       } else {

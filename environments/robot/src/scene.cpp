@@ -28,7 +28,10 @@ Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-Obstacle parseObstacle(const YAML::Node& n, const std::string& what, const std::string& baseDir) {
+/// Appends the obstacles of entry `n` (at key `what`) to `out`: one for a box, sphere or cylinder,
+/// one per mesh part (named "<name>[i]" when the mesh has several parts).
+void parseObstacle(const YAML::Node& n, const std::string& what, const std::string& baseDir,
+                   std::vector<Obstacle>& out) {
   if (!n.IsMap()) throw Error(what + ": expected a map");
   Obstacle o;
   o.name = n["name"] ? kYaml.readScalar(n["name"], what + ".name") : what;
@@ -56,15 +59,21 @@ Obstacle parseObstacle(const YAML::Node& n, const std::string& what, const std::
     o.shape.type = CollisionPrimitive::Type::kConvexMesh;
     std::filesystem::path p(kYaml.readScalar(n["file"], what + ".file"));
     if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
-    o.shape.vertices = readMeshVertices(p.lexically_normal().string());
     const Eigen::Vector3d scale =
         n["scale"] ? vec3(n["scale"], what + ".scale") : Eigen::Vector3d::Ones();
-    for (auto& v : o.shape.vertices) v = v.cwiseProduct(scale);
+    auto parts = readMeshParts(p.lexically_normal().string(), scale);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      Obstacle part = o;
+      if (parts.size() > 1) part.name = YamlReader::element(part.name, i);
+      part.shape.vertices = std::move(parts[i]);
+      out.push_back(std::move(part));
+    }
+    return;
   } else {
     throw Error(what + ": unknown obstacle type '" + type +
                 "' (known: box, sphere, cylinder, mesh)");
   }
-  return o;
+  out.push_back(std::move(o));
 }
 
 }  // namespace
@@ -81,7 +90,7 @@ Scene Scene::fromYamlString(const std::string& text, const std::string& baseDir)
   if (!list) return scene;
   if (!list.IsSequence()) throw Error("scene: 'obstacles' must be a list");
   for (std::size_t i = 0; i < list.size(); ++i) {
-    scene.obstacles.push_back(parseObstacle(list[i], "obstacle " + std::to_string(i), baseDir));
+    parseObstacle(list[i], "obstacle " + std::to_string(i), baseDir, scene.obstacles);
   }
   return scene;
 }

@@ -20,6 +20,9 @@ namespace lesplan {
 /// type: robot
 /// name: panda-shelf            # optional; default: the file name without extension
 /// robot: {urdf: panda.urdf, joints: [j1, ...], allowed_collisions: panda-acm.yaml}
+/// package_paths: [descriptions]  # optional: directories searched first for package:// URIs
+///                              # (then ROS_PACKAGE_PATH, AMENT_PREFIX_PATH; see PackageResolver);
+///                              # robot.urdf may be a package:// URI too
 /// scene: shelf.yaml            # a scene file (see scene.h) or an inline {obstacles: [...]}
 /// padding: 0.004               # clearance around obstacles, metres (default 0)
 /// resolution: 0.05             # stated edge-check spacing, joint space

@@ -4,6 +4,7 @@
 /// per-link collision primitives. urdfdom is used only inside robot_model.cpp.
 
 #include <Eigen/Geometry>
+#include <map>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,26 +41,65 @@ struct RobotLink {
   /// Unit joint axis in the joint frame.
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// Index of the joint's variable in a configuration; -1 when the joint is fixed or not active
-  /// (inactive movable joints are held at position 0).
+  /// (inactive movable joints are held at heldPosition).
   int variable = -1;
+  /// Movable joint: whether the URDF gives it limits, and those limits (0 when it gives none).
+  bool hasLimits = false;
+  double lower = 0.0;
+  double upper = 0.0;
+  /// Movable joint: whether the URDF declares it continuous, or a mimic of another joint (such
+  /// joints cannot be active; a mimic joint does not follow its master, it is held like any
+  /// inactive joint).
+  bool continuous = false;
+  bool mimic = false;
+  /// The position of the joint while it is not active (see RobotModel::withHeldPositions); 0 for
+  /// fixed joints.
+  double heldPosition = 0.0;
   std::vector<CollisionPrimitive> collisions;
+};
+
+/// Options of URDF loading.
+struct UrdfLoadOptions {
+  /// Directories searched first for the packages of package:// URIs (see PackageResolver).
+  std::vector<std::string> packagePaths;
 };
 
 /// A robot model: links in topological order (every parent before its children; the root first).
 /// Immutable after construction, so one model may be shared by several threads.
 class RobotModel final {
  public:
-  /// Parses the URDF file at `path`; `activeJoints` names the joints that form a configuration,
-  /// in that order (revolute or prismatic, with limits). Mesh files are resolved relative to the
-  /// URDF's directory ("file://" accepted, "package://" not). Throws Error for an unreadable or
-  /// malformed URDF, an unknown, fixed, continuous, mimic or duplicated active joint name, a
-  /// missing or unreadable mesh file, or an empty active joint list.
+  /// Parses the URDF file at `path` into a model with no active joints (dof 0; pick them with
+  /// withActiveJoints). Collision mesh URIs are resolved by a PackageResolver over
+  /// `options.packagePaths` (package://, file://, or relative to the URDF's directory) and read
+  /// by readMeshParts: each part becomes its own convex-mesh primitive. Visual geometry is never
+  /// read. Throws Error naming the file for an unreadable or malformed URDF, an unsupported joint
+  /// type, an unresolvable package, or a missing or unreadable collision mesh.
+  static RobotModel loadUrdfFile(const std::string& path, const UrdfLoadOptions& options = {});
+  /// As loadUrdfFile, from the XML text; relative mesh paths are resolved against `baseDir`.
+  static RobotModel loadUrdfString(const std::string& xml, const std::string& baseDir = ".",
+                                   const UrdfLoadOptions& options = {});
+
+  /// loadUrdfFile(path, options).withActiveJoints(activeJoints), errors prefixed by the file.
   static RobotModel fromUrdfFile(const std::string& path,
-                                 const std::vector<std::string>& activeJoints);
-  /// As fromUrdfFile, from the XML text; relative mesh paths are resolved against `baseDir`.
+                                 const std::vector<std::string>& activeJoints,
+                                 const UrdfLoadOptions& options = {});
+  /// loadUrdfString(xml, baseDir, options).withActiveJoints(activeJoints).
   static RobotModel fromUrdfString(const std::string& xml,
                                    const std::vector<std::string>& activeJoints,
-                                   const std::string& baseDir = ".");
+                                   const std::string& baseDir = ".",
+                                   const UrdfLoadOptions& options = {});
+
+  /// The same model with `joints` as its active joints, in that order (a configuration's
+  /// variables; revolute or prismatic, with limits lower < upper); every other movable joint is
+  /// held at its held position. Throws Error for an empty list, a name listed twice, an unknown,
+  /// fixed, continuous or mimic joint, or one without limits lower < upper.
+  [[nodiscard]] RobotModel withActiveJoints(const std::vector<std::string>& joints) const;
+  /// The same model with the inactive movable joints named in `positions` held at the given
+  /// positions (others keep theirs; 0 unless set). Names of active joints are ignored (their
+  /// position comes from the configuration). Positions are not checked against the joint limits.
+  /// Throws Error naming every name that is not a movable joint of the model, or a non-finite
+  /// position.
+  [[nodiscard]] RobotModel withHeldPositions(const std::map<std::string, double>& positions) const;
 
   [[nodiscard]] const std::string& name() const { return name_; }
   /// Number of active joints (the dimension of a configuration).

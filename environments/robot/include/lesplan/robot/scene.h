@@ -21,10 +21,11 @@ struct Obstacle {
 ///   - {name: shelf, type: box, size: [sx, sy, sz], centre: [x, y, z], rpy: [r, p, y]}
 ///   - {type: sphere, radius: r, centre: [x, y, z]}
 ///   - {type: cylinder, radius: r, length: l, centre: [x, y, z], rpy: [...]}   # axis = local z
-///   - {type: mesh, file: part.stl, scale: [1, 1, 1], centre: [...], rpy: [...]}  # convex hull
+///   - {type: mesh, file: part.stl, scale: [1, 1, 1], centre: [...], rpy: [...]}  # convex hulls
 /// ```
 /// `rpy` is optional (URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)); mesh paths are relative
-/// to the scene file.
+/// to the scene file. A mesh (.stl, .obj, .dae: see readMeshParts) gives one convex-hull obstacle
+/// per part, named "<name>[i]" when there are several.
 struct Scene {
   std::vector<Obstacle> obstacles;
 
