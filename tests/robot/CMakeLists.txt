@@ -1,0 +1,11 @@
+# Robot descriptions as published: package:// resolution, meshes read with assimp, URDF load
+# options and active/held joints, and the fixture package tests/data/lesplan_test_description
+# planned through `lesplan plan --env-file` (the binary's path is compiled in).
+lesplan_add_test(robot_description_test
+  SOURCES package_resolver_test.cpp mesh_file_test.cpp robot_model_joints_test.cpp
+          test_arm_test.cpp
+  LIBS lesplan::lesplan)
+target_compile_definitions(robot_description_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+add_dependencies(robot_description_test lesplan_cli)

@@ -1,0 +1,185 @@
+// URDF loading with packages (the fixture arm), models without active joints, withActiveJoints
+// and withHeldPositions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lesplan/robot/register_robot_environments.h"
+#include "lesplan/robot/robot_model.h"
+#include "robot_test_util.h"
+#include "test_util.h"
+
+namespace lesplan {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::errorOf;
+using testing::ScopedEnv;
+using testing::TempDir;
+using V = Eigen::Vector3d;
+
+std::string fixtureUrdf() {
+  return (testing::fixturePackage() / "urdf/lesplan_test_arm.urdf").string();
+}
+UrdfLoadOptions fixtureOptions() { return {{testing::testDataDir().string()}}; }
+
+void expectSamePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                    const std::string& what) {
+  EXPECT_LT((a.matrix() - b.matrix()).norm(), 1e-12) << what;
+}
+
+TEST(FixtureArm, LoadsWithPackageMeshesAndMissingVisuals) {
+  ASSERT_FALSE(fs::exists(testing::fixturePackage() / "meshes/visual"));
+  const ScopedEnv ros("ROS_PACKAGE_PATH", std::nullopt);
+  const RobotModel arm = RobotModel::loadUrdfFile(fixtureUrdf(), fixtureOptions());
+  EXPECT_EQ(arm.name(), "lesplan_test_arm");
+  EXPECT_EQ(arm.dof(), 0);
+  ASSERT_EQ(arm.numLinks(), 5);
+  const std::vector<std::size_t> parts = {1, 1, 2, 1, 2};  // OBJ objects, DAE node instances
+  for (int i = 0; i < 5; ++i) {
+    const RobotLink& l = arm.links()[static_cast<std::size_t>(i)];
+    ASSERT_EQ(l.collisions.size(), parts[static_cast<std::size_t>(i)]) << l.name;
+    for (const auto& c : l.collisions) {
+      EXPECT_EQ(c.type, CollisionPrimitive::Type::kConvexMesh);
+      EXPECT_EQ(c.vertices.size(), 8u) << l.name;
+    }
+  }
+  const RobotLink& link2 = arm.links()[static_cast<std::size_t>(arm.linkIndex("link2"))];
+  testing::expectSameVertices(link2.collisions[1].vertices,
+                              testing::boxCorners(V(-0.03, -0.03, 0.13), V(0.03, 0.03, 0.25)),
+                              "link2 lower part (URDF scale 0.5)");
+  // Limits are stored for movable joints.
+  EXPECT_TRUE(link2.hasLimits);
+  EXPECT_DOUBLE_EQ(link2.lower, -1.5);
+  EXPECT_DOUBLE_EQ(link2.upper, 1.5);
+}
+
+TEST(FixtureArm, FoundThroughRosPackagePathAndPackageXml) {
+  // A copy whose directory name differs from the package name: found by its package.xml.
+  TempDir tmp("fixture_copy");
+  fs::create_directories(tmp / "ws/src");
+  fs::copy(testing::fixturePackage(), tmp / "ws/src/renamed_description",
+           fs::copy_options::recursive);
+  const ScopedEnv ros("ROS_PACKAGE_PATH", (tmp / "ws").string());
+  const RobotModel arm = RobotModel::fromUrdfFile(
+      (tmp / "ws/src/renamed_description/urdf/lesplan_test_arm.urdf").string(), {"joint1"});
+  EXPECT_EQ(arm.dof(), 1);
+  EXPECT_EQ(arm.links()[4].collisions.size(), 2u);
+}
+
+TEST(FixtureArm, UnresolvedPackageNamesPackageLinkAndDirectories) {
+  TempDir tmp("fixture_unresolved");
+  const ScopedEnv ros("ROS_PACKAGE_PATH", std::nullopt);
+  const ScopedEnv ament("AMENT_PREFIX_PATH", std::nullopt);
+  const std::string msg = errorOf(
+      [&] { (void)RobotModel::fromUrdfFile(fixtureUrdf(), {"joint1"}, {{tmp.path().string()}}); });
+  EXPECT_NE(msg.find("URDF '" + fixtureUrdf() + "'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("link 'base_link'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("package 'lesplan_test_description' not found"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'" + tmp.path().string() + "'"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+TEST(RobotModelJoints, WithActiveJointsPicksAndChecksJoints) {
+  const RobotModel arm = RobotModel::loadUrdfFile(fixtureUrdf(), fixtureOptions());
+  const RobotModel two = arm.withActiveJoints({"joint3", "joint1"});
+  ASSERT_EQ(two.dof(), 2);
+  EXPECT_EQ(two.jointNames(), (std::vector<std::string>{"joint3", "joint1"}));
+  EXPECT_DOUBLE_EQ(two.lower()[0], -2.0);
+  EXPECT_DOUBLE_EQ(two.upper()[1], 2.9);
+  EXPECT_EQ(arm.dof(), 0);  // unchanged
+  // Re-picking from a model with active joints forgets the old ones.
+  const RobotModel one = two.withActiveJoints({"joint2"});
+  EXPECT_EQ(one.dof(), 1);
+  for (const auto& l : one.links()) EXPECT_EQ(l.variable, l.jointName == "joint2" ? 0 : -1);
+
+  EXPECT_NE(errorOf([&] { (void)arm.withActiveJoints({}); }).find("no active joints"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)arm.withActiveJoints({"tool_joint"});
+            }).find("'tool_joint' is a fixed joint"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)arm.withActiveJoints({"joint1", "joint1"});
+            }).find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              (void)arm.withActiveJoints({"elbow"});
+            }).find("unknown joint 'elbow' in robot 'lesplan_test_arm'"),
+            std::string::npos);
+}
+
+TEST(RobotModelJoints, ContinuousAndMimicJointsCannotBeActive) {
+  const RobotModel m = RobotModel::loadUrdfString(R"(<?xml version="1.0"?>
+<robot name="cm">
+  <link name="base"/><link name="a"/><link name="b"/>
+  <joint name="spin" type="continuous">
+    <parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+  </joint>
+  <joint name="copy" type="revolute">
+    <parent link="a"/><child link="b"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="spin"/>
+  </joint>
+</robot>)");
+  EXPECT_TRUE(m.links()[1].continuous);
+  EXPECT_TRUE(m.links()[2].mimic);
+  EXPECT_NE(errorOf([&] { (void)m.withActiveJoints({"spin"}); }).find("'spin' is continuous"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { (void)m.withActiveJoints({"copy"}); }).find("'copy' is a mimic joint"),
+            std::string::npos);
+  // Both can be held.
+  const RobotModel held = m.withHeldPositions({{"spin", 0.5}, {"copy", -0.25}});
+  EXPECT_DOUBLE_EQ(held.links()[1].heldPosition, 0.5);
+  EXPECT_DOUBLE_EQ(held.links()[2].heldPosition, -0.25);
+}
+
+TEST(RobotModelJoints, HeldPositionsPoseInactiveJoints) {
+  const RobotModel arm = RobotModel::loadUrdfFile(fixtureUrdf(), fixtureOptions());
+  const RobotModel all = arm.withActiveJoints({"joint1", "joint2", "joint3"});
+  const RobotModel held =
+      arm.withActiveJoints({"joint1", "joint3"})
+          .withHeldPositions({{"joint2", 0.7}, {"joint1", 5.0}});  // joint1 is active: ignored
+  State q2(2);
+  q2 << 0.3, -0.4;
+  State q3(3);
+  q3 << 0.3, 0.7, -0.4;
+  for (const char* link : {"link1", "link2", "link3", "tool"}) {
+    expectSamePose(held.linkPose(q2, link), all.linkPose(q3, link), link);
+  }
+  // The held position survives re-picking the active joints while joint2 stays inactive; it is
+  // overridden by the configuration once joint2 is active.
+  const RobotModel picked = held.withActiveJoints({"joint1", "joint3"});
+  expectSamePose(picked.linkPose(q2, "tool"), all.linkPose(q3, "tool"), "re-picked");
+  State q3b = q3;
+  q3b[1] = -0.2;
+  expectSamePose(held.withActiveJoints({"joint1", "joint2", "joint3"}).linkPose(q3b, "tool"),
+                 all.linkPose(q3b, "tool"), "joint2 active again");
+  // Errors name every name that is not a movable joint.
+  const std::string msg = errorOf([&] {
+    (void)arm.withHeldPositions({{"tool_joint", 0.1}, {"nope", 1}, {"joint2", 0.1}});
+  });
+  EXPECT_NE(msg.find("cannot hold 'nope', 'tool_joint': not movable joints"), std::string::npos)
+      << msg;
+  EXPECT_NE(errorOf([&] {
+              (void)arm.withHeldPositions({{"joint2", std::nan("")}});
+            }).find("not finite"),
+            std::string::npos);
+}
+
+TEST(RobotModelJoints, LoadThenPickEqualsFromUrdfFileBitForBit) {
+  const std::string panda = robotDataDirectory() + "/panda.urdf";
+  const std::vector<std::string> joints = {"panda_joint1", "panda_joint2", "panda_joint3",
+                                           "panda_joint4", "panda_joint5", "panda_joint6",
+                                           "panda_joint7"};
+  const RobotModel a = RobotModel::fromUrdfFile(panda, joints);
+  const RobotModel b = RobotModel::loadUrdfFile(panda).withActiveJoints(joints);
+  std::vector<Eigen::Isometry3d> pa(static_cast<std::size_t>(a.numLinks()));
+  std::vector<Eigen::Isometry3d> pb(pa.size());
+  State q = (a.lower() + a.upper()) / 3;
+  a.forwardKinematics(q, pa);
+  b.forwardKinematics(q, pb);
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(pa[i].matrix() == pb[i].matrix()) << i;
+}
+
+}  // namespace
+}  // namespace lesplan
