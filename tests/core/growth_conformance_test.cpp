@@ -71,7 +71,9 @@ TEST(BoxOracles, SegmentTestAgreesWithDenseSampling) {
     }
     const bool exactFree = lesplan::testing::segmentMissesEveryBox(*environment, a, b);
     // Sampling can miss a corner the segment only grazes, never invent a collision.
-    if (!sampledFree) EXPECT_FALSE(exactFree) << a.transpose() << " -> " << b.transpose();
+    if (!sampledFree) {
+      EXPECT_FALSE(exactFree) << a.transpose() << " -> " << b.transpose();
+    }
     hits += exactFree ? 0 : 1;
   }
   EXPECT_GT(hits, 500);

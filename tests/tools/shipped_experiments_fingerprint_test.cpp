@@ -3,11 +3,10 @@
 // behaviour leaves every graph (states, costs, parents, edges), every module counter and the
 // stats the same bit for bit.
 //
-// The regular test checks a few pipelines; the disabled one checks every pipeline of every
-// experiment (minutes). To record the fingerprints anew after a deliberate change of behaviour:
-//   LESPLAN_WRITE_FINGERPRINTS=tests/tools/data/shipped_experiment_fingerprints.txt \
-//     build/release/tests/tools/shipped_fingerprint_test --gtest_also_run_disabled_tests \
-//     --gtest_filter='*EveryPipeline*'
+// Every pipeline of every shipped experiment (about half a minute). To record the fingerprints
+// anew after a deliberate change of behaviour, run the test binary with
+//   LESPLAN_WRITE_FINGERPRINTS=tests/tools/data/shipped_experiment_fingerprints.txt
+// in the environment.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -151,23 +150,7 @@ Registries builtins() {
   return r;
 }
 
-TEST(ShippedExperiments, AFewPipelinesGiveTheRecordedResultsBitForBit) {
-  const Registries registries = builtins();
-  std::vector<FingerprintRun> runs = runExperiment("quick.yaml", registries, {}, {});
-  for (FingerprintRun& r :
-       runExperiment("les-paper.yaml", registries, {"potential-2d", "panda-shelf"}, {})) {
-    runs.push_back(std::move(r));
-  }
-  for (FingerprintRun& r : runExperiment(
-           "ablation-les.yaml", registries, {},
-           {"les-pk[p_les=0.25,depth=exact]", "les-impl[children_subset=all,gradient=numeric]"})) {
-    runs.push_back(std::move(r));
-  }
-  ASSERT_EQ(runs.size(), 3u + 6u + 2u);
-  expectRecorded(runs);
-}
-
-TEST(ShippedExperiments, DISABLED_EveryPipelineGivesTheRecordedResultsBitForBit) {
+TEST(ShippedExperiments, EveryPipelineGivesTheRecordedResultsBitForBit) {
   const Registries registries = builtins();
   std::vector<FingerprintRun> runs;
   for (const char* file : {"quick.yaml", "les-paper.yaml", "ablation-les.yaml", "vs-ompl.yaml"}) {
