@@ -183,15 +183,15 @@ std::unique_ptr<Environment> parseEnvironmentYaml(const std::string& text,
     }
     const YAML::Node typeNode = reader.require(root, "", "type");
     const std::string type = reader.readString(typeNode, "type");
-    if (type == "robot" || type == "point") {
+    if (type == "moveit" || type == "robot" || type == "point") {
       // Robot scenes and point worlds have their own keys and geometry (lesplan::robot).
       return parseRobotEnvironmentYaml(text, source);
     }
     const auto it = typeLoaders().find(type);
     if (it == typeLoaders().end()) {
-      reader.fail(
-          typeNode, "type",
-          "unknown environment type '" + type + "' (known: " + knownTypes() + ", point, robot)");
+      reader.fail(typeNode, "type",
+                  "unknown environment type '" + type + "' (known: " + knownTypes() +
+                      ", moveit, point, robot)");
     }
     env = it->second(root, reader, std::filesystem::path(source).stem().string());
   } catch (const YAML::Exception& e) {

@@ -202,9 +202,9 @@ TEST(EnvironmentFile, UnknownNestedKey) {
 
 TEST(EnvironmentFile, UnknownType) {
   const std::string m = errorOf(document({{2, "type: robotz"}}));
-  EXPECT_HAS(
-      m,
-      "dir/bad.yaml:2: type: unknown environment type 'robotz' (known: potential, point, robot)");
+  EXPECT_HAS(m,
+             "dir/bad.yaml:2: type: unknown environment type 'robotz' (known: potential, moveit, "
+             "point, robot)");
 }
 
 TEST(EnvironmentFile, MissingKeys) {

@@ -13,6 +13,7 @@ add_library(lesplan_benchtools STATIC
   ompl_log_writer.cpp
   statistics.cpp
   report_writer.cpp
+  problem_set_report.cpp
   plot_runner.cpp
   ompl_trial.cpp
   write_file_atomically.cpp

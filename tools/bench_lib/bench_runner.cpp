@@ -101,7 +101,7 @@ std::vector<BenchTask> planTasks(const ExperimentConfig& c, const Registries& re
   const std::string cpu = cpuInfo();
   for (std::size_t e = 0; e < c.environments.size(); ++e) {
     const EnvironmentConfig& env = c.environments[e];
-    const auto made = registries.environments.create(env.name, env.params);
+    const auto made = registries.environments.create(env.registryName(), env.params);
     const std::int64_t experimentId =
         db.findOrCreateExperiment(experimentRecord(c, env, *made, registries, host, cpu));
     for (std::size_t p = 0; p < c.pipelines.size(); ++p) {
@@ -165,18 +165,22 @@ void writeResults(const ExperimentConfig& c, BenchmarkDatabase& db, WorkerPool& 
 
 void filterExperiment(ExperimentConfig& config, const std::vector<std::string>& pipelines,
                       const std::vector<std::string>& environments) {
-  auto keep = [](auto& items, const std::vector<std::string>& names, const char* what) {
+  // A name selects itself, a swept pipeline's variants NAME[...], and a problem set's problems.
+  auto matches = [](const auto& item, const std::string& n) {
+    if (item.name == n || item.name.rfind(n + "[", 0) == 0) return true;
+    if constexpr (requires { item.problemSet; }) return item.problemSet == n;
+    return false;
+  };
+  auto keep = [&matches](auto& items, const std::vector<std::string>& names, const char* what) {
     if (names.empty()) return;
     for (const std::string& n : names) {
-      const bool found = std::any_of(items.begin(), items.end(), [&](const auto& i) {
-        return i.name == n || i.name.rfind(n + "[", 0) == 0;
-      });
+      const bool found =
+          std::any_of(items.begin(), items.end(), [&](const auto& i) { return matches(i, n); });
       if (!found) throw Error(std::string("no ") + what + " named '" + n + "' in the experiment");
     }
     std::erase_if(items, [&](const auto& i) {
-      return std::none_of(names.begin(), names.end(), [&](const std::string& n) {
-        return i.name == n || i.name.rfind(n + "[", 0) == 0;
-      });
+      return std::none_of(names.begin(), names.end(),
+                          [&](const std::string& n) { return matches(i, n); });
     });
   };
   keep(config.pipelines, pipelines, "pipeline");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 
 #include "bench_lib/ompl_trial.h"
 #include "lesplan/environments/yaml_reader.h"
+#include "lesplan/robot/moveit_environment.h"
 
 namespace lesplan::bench {
 namespace {
@@ -71,22 +73,66 @@ ModuleSpec parseModule(const YamlReader& ctx, const YAML::Node& node, const std:
   return m;
 }
 
-EnvironmentConfig parseEnvironment(const YamlReader& ctx, const YAML::Node& node, double seconds,
-                                   std::optional<double> eta) {
+/// The problems of `problem_set: DIR` (relative to the experiment file), each an environment
+/// SET/NNNN of the `moveit-problem` kind.
+std::vector<EnvironmentConfig> expandProblemSet(const YamlReader& ctx, const YAML::Node& node,
+                                                const EnvironmentConfig& set,
+                                                const std::filesystem::path& dir) {
+  auto path = [&](const char* key) {
+    const std::filesystem::path p(ctx.readString(ctx.require(node, "environments[]", key),
+                                                 std::string("environments[].") + key));
+    return (p.is_relative() ? dir / p : p).lexically_normal().string();
+  };
+  const std::string moveit = path("moveit");
+  std::size_t maxProblems = 0;
+  if (node["max_problems"]) {
+    const std::int64_t n = ctx.readInt(node["max_problems"], "environments[].max_problems");
+    if (n < 1) ctx.fail(node["max_problems"], "environments[].max_problems", "must be >= 1");
+    maxProblems = static_cast<std::size_t>(n);
+  }
+  std::vector<EnvironmentConfig> out;
+  try {
+    for (const MoveItProblemFiles& p : listProblemSet(path("problem_set"), maxProblems)) {
+      EnvironmentConfig e = set;
+      e.name = set.name + "/" + p.id;
+      e.module = "moveit-problem";
+      e.problemSet = set.name;
+      e.problemId = p.id;
+      e.params =
+          Params{{"file", moveit}, {"scene", p.scene}, {"request", p.request}, {"name", e.name}};
+      out.push_back(std::move(e));
+    }
+  } catch (const Error& err) {
+    ctx.fail(node["problem_set"], "environments[].problem_set", err.what());
+  }
+  return out;
+}
+
+std::vector<EnvironmentConfig> parseEnvironment(const YamlReader& ctx, const YAML::Node& node,
+                                                double seconds, std::optional<double> eta,
+                                                const std::filesystem::path& dir) {
   EnvironmentConfig env;
   env.line = node.Mark().line + 1;
   env.seconds = seconds;
   env.eta = eta;
   if (node.IsScalar()) {
     env.name = node.Scalar();
-    return env;
+    return {env};
   }
-  ctx.checkKeys(node, "environments[]", {"name", "params", "time", "eta"});
+  ctx.checkKeys(node, "environments[]",
+                {"name", "params", "time", "eta", "problem_set", "moveit", "max_problems"});
   env.name = ctx.readScalar(ctx.require(node, "environments[]", "name"), "environments[].name");
-  if (node["params"]) env.params = parseParams(ctx, node["params"], "environments[].params");
   if (node["time"]) env.seconds = positiveDouble(ctx, node["time"], "environments[].time");
   if (node["eta"]) env.eta = positiveDouble(ctx, node["eta"], "environments[].eta");
-  return env;
+  if (node["problem_set"]) {
+    if (node["params"]) ctx.fail(node["params"], "environments[].params", "not with problem_set");
+    return expandProblemSet(ctx, node, env, dir);
+  }
+  for (const char* key : {"moveit", "max_problems"}) {
+    if (node[key]) ctx.fail(node[key], std::string("environments[].") + key, "needs problem_set");
+  }
+  if (node["params"]) env.params = parseParams(ctx, node["params"], "environments[].params");
+  return {env};
 }
 
 ModuleSpec& moduleOf(PipelineSpec& spec, int index) {
@@ -269,8 +315,12 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
   const YAML::Node envs = root["environments"];
   if (!envs.IsSequence() || envs.size() == 0)
     ctx.fail(envs, "environments", "expected a non-empty list");
-  for (const auto& e : envs)
-    config.environments.push_back(parseEnvironment(ctx, e, config.seconds, eta));
+  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  for (const auto& e : envs) {
+    for (EnvironmentConfig& c : parseEnvironment(ctx, e, config.seconds, eta, dir)) {
+      config.environments.push_back(std::move(c));
+    }
+  }
   const YAML::Node pipes = root["pipelines"];
   if (!pipes.IsSequence() || pipes.size() == 0)
     ctx.fail(pipes, "pipelines", "expected a non-empty list");
@@ -333,7 +383,7 @@ void validateExperiment(const ExperimentConfig& config, const Registries& regist
   for (const EnvironmentConfig& e : config.environments) {
     std::unique_ptr<Environment> env;
     try {
-      env = registries.environments.create(e.name, e.params);
+      env = registries.environments.create(e.registryName(), e.params);
     } catch (const Error& err) {
       ctx.failAt(e.line, "environments[" + e.name + "]", err.what());
     }
@@ -407,9 +457,13 @@ std::string resolvedConfigJson(const ExperimentConfig& config, const Environment
   nlohmann::json j;
   j["experiment"] = config.name;
   j["environment"] = env.name;
+  if (!env.problemSet.empty()) {
+    j["problem_set"] = env.problemSet;
+    j["problem"] = env.problemId;
+  }
   nlohmann::json envParams = nlohmann::json::object();
-  const Params resolved =
-      resolveParams(registries.environments.entry(env.name).params, env.params, "environment");
+  const Params resolved = resolveParams(registries.environments.entry(env.registryName()).params,
+                                        env.params, "environment");
   for (const auto& [k, v] : resolved.values()) envParams[k] = formatParamValue(v);
   j["environment_params"] = envParams;
   j["time"] = env.seconds;

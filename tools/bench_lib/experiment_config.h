@@ -13,6 +13,10 @@
 /// environments:
 ///   - potential-6d             # a registered name, or:
 ///   - {name: potential-2d, params: {width: 1.0}, time: 5, eta: 0.4}
+///   - {name: box, problem_set: box_panda, moveit: panda.yaml, max_problems: 20, time: 10}
+///                              # every sceneNNNN.yaml/requestNNNN.yaml pair of the directory
+///                              # (MotionBenchMaker's layout) with the robot of a `type: moveit`
+///                              # environment file; environments box/0001, box/0002, ...
 /// pipelines:
 ///   - name: les                # display name (default: the sampler's name)
 ///     sampler: {name: les, params: {p_les: 0.5}}   # or just `sampler: les`
@@ -39,13 +43,20 @@
 
 namespace lesplan::bench {
 
-/// One environment of an experiment.
+/// One environment of an experiment. A problem set (`problem_set: DIR`) expands to one
+/// environment per problem, named SET/NNNN, created by the `moveit-problem` environment.
 struct EnvironmentConfig {
   std::string name;
   Params params;
   double seconds = 0.0;
   std::optional<double> eta;
   int line = 0;
+  /// The registered environment that creates it; empty: `name`.
+  std::string module;
+  /// The problem set it belongs to (empty for other environments) and its problem's number.
+  std::string problemSet;
+  std::string problemId;
+  [[nodiscard]] const std::string& registryName() const { return module.empty() ? name : module; }
 };
 
 /// One pipeline after sweep expansion: `spec` has everything but the seed.

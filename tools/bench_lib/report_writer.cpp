@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_lib/problem_set_report.h"
 #include "bench_lib/statistics.h"
 #include "bench_lib/write_file_atomically.h"
 
@@ -204,7 +205,13 @@ std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
   std::string mw =
       "experiment,environment,checkpoint_fraction,checkpoint_time,pipeline_a,"
       "pipeline_b,n_a,n_b,u_a,z,p,exact,median_a,median_b\n";
-  for (const ExperimentRecord& e : latestExperiments(db, options.experiment)) {
+  const std::vector<ExperimentRecord> experiments = latestExperiments(db, options.experiment);
+  std::string sets = problemSetsCsvHeader(), problems = problemsCsvHeader();
+  summariseProblemSets(db, experiments, md, sets, problems);
+  for (const ExperimentRecord& e : experiments) {
+    // A problem of a set is summarised with its set (the CSV files keep every problem's rows).
+    std::string perProblemMd;
+    std::string& section = problemSetOf(e).empty() ? md : perProblemMd;
     std::vector<PlannerData> planners;
     for (PlannerRecord& p : db.planners(e.id)) {
       std::vector<RunRecord> runs = loadRuns(db, e.id, p.id);
@@ -212,14 +219,18 @@ std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
     }
     std::vector<Checkpoint> checkpoints;
     for (double f : options.fractions) checkpoints.push_back({f, f * e.timeLimit});
-    summarise(e, planners, checkpoints, md, csv);
-    compare(e, planners, checkpoints, md, mw);
+    summarise(e, planners, checkpoints, section, csv);
+    compare(e, planners, checkpoints, section, mw);
   }
   std::filesystem::create_directories(directory);
   const std::filesystem::path dir(directory);
   writeFileAtomically(dir / "report.md", md);
   writeFileAtomically(dir / "summary.csv", csv);
   writeFileAtomically(dir / "mann_whitney.csv", mw);
+  if (problems != problemsCsvHeader()) {
+    writeFileAtomically(dir / "problem_sets.csv", sets);
+    writeFileAtomically(dir / "problems.csv", problems);
+  }
   return md;
 }
 

@@ -40,7 +40,7 @@ TrialResult WorkerPool::runTask(const BenchTask& task,
   TrialResult r;
   try {
     auto& environment = made[task.environment];
-    if (!environment) environment = registries_.environments.create(env.name, env.params);
+    if (!environment) environment = registries_.environments.create(env.registryName(), env.params);
     spec.eta = resolvedEta(pipe, env, environment->defaultEta);
     r = pipe.isOmpl() ? runOmplTrial(registries_, *environment, pipe, spec.seed, *spec.eta,
                                      env.seconds, config_.period)

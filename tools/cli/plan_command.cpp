@@ -7,6 +7,7 @@
 
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
+#include "lesplan/robot/moveit_environment.h"
 
 namespace lesplan::cli {
 namespace {
@@ -34,18 +35,50 @@ struct PlanOptions {
   std::string out;
   std::vector<std::string> plugins;
   bool quiet = false;
+  /// A MoveIt problem from the command line (--urdf ... --request ...).
+  MoveItProblemSpec moveit;
 };
 
-std::string stateHeader(int d, const std::string& prefix = "x") {
+/// The environment: a MoveIt problem (--urdf), an environment file or a registered one.
+std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
+  if (o.moveit.urdf.empty())
+    return makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
+  if (!o.envFile.empty() || !o.envParams.empty()) {
+    throw Error("--urdf describes the environment: not with --env-file or --env-param");
+  }
+  if (o.moveit.srdf.empty()) throw Error("--urdf needs --srdf (the planning groups)");
+  return makeMoveItEnvironment(o.moveit);
+}
+
+/// The names of the state's coordinates: the environment's (a robot's joints) or x0, x1, ...
+std::vector<std::string> coordinateNames(const Environment& env) {
+  std::vector<std::string> names;
+  if (env.geometry) names = env.geometry->coordinateNames();
+  const int d = env.problem.space.dimension();
+  if (static_cast<int>(names.size()) != d) {
+    names.clear();
+    for (int i = 0; i < d; ++i) names.push_back("x" + std::to_string(i));
+  }
+  return names;
+}
+
+/// True when the environment names its coordinates (a robot's joints).
+bool hasJointNames(const Environment& env) {
+  return env.geometry &&
+         static_cast<int>(env.geometry->coordinateNames().size()) == env.problem.space.dimension();
+}
+
+std::string stateHeader(const std::vector<std::string>& names) {
   std::string s;
-  for (int i = 0; i < d; ++i) s += (i ? "," : "") + prefix + std::to_string(i);
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? "," : "") + names[i];
   return s;
 }
 
-void appendState(std::string& s, ConstStateRef x) {
+/// Appends the coordinates of x with 17 significant digits, separated by `separator`.
+void appendState(std::string& s, ConstStateRef x, const char* separator = ",") {
   char buf[32];
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%s%.17g", i ? "," : "", x[i]);
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? separator : "", x[i]);
     s += buf;
   }
 }
@@ -64,6 +97,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   nlohmann::json j;
   j["env"] = env.name;
   j["dimension"] = env.problem.space.dimension();
+  j["coordinates"] = coordinateNames(env);
   j["sampler"] = o.sampler;
   j["growth"] = o.growth;
   j["processing"] = o.processing;
@@ -100,9 +134,9 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   return j;
 }
 
-/// path.csv: the solution path, one state per line.
-std::string pathCsv(const Planner& planner, int d) {
-  std::string path = stateHeader(d) + "\n";
+/// path.csv: the solution path, one state per line, columns named by the coordinates.
+std::string pathCsv(const Planner& planner, const std::vector<std::string>& names) {
+  std::string path = stateHeader(names) + "\n";
   for (const State& x : planner.solutionPath()) {
     appendState(path, x);
     path += "\n";
@@ -111,8 +145,8 @@ std::string pathCsv(const Planner& planner, int d) {
 }
 
 /// tree.csv: every vertex with its parent (-1 for none), cost-to-come g, lmc and state.
-std::string treeCsv(const ConnectivityGraph& g, int d) {
-  std::string tree = "id,parent,g,lmc," + stateHeader(d) + "\n";
+std::string treeCsv(const ConnectivityGraph& g, const std::vector<std::string>& names) {
+  std::string tree = "id,parent,g,lmc," + stateHeader(names) + "\n";
   char buf[96];
   for (std::uint32_t i = 0; i < g.numVertices(); ++i) {
     const VertexId v(i);
@@ -146,15 +180,36 @@ std::string costmapCsv(const Environment& env) {
   return grid;
 }
 
-/// Writes summary.json, path.csv, tree.csv and, in 2-D, costmap.csv into `dir` (created).
+/// trajectory.yaml: the path as a moveit_msgs/RobotTrajectory (joint_trajectory: joint_names and
+/// points[].positions; no timing), which MoveIt tools load.
+std::string trajectoryYaml(const Planner& planner, const std::vector<std::string>& names) {
+  std::string y = "joint_trajectory:\n  header: {frame_id: \"\"}\n  joint_names: [";
+  for (std::size_t i = 0; i < names.size(); ++i) y += (i ? ", " : "") + names[i];
+  y += "]\n  points:";
+  const std::vector<State> path = planner.solutionPath();
+  if (path.empty()) y += " []";
+  y += "\n";
+  for (const State& x : path) {
+    y += "    - positions: [";
+    appendState(y, x, ", ");
+    y += "]\n";
+  }
+  y += "multi_dof_joint_trajectory: {joint_names: [], points: []}\n";
+  return y;
+}
+
+/// Writes summary.json, path.csv, tree.csv, and trajectory.yaml for robots (coordinates with
+/// names) or costmap.csv in 2-D, into `dir` (created).
 void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
                   const Planner& planner, const PipelineSpec& spec) {
   std::filesystem::create_directories(dir);
-  const int d = env.problem.space.dimension();
+  const std::vector<std::string> names = coordinateNames(env);
   writeFileAtomically(dir / "summary.json", summaryJson(o, env, planner, spec).dump(2) + "\n");
-  writeFileAtomically(dir / "path.csv", pathCsv(planner, d));
-  writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), d));
-  if (d == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
+  writeFileAtomically(dir / "path.csv", pathCsv(planner, names));
+  writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));
+  if (hasJointNames(env))
+    writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(planner, names));
+  if (env.problem.space.dimension() == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
 }
 
 void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner) {
@@ -187,8 +242,7 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
 
 void runPlan(const PlanOptions& o) {
   loadPlugins(o.plugins);
-  const std::unique_ptr<Environment> env =
-      makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
+  const std::unique_ptr<Environment> env = planEnvironment(o);
   PipelineSpec spec;
   spec.sampler = {o.sampler, parseAssignments(o.samplerParams)};
   spec.growth = {o.growth, parseAssignments(o.growthParams)};
@@ -208,7 +262,8 @@ void runPlan(const PlanOptions& o) {
   if (!o.out.empty()) {
     writeOutputs(o.out, o, *env, *planner, spec);
     if (!o.quiet)
-      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s}\n", o.out.c_str(),
+      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s}\n", o.out.c_str(),
+                  hasJointNames(*env) ? ",trajectory.yaml" : "",
                   env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
   }
 }
@@ -222,6 +277,15 @@ void addPlanCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--env-file", o->envFile, "environment defined in a YAML file");
   cmd->add_option("--env-param", o->envParams, "environment parameter key=value (repeatable)");
+  cmd->add_option("--urdf", o->moveit.urdf,
+                  "a MoveIt problem: the robot's URDF (path or package://)");
+  cmd->add_option("--srdf", o->moveit.srdf, "a MoveIt problem: the robot's SRDF");
+  cmd->add_option("--group", o->moveit.group, "a MoveIt problem: the SRDF planning group");
+  cmd->add_option("--scene", o->moveit.scene, "a MoveIt problem: moveit_msgs/PlanningScene YAML");
+  cmd->add_option("--request", o->moveit.request,
+                  "a MoveIt problem: moveit_msgs/MotionPlanRequest YAML");
+  cmd->add_option("--package-path", o->moveit.packagePaths,
+                  "a MoveIt problem: directory searched for package:// URIs (repeatable)");
   cmd->add_option("--sampler", o->sampler, "sampler")->capture_default_str();
   cmd->add_option("--sampler-param", o->samplerParams, "sampler parameter key=value");
   cmd->add_option("--growth", o->growth, "graph-growth module")->capture_default_str();

@@ -8,6 +8,7 @@
 #include "lesplan/core/goal.h"
 #include "lesplan/core/objective.h"
 #include "lesplan/environments/yaml_reader.h"
+#include "lesplan/robot/moveit_environment.h"
 #include "lesplan/robot/package_resolver.h"
 #include "lesplan/robot/point_world.h"
 #include "lesplan/robot/robot_world.h"
@@ -127,6 +128,86 @@ void readGoal(const YAML::Node& n, State& goal, double& tolerance) {
   }
 }
 
+/// A path of a moveit environment file: package:// URIs stay as they are (resolved with the
+/// package path), other paths are relative to the file's directory.
+std::string moveItPath(const YAML::Node& n, const std::string& key, const fs::path& dir) {
+  const std::string value = kYaml.readString(n, key);
+  return value.rfind("package://", 0) == 0 ? value : resolve(value, dir);
+}
+
+MoveItStateChoice readStateChoice(const YAML::Node& n, const std::string& key) {
+  MoveItStateChoice choice;
+  if (n.IsMap()) {
+    kYaml.checkKeys(n, key, {"named"});
+    choice.named = kYaml.readString(n["named"], YamlReader::child(key, "named"));
+  } else {
+    const State x = kYaml.readVector(n, key);
+    choice.values.assign(x.data(), x.data() + x.size());
+  }
+  return choice;
+}
+
+/// The keys of a `type: moveit` file (see register_robot_environments.h).
+MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
+                                 const std::string& source) {
+  kYaml.checkKeys(root, "",
+                  {"type", "name", "urdf", "srdf", "group", "scene", "request", "package_paths",
+                   "resolution", "eta", "collision", "padding", "start", "goal"});
+  MoveItProblemSpec spec;
+  spec.name =
+      root["name"] ? kYaml.readString(root["name"], "name") : fs::path(source).stem().string();
+  spec.urdf = moveItPath(kYaml.require(root, "", "urdf"), "urdf", dir);
+  spec.srdf = moveItPath(kYaml.require(root, "", "srdf"), "srdf", dir);
+  if (root["group"]) spec.group = kYaml.readString(root["group"], "group");
+  if (root["scene"]) spec.scene = resolve(kYaml.readString(root["scene"], "scene"), dir);
+  if (root["request"]) spec.request = resolve(kYaml.readString(root["request"], "request"), dir);
+  if (const YAML::Node paths = root["package_paths"]) {
+    for (const std::string& p : strings(paths, "package_paths")) {
+      spec.packagePaths.push_back(resolve(p, dir));
+    }
+  }
+  if (root["resolution"]) spec.resolution = kYaml.readDouble(root["resolution"], "resolution");
+  if (root["eta"]) spec.eta = kYaml.readDouble(root["eta"], "eta");
+  if (root["collision"]) spec.collision = kYaml.readString(root["collision"], "collision");
+  if (root["padding"]) spec.padding = kYaml.readDouble(root["padding"], "padding");
+  if (root["start"]) spec.start = readStateChoice(root["start"], "start");
+  if (root["goal"]) spec.goal = readStateChoice(root["goal"], "goal");
+  return spec;
+}
+
+YAML::Node loadYamlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!fs::is_regular_file(path) || !in) {
+    throw Error("cannot open environment file '" + path + "'");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw Error(path + ": malformed YAML: " + e.what());
+  }
+}
+
+/// The moveit environment file at `path`, with its scene and request replaced when given.
+std::unique_ptr<Environment> loadMoveItProblem(const std::string& path, const std::string& scene,
+                                               const std::string& request,
+                                               const std::string& name) {
+  const YAML::Node root = loadYamlFile(path);
+  try {
+    if (!root.IsMap() || kYaml.readScalar(root["type"], "type") != "moveit") {
+      throw Error("expected an environment file of type moveit");
+    }
+    MoveItProblemSpec spec = readMoveItSpec(root, fs::path(path).parent_path(), path);
+    if (!scene.empty()) spec.scene = scene;
+    if (!request.empty()) spec.request = request;
+    if (!name.empty()) spec.name = name;
+    return makeMoveItEnvironment(spec);
+  } catch (const Error& e) {
+    throw Error(path + ": " + e.what());
+  }
+}
+
 void addFileEnvironment(Registries& registries, const std::string& name, const std::string& file,
                         const std::string& description) {
   registries.environments.add({name, description, {}, [file](const Params&) {
@@ -156,6 +237,7 @@ std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
     if (!root.IsMap()) throw Error("expected a YAML map");
     const fs::path dir = fs::path(source).parent_path();
     const std::string type = kYaml.readScalar(root["type"], "type");
+    if (type == "moveit") return makeMoveItEnvironment(readMoveItSpec(root, dir, source));
     State lower, upper;
     std::unique_ptr<WorldGeometry> geometry;
     if (type == "robot") {
@@ -163,7 +245,7 @@ std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
     } else if (type == "point") {
       geometry = loadPointWorld(root, lower, upper);
     } else {
-      throw Error("unknown type '" + type + "' (known: robot, point)");
+      throw Error("unknown type '" + type + "' (known: moveit, robot, point)");
     }
     RealVectorSpace space(lower, upper);
     const State start = kYaml.readVector(root["start"], "start");
@@ -214,6 +296,20 @@ void registerRobotEnvironments(Registries& registries) {
          const std::string& path = p.getString("path");
          if (path.empty()) throw Error("environment 'scene-file' needs path=FILE.yaml");
          return loadRobotEnvironmentFile(path);
+       }});
+  registries.environments.add(
+      {"moveit-problem",
+       "one MoveIt problem: a `type: moveit` environment file with its scene and request "
+       "replaced (what problem sets expand to)",
+       {{"file", ParamType::kString, std::string(""), "the moveit environment file"},
+        {"scene", ParamType::kString, std::string(""), "moveit_msgs/PlanningScene YAML"},
+        {"request", ParamType::kString, std::string(""), "moveit_msgs/MotionPlanRequest YAML"},
+        {"name", ParamType::kString, std::string(""), "the environment's name"}},
+       [](const Params& p) {
+         const std::string& file = p.getString("file");
+         if (file.empty()) throw Error("environment 'moveit-problem' needs file=FILE.yaml");
+         return loadMoveItProblem(file, p.getString("scene"), p.getString("request"),
+                                  p.getString("name"));
        }});
 }
 

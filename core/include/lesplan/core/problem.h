@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "lesplan/core/goal.h"
 #include "lesplan/core/objective.h"
@@ -17,6 +18,9 @@ class WorldGeometry {
  public:
   virtual ~WorldGeometry() = default;
   [[nodiscard]] virtual std::string kind() const = 0;
+  /// The names of a state's coordinates (a robot's joint names, in configuration order); empty
+  /// when the coordinates have no names of their own.
+  [[nodiscard]] virtual std::vector<std::string> coordinateNames() const { return {}; }
 };
 
 /// The optimal path planning problem (2) of the LES paper: minimise the objective from start to

@@ -15,7 +15,25 @@ namespace lesplan {
 /// else the installed share/lesplan/robot.
 [[nodiscard]] std::string robotDataDirectory();
 
-/// Loads an environment file (YAML) of type `robot` or `point`. Robot form:
+/// Loads an environment file (YAML) of type `moveit`, `robot` or `point`. MoveIt form (a robot
+/// package as published, and a problem as MoveIt writes it; see moveit_environment.h):
+/// ```
+/// type: moveit
+/// name: panda-box              # optional; default: the file name without extension
+/// urdf: package://franka_description/robots/panda.urdf   # or a path relative to the file
+/// srdf: package://panda_moveit_config/config/panda.srdf
+/// package_paths: [../ros]      # searched before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH/share
+/// group: panda_arm             # default: the request's group_name
+/// scene: scene0001.yaml        # moveit_msgs/PlanningScene YAML (optional)
+/// request: request0001.yaml    # moveit_msgs/MotionPlanRequest YAML
+/// start: {named: ready}        # optional, instead of the request's start (or a list)
+/// goal: [...]                  # optional, instead of the request's goal (or {named: ...})
+/// resolution: 0.01             # edge-check spacing in joint space (default 0.01)
+/// eta: 1.5                     # default: 0.2 x the joint-limit box's diagonal (OMPL's)
+/// padding: 0.0                 # clearance around the scene's obstacles, metres
+/// collision: bullet
+/// ```
+/// Robot form:
 /// ```
 /// type: robot
 /// name: panda-shelf            # optional; default: the file name without extension
@@ -44,9 +62,10 @@ namespace lesplan {
 [[nodiscard]] std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
                                                                      const std::string& source);
 
-/// Registers panda-shelf, baxter-pillar, boxes-2d (shipped files in robotDataDirectory()) and
+/// Registers panda-shelf, baxter-pillar, boxes-2d (shipped files in robotDataDirectory()),
 /// `scene-file` (parameter `path`: any environment file, so users add robots and scenes without
-/// recompiling).
+/// recompiling) and `moveit-problem` (parameters `file`, `scene`, `request`, `name`: a moveit
+/// environment file with another scene and request, one problem of a problem set).
 void registerRobotEnvironments(Registries& registries);
 
 }  // namespace lesplan

@@ -30,6 +30,10 @@ class RobotWorld final : public WorldGeometry {
              std::optional<AllowedCollisionMatrix> allowed);
 
   [[nodiscard]] std::string kind() const override { return kKind; }
+  /// The robot's active joint names, in configuration order.
+  [[nodiscard]] std::vector<std::string> coordinateNames() const override {
+    return robot_.jointNames();
+  }
   [[nodiscard]] const RobotModel& robot() const { return robot_; }
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] double padding() const { return padding_; }

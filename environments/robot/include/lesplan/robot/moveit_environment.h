@@ -1,0 +1,73 @@
+#pragma once
+/// @file moveit_environment.h
+/// Planning problems as MoveIt writes them: a robot (URDF, SRDF, planning group), a planning
+/// scene (moveit_msgs/PlanningScene YAML) and a motion-plan request (moveit_msgs/MotionPlanRequest
+/// YAML), as in MotionBenchMaker's problem sets.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lesplan/core/problem.h"
+
+namespace lesplan {
+
+/// A start or goal given in an environment file instead of the request's: a state, or a named
+/// state of the SRDF (`{named: ready}`).
+struct MoveItStateChoice {
+  std::vector<double> values;
+  std::string named;
+  [[nodiscard]] bool given() const { return !values.empty() || !named.empty(); }
+};
+
+/// What a `type: moveit` environment (file keys, or `lesplan plan --urdf ... --request ...`)
+/// holds. Paths are as given (package:// URIs allowed for urdf and srdf).
+struct MoveItProblemSpec {
+  std::string name;
+  std::string urdf;
+  std::string srdf;
+  /// The SRDF planning group whose joints form a configuration; empty: the request's group_name.
+  std::string group;
+  std::string scene;    ///< optional: no obstacles, every joint not planned for at 0
+  std::string request;  ///< required unless both start and goal are given
+  std::vector<std::string> packagePaths;
+  /// Edge-check spacing in joint space (radians or metres); 0.01 when unset.
+  std::optional<double> resolution;
+  /// Range; OMPL's default when unset: 0.2 times the diagonal of the joint-limit box.
+  std::optional<double> eta;
+  std::string collision = "bullet";
+  /// Clearance around the scene's obstacles (metres).
+  double padding = 0.0;
+  MoveItStateChoice start;
+  MoveItStateChoice goal;
+};
+
+/// Builds the environment:
+/// - the robot from the URDF (meshes through package://, file:// or relative paths, searched in
+///   packagePaths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH's share/), the configuration from the
+///   SRDF group's joints (in the model's tree order), the SRDF checked against the model;
+/// - obstacles from the scene's world.collision_objects; joints the problem does not plan for
+///   held at the scene's robot_state (then the request's start_state) values;
+/// - the allowed-collision matrix: adjacent links, the SRDF's disable_collisions and the scene's
+///   allowed_collision_matrix;
+/// - the start from the request's start_state; the goal from goal_constraints[0]'s joint
+///   constraints: with every planned joint constrained, the largest ball inside the tolerance box
+///   (a conservative point goal: every state it accepts satisfies the constraints), else the box
+///   (unconstrained joints span their limits);
+/// - objective: path length in joint space.
+/// Throws Error naming the file and the problem (unknown joints, unsupported constraints, ...).
+[[nodiscard]] std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec);
+
+/// A MotionBenchMaker problem set: the pairs DIR/sceneNNNN.yaml + DIR/requestNNNN.yaml, in order
+/// of their number; at most maxProblems (0: all). Throws Error for a missing directory, a scene
+/// without its request (or the reverse), or an empty set.
+struct MoveItProblemFiles {
+  std::string id;  ///< "0001"
+  std::string scene;
+  std::string request;
+};
+[[nodiscard]] std::vector<MoveItProblemFiles> listProblemSet(const std::string& directory,
+                                                             std::size_t maxProblems = 0);
+
+}  // namespace lesplan

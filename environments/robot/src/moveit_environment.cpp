@@ -1,0 +1,207 @@
+#include "lesplan/robot/moveit_environment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "lesplan/core/goal.h"
+#include "lesplan/core/objective.h"
+#include "lesplan/robot/allowed_collision_matrix.h"
+#include "lesplan/robot/motion_plan_request.h"
+#include "lesplan/robot/moveit_scene.h"
+#include "lesplan/robot/package_resolver.h"
+#include "lesplan/robot/robot_world.h"
+#include "lesplan/robot/srdf.h"
+
+namespace lesplan {
+namespace {
+
+namespace fs = std::filesystem;
+using JointValues = std::map<std::string, double>;
+
+/// Everything read from the files, before the problem is assembled.
+struct MoveItInputs {
+  RobotModel robot;
+  Srdf srdf;
+  std::vector<std::string> joints;
+  MoveItScene scene;
+  std::optional<MotionPlanRequest> request;
+};
+
+std::string groupOf(const MoveItProblemSpec& spec, const std::optional<MotionPlanRequest>& req) {
+  if (!spec.group.empty()) return spec.group;
+  if (req && !req->groupName.empty()) return req->groupName;
+  throw Error("no planning group: give `group` or a request with group_name");
+}
+
+MoveItInputs readInputs(const MoveItProblemSpec& spec) {
+  const PackageResolver resolver(spec.packagePaths);
+  const std::string urdf = resolver.resolve(spec.urdf, ".");
+  const RobotModel full = RobotModel::loadUrdfFile(urdf, UrdfLoadOptions{spec.packagePaths});
+  Srdf srdf = Srdf::fromFile(resolver.resolve(spec.srdf, "."));
+  srdf.validate(full);
+  std::optional<MotionPlanRequest> request;
+  if (!spec.request.empty()) request = MotionPlanRequest::fromYamlFile(spec.request);
+  const std::string group = groupOf(spec, request);
+  std::vector<std::string> joints = srdf.groupJoints(group, full);
+  RobotModel robot = full.withActiveJoints(joints);
+  MoveItScene scene =
+      spec.scene.empty() ? MoveItScene{} : MoveItScene::fromYamlFile(spec.scene, robot);
+  return {std::move(robot), std::move(srdf), std::move(joints), std::move(scene),
+          std::move(request)};
+}
+
+/// The values of the joints the problem does not plan for: the scene's robot state, then the
+/// request's start state on top of it (MoveIt's start state is a difference to the scene's).
+JointValues heldPositions(const MoveItInputs& in) {
+  JointValues held = in.scene.jointPositions;
+  if (in.request) {
+    for (const auto& [name, value] : in.request->startJoints) held[name] = value;
+  }
+  for (const std::string& j : in.joints) held.erase(j);
+  return held;
+}
+
+State stateFromValues(const std::vector<std::string>& joints, const JointValues& values,
+                      const std::string& what) {
+  State x(static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const auto it = values.find(joints[i]);
+    if (it == values.end()) throw Error(what + " has no value for joint '" + joints[i] + "'");
+    x[static_cast<Eigen::Index>(i)] = it->second;
+  }
+  return x;
+}
+
+/// A state given in the environment file: a list of the group's joint values or a named state.
+State chosenState(const MoveItStateChoice& choice, const MoveItInputs& in, const std::string& group,
+                  const std::string& what) {
+  if (!choice.named.empty()) {
+    JointValues values;
+    for (const auto& [name, value] : in.srdf.namedState(choice.named, group, in.robot)) {
+      values[name] = value;
+    }
+    return stateFromValues(in.joints, values, what + " (named state '" + choice.named + "')");
+  }
+  if (choice.values.size() != in.joints.size()) {
+    throw Error(what + " has " + std::to_string(choice.values.size()) + " values, the group '" +
+                group + "' " + std::to_string(in.joints.size()) + " joints");
+  }
+  return Eigen::Map<const State>(choice.values.data(),
+                                 static_cast<Eigen::Index>(choice.values.size()));
+}
+
+State startState(const MoveItProblemSpec& spec, const MoveItInputs& in, const std::string& group) {
+  if (spec.start.given()) return chosenState(spec.start, in, group, "start");
+  if (!in.request) throw Error("no start state: give `start` or a request");
+  JointValues values = in.scene.jointPositions;
+  for (const auto& [name, value] : in.request->startJoints) values[name] = value;
+  return stateFromValues(in.joints, values, "the request's start_state");
+}
+
+/// The goal of goal_constraints[0]: the largest ball inside the joint-tolerance box when every
+/// planned joint is constrained, otherwise the box, unconstrained joints spanning their limits.
+std::unique_ptr<Goal> requestGoal(const MotionPlanRequest& request, const MoveItInputs& in) {
+  request.checkGoalJoints(in.joints);
+  State lower = in.robot.lower(), upper = in.robot.upper();
+  std::vector<bool> constrained(in.joints.size(), false);
+  for (const auto& c : request.goal) {
+    const auto at = std::find(in.joints.begin(), in.joints.end(), c.joint) - in.joints.begin();
+    lower[at] = c.position - c.toleranceBelow;
+    upper[at] = c.position + c.toleranceAbove;
+    constrained[static_cast<std::size_t>(at)] = true;
+  }
+  if (std::all_of(constrained.begin(), constrained.end(), [](bool b) { return b; })) {
+    const State centre = 0.5 * (lower + upper);
+    return std::make_unique<GoalState>(centre, 0.5 * (upper - lower).minCoeff());
+  }
+  return std::make_unique<GoalBox>(lower, upper);
+}
+
+std::unique_ptr<Goal> goalOf(const MoveItProblemSpec& spec, const MoveItInputs& in,
+                             const std::string& group) {
+  if (spec.goal.given()) {
+    return std::make_unique<GoalState>(chosenState(spec.goal, in, group, "goal"), 0.0);
+  }
+  if (!in.request) throw Error("no goal: give `goal` or a request");
+  return requestGoal(*in.request, in);
+}
+
+AllowedCollisionMatrix allowedCollisions(const MoveItInputs& in, const RobotModel& robot) {
+  AllowedCollisionMatrix acm = adjacentLinkPairs(robot);
+  in.srdf.addDisabledCollisions(acm, robot);
+  in.scene.addAllowedPairs(acm, robot);
+  return acm;
+}
+
+/// OMPL's default range: 0.2 times the space's maximum extent (the joint-limit box's diagonal).
+double defaultEta(const RobotModel& robot) { return 0.2 * (robot.upper() - robot.lower()).norm(); }
+
+std::string displayName(const MoveItProblemSpec& spec) {
+  if (!spec.name.empty()) return spec.name;
+  if (!spec.request.empty()) return fs::path(spec.request).stem().string();
+  return fs::path(spec.urdf).stem().string();
+}
+
+}  // namespace
+
+std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec) {
+  MoveItInputs in = readInputs(spec);
+  const std::string group = groupOf(spec, in.request);
+  const State start = startState(spec, in, group);
+  std::unique_ptr<Goal> goal = goalOf(spec, in, group);
+  RobotModel robot = in.robot.withHeldPositions(heldPositions(in));
+  AllowedCollisionMatrix acm = allowedCollisions(in, robot);
+  const double eta = spec.eta.value_or(defaultEta(robot));
+  const double resolution = spec.resolution.value_or(0.01);
+  if (!(eta > 0) || !std::isfinite(eta)) throw Error("eta must be positive and finite");
+  if (!(resolution > 0) || !std::isfinite(resolution)) {
+    throw Error("resolution must be positive and finite");
+  }
+  RealVectorSpace space(robot.lower(), robot.upper());
+  const int d = space.dimension();
+  auto world = std::make_unique<RobotWorld>(std::move(robot), std::move(in.scene.scene),
+                                            spec.padding, resolution, std::move(acm));
+  auto env = std::make_unique<Environment>(Environment{
+      displayName(spec),
+      Problem{std::move(space), start, std::move(goal), std::make_unique<PathLengthObjective>(d)},
+      eta, spec.collision, std::move(world)});
+  env->problem.validate();
+  return env;
+}
+
+std::vector<MoveItProblemFiles> listProblemSet(const std::string& directory,
+                                               std::size_t maxProblems) {
+  if (!fs::is_directory(directory)) {
+    throw Error("problem set '" + directory + "' is not a directory");
+  }
+  static const std::regex pattern("(scene|request)([0-9]+)\\.yaml");
+  std::map<unsigned long long, MoveItProblemFiles> byId;  // by number: 9 before 10
+  for (const fs::directory_entry& e : fs::directory_iterator(directory)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (!e.is_regular_file() || !std::regex_match(file, m, pattern)) continue;
+    MoveItProblemFiles& p = byId[std::stoull(m[2].str())];
+    p.id = m[2].str();
+    (m[1].str() == "scene" ? p.scene : p.request) = e.path().string();
+  }
+  std::vector<MoveItProblemFiles> out;
+  for (auto& [number, p] : byId) {
+    const std::string& id = p.id;
+    if (p.scene.empty() || p.request.empty()) {
+      throw Error("problem set '" + directory + "': " +
+                  (p.scene.empty() ? "request" + id + ".yaml has no scene" + id + ".yaml"
+                                   : "scene" + id + ".yaml has no request" + id + ".yaml"));
+    }
+    out.push_back(std::move(p));
+    if (maxProblems > 0 && out.size() == maxProblems) break;
+  }
+  if (out.empty()) {
+    throw Error("problem set '" + directory + "' holds no sceneNNNN.yaml/requestNNNN.yaml pair");
+  }
+  return out;
+}
+
+}  // namespace lesplan

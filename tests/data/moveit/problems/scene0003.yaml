@@ -1,0 +1,42 @@
+# Candidate 3: written by tests/data/moveit/make_fixtures.py.
+name: bookcase_0003
+robot_model_name: panda
+fixed_frame_transforms:
+  - child_frame_id: world
+    header: {frame_id: panda_link0}
+    transform: {translation: [0, 0, 0], rotation: [0, 0, 0, 1]}
+robot_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
+    position: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+allowed_collision_matrix:
+  entry_names: [panda_hand, panda_leftfinger]
+  entry_values:
+    - [false, true]
+    - [true, false]
+world:
+  collision_objects:
+    - id: bookcase
+      header: {frame_id: world}
+      pose: {position: [0.691606308952, -0.0366495730904, 0], orientation: [0, 0, -0.017124458183, 0.999853365715]}
+      primitives:
+        - {type: box, dimensions: [0.6, 1.1, 0.02]}
+        - {type: box, dimensions: [0.6, 1.1, 0.02]}
+        - {type: box, dimensions: [0.6, 1.1, 0.02]}
+        - {type: box, dimensions: [0.6, 1.1, 0.02]}
+        - {type: box, dimensions: [0.6, 0.02, 1.4]}
+        - {type: box, dimensions: [0.6, 0.02, 1.4]}
+      primitive_poses:
+        - position: {x: 0, y: 0, z: 0.229465802624}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0, y: 0, z: 0.646475778113}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0, y: 0, z: 1.01539225335}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0, y: 0, z: 1.41155627046}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0, y: 0.55, z: 0.7}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+        - position: {x: 0, y: -0.55, z: 0.7}
+          orientation: {x: 0, y: 0, z: 0, w: 1}
+      operation: 0

@@ -1,0 +1,11 @@
+# MoveIt problems end to end: the same scene in MoveIt's and lesplan's formats (Bullet answers on
+# random states), a moveit environment planned, a problem set through `lesplan bench`.
+lesplan_add_test(moveit_problem_test
+  SOURCES moveit_problem_test.cpp moveit_bench_test.cpp
+  LIBS lesplan_benchtools)
+target_compile_definitions(moveit_problem_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_MOVEIT_DATA="${CMAKE_SOURCE_DIR}/tests/data/moveit"
+  LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
+target_include_directories(moveit_problem_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tools)
+add_dependencies(moveit_problem_test lesplan_cli)
