@@ -129,23 +129,57 @@ TEST(MoveItEnvironment, CommandLineWritesATrajectoryMoveItLoads) {
             "panda_joint7");
 }
 
-TEST(MoveItEnvironment, BadInputIsOneLineAndStatusTwo) {
+/// Runs `lesplan plan` on the Panda with the given scene and request texts (empty: the fixture
+/// problem's file); returns the output, which must be one line, with status 2.
+std::string badPlan(const std::string& scene, const std::string& request) {
   lesplan::bench::testing::TempDir dir("moveit-bad");
-  const std::string request = (dir / "request.yaml").string();
-  lesplan::bench::testing::writeFile(
-      request,
-      "group_name: panda_arm\nstart_state: {joint_state: {name: [panda_joint1, panda_joint2, "
-      "panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7], position: [1.794, "
-      "-1.761, -2.144, -1.568, -0.805, 2.537, 0.808]}}\n"
-      "goal_constraints:\n  - joint_constraints: [{joint_name: panda_joint9, position: 1}]\n");
+  std::string scenePath = kData + "/problems/scene0001.yaml";
+  std::string requestPath = kData + "/problems/request0001.yaml";
+  if (!scene.empty()) {
+    scenePath = (dir / "scene.yaml").string();
+    lesplan::bench::testing::writeFile(scenePath, scene);
+  }
+  if (!request.empty()) {
+    requestPath = (dir / "request.yaml").string();
+    lesplan::bench::testing::writeFile(requestPath, request);
+  }
   const std::string log = (dir / "log.txt").string();
-  EXPECT_EQ(runCli({"plan", "--urdf", kRobot + "/panda.urdf", "--srdf", kData + "/panda.srdf",
-                    "--request", request},
-                   log),
-            2);
+  const int rc = runCli({"plan", "--urdf", kRobot + "/panda.urdf", "--srdf", kData + "/panda.srdf",
+                         "--scene", scenePath, "--request", requestPath},
+                        log);
   const std::string text = lesplan::bench::testing::readFile(log);
-  EXPECT_NE(text.find("panda_joint9"), std::string::npos) << text;
+  EXPECT_EQ(rc, 2) << text;
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+  return text;
+}
+
+const std::string kStart =
+    "group_name: panda_arm\nstart_state: {joint_state: {name: [panda_joint1, panda_joint2, "
+    "panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7], position: [1.794, "
+    "-1.761, -2.144, -1.568, -0.805, 2.537, 0.808]}}\n";
+
+TEST(MoveItEnvironment, BadInputIsOneLineAndStatusTwo) {
+  EXPECT_NE(badPlan("", kStart + "goal_constraints:\n  - joint_constraints: [{joint_name: "
+                                 "panda_joint9, position: 1}]\n")
+                .find("panda_joint9"),
+            std::string::npos);
+  EXPECT_NE(badPlan("", kStart + "goal_constraints:\n  - joint_constraints: [{joint_name: "
+                                 "panda_joint1, position: 1}]\n    position_constraints: "
+                                 "[{link_name: panda_hand}]\n")
+                .find("position_constraints"),
+            std::string::npos);
+  EXPECT_NE(badPlan("world:\n  collision_objects:\n    - id: box\n      header: {frame_id: "
+                    "panda_link0}\n      primitives: [{type: box, dimensions: [0.1, 0.1, 0.1]}]\n"
+                    "      primitive_poses: [{position: [1, 1, 1], orientation: [0, 0, 0, 0]}]\n",
+                    "")
+                .find("quaternion"),
+            std::string::npos);
+  EXPECT_NE(badPlan("world:\n  collision_objects:\n    - id: box\n      header: {frame_id: "
+                    "no_such_frame}\n      primitives: [{type: sphere, dimensions: [0.1]}]\n"
+                    "      primitive_poses: [{position: [1, 1, 1], orientation: [0, 0, 0, 1]}]\n",
+                    "")
+                .find("no_such_frame"),
+            std::string::npos);
 }
 
 }  // namespace
