@@ -22,7 +22,9 @@ void runReport(const ReportCommandOptions& o) {
   bench::BenchmarkDatabase db(o.database, false);
   const std::string md = bench::writeReport(db, o.out, o.report);
   if (!o.quiet) std::printf("%s", md.c_str());
-  std::printf("wrote %s/{report.md,summary.csv,mann_whitney.csv}\n", o.out.c_str());
+  const bool sets = md.find("\n## Problem set ") != std::string::npos;
+  std::printf("wrote %s/{report.md,summary.csv,mann_whitney.csv%s}\n", o.out.c_str(),
+              sets ? ",problem_sets.csv,problems.csv" : "");
 }
 
 }  // namespace
