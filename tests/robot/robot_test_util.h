@@ -12,37 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "test_util.h"
+
 namespace lesplan::testing {
 
 /// tests/data (compiled in).
 inline std::filesystem::path testDataDir() { return LESPLAN_TEST_DATA_DIR; }
 /// The fixture package tests/data/lesplan_test_description.
 inline std::filesystem::path fixturePackage() { return testDataDir() / "lesplan_test_description"; }
-
-/// A fresh folder under the system's temporary directory, removed at the end of the test.
-class TempDir final {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("lesplan_" + name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::filesystem::path operator/(const std::string& p) const { return path_ / p; }
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-/// Writes `text` to `path`, creating its directory.
-inline void writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-}
 
 /// Sets (or, with nullopt, unsets) an environment variable for the scope; restores it after.
 class ScopedEnv final {

@@ -11,33 +11,14 @@
 #include <vector>
 
 #include "bench_lib/sqlite_connection.h"
+#include "test_util.h"
 
 extern char** environ;
 
 namespace lesplan::bench::testing {
 
-/// A fresh folder under the system's temporary directory, removed at the end of the test.
-class TempDir final {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() /
-              ("lesplan_" + name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::filesystem::path operator/(const std::string& p) const { return path_ / p; }
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-inline void writeFile(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+using lesplan::testing::TempDir;
+using lesplan::testing::writeFile;
 
 /// Starts `argv` with stdout and stderr appended to `log`; returns the child's pid.
 inline pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
