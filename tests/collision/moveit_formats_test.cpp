@@ -141,6 +141,23 @@ TEST(Srdf, DisabledCollisionsWithLowerCasedReasons) {
   EXPECT_EQ(reasons.at("panda_link6-panda_link8"), "srdf");
 }
 
+// MoveIt's Setup Assistant writes passive joints inside groups (moveit_resources' panda.srdf);
+// they are never planned for, and a group holding one still loads.
+TEST(Srdf, PassiveJointInsideAGroupIsSkipped) {
+  const Srdf srdf = Srdf::fromString(
+      "<robot name=\"panda\"><group name=\"arm\"><chain base_link=\"panda_link0\" "
+      "tip_link=\"panda_link8\"/><passive_joint name=\"panda_joint7\"/></group></robot>",
+      "passive.srdf");
+  EXPECT_EQ(srdf.groupJoints("arm", panda()), kArm);
+  EXPECT_NO_THROW(srdf.validate(panda()));
+  EXPECT_NE(errorOf([] {
+              (void)Srdf::fromString(
+                  "<robot name=\"p\"><group name=\"a\"><elbow name=\"x\"/></group></robot>",
+                  "bad.srdf");
+            }).find("unknown group member"),
+            std::string::npos);
+}
+
 TEST(Srdf, Errors) {
   const auto srdf = [](const std::string& body) {
     return Srdf::fromString("<robot name=\"panda\">" + body + "</robot>", "bad.srdf");

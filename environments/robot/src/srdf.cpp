@@ -85,8 +85,13 @@ Srdf Srdf::fromString(const std::string& xml, const std::string& source) {
           g.links.push_back(attribute(m, "name"));
         } else if (member == "group") {
           g.subgroups.push_back(attribute(m, "name"));
+        } else if (member == "passive_joint") {
+          // Written inside groups by MoveIt's Setup Assistant (moveit_resources' panda.srdf);
+          // a passive joint is never planned for, and MoveIt's srdfdom skips it there too.
+          (void)attribute(m, "name");
         } else {
-          srdf.fail(at(m) + ": unknown group member (known: chain, joint, link, group)");
+          srdf.fail(at(m) +
+                    ": unknown group member (known: chain, joint, link, group, passive_joint)");
         }
       }
       srdf.groups_.push_back(std::move(g));
