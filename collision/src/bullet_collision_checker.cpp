@@ -50,6 +50,10 @@ std::unique_ptr<btCollisionShape> makeShape(const CollisionPrimitive& p, double 
           btVector3(p.size.x() + inflate, p.size.x() + inflate, p.size.y() / 2 + inflate));
       s->setMargin(kMargin);
       break;
+    case T::kCapsule:
+      // A capsule is a segment's Minkowski sum with a ball: padding grows its radius exactly.
+      s = std::make_unique<btCapsuleShapeZ>(p.size.x() + inflate, p.size.y());
+      break;
     case T::kCone:
       // btConeShapeZ is centred at half height with its apex at +z, as SolidPrimitive CONE. Its
       // margin lies outside the cone (as a hull's), so the padding goes there: the shape is the

@@ -15,11 +15,13 @@ namespace lesplan {
 
 /// One collision volume of a link, in the link frame.
 struct CollisionPrimitive {
-  enum class Type { kBox, kSphere, kCylinder, kConvexMesh, kCone };
+  enum class Type { kBox, kSphere, kCylinder, kConvexMesh, kCone, kCapsule };
   Type type = Type::kSphere;
   /// Box: full edge lengths (x, y, z). Sphere: (radius, 0, 0). Cylinder (axis = local z):
   /// (radius, length, 0). Convex mesh: unused. Cone (axis = local z, apex towards +z):
   /// (radius, height, 0), the frame at half height (as shape_msgs/SolidPrimitive CONE).
+  /// Capsule (axis = local z): (radius, length of the axis segment, 0); the points within radius
+  /// of the segment from (0, 0, -length/2) to (0, 0, length/2).
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   /// Convex mesh: the mesh's vertices (scaled), in the primitive frame; the volume is their hull.
   std::vector<Eigen::Vector3d> vertices;

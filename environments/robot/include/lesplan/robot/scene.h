@@ -15,6 +15,13 @@ struct Obstacle {
   CollisionPrimitive shape;
 };
 
+/// Points with a radius each (a sensor's point cloud, or voxels): the union of the balls.
+struct PointCloud {
+  std::string name;
+  std::vector<Eigen::Vector3d> points;  ///< world frame
+  std::vector<double> radii;            ///< one per point, > 0
+};
+
 /// The obstacles of a scene. YAML format (metres, radians; `centre` or `center`):
 /// ```
 /// obstacles:
@@ -28,6 +35,7 @@ struct Obstacle {
 /// per part, named "<name>[i]" when there are several.
 struct Scene {
   std::vector<Obstacle> obstacles;
+  std::vector<PointCloud> pointClouds;
 
   /// Reads a scene file; throws Error naming the file and the offending entry.
   static Scene fromYamlFile(const std::string& path);
