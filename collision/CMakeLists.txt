@@ -7,7 +7,14 @@ lesplan_add_library(lesplan_collision collision
   src/register_collision.cpp
   src/bullet_collision_checker.cpp
   src/cgal_collision_checker.cpp
+  src/convex_hull_planes.cpp
+  src/sphere_collision_checker.cpp
+  src/sphere_kernel_scalar.cpp
+  src/sphere_kernel_avx2.cpp
 )
+# The AVX2 kernel is compiled for AVX2 and FMA and only called on CPUs that have both (checked at
+# run time); everything else is built for the baseline instruction set.
+set_source_files_properties(src/sphere_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 # Bullet's headers are third-party: system include (no project warnings from them).
 set(LESPLAN_BULLET_INCLUDE_DIRS "")
 foreach(dir ${BULLET_INCLUDE_DIRS})

@@ -11,6 +11,7 @@
 #include <algorithm>
 
 #include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/collision/sphere_collision_checker.h"
 #include "lesplan/core/rng.h"
 #include "lesplan/robot/register_robot_environments.h"
 
@@ -22,6 +23,7 @@ struct Fixture {
   std::unique_ptr<Environment> env;
   const RobotWorld* world = nullptr;
   std::unique_ptr<BulletCollisionChecker> checker;
+  std::unique_ptr<SphereCollisionChecker> spheres;
   std::vector<State> uniform, valid;
   std::vector<std::pair<State, State>> edges;
 };
@@ -34,6 +36,7 @@ Fixture& fixture(const std::string& name) {
   f.env = loadRobotEnvironmentFile(robotDataDirectory() + "/" + name + ".yaml");
   f.world = dynamic_cast<const RobotWorld*>(f.env->geometry.get());
   f.checker = std::make_unique<BulletCollisionChecker>(*f.world, f.world->resolution());
+  f.spheres = std::make_unique<SphereCollisionChecker>(*f.world);
   const RealVectorSpace& space = f.env->problem.space;
   Rng rng(2024);
   const int d = space.dimension();
@@ -70,23 +73,30 @@ void broadphase(benchmark::State& st, const std::string& name) {
   st.counters["pairs"] = pairs / static_cast<double>(st.iterations());
 }
 
-void stateCheck(benchmark::State& st, const std::string& name, bool freeOnly) {
+CollisionChecker& checkerOf(Fixture& f, bool spheres) {
+  if (spheres) return *f.spheres;
+  return *f.checker;
+}
+
+void stateCheck(benchmark::State& st, const std::string& name, bool freeOnly, bool spheres) {
   Fixture& f = fixture(name);
   const auto& states = freeOnly ? f.valid : f.uniform;
+  CollisionChecker& c = checkerOf(f, spheres);
   std::size_t i = 0, ok = 0;
-  for (auto _ : st) ok += f.checker->isValid(states[i++ % states.size()]);
+  for (auto _ : st) ok += c.isValid(states[i++ % states.size()]);
   st.counters["valid"] = static_cast<double>(ok) / static_cast<double>(st.iterations());
 }
 
-void edgeCheck(benchmark::State& st, const std::string& name) {
+void edgeCheck(benchmark::State& st, const std::string& name, bool spheres) {
   Fixture& f = fixture(name);
+  CollisionChecker& c = checkerOf(f, spheres);
   std::size_t i = 0, ok = 0;
-  const auto before = f.checker->counters();
+  const auto before = c.counters();
   for (auto _ : st) {
     const auto& [a, b] = f.edges[i++ % f.edges.size()];
-    ok += f.checker->isValidMotion(a, b);
+    ok += c.isValidMotion(a, b);
   }
-  const auto after = f.checker->counters();
+  const auto after = c.counters();
   st.counters["valid"] = static_cast<double>(ok) / static_cast<double>(st.iterations());
   st.counters["states/edge"] = static_cast<double>(after.stateChecks - before.stateChecks) /
                                static_cast<double>(after.motionChecks - before.motionChecks);
@@ -98,11 +108,17 @@ BENCHMARK_CAPTURE(fk, Panda, "panda-shelf");
 BENCHMARK_CAPTURE(fk, Baxter, "baxter-pillar");
 BENCHMARK_CAPTURE(broadphase, Panda, "panda-shelf");
 BENCHMARK_CAPTURE(broadphase, Baxter, "baxter-pillar");
-BENCHMARK_CAPTURE(stateCheck, Panda, "panda-shelf", false);
-BENCHMARK_CAPTURE(stateCheck, Baxter, "baxter-pillar", false);
-BENCHMARK_CAPTURE(stateCheck, PandaFree, "panda-shelf", true);
-BENCHMARK_CAPTURE(stateCheck, BaxterFree, "baxter-pillar", true);
-BENCHMARK_CAPTURE(edgeCheck, Panda, "panda-shelf");
-BENCHMARK_CAPTURE(edgeCheck, Baxter, "baxter-pillar");
+BENCHMARK_CAPTURE(stateCheck, Panda, "panda-shelf", false, false);
+BENCHMARK_CAPTURE(stateCheck, PandaSpheres, "panda-shelf", false, true);
+BENCHMARK_CAPTURE(stateCheck, Baxter, "baxter-pillar", false, false);
+BENCHMARK_CAPTURE(stateCheck, BaxterSpheres, "baxter-pillar", false, true);
+BENCHMARK_CAPTURE(stateCheck, PandaFree, "panda-shelf", true, false);
+BENCHMARK_CAPTURE(stateCheck, PandaFreeSpheres, "panda-shelf", true, true);
+BENCHMARK_CAPTURE(stateCheck, BaxterFree, "baxter-pillar", true, false);
+BENCHMARK_CAPTURE(stateCheck, BaxterFreeSpheres, "baxter-pillar", true, true);
+BENCHMARK_CAPTURE(edgeCheck, Panda, "panda-shelf", false);
+BENCHMARK_CAPTURE(edgeCheck, PandaSpheres, "panda-shelf", true);
+BENCHMARK_CAPTURE(edgeCheck, Baxter, "baxter-pillar", false);
+BENCHMARK_CAPTURE(edgeCheck, BaxterSpheres, "baxter-pillar", true);
 
 BENCHMARK_MAIN();

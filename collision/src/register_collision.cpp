@@ -2,6 +2,7 @@
 
 #include "lesplan/collision/bullet_collision_checker.h"
 #include "lesplan/collision/cgal_collision_checker.h"
+#include "lesplan/collision/sphere_collision_checker.h"
 #include "lesplan/core/collision_checker.h"
 #include "lesplan/core/problem.h"
 #include "lesplan/robot/point_world.h"
@@ -44,6 +45,18 @@ std::unique_ptr<CollisionChecker> makeBullet(const BulletBackendOptions& o,
               "' has " + geometryKind(env));
 }
 
+std::unique_ptr<CollisionChecker> makeSpheres(const SphereCheckerOptions& o,
+                                              const Environment& env) {
+  if (const auto* robot = dynamic_cast<const RobotWorld*>(env.geometry.get())) {
+    return std::make_unique<SphereCollisionChecker>(*robot, o);
+  }
+  if (const auto* point = dynamic_cast<const PointWorld*>(env.geometry.get())) {
+    return std::make_unique<SphereCollisionChecker>(*point, o);
+  }
+  throw Error("collision 'spheres' needs robot or point geometry; environment '" + env.name +
+              "' has " + geometryKind(env));
+}
+
 }  // namespace
 
 void registerCollisionBackends(Registries& registries) {
@@ -61,6 +74,17 @@ void registerCollisionBackends(Registries& registries) {
        bullet.specs(),
        [&bullet](const Params& p, const Environment& env) -> std::unique_ptr<CollisionChecker> {
          return makeBullet(bullet.read(p), env);
+       }});
+  const auto& spheres = SphereCheckerOptions::paramSet();
+  registries.collision.add(
+      {"spheres",
+       "SIMD spheres (float32, AVX2 8 lanes or scalar): the robot as spheres per link (the "
+       "URDF's spheres, or generated to cover its other volumes) posed by vectorised forward "
+       "kinematics against boxes, spheres, cylinders, capsules, convex polytopes and point "
+       "clouds; motions 8 states per call in bisection order at `resolution`",
+       spheres.specs(),
+       [&spheres](const Params& p, const Environment& env) -> std::unique_ptr<CollisionChecker> {
+         return makeSpheres(spheres.read(p), env);
        }});
   registries.collision.add(
       {"cgal",

@@ -20,6 +20,7 @@ lesplan_add_library(lesplan_robot robot
   src/point_world.cpp
   src/register_robot_environments.cpp
   src/moveit_environment.cpp
+  src/sphere_model.cpp
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen

@@ -10,6 +10,7 @@ lesplan_add_library(lesplan_testing testing
   src/processing_case.cpp
   src/recording_sampler.cpp
   src/sampler_case.cpp
+  src/sphere_arm.cpp
   src/test_problems.cpp
   src/tree_checks.cpp
 )

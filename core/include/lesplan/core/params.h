@@ -200,12 +200,16 @@ class ParamSet {
           o.*field = codec.parse(std::get<std::string>(v));
         });
   }
-  /// The parameters of a nested options struct (shared by several modules).
+  /// The parameters of a nested options struct (shared by several modules), each name prefixed
+  /// by `prefix`.
   template <class Inner>
-  ParamSet&& include(Inner Options::*member, const ParamSet<Inner>& inner) && {
+  ParamSet&& include(Inner Options::*member, const ParamSet<Inner>& inner,
+                     const std::string& prefix = "") && {
     for (const auto& b : inner.bindings_) {
+      ParamSpec spec = b.spec;
+      spec.name = prefix + spec.name;
       bindings_.push_back(
-          {b.spec, [member, get = b.get](const Options& o) { return get(o.*member); },
+          {std::move(spec), [member, get = b.get](const Options& o) { return get(o.*member); },
            [member, set = b.set](Options& o, const ParamValue& v) { set(o.*member, v); }});
     }
     return std::move(*this);

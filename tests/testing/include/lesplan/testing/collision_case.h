@@ -26,6 +26,13 @@ struct CollisionCase {
   std::string label = {};
   /// Set by LESPLAN_COLLISION_CONFORMANCE.
   RegistriesProvider registries = nullptr;
+  /// Whether the backend handles robot worlds (lesplan::RobotWorld); the robot tests run only
+  /// then. Set it with a designated initialiser: CollisionCase{.backend = "mine", .robotWorlds =
+  /// false}.
+  bool robotWorlds = true;
+  /// Robot tests: the backend's stated tolerance (m); states whose exact clearance is within it
+  /// of zero may go either way.
+  double robotShell = 1e-5;
 
   [[nodiscard]] std::string name() const {
     return label.empty() ? caseName(backend, params) : label;

@@ -21,10 +21,21 @@
 /// backends agree. Checked: free and colliding states, motions (also through a wall thinner than
 /// a segment's length, found at the stated resolution), zero-length motions, counters and a
 /// positive resolution().
+///
+/// Backends that handle robot worlds (CollisionCase::robotWorlds) are also checked on
+/// sphereArmScene(), a 4-joint arm of spheres among a box, a rotated box, a sphere, a cylinder and
+/// a capsule, against sphereRobotClearance(), the exact clearance in double precision: on 20,000
+/// uniform states every answer agrees with it (states within CollisionCase::robotShell of contact
+/// excepted), and on 400 edges a motion is invalid when a state at the stated resolution collides
+/// and valid when every state at a tenth of it is clear.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "lesplan/core/rng.h"
 #include "lesplan/testing/collision_case.h"
+#include "lesplan/testing/sphere_arm.h"
 #include "lesplan/testing/test_problems.h"
 
 namespace lesplan::testing {
@@ -96,6 +107,69 @@ TEST_P(CollisionConformance, StatesAndMotions3d) {
   EXPECT_FALSE(c->isValidMotion(state3(0, 0, 0), state3(0, 0, 2.5)));  // through box A
   EXPECT_FALSE(
       c->isValidMotion(state3(0, 0, 2.5), state3(0.2, 0.1, 3.5)));  // through the thin slab
+}
+
+TEST_P(CollisionConformance, RobotStatesAgreeWithExactClearance) {
+  if (!GetParam().robotWorlds) GTEST_SKIP() << "the backend handles no robot worlds";
+  const auto env = sphereArmScene();
+  const auto& world = dynamic_cast<const RobotWorld&>(*env->geometry);
+  auto c = GetParam().make(*env, 0.01);
+  const double shell = GetParam().robotShell;
+  Rng rng(7);
+  State q(4);
+  int checked = 0, colliding = 0, wrong = 0;
+  for (int i = 0; i < 20000; ++i) {
+    env->problem.space.sampleUniform(rng, q);
+    const double clearance = sphereRobotClearance(world, q);
+    if (std::abs(clearance) <= shell) continue;
+    ++checked;
+    colliding += clearance < 0;
+    if (c->isValid(q) != (clearance > 0) && ++wrong <= 5) {
+      ADD_FAILURE() << "state " << q.transpose() << ": exact clearance " << clearance;
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(colliding, checked / 10);  // the scene is neither empty nor full
+  EXPECT_LT(colliding, checked * 9 / 10);
+}
+
+TEST_P(CollisionConformance, RobotMotionsAtStatedResolution) {
+  if (!GetParam().robotWorlds) GTEST_SKIP() << "the backend handles no robot worlds";
+  const auto env = sphereArmScene();
+  const auto& world = dynamic_cast<const RobotWorld&>(*env->geometry);
+  auto c = GetParam().make(*env, 0.01);
+  const double shell = GetParam().robotShell;
+  Rng rng(11);
+  State a(4), dir(4);
+  int valid = 0, invalid = 0;
+  // The smallest exact clearance over a + (i / n)(b - a), i = 1 .. n.
+  auto minClearance = [&](const State& from, const State& to, long n) {
+    double m = kInfinity;
+    for (long i = 1; i <= n; ++i) {
+      const State x = from + (static_cast<double>(i) / static_cast<double>(n)) * (to - from);
+      m = std::min(m, sphereRobotClearance(world, x));
+    }
+    return m;
+  };
+  while (valid + invalid < 400) {
+    env->problem.space.sampleUniform(rng, a);
+    if (sphereRobotClearance(world, a) <= shell) continue;
+    rng.unitDirection(dir);
+    State b = a + 0.5 * dir;
+    env->problem.space.clamp(b);
+    const long n = std::max(1L, static_cast<long>(std::ceil((b - a).norm() / 0.01)));
+    const double coarse = minClearance(a, b, n);
+    const double fine = minClearance(a, b, 10 * n);
+    if (coarse < -shell) {
+      EXPECT_FALSE(c->isValidMotion(a, b)) << a.transpose() << " -> " << b.transpose();
+      ++invalid;
+    } else if (fine > shell) {
+      EXPECT_TRUE(c->isValidMotion(a, b)) << a.transpose() << " -> " << b.transpose();
+      ++valid;
+    }
+  }
+  EXPECT_GT(valid, 20);
+  EXPECT_GT(invalid, 20);
 }
 
 }  // namespace lesplan::testing

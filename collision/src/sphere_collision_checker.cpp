@@ -1,0 +1,584 @@
+#include "lesplan/collision/sphere_collision_checker.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "convex_hull_planes.h"
+#include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/collision/point_cloud_index.h"
+#include "sphere_kernel.h"
+
+namespace lesplan {
+namespace {
+
+using spheres::kLanes;
+
+/// 12 floats: row-major rotation, then translation.
+void putTransform(const Eigen::Isometry3d& t, std::vector<float>& out) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out.push_back(static_cast<float>(t.linear()(i, j)));
+  }
+  for (int i = 0; i < 3; ++i) out.push_back(static_cast<float>(t.translation()[i]));
+}
+
+void putSphere(const Eigen::Vector3d& c, double r, std::vector<float>& out) {
+  out.insert(out.end(), {static_cast<float>(c.x()), static_cast<float>(c.y()),
+                         static_cast<float>(c.z()), static_cast<float>(r)});
+}
+
+/// A rotation M with M e_z = axis (unit).
+Eigen::Matrix3d alignZ(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+}
+
+/// The arrays behind a RobotView (see sphere_kernel.h).
+struct RobotData {
+  std::vector<int> bodyParent, bodyVariable, bodyPrismatic;
+  std::vector<float> bodyOrigin;
+  std::vector<int> linkBody, linkBegin{0};
+  std::vector<float> bound, sphere;
+  std::vector<int> envLinks, pairs;
+  std::vector<int> robotLink;  ///< view link -> link of the robot model (-1: point robot)
+
+  int addBody(int parent, int variable, bool prismatic, const Eigen::Isometry3d& origin) {
+    bodyParent.push_back(parent);
+    bodyVariable.push_back(variable);
+    bodyPrismatic.push_back(prismatic ? 1 : 0);
+    putTransform(origin, bodyOrigin);
+    return static_cast<int>(bodyParent.size()) - 1;
+  }
+  /// A link of `body` with `spheres` and bounding sphere `b`, all in the body frame.
+  void addLink(int body, const std::vector<Sphere>& spheres, const Sphere& b, int modelLink) {
+    linkBody.push_back(body);
+    for (const Sphere& s : spheres) putSphere(s.centre, s.radius, sphere);
+    linkBegin.push_back(linkBegin.back() + static_cast<int>(spheres.size()));
+    putSphere(b.centre, b.radius, bound);
+    robotLink.push_back(modelLink);
+  }
+  [[nodiscard]] spheres::RobotView view() const {
+    spheres::RobotView v;
+    v.numBodies = static_cast<int>(bodyParent.size());
+    v.bodyParent = bodyParent.data();
+    v.bodyVariable = bodyVariable.data();
+    v.bodyPrismatic = bodyPrismatic.data();
+    v.bodyOrigin = bodyOrigin.data();
+    v.numLinks = static_cast<int>(linkBody.size());
+    v.linkBody = linkBody.data();
+    v.linkBegin = linkBegin.data();
+    v.bound = bound.data();
+    v.sphere = sphere.data();
+    v.numEnvLinks = static_cast<int>(envLinks.size());
+    v.envLinks = envLinks.data();
+    v.numPairs = static_cast<int>(pairs.size() / 2);
+    v.pairs = pairs.data();
+    return v;
+  }
+};
+
+/// The arrays behind a WorldView.
+struct WorldData {
+  std::vector<float> spheres, capsules, axisBoxes, boxes, cylinders, polytopes;
+  int numPolytopes = 0;
+  std::vector<std::unique_ptr<PointCloudIndex>> clouds;
+  std::vector<const void*> cloudPointers;
+  std::vector<float> cloudBounds;
+
+  [[nodiscard]] int count() const {
+    return static_cast<int>(spheres.size() / 4 + capsules.size() / 8 + axisBoxes.size() / 6 +
+                            boxes.size() / 15 +
+                            cylinders.size() / 8 + clouds.size()) +
+           numPolytopes;
+  }
+  [[nodiscard]] spheres::WorldView view() const {
+    spheres::WorldView v;
+    v.numSpheres = static_cast<int>(spheres.size() / 4);
+    v.spheres = spheres.data();
+    v.numCapsules = static_cast<int>(capsules.size() / 8);
+    v.capsules = capsules.data();
+    v.numAxisBoxes = static_cast<int>(axisBoxes.size() / 6);
+    v.axisBoxes = axisBoxes.data();
+    v.numBoxes = static_cast<int>(boxes.size() / 15);
+    v.boxes = boxes.data();
+    v.numCylinders = static_cast<int>(cylinders.size() / 8);
+    v.cylinders = cylinders.data();
+    v.numPolytopes = numPolytopes;
+    v.polytopes = polytopes.data();
+    v.numClouds = static_cast<int>(clouds.size());
+    v.clouds = cloudPointers.data();
+    v.cloudBounds = cloudBounds.data();
+    v.cloudQuery = [](const void* cloud, float x, float y, float z, float r) {
+      return static_cast<const PointCloudIndex*>(cloud)->intersectsSphere(x, y, z, r);
+    };
+    return v;
+  }
+
+  /// A box; one whose rotation is the identity (to 1e-12) takes the cheaper axis-aligned test.
+  void addBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) {
+    const Eigen::Matrix3d& r = pose.linear();
+    if ((r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12) {
+      for (int i = 0; i < 3; ++i) axisBoxes.push_back(static_cast<float>(pose.translation()[i]));
+      for (int i = 0; i < 3; ++i) axisBoxes.push_back(static_cast<float>(half[i]));
+      return;
+    }
+    for (int i = 0; i < 3; ++i) boxes.push_back(static_cast<float>(pose.translation()[i]));
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) boxes.push_back(static_cast<float>(r(j, i)));  // rows of R^T
+    }
+    for (int i = 0; i < 3; ++i) boxes.push_back(static_cast<float>(half[i]));
+  }
+  void addCylinder(const Eigen::Isometry3d& pose, double radius, double halfLength) {
+    const Eigen::Vector3d axis = pose.linear().col(2);
+    for (int i = 0; i < 3; ++i) cylinders.push_back(static_cast<float>(pose.translation()[i]));
+    for (int i = 0; i < 3; ++i) cylinders.push_back(static_cast<float>(axis[i]));
+    cylinders.push_back(static_cast<float>(radius));
+    cylinders.push_back(static_cast<float>(halfLength));
+  }
+  void addCapsule(const Eigen::Isometry3d& pose, double radius, double length) {
+    const Eigen::Vector3d d = pose.linear().col(2) * length;
+    const Eigen::Vector3d p0 = pose.translation() - d / 2;
+    for (int i = 0; i < 3; ++i) capsules.push_back(static_cast<float>(p0[i]));
+    for (int i = 0; i < 3; ++i) capsules.push_back(static_cast<float>(d[i]));
+    capsules.push_back(length > 0 ? static_cast<float>(1.0 / (length * length)) : 0.0f);
+    capsules.push_back(static_cast<float>(radius));
+  }
+  /// A convex polytope: planes (n, d) moved out by `pad`, bounded by a sphere around `points`.
+  void addPolytope(const std::vector<Eigen::Vector4d>& planes,
+                   const std::vector<Eigen::Vector3d>& points, double pad) {
+    Eigen::Vector3d lo = points.front(), hi = points.front();
+    for (const auto& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Eigen::Vector3d centre = (lo + hi) / 2;
+    double radius = 0;
+    for (const auto& p : points) radius = std::max(radius, (p - centre).norm());
+    polytopes.push_back(static_cast<float>(planes.size()));
+    putSphere(centre, radius + pad + 1e-6, polytopes);
+    for (const auto& p : planes) {
+      polytopes.insert(polytopes.end(), {static_cast<float>(p[0]), static_cast<float>(p[1]),
+                                         static_cast<float>(p[2]), static_cast<float>(p[3] + pad)});
+    }
+    ++numPolytopes;
+  }
+};
+
+/// The vertices of a cone's circumscribed pyramid (32-gon base), in the cone's frame.
+std::vector<Eigen::Vector3d> conePyramid(const CollisionPrimitive& cone) {
+  constexpr int kSides = 32;
+  const double r = cone.size.x() / std::cos(std::numbers::pi / kSides);
+  const double h = cone.size.y();
+  std::vector<Eigen::Vector3d> v{Eigen::Vector3d(0, 0, h / 2)};
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2 * std::numbers::pi * i / kSides;
+    v.emplace_back(r * std::cos(a), r * std::sin(a), -h / 2);
+  }
+  return v;
+}
+
+/// A cone or convex mesh as a polytope, or, for a flat one, as the spheres covering it.
+void addHull(const CollisionPrimitive& shape, double pad, const SphereGenerationOptions& cover,
+             WorldData& w) {
+  std::vector<Eigen::Vector3d> points =
+      shape.type == CollisionPrimitive::Type::kCone ? conePyramid(shape) : shape.vertices;
+  for (auto& p : points) p = shape.origin * p;
+  if (const auto planes = convexHullPlanes(points)) {
+    w.addPolytope(*planes, points, pad);
+    return;
+  }
+  for (const Sphere& s : coverPrimitive(shape, cover)) putSphere(s.centre, s.radius + pad, w.spheres);
+}
+
+void addObstacle(const CollisionPrimitive& s, double pad, const SphereGenerationOptions& cover,
+                 WorldData& w) {
+  using T = CollisionPrimitive::Type;
+  switch (s.type) {
+    case T::kBox:
+      w.addBox(s.origin, s.size / 2 + Eigen::Vector3d::Constant(pad));
+      break;
+    case T::kSphere:
+      putSphere(s.origin.translation(), s.size.x() + pad, w.spheres);
+      break;
+    case T::kCylinder:
+      w.addCylinder(s.origin, s.size.x() + pad, s.size.y() / 2 + pad);
+      break;
+    case T::kCapsule:
+      w.addCapsule(s.origin, s.size.x() + pad, s.size.y());
+      break;
+    case T::kCone:
+    case T::kConvexMesh:
+      addHull(s, pad, cover, w);
+      break;
+  }
+}
+
+void addCloud(const PointCloud& cloud, double pad, WorldData& w) {
+  if (cloud.points.empty()) return;
+  auto index = std::make_unique<PointCloudIndex>(cloud.points, cloud.radii, pad);
+  const Eigen::Vector3d lo = index->boundsMin(), hi = index->boundsMax();
+  for (int i = 0; i < 3; ++i) w.cloudBounds.push_back(static_cast<float>(lo[i]));
+  for (int i = 0; i < 3; ++i) w.cloudBounds.push_back(static_cast<float>(hi[i]));
+  w.cloudPointers.push_back(index.get());
+  w.clouds.push_back(std::move(index));
+}
+
+/// Where a link frame sits: in which body, and its pose in that body's frame.
+struct LinkFrame {
+  int body = 0;
+  Eigen::Isometry3d inBody = Eigen::Isometry3d::Identity();
+};
+
+/// A fixed or inactive joint: the child frame in its parent's body (held positions applied).
+Eigen::Isometry3d heldJoint(const RobotLink& l, const Eigen::Isometry3d& parentInBody) {
+  Eigen::Isometry3d t = parentInBody * l.jointOrigin;
+  if (l.jointType == JointType::kRevolute && l.heldPosition != 0.0) {
+    t.linear() *= Eigen::AngleAxisd(l.heldPosition, l.axis).toRotationMatrix();
+  } else if (l.jointType == JointType::kPrismatic && l.heldPosition != 0.0) {
+    t.translation() += t.linear() * (l.axis * l.heldPosition);
+  }
+  return t;
+}
+
+/// One body per active joint, its axis turned onto z; every link's frame in its body.
+std::vector<LinkFrame> buildBodies(const RobotModel& robot, RobotData& data) {
+  data.addBody(-1, 0, false, Eigen::Isometry3d::Identity());
+  std::vector<LinkFrame> frames(static_cast<std::size_t>(robot.numLinks()));
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const RobotLink& l = robot.links()[i];
+    if (l.parent < 0) {
+      frames[i].inBody = l.jointOrigin;
+      continue;
+    }
+    const LinkFrame& p = frames[static_cast<std::size_t>(l.parent)];
+    if (l.variable < 0) {
+      frames[i] = {p.body, heldJoint(l, p.inBody)};
+      continue;
+    }
+    const Eigen::Matrix3d m = alignZ(l.axis);
+    Eigen::Isometry3d origin = p.inBody * l.jointOrigin;
+    origin.linear() = origin.linear() * m;
+    frames[i].body = data.addBody(p.body, l.variable, l.jointType == JointType::kPrismatic, origin);
+    frames[i].inBody = Eigen::Isometry3d(m.transpose());
+  }
+  return frames;
+}
+
+Sphere transformed(const Eigen::Isometry3d& t, const Sphere& s) { return {t * s.centre, s.radius}; }
+
+/// The links with spheres, in their bodies' frames; moving ones go to data.envLinks, those fixed
+/// to the root to `fixedLinks`. Returns the view index of each model link (-1: no spheres).
+std::vector<int> addLinks(const RobotModel& robot, const SphereModel& model,
+                          const std::vector<LinkFrame>& frames, RobotData& data,
+                          std::vector<int>& fixedLinks) {
+  std::vector<int> viewOf(static_cast<std::size_t>(robot.numLinks()), -1);
+  for (int i = 0; i < robot.numLinks(); ++i) {
+    if (model.spheres(i).empty()) continue;
+    const LinkFrame& f = frames[static_cast<std::size_t>(i)];
+    std::vector<Sphere> inBody;
+    for (const Sphere& s : model.spheres(i)) inBody.push_back(transformed(f.inBody, s));
+    const int v = static_cast<int>(data.linkBody.size());
+    viewOf[static_cast<std::size_t>(i)] = v;
+    data.addLink(f.body, inBody, transformed(f.inBody, model.bound(i)), i);
+    (f.body != 0 ? data.envLinks : fixedLinks).push_back(v);
+  }
+  return viewOf;
+}
+
+/// The link pairs outside the allowed-collision matrix: pairs on different bodies go to
+/// data.pairs; rigid pairs (one body, not the root's) to `rigidPairs`; pairs fixed to the root
+/// are not checked (as `bullet`).
+void addSelfPairs(const RobotModel& robot, const AllowedCollisionMatrix& allowed,
+                  const std::vector<int>& viewOf, RobotData& data, std::vector<int>& rigidPairs) {
+  for (int i = 0; i < robot.numLinks(); ++i) {
+    for (int k = i + 1; k < robot.numLinks(); ++k) {
+      const int a = viewOf[static_cast<std::size_t>(i)], b = viewOf[static_cast<std::size_t>(k)];
+      if (a < 0 || b < 0 || allowed.allowed(i, k)) continue;
+      const int ba = data.linkBody[static_cast<std::size_t>(a)];
+      const int bb = data.linkBody[static_cast<std::size_t>(b)];
+      if (ba == 0 && bb == 0) continue;
+      std::vector<int>& list = ba != bb ? data.pairs : rigidPairs;
+      list.insert(list.end(), {a, b});
+    }
+  }
+}
+
+/// A point robot: one prismatic body per coordinate (x, y[, z]) and one sphere at the last.
+void buildPointRobot(int dimension, double radius, RobotData& data) {
+  data.addBody(-1, 0, false, Eigen::Isometry3d::Identity());
+  Eigen::Matrix3d previous = Eigen::Matrix3d::Identity();
+  for (int d = 0; d < dimension; ++d) {
+    const Eigen::Matrix3d m = alignZ(Eigen::Vector3d::Unit(d));
+    data.addBody(d, d, true, Eigen::Isometry3d(previous.transpose() * m));
+    previous = m;
+  }
+  const Sphere s{Eigen::Vector3d::Zero(), radius};
+  data.addLink(dimension, {s}, s, -1);
+  data.envLinks.push_back(0);
+}
+
+/// An axis-aligned box of a point world (2-D: a prism over |z| <= 1, as `bullet` builds it).
+void addAxisBox(const AxisBox& b, WorldData& w) {
+  Eigen::Vector3d lo(0, 0, -1), hi(0, 0, 1);
+  for (Eigen::Index i = 0; i < b.lower.size(); ++i) {
+    lo[i] = b.lower[i];
+    hi[i] = b.upper[i];
+  }
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = (lo + hi) / 2;
+  w.addBox(pose, (hi - lo) / 2);
+}
+
+/// A convex polygon of a 2-D point world as a prism over |z| <= 1: its edges' outward planes
+/// and the two caps. Throws Error for a non-convex polygon.
+void addPrism(const std::vector<Eigen::Vector2d>& poly, std::size_t index, WorldData& w) {
+  double area = 0, sign = 0;
+  const std::size_t n = poly.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d e1 = poly[(k + 1) % n] - poly[k];
+    const Eigen::Vector2d e2 = poly[(k + 2) % n] - poly[(k + 1) % n];
+    const double cross = e1.x() * e2.y() - e1.y() * e2.x();
+    area += poly[k].x() * poly[(k + 1) % n].y() - poly[(k + 1) % n].x() * poly[k].y();
+    if (cross == 0) continue;
+    if (sign == 0) sign = cross;
+    if (cross * sign < 0) {
+      throw Error("collision 'spheres': polygon " + std::to_string(index) + " is not convex");
+    }
+  }
+  std::vector<Eigen::Vector4d> planes{{0, 0, 1, 1}, {0, 0, -1, 1}};
+  std::vector<Eigen::Vector3d> corners;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d e = poly[(k + 1) % n] - poly[k];
+    if (!(e.norm() > 0)) continue;
+    // Outward normal: right of the edge for counter-clockwise order (area > 0).
+    Eigen::Vector2d normal = area > 0 ? Eigen::Vector2d(e.y(), -e.x()) : Eigen::Vector2d(-e.y(), e.x());
+    normal.normalize();
+    planes.emplace_back(normal.x(), normal.y(), 0.0, normal.dot(poly[k]));
+    corners.emplace_back(poly[k].x(), poly[k].y(), -1.0);
+    corners.emplace_back(poly[k].x(), poly[k].y(), 1.0);
+  }
+  w.addPolytope(planes, corners, 0.0);
+}
+
+}  // namespace
+
+const ParamSet<SphereCheckerOptions>& SphereCheckerOptions::paramSet() {
+  static const ParamSet<SphereCheckerOptions> set =
+      ParamSet<SphereCheckerOptions>("collision 'spheres'")
+          .add("resolution", &SphereCheckerOptions::resolution, ParamRange::atLeast(0.0),
+               "edge-check spacing; 0 = the environment's stated resolution", "state units")
+          .add("isa", &SphereCheckerOptions::isa,
+               {{"auto", SphereIsa::kAuto}, {"avx2", SphereIsa::kAvx2},
+                {"scalar", SphereIsa::kScalar}},
+               "kernel: auto = avx2 (8 lanes) on CPUs with AVX2 and FMA, else scalar")
+          .add("point_radius", &SphereCheckerOptions::pointRadius, ParamRange::atLeast(0.0),
+               "point worlds: radius of the robot sphere", "state units")
+          .include(&SphereCheckerOptions::spheres, SphereGenerationOptions::paramSet(),
+                   "sphere_");
+  return set;
+}
+
+class SphereCollisionChecker::Impl {
+ public:
+  Impl(const SphereCheckerOptions& o) : kernel_(&selectKernel(o.isa)) {}
+
+  static const spheres::Kernel& selectKernel(SphereIsa isa) {
+    const bool avx2 = spheres::hasAvx2Fma();
+    if (isa == SphereIsa::kAvx2 && !avx2) {
+      throw Error("collision 'spheres': isa 'avx2' requested, but this CPU lacks AVX2 or FMA");
+    }
+    return (isa == SphereIsa::kScalar || !avx2) ? spheres::scalarKernel() : spheres::avx2Kernel();
+  }
+
+  /// Views and scratch; then the answer that never changes: `fixed` holds the links fixed to
+  /// the root (envLinks) and the rigid pairs (pairs), checked once at q = 0 on robot_'s bodies.
+  void finish(RobotData fixed) {
+    robotView_ = robot_.view();
+    worldView_ = world_.view();
+    scratch_.assign(static_cast<std::size_t>((spheres::scratchFloats(robotView_) + kLanes - 1) /
+                                             kLanes),
+                    Block{});
+    q_.assign(static_cast<std::size_t>(std::max(1, dof_)), Block{});
+    if (fixed.envLinks.empty() && fixed.pairs.empty()) return;
+    std::swap(fixed.envLinks, robot_.envLinks);
+    std::swap(fixed.pairs, robot_.pairs);
+    alwaysCollides_ = kernel_->collides(robot_.view(), worldView_, q_.front().f, 1, scratch());
+    std::swap(fixed.envLinks, robot_.envLinks);
+    std::swap(fixed.pairs, robot_.pairs);
+    robotView_ = robot_.view();
+  }
+
+  bool validState(ConstStateRef x) {
+    if (alwaysCollides_) return false;
+    for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
+    return !kernel_->collides(robotView_, worldView_, q_.front().f, 1, scratch());
+  }
+
+  /// States a + (i/n)(b - a), i = 1..n, in bisection order, kLanes per kernel call.
+  /// Returns the number of states checked through `checked`.
+  bool validMotion(ConstStateRef a, ConstStateRef b, double resolution, std::uint64_t& checked) {
+    if (alwaysCollides_) {
+      checked = 1;
+      return false;
+    }
+    const long n = std::max(1L, static_cast<long>(std::ceil((b - a).norm() / resolution)));
+    BisectionOrder order(n);
+    long idx[kLanes];
+    checked = 0;
+    for (int lanes; (lanes = order.next(idx)) > 0;) {
+      for (int v = 0; v < dof_; ++v) {
+        const double from = a[v], step = (b[v] - a[v]) / static_cast<double>(n);
+        for (int k = 0; k < kLanes; ++k) {
+          q_[v].f[k] = static_cast<float>(from + step * static_cast<double>(idx[k < lanes ? k : 0]));
+        }
+      }
+      checked += static_cast<std::uint64_t>(lanes);
+      if (kernel_->collides(robotView_, worldView_, q_.front().f, lanes, scratch())) return false;
+    }
+    return true;
+  }
+
+  std::vector<Eigen::Vector3d> posedSpheres(ConstStateRef x, int modelLink) {
+    for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
+    std::vector<float> poses(static_cast<std::size_t>(12 * robotView_.numBodies));
+    kernel_->bodyPoses(robotView_, q_.front().f, 0, scratch(), poses.data());
+    std::vector<Eigen::Vector3d> out;
+    for (int l = 0; l < robotView_.numLinks; ++l) {
+      if (robot_.robotLink[static_cast<std::size_t>(l)] != modelLink) continue;
+      const float* p = poses.data() + 12 * robot_.linkBody[static_cast<std::size_t>(l)];
+      for (int s = robot_.linkBegin[l]; s < robot_.linkBegin[l + 1]; ++s) {
+        const float* c = robot_.sphere.data() + 4 * s;
+        Eigen::Vector3d w;
+        for (int i = 0; i < 3; ++i) {
+          w[i] = double(p[3 * i]) * c[0] + double(p[3 * i + 1]) * c[1] +
+                 double(p[3 * i + 2]) * c[2] + p[9 + i];
+        }
+        out.push_back(w);
+      }
+    }
+    return out;
+  }
+
+  /// Generates indices n, then odd multiples of n's largest power-of-two stride below n, down
+  /// to stride 1 (as CollisionChecker's default order), kLanes at a time.
+  class BisectionOrder {
+   public:
+    explicit BisectionOrder(long n) : n_(n) {
+      while (stride_ * 2 < n_) stride_ *= 2;
+      i_ = stride_;
+    }
+    int next(long* out) {
+      int k = 0;
+      if (first_) {
+        out[k++] = n_;
+        first_ = false;
+      }
+      while (k < kLanes && stride_ >= 1) {
+        if (i_ < n_) {
+          out[k++] = i_;
+          i_ += 2 * stride_;
+        } else {
+          stride_ /= 2;
+          i_ = stride_;
+        }
+      }
+      return k;
+    }
+
+   private:
+    long n_, stride_ = 1, i_ = 1;
+    bool first_ = true;
+  };
+
+  struct alignas(32) Block {
+    float f[kLanes] = {};
+  };
+  float* scratch() { return scratch_.front().f; }
+
+  const spheres::Kernel* kernel_;
+  RobotData robot_;
+  WorldData world_;
+  spheres::RobotView robotView_;
+  spheres::WorldView worldView_;
+  std::vector<Block> scratch_;
+  std::vector<Block> q_;  ///< q_[v].f[k]: variable v of lane k
+  int dof_ = 0;
+  int numPairs_ = 0;
+  bool alwaysCollides_ = false;
+};
+
+namespace {
+
+double resolutionOf(const SphereCheckerOptions& o, double worldResolution) {
+  return o.resolution > 0 ? o.resolution : worldResolution;
+}
+
+}  // namespace
+
+SphereCollisionChecker::SphereCollisionChecker(const RobotWorld& world,
+                                               const SphereCheckerOptions& options)
+    : CollisionChecker(resolutionOf(options, world.resolution())),
+      impl_(std::make_unique<Impl>(options)) {
+  const RobotModel& robot = world.robot();
+  const SphereModel model = SphereModel::fromRobot(robot, options.spheres);
+  if (model.numSpheres() == 0) {
+    throw Error("collision 'spheres': robot '" + robot.name() + "' has no collision volumes");
+  }
+  const AllowedCollisionMatrix& allowed = world.allowedCollisions([](const RobotModel& r) {
+    return computeAllowedCollisions(r, kAllowedCollisionSamples, kAllowedCollisionSeed);
+  });
+  Impl& impl = *impl_;
+  impl.dof_ = robot.dof();
+  const std::vector<LinkFrame> frames = buildBodies(robot, impl.robot_);
+  RobotData fixed;  // what never changes: links fixed to the root, rigidly attached pairs
+  const std::vector<int> viewOf = addLinks(robot, model, frames, impl.robot_, fixed.envLinks);
+  addSelfPairs(robot, allowed, viewOf, impl.robot_, fixed.pairs);
+  impl.numPairs_ = static_cast<int>(impl.robot_.pairs.size() / 2);
+  for (const auto& o : world.scene().obstacles) {
+    addObstacle(o.shape, world.padding(), options.spheres, impl.world_);
+  }
+  for (const auto& c : world.scene().pointClouds) addCloud(c, world.padding(), impl.world_);
+  impl.finish(std::move(fixed));
+}
+
+SphereCollisionChecker::SphereCollisionChecker(const PointWorld& world,
+                                               const SphereCheckerOptions& options)
+    : CollisionChecker(resolutionOf(options, world.resolution())),
+      impl_(std::make_unique<Impl>(options)) {
+  if (!(options.pointRadius >= 0) || !std::isfinite(options.pointRadius)) {
+    throw Error("collision 'spheres': point_radius must be >= 0");
+  }
+  Impl& impl = *impl_;
+  impl.dof_ = world.dimension();
+  buildPointRobot(world.dimension(), options.pointRadius, impl.robot_);
+  for (const AxisBox& b : world.boxes()) addAxisBox(b, impl.world_);
+  for (std::size_t i = 0; i < world.polygons().size(); ++i) {
+    addPrism(world.polygons()[i], i, impl.world_);
+  }
+  impl.finish(RobotData{});
+}
+
+SphereCollisionChecker::~SphereCollisionChecker() = default;
+
+std::string SphereCollisionChecker::isa() const { return impl_->kernel_->isa; }
+int SphereCollisionChecker::numSpheres() const {
+  return impl_->robotView_.linkBegin[impl_->robotView_.numLinks];
+}
+int SphereCollisionChecker::numObstacles() const { return impl_->world_.count(); }
+int SphereCollisionChecker::numSelfPairs() const { return impl_->numPairs_; }
+
+std::vector<Eigen::Vector3d> SphereCollisionChecker::posedSpheres(ConstStateRef q, int link) {
+  requireFiniteState(q, impl_->dof_, "collision 'spheres': state");
+  return impl_->posedSpheres(q, link);
+}
+
+bool SphereCollisionChecker::doIsValid(ConstStateRef x) { return impl_->validState(x); }
+
+bool SphereCollisionChecker::doIsValidMotion(ConstStateRef a, ConstStateRef b) {
+  std::uint64_t checked = 0;
+  const bool valid = impl_->validMotion(a, b, resolution(), checked);
+  addStateChecks(checked);
+  return valid;
+}
+
+}  // namespace lesplan

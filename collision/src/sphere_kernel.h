@@ -1,0 +1,98 @@
+#pragma once
+/// @file sphere_kernel.h
+/// The data and entry points of the `spheres` backend's kernel (private to lesplan::collision).
+/// Plain arrays only: the kernel is compiled twice, with and without AVX2, and must not share
+/// inline code with the rest of the program (see sphere_kernel_impl.h).
+
+#include <cstdint>
+
+namespace lesplan::spheres {
+
+/// Lanes of a batch: configurations checked together (AVX2: 8 floats).
+inline constexpr int kLanes = 8;
+
+/// The robot as rigid bodies with spheres, all in float32.
+/// - Body 0 is the root frame (its pose is bodyOrigin[0..11]); body b > 0 is moved by one active
+///   joint, a rotation about or a translation along the body frame's z axis (joint axes are
+///   normalised to z when the data is built), after the fixed transform bodyOrigin[12b..12b+11]
+///   from its parent body's frame. Transforms: row-major rotation r00 r01 r02 r10 ... r22, then
+///   translation x y z.
+/// - Spheres are grouped by link; link l owns spheres [linkBegin[l], linkBegin[l + 1]), given in
+///   the frame of body linkBody[l], and a bounding sphere containing all of them.
+/// - envLinks: the links checked against the world (those that move); pairs: the link pairs
+///   checked against each other (outside the allowed-collision matrix, at least one moving).
+struct RobotView {
+  int numBodies = 0;
+  const int* bodyParent = nullptr;
+  const int* bodyVariable = nullptr;
+  const int* bodyPrismatic = nullptr;
+  const float* bodyOrigin = nullptr;
+  int numLinks = 0;
+  const int* linkBody = nullptr;
+  const int* linkBegin = nullptr;  ///< numLinks + 1 entries
+  const float* bound = nullptr;    ///< 4 per link: x y z r
+  const float* sphere = nullptr;   ///< 4 per sphere: x y z r
+  int numEnvLinks = 0;
+  const int* envLinks = nullptr;
+  int numPairs = 0;
+  const int* pairs = nullptr;  ///< 2 per pair
+};
+
+/// A query of a point-cloud structure: is some ball of the cloud within r of (x, y, z)?
+using CloudQuery = bool (*)(const void* cloud, float x, float y, float z, float r);
+
+/// The obstacles, already inflated by the world's padding, as parameter records (one per
+/// obstacle, broadcast to every lane):
+/// - sphere: x y z r (4);
+/// - capsule: p0 (3), d = p1 - p0 (3), 1 / |d|^2 (0 when d = 0), r (8);
+/// - axis-aligned box: centre (3), half extents (3) (6);
+/// - box: centre (3), rotation rows of the world-to-box transform (9), half extents (3) (15);
+/// - cylinder: centre (3), unit axis (3), radius, half length (8);
+/// - polytope (a convex hull as the intersection of half-spaces n.x <= d, each plane already
+///   moved out by the padding): plane count m, bounding sphere x y z r, then m planes nx ny nz d
+///   (5 + 4m). Its test, max_i(n_i.c - d_i) < r, is exact for a sphere whose nearest feature is
+///   a face and conservative (reports contact a little early) near edges and vertices;
+/// - clouds: opaque structures queried by cloudQuery, with their bounding boxes (6 each: min,
+///   max, already inflated by the largest point radius).
+struct WorldView {
+  int numSpheres = 0;
+  const float* spheres = nullptr;
+  int numCapsules = 0;
+  const float* capsules = nullptr;
+  int numAxisBoxes = 0;
+  const float* axisBoxes = nullptr;
+  int numBoxes = 0;
+  const float* boxes = nullptr;
+  int numCylinders = 0;
+  const float* cylinders = nullptr;
+  int numPolytopes = 0;
+  const float* polytopes = nullptr;  ///< records back to back
+  int numClouds = 0;
+  const void* const* clouds = nullptr;
+  const float* cloudBounds = nullptr;
+  CloudQuery cloudQuery = nullptr;
+};
+
+/// One compiled kernel (an instruction set).
+struct Kernel {
+  const char* isa;
+  /// Whether any of the first `lanes` configurations of the batch collides. q[v * kLanes + k] is
+  /// joint variable v of configuration k; lanes >= 1, and lanes beyond `lanes` must hold copies
+  /// of valid data (they may be computed, never reported alone). scratch: scratchFloats(robot)
+  /// floats, 32-byte aligned.
+  bool (*collides)(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+                   float* scratch);
+  /// The bodies' poses of configuration `lane` (12 floats per body, as bodyOrigin), for tests.
+  void (*bodyPoses)(const RobotView& robot, const float* q, int lane, float* scratch,
+                    float* poses);
+};
+
+/// Floats of scratch a kernel needs for `robot`.
+[[nodiscard]] std::int64_t scratchFloats(const RobotView& robot);
+
+[[nodiscard]] const Kernel& scalarKernel();
+/// Only on a CPU with AVX2 and FMA (see hasAvx2Fma).
+[[nodiscard]] const Kernel& avx2Kernel();
+[[nodiscard]] bool hasAvx2Fma();
+
+}  // namespace lesplan::spheres

@@ -1,0 +1,47 @@
+// The `spheres` kernel on 8 float32 lanes (AVX2 and FMA). This file is compiled with -mavx2
+// -mfma; everything it defines is internal except avx2Kernel(), which callers reach only after
+// hasAvx2Fma().
+#include <immintrin.h>
+
+#include "sphere_kernel.h"
+
+namespace lesplan::spheres {
+namespace {
+
+using V = float __attribute__((vector_size(32), aligned(32)));
+using I = int __attribute__((vector_size(32), aligned(32)));
+constexpr int kW = 8;
+static_assert(kW == kLanes);
+
+inline V splat(float x) { return V{} + x; }
+inline V loadLanes(const float* p) { return (V)_mm256_loadu_ps(p); }
+inline void storeLanes(float* p, V v) { _mm256_storeu_ps(p, (__m256)v); }
+inline V vmin(V a, V b) { return (V)_mm256_min_ps((__m256)a, (__m256)b); }
+inline V vmax(V a, V b) { return (V)_mm256_max_ps((__m256)a, (__m256)b); }
+inline V vabs(V a) { return (V)_mm256_andnot_ps(_mm256_set1_ps(-0.0f), (__m256)a); }
+inline V vsqrt(V a) { return (V)_mm256_sqrt_ps((__m256)a); }
+inline V roundNearest(V a) {
+  return (V)_mm256_round_ps((__m256)a, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+}
+inline I quadrant(V j) { return (I)_mm256_cvtps_epi32((__m256)j); }
+inline bool anyLane(I mask) { return _mm256_movemask_ps((__m256)mask) != 0; }
+
+#include "sphere_kernel_impl.h"
+
+bool collides(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+              float* scratch) {
+  return collidesLanes(robot, world, q, lanes, scratch);
+}
+
+void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
+  bodyPosesLane(robot, q, lane, scratch, poses);
+}
+
+}  // namespace
+
+const Kernel& avx2Kernel() {
+  static const Kernel kernel{"avx2", &collides, &bodyPoses};
+  return kernel;
+}
+
+}  // namespace lesplan::spheres

@@ -1,0 +1,307 @@
+// sphere_kernel_impl.h: the `spheres` kernel, written once for any lane type. Not a normal
+// header: sphere_kernel_avx2.cpp and sphere_kernel_scalar.cpp include it inside an anonymous
+// namespace of their own, after defining
+//   V (float lanes), kW (lane count), splat(float), loadLanes(const float*), vmin, vmax, vabs,
+//   vsqrt, anyLane(mask), roundNearest(V), quadrant(V) -> int lanes, storeLanes(float*, V),
+// so that each instruction set gets its own copy and no inline function compiled for AVX2 can be
+// picked by the linker for the scalar path. It includes nothing.
+//
+// Method (VAMP: Thomason, Kingston & Kavraki, "Motions in Microseconds via Vectorized
+// Sampling-Based Planning", ICRA 2024): the lanes hold kW configurations; forward kinematics
+// poses every body in every lane at once (joint axes normalised to z, so a joint is a rotation of
+// two columns or a translation along the third), sphere centres are posed lazily, link by link,
+// and each test is a broadcast obstacle against kW sphere centres. A link's bounding sphere is
+// tested before its spheres, against obstacles and against other links.
+
+struct Pose {
+  V r[9];
+  V t[3];
+};
+
+/// sin and cos of each lane, float32, |x| <= 1e4: Cody-Waite reduction by pi/2 and the Cephes
+/// minimax polynomials on [-pi/4, pi/4] (Moshier 1992); error about 1 ulp of the result plus
+/// 4e-11 |x| from the reduction.
+inline void sinCos(V x, V& s, V& c) {
+  const V j = roundNearest(x * splat(0.636619772367581343f));
+  const V r = (x - j * splat(1.5703125f)) - j * splat(4.837512969970703125e-4f) -
+              j * splat(7.549789948768648e-8f);
+  const V z = r * r;
+  const V sp =
+      r + r * z * (splat(-1.6666654611e-1f) + z * (splat(8.3321608736e-3f) +
+                                                   z * splat(-1.9515295891e-4f)));
+  const V cp = splat(1.0f) - splat(0.5f) * z +
+               z * z * (splat(4.166664568298827e-2f) + z * (splat(-1.388731625493765e-3f) +
+                                                            z * splat(2.443315711809948e-5f)));
+  // Quadrant k = j mod 4: (sin, cos) = (sp, cp), (cp, -sp), (-sp, -cp), (-cp, sp).
+  const auto k = quadrant(j);
+  const auto swap = (k & 1) != 0;
+  const V s0 = swap ? cp : sp;
+  const V c0 = swap ? sp : cp;
+  s = ((k & 2) != 0) ? -s0 : s0;
+  c = (((k + 1) & 2) != 0) ? -c0 : c0;
+}
+
+/// Poses of every body for the configurations in q (see Kernel::collides).
+inline void forwardKinematics(const RobotView& robot, const float* q, Pose* poses) {
+  const float* o = robot.bodyOrigin;
+  for (int i = 0; i < 9; ++i) poses[0].r[i] = splat(o[i]);
+  for (int i = 0; i < 3; ++i) poses[0].t[i] = splat(o[9 + i]);
+  for (int b = 1; b < robot.numBodies; ++b) {
+    const Pose& p = poses[robot.bodyParent[b]];
+    o = robot.bodyOrigin + 12 * b;
+    Pose& t = poses[b];
+    for (int i = 0; i < 3; ++i) {
+      const V a0 = p.r[3 * i], a1 = p.r[3 * i + 1], a2 = p.r[3 * i + 2];
+      for (int j = 0; j < 3; ++j) {
+        t.r[3 * i + j] = a0 * splat(o[j]) + a1 * splat(o[3 + j]) + a2 * splat(o[6 + j]);
+      }
+      t.t[i] = a0 * splat(o[9]) + a1 * splat(o[10]) + a2 * splat(o[11]) + p.t[i];
+    }
+    const V v = loadLanes(q + robot.bodyVariable[b] * kLanes);
+    if (robot.bodyPrismatic[b]) {
+      for (int i = 0; i < 3; ++i) t.t[i] = t.t[i] + t.r[3 * i + 2] * v;
+      continue;
+    }
+    V s, c;
+    sinCos(v, s, c);
+    for (int i = 0; i < 3; ++i) {  // R <- R Rz(v)
+      const V a = t.r[3 * i], e = t.r[3 * i + 1];
+      t.r[3 * i] = a * c + e * s;
+      t.r[3 * i + 1] = e * c - a * s;
+    }
+  }
+}
+
+/// A point posed by a body's transform: out = R p + t.
+inline void transformPoint(const Pose& p, const float* local, V* out) {
+  for (int i = 0; i < 3; ++i) {
+    out[i] = p.r[3 * i] * splat(local[0]) + p.r[3 * i + 1] * splat(local[1]) +
+             p.r[3 * i + 2] * splat(local[2]) + p.t[i];
+  }
+}
+
+/// Squared distance from each lane's point to an obstacle, the obstacle's record at `o`.
+inline V sphereDistance2(const V* c, const float* o) {
+  const V dx = c[0] - splat(o[0]), dy = c[1] - splat(o[1]), dz = c[2] - splat(o[2]);
+  return dx * dx + dy * dy + dz * dz;
+}
+
+inline V capsuleDistance2(const V* c, const float* o) {
+  const V px = c[0] - splat(o[0]), py = c[1] - splat(o[1]), pz = c[2] - splat(o[2]);
+  const V dx = splat(o[3]), dy = splat(o[4]), dz = splat(o[5]);
+  const V u = vmin(vmax((px * dx + py * dy + pz * dz) * splat(o[6]), splat(0.0f)), splat(1.0f));
+  const V ex = px - u * dx, ey = py - u * dy, ez = pz - u * dz;
+  return ex * ex + ey * ey + ez * ez;
+}
+
+inline V axisBoxDistance2(const V* c, const float* o) {
+  V d2 = splat(0.0f);
+  for (int i = 0; i < 3; ++i) {
+    const V out = vmax(vabs(c[i] - splat(o[i])) - splat(o[3 + i]), splat(0.0f));
+    d2 = d2 + out * out;
+  }
+  return d2;
+}
+
+inline V boxDistance2(const V* c, const float* o) {
+  const V px = c[0] - splat(o[0]), py = c[1] - splat(o[1]), pz = c[2] - splat(o[2]);
+  V d2 = splat(0.0f);
+  for (int i = 0; i < 3; ++i) {
+    const V local = px * splat(o[3 + 3 * i]) + py * splat(o[4 + 3 * i]) + pz * splat(o[5 + 3 * i]);
+    const V out = vmax(vabs(local) - splat(o[12 + i]), splat(0.0f));
+    d2 = d2 + out * out;
+  }
+  return d2;
+}
+
+inline V cylinderDistance2(const V* c, const float* o) {
+  const V px = c[0] - splat(o[0]), py = c[1] - splat(o[1]), pz = c[2] - splat(o[2]);
+  const V axial = px * splat(o[3]) + py * splat(o[4]) + pz * splat(o[5]);
+  const V rx = px - axial * splat(o[3]), ry = py - axial * splat(o[4]),
+          rz = pz - axial * splat(o[5]);
+  const V radial = vmax(vsqrt(rx * rx + ry * ry + rz * rz) - splat(o[6]), splat(0.0f));
+  const V along = vmax(vabs(axial) - splat(o[7]), splat(0.0f));
+  return radial * radial + along * along;
+}
+
+/// Largest signed distance from each lane's point to the planes of a polytope (record: m,
+/// bounding sphere, m planes): <= 0 inside; a lower bound of the distance outside.
+inline V polytopeDistance(const V* c, const float* o) {
+  const int m = static_cast<int>(o[0]);
+  const float* plane = o + 5;
+  V d = splat(-3.0e38f);
+  for (int i = 0; i < m; ++i, plane += 4) {
+    d = vmax(d, c[0] * splat(plane[0]) + c[1] * splat(plane[1]) + c[2] * splat(plane[2]) -
+                    splat(plane[3]));
+  }
+  return d;
+}
+
+/// Whether some lane's point is strictly within r of some ball of the clouds.
+inline bool cloudsHit(const WorldView& w, const V* c, float r, int lanes) {
+  float x[kW], y[kW], z[kW];
+  storeLanes(x, c[0]);
+  storeLanes(y, c[1]);
+  storeLanes(z, c[2]);
+  for (int k = 0; k < w.numClouds; ++k) {
+    const float* b = w.cloudBounds + 6 * k;
+    for (int l = 0; l < lanes && l < kW; ++l) {
+      if (x[l] + r <= b[0] || y[l] + r <= b[1] || z[l] + r <= b[2] || x[l] - r >= b[3] ||
+          y[l] - r >= b[4] || z[l] - r >= b[5]) {
+        continue;
+      }
+      if (w.cloudQuery(w.clouds[k], x[l], y[l], z[l], r)) return true;
+    }
+  }
+  return false;
+}
+
+/// Scratch: body poses, then posed sphere centres (3 V each) and per-link flags.
+struct Scratch {
+  Pose* poses;
+  V* centres;      ///< 3 per sphere
+  V* bounds;       ///< 3 per link
+  float* ready;    ///< per link: 1 once its spheres are posed
+};
+
+inline Scratch scratchOf(const RobotView& robot, float* raw) {
+  Scratch s;
+  s.poses = reinterpret_cast<Pose*>(raw);
+  s.centres = reinterpret_cast<V*>(s.poses + robot.numBodies);
+  s.bounds = s.centres + 3 * robot.linkBegin[robot.numLinks];
+  s.ready = reinterpret_cast<float*>(s.bounds + 3 * robot.numLinks);
+  return s;
+}
+
+inline void poseSpheres(const RobotView& robot, Scratch& s, int link) {
+  if (s.ready[link] != 0.0f) return;
+  const Pose& p = s.poses[robot.linkBody[link]];
+  for (int i = robot.linkBegin[link]; i < robot.linkBegin[link + 1]; ++i) {
+    transformPoint(p, robot.sphere + 4 * i, s.centres + 3 * i);
+  }
+  s.ready[link] = 1.0f;
+}
+
+/// Whether `link` meets the obstacle whose lane-wise test is hit(centres, radius): its bounding
+/// sphere first, then (posing them on first use) its spheres.
+template <class Hit>
+inline bool linkHits(const RobotView& robot, Scratch& s, int link, Hit&& hit) {
+  if (!hit(s.bounds + 3 * link, robot.bound[4 * link + 3])) return false;
+  poseSpheres(robot, s, link);
+  for (int i = robot.linkBegin[link]; i < robot.linkBegin[link + 1]; ++i) {
+    if (hit(s.centres + 3 * i, robot.sphere[4 * i + 3])) return true;
+  }
+  return false;
+}
+
+/// Whether `link` meets an obstacle of the world (touching counts, so a point, radius 0, on a
+/// box's boundary collides). `lanes` bounds the lanes the point-cloud queries look at.
+inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s, int link,
+                          int lanes) {
+  for (int i = 0; i < w.numAxisBoxes; ++i) {
+    const float* o = w.axisBoxes + 6 * i;
+    if (linkHits(robot, s, link, [o](const V* c, float r) {
+          return anyLane(axisBoxDistance2(c, o) <= splat(r * r));
+        })) {
+      return true;
+    }
+  }
+  for (int i = 0; i < w.numBoxes; ++i) {
+    const float* o = w.boxes + 15 * i;
+    if (linkHits(robot, s, link, [o](const V* c, float r) {
+          return anyLane(boxDistance2(c, o) <= splat(r * r));
+        })) {
+      return true;
+    }
+  }
+  for (int i = 0; i < w.numSpheres; ++i) {
+    const float* o = w.spheres + 4 * i;
+    if (linkHits(robot, s, link, [o](const V* c, float r) {
+          return anyLane(sphereDistance2(c, o) <= splat((r + o[3]) * (r + o[3])));
+        })) {
+      return true;
+    }
+  }
+  for (int i = 0; i < w.numCapsules; ++i) {
+    const float* o = w.capsules + 8 * i;
+    if (linkHits(robot, s, link, [o](const V* c, float r) {
+          return anyLane(capsuleDistance2(c, o) <= splat((r + o[7]) * (r + o[7])));
+        })) {
+      return true;
+    }
+  }
+  for (int i = 0; i < w.numCylinders; ++i) {
+    const float* o = w.cylinders + 8 * i;
+    if (linkHits(robot, s, link, [o](const V* c, float r) {
+          return anyLane(cylinderDistance2(c, o) <= splat(r * r));
+        })) {
+      return true;
+    }
+  }
+  const float* p = w.polytopes;
+  for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
+    if (linkHits(robot, s, link, [p](const V* c, float r) {
+          return anyLane(sphereDistance2(c, p + 1) <= splat((r + p[4]) * (r + p[4]))) &&
+                 anyLane(polytopeDistance(c, p) <= splat(r));
+        })) {
+      return true;
+    }
+  }
+  return w.numClouds > 0 && linkHits(robot, s, link, [&w, lanes](const V* c, float r) {
+           return cloudsHit(w, c, r, lanes);
+         });
+}
+
+inline bool ballsOverlap(const V* a, const V* b, float r) {
+  const V dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return anyLane(dx * dx + dy * dy + dz * dz <= splat(r * r));
+}
+
+inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
+  if (!ballsOverlap(s.bounds + 3 * a, s.bounds + 3 * b,
+                    robot.bound[4 * a + 3] + robot.bound[4 * b + 3])) {
+    return false;
+  }
+  poseSpheres(robot, s, a);
+  poseSpheres(robot, s, b);
+  for (int i = robot.linkBegin[a]; i < robot.linkBegin[a + 1]; ++i) {
+    for (int k = robot.linkBegin[b]; k < robot.linkBegin[b + 1]; ++k) {
+      if (ballsOverlap(s.centres + 3 * i, s.centres + 3 * k,
+                       robot.sphere[4 * i + 3] + robot.sphere[4 * k + 3])) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// The kernel on kW lanes: forward kinematics, link bounds, then the world and self pairs.
+inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q,
+                          int lanes, float* raw) {
+  Scratch s = scratchOf(robot, raw);
+  forwardKinematics(robot, q, s.poses);
+  for (int l = 0; l < robot.numLinks; ++l) {
+    transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
+    s.ready[l] = 0.0f;
+  }
+  for (int e = 0; e < robot.numEnvLinks; ++e) {
+    if (linkHitsWorld(robot, world, s, robot.envLinks[e], lanes)) return true;
+  }
+  for (int p = 0; p < robot.numPairs; ++p) {
+    if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+  }
+  return false;
+}
+
+inline void bodyPosesLane(const RobotView& robot, const float* q, int lane, float* raw,
+                          float* out) {
+  Scratch s = scratchOf(robot, raw);
+  forwardKinematics(robot, q, s.poses);
+  float buffer[kW];
+  for (int b = 0; b < robot.numBodies; ++b) {
+    for (int i = 0; i < 12; ++i) {
+      storeLanes(buffer, i < 9 ? s.poses[b].r[i] : s.poses[b].t[i - 9]);
+      out[12 * b + i] = buffer[lane % kW];
+    }
+  }
+}

@@ -1,0 +1,59 @@
+// The `spheres` kernel on one float32 lane, for CPUs without AVX2: the same source as the AVX2
+// kernel (sphere_kernel_impl.h), run lane by lane.
+#include <cmath>
+#include <cstdint>
+
+#include "sphere_kernel.h"
+
+namespace lesplan::spheres {
+namespace {
+
+using V = float;
+constexpr int kW = 1;
+
+inline V splat(float x) { return x; }
+inline V loadLanes(const float* p) { return *p; }
+inline void storeLanes(float* p, V v) { *p = v; }
+inline V vmin(V a, V b) { return b < a ? b : a; }
+inline V vmax(V a, V b) { return a < b ? b : a; }
+inline V vabs(V a) { return std::fabs(a); }
+inline V vsqrt(V a) { return std::sqrt(a); }
+inline V roundNearest(V a) { return std::nearbyint(a); }
+inline int quadrant(V j) { return static_cast<int>(j); }
+inline bool anyLane(bool mask) { return mask; }
+
+#include "sphere_kernel_impl.h"
+
+bool collides(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+              float* scratch) {
+  for (int k = 0; k < lanes; ++k) {
+    if (collidesLanes(robot, world, q + k, 1, scratch)) return true;
+  }
+  return false;
+}
+
+void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
+  bodyPosesLane(robot, q + lane, 0, scratch, poses);
+}
+
+}  // namespace
+
+const Kernel& scalarKernel() {
+  static const Kernel kernel{"scalar", &collides, &bodyPoses};
+  return kernel;
+}
+
+bool hasAvx2Fma() {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+
+std::int64_t scratchFloats(const RobotView& robot) {
+  // Pose: 12 lanes-vectors; centres and bounds: 3 each; ready flags: one float per link. Sized
+  // for the widest kernel (kLanes floats per vector).
+  const std::int64_t vectors =
+      12LL * robot.numBodies + 3LL * robot.linkBegin[robot.numLinks] + 3LL * robot.numLinks;
+  return vectors * kLanes + robot.numLinks + kLanes;
+}
+
+}  // namespace lesplan::spheres
