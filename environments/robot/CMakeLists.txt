@@ -11,6 +11,7 @@ lesplan_add_library(lesplan_robot robot
   src/mesh_file.cpp
   src/package_resolver.cpp
   src/scene.cpp
+  src/point_cloud_file.cpp
   src/allowed_collision_matrix.cpp
   src/srdf.cpp
   src/moveit_yaml.cpp

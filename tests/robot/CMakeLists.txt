@@ -9,3 +9,8 @@ target_compile_definitions(robot_description_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
   LESPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 add_dependencies(robot_description_test lesplan_cli)
+
+# Scene YAML: capsules and point clouds (inline, .xyz, ASCII and binary PLY) and their errors.
+lesplan_add_test(robot_scene_test
+  SOURCES scene_test.cpp
+  LIBS lesplan::robot)

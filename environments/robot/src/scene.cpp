@@ -7,6 +7,7 @@
 
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/mesh_file.h"
+#include "lesplan/robot/point_cloud_file.h"
 
 namespace lesplan {
 namespace {
@@ -28,21 +29,89 @@ Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-/// Appends the obstacles of entry `n` (at key `what`) to `out`: one for a box, sphere or cylinder,
-/// one per mesh part (named "<name>[i]" when the mesh has several parts).
+double requirePositive(double v, const std::string& what) {
+  if (!(v > 0)) throw Error(what + " must be > 0");
+  return v;
+}
+
+/// The pose given by an entry's `centre` (or `center`; the origin when absent and optional) and
+/// optional `rpy`.
+Eigen::Isometry3d entryPose(const YAML::Node& n, const std::string& what, bool centreRequired) {
+  const YAML::Node centre = n["centre"] ? n["centre"] : n["center"];
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (centre || centreRequired) pose.translation() = vec3(centre, what + ".centre");
+  if (n["rpy"]) pose.linear() = rpyMatrix(vec3(n["rpy"], what + ".rpy"));
+  return pose;
+}
+
+/// The inline points of a point-cloud entry: [x, y, z] (radius `radius`) or [x, y, z, r].
+void readInlinePoints(const YAML::Node& list, const std::string& what, std::optional<double> radius,
+                      PointCloud& cloud) {
+  if (!list.IsSequence()) throw Error(what + ": expected a list of [x, y, z] or [x, y, z, r]");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = YamlReader::element(what, i);
+    const State v = kYaml.readVector(list[i], key);
+    if (v.size() != 3 && v.size() != 4) {
+      throw Error(key + ": expected 3 or 4 numbers (x, y, z[, radius]), got " +
+                  std::to_string(v.size()));
+    }
+    if (v.size() == 3 && !radius) {
+      throw Error(key + ": the point has no radius and the entry gives no 'radius'");
+    }
+    cloud.points.emplace_back(v[0], v[1], v[2]);
+    cloud.radii.push_back(v.size() == 4 ? requirePositive(v[3], key + " radius") : *radius);
+  }
+}
+
+/// A `type: points` entry: inline `points` or a point-cloud `file` (relative to baseDir), moved
+/// by the optional `centre` and `rpy`. Unknown keys are rejected.
+PointCloud parsePointCloud(const YAML::Node& n, const std::string& what,
+                           const std::string& baseDir) {
+  kYaml.checkKeys(n, what, {"name", "type", "radius", "points", "file", "centre", "center", "rpy"});
+  if (YamlReader::has(n, "points") == YamlReader::has(n, "file")) {
+    throw Error(what + ": give exactly one of 'points' and 'file'");
+  }
+  std::optional<double> radius;
+  if (n["radius"])
+    radius = requirePositive(kYaml.readDouble(n["radius"], what + ".radius"), what + ".radius");
+  PointCloud cloud;
+  if (n["points"]) {
+    readInlinePoints(n["points"], what + ".points", radius, cloud);
+  } else {
+    std::filesystem::path p(kYaml.readString(n["file"], what + ".file"));
+    if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
+    try {
+      cloud = readPointCloudFile(p.lexically_normal().string(), radius);
+    } catch (const Error& e) {
+      throw Error(what + ".file: " + e.what());
+    }
+  }
+  cloud.name = n["name"] ? kYaml.readScalar(n["name"], what + ".name") : what;
+  const Eigen::Isometry3d pose = entryPose(n, what, false);
+  for (Eigen::Vector3d& q : cloud.points) q = pose * q;
+  return cloud;
+}
+
+/// Appends the obstacles of entry `n` (at key `what`) to the scene: one for a box, sphere,
+/// cylinder or capsule, one per mesh part (named "<name>[i]" when the mesh has several parts),
+/// or a point cloud.
 void parseObstacle(const YAML::Node& n, const std::string& what, const std::string& baseDir,
-                   std::vector<Obstacle>& out) {
+                   Scene& scene) {
   if (!n.IsMap()) throw Error(what + ": expected a map");
+  const std::string type = kYaml.readScalar(n["type"], what + ".type");
+  if (type == "points") {
+    scene.pointClouds.push_back(parsePointCloud(n, what, baseDir));
+    return;
+  }
+  if (type == "capsule") {
+    kYaml.checkKeys(n, what, {"name", "type", "radius", "length", "centre", "center", "rpy"});
+  }
+  std::vector<Obstacle>& out = scene.obstacles;
   Obstacle o;
   o.name = n["name"] ? kYaml.readScalar(n["name"], what + ".name") : what;
-  const std::string type = kYaml.readScalar(n["type"], what + ".type");
-  const YAML::Node centre = n["centre"] ? n["centre"] : n["center"];
-  o.shape.origin = Eigen::Isometry3d::Identity();
-  o.shape.origin.translation() = vec3(centre, what + ".centre");
-  if (n["rpy"]) o.shape.origin.linear() = rpyMatrix(vec3(n["rpy"], what + ".rpy"));
+  o.shape.origin = entryPose(n, what, true);
   auto positive = [&](double v, const std::string& field) {
-    if (!(v > 0)) throw Error(what + "." + field + " must be > 0");
-    return v;
+    return requirePositive(v, what + "." + field);
   };
   if (type == "box") {
     o.shape.type = CollisionPrimitive::Type::kBox;
@@ -53,6 +122,10 @@ void parseObstacle(const YAML::Node& n, const std::string& what, const std::stri
     o.shape.size = {positive(kYaml.readDouble(n["radius"], what + ".radius"), "radius"), 0, 0};
   } else if (type == "cylinder") {
     o.shape.type = CollisionPrimitive::Type::kCylinder;
+    o.shape.size = {positive(kYaml.readDouble(n["radius"], what + ".radius"), "radius"),
+                    positive(kYaml.readDouble(n["length"], what + ".length"), "length"), 0};
+  } else if (type == "capsule") {
+    o.shape.type = CollisionPrimitive::Type::kCapsule;
     o.shape.size = {positive(kYaml.readDouble(n["radius"], what + ".radius"), "radius"),
                     positive(kYaml.readDouble(n["length"], what + ".length"), "length"), 0};
   } else if (type == "mesh") {
@@ -71,7 +144,7 @@ void parseObstacle(const YAML::Node& n, const std::string& what, const std::stri
     return;
   } else {
     throw Error(what + ": unknown obstacle type '" + type +
-                "' (known: box, sphere, cylinder, mesh)");
+                "' (known: box, sphere, cylinder, capsule, mesh, points)");
   }
   out.push_back(std::move(o));
 }
@@ -90,7 +163,7 @@ Scene Scene::fromYamlString(const std::string& text, const std::string& baseDir)
   if (!list) return scene;
   if (!list.IsSequence()) throw Error("scene: 'obstacles' must be a list");
   for (std::size_t i = 0; i < list.size(); ++i) {
-    parseObstacle(list[i], "obstacle " + std::to_string(i), baseDir, scene.obstacles);
+    parseObstacle(list[i], "obstacle " + std::to_string(i), baseDir, scene);
   }
   return scene;
 }
