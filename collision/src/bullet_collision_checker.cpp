@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "lesplan/core/rng.h"
@@ -227,10 +228,22 @@ class BulletScene {
     elements_.push_back({std::move(o), link, local, moving, name, btVector3(), btVector3()});
   }
 
+  /// Keeps `shape` alive as long as the scene; returns it (to share between obstacles).
+  btCollisionShape* ownShape(std::unique_ptr<btCollisionShape> shape) {
+    shapes_.push_back(std::move(shape));
+    return shapes_.back().get();
+  }
+
   void addObstacle(std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& pose,
                    const std::string& name) {
+    addObstacle(ownShape(std::move(shape)), pose, name);
+  }
+
+  /// An obstacle of a shape owned by the scene (ownShape), possibly shared with others.
+  void addObstacle(btCollisionShape* shape, const Eigen::Isometry3d& pose,
+                   const std::string& name) {
     auto o = std::make_unique<btCollisionObject>();
-    o->setCollisionShape(shape.get());
+    o->setCollisionShape(shape);
     o->setWorldTransform(toBullet(pose));
     o->setUserIndex(static_cast<int>(obstacles_.size()));
     world_.addCollisionObject(o.get(), btBroadphaseProxy::StaticFilter,
@@ -245,7 +258,6 @@ class BulletScene {
       sceneMin_.setMin(lo);
       sceneMax_.setMax(hi);
     }
-    shapes_.push_back(std::move(shape));
     obstacles_.push_back(std::move(o));
     obstacleNames_.push_back(name);
   }
@@ -299,6 +311,7 @@ class RobotBulletScene final : public BulletScene {
       for (const auto& obstacle : scene->obstacles) {
         addObstacle(makeShape(obstacle.shape, padding), obstacle.shape.origin, obstacle.name);
       }
+      for (const auto& cloud : scene->pointClouds) addPointCloud(cloud, padding);
     }
     finish();
   }
@@ -329,6 +342,20 @@ class RobotBulletScene final : public BulletScene {
                    link.name);
         setPose(elements_.back(), poses_[static_cast<std::size_t>(i)] * c.origin);
       }
+    }
+  }
+
+  /// One sphere obstacle "<cloud>[i]" of radius r_i + padding per point (the broadphase's AABB
+  /// tree culls them); points of equal radius share one btSphereShape.
+  void addPointCloud(const PointCloud& cloud, double padding) {
+    std::map<double, btCollisionShape*> spheres;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+      const double r = cloud.radii[i] + padding;
+      btCollisionShape*& sphere = spheres[r];
+      if (!sphere) sphere = ownShape(std::make_unique<btSphereShape>(static_cast<btScalar>(r)));
+      pose.translation() = cloud.points[i];
+      addObstacle(sphere, pose, cloud.name + "[" + std::to_string(i) + "]");
     }
   }
 

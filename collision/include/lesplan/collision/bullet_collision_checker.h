@@ -20,8 +20,10 @@ namespace lesplan {
 /// State validity by Bullet's broadphase (dynamic AABB tree) and narrowphase (GJK/EPA and the
 /// sphere/box special cases); motion validity by the base's bisection order at resolution().
 /// - Robot worlds: a state is valid when no link volume penetrates an obstacle inflated by the
-///   world's padding (boxes, cylinders and spheres grow by the padding; meshes and cones get it
-///   as their Bullet margin, the exact Minkowski sum with a ball) and no pair of links outside the
+///   world's padding (boxes, cylinders, spheres and capsules grow by the padding; meshes and
+///   cones get it as their Bullet margin, the exact Minkowski sum with a ball; each point i of a
+///   scene point cloud is a sphere obstacle "<cloud>[i]" of radius r_i + padding, culled by the
+///   broadphase's AABB tree like any obstacle) and no pair of links outside the
 ///   allowed-collision matrix penetrates (self-collision uses the bare link volumes). Touching
 ///   (zero depth) is valid. Volumes get a Bullet margin of 1 mm: box and cylinder edges are
 ///   rounded inwards by at most 1 mm, convex meshes and cones grow by 1 mm.
