@@ -1,5 +1,6 @@
-# lesplan::collision: the collision backends none, bullet and cgal. Bullet and CGAL are PRIVATE
-# dependencies, included only by their backend's .cpp file.
+# lesplan::collision: the collision backends none, bullet and cgal, and PointCloudIndex (sphere
+# queries against a point cloud). Bullet and CGAL are PRIVATE dependencies, included only by
+# their backend's .cpp file.
 find_package(Bullet REQUIRED)
 find_package(CGAL REQUIRED)
 
@@ -7,6 +8,7 @@ lesplan_add_library(lesplan_collision collision
   src/register_collision.cpp
   src/bullet_collision_checker.cpp
   src/cgal_collision_checker.cpp
+  src/point_cloud_index.cpp
 )
 # Bullet's headers are third-party: system include (no project warnings from them).
 set(LESPLAN_BULLET_INCLUDE_DIRS "")

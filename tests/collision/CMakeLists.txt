@@ -10,6 +10,9 @@ lesplan_add_test(collision_bullet_robot_test
 lesplan_add_test(collision_bullet_scene_test
   SOURCES bullet_scene_test.cpp
   LIBS lesplan::collision)
+lesplan_add_test(collision_point_cloud_index_test
+  SOURCES point_cloud_index_test.cpp
+  LIBS lesplan::collision)
 lesplan_add_test(collision_robot_planning_test
   SOURCES robot_planning_test.cpp
   LIBS lesplan::lesplan)
