@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(collision_bench collision_bench.cpp)
 target_link_libraries(collision_bench PRIVATE lesplan::collision benchmark::benchmark)
 lesplan_warnings(collision_bench)
+# point_cloud_bench: PointCloudIndex sphere queries against brute force on the same cloud.
+add_executable(point_cloud_bench point_cloud_bench.cpp)
+target_link_libraries(point_cloud_bench PRIVATE lesplan::collision benchmark::benchmark)
+lesplan_warnings(point_cloud_bench)
