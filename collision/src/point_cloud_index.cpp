@@ -161,6 +161,12 @@ inline float boxDistance2(const float* lo, const float* hi, float x, float y, fl
 
 }  // namespace
 
+float PointCloudIndex::centreDistance2(const Node& node, float x, float y, float z) {
+  const float dx = node.lo[0] + node.hi[0] - 2 * x, dy = node.lo[1] + node.hi[1] - 2 * y,
+              dz = node.lo[2] + node.hi[2] - 2 * z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
 bool PointCloudIndex::intersectsSphere(float x, float y, float z, float r) const {
   if (nodes_.empty()) return false;
   const float r2 = r * r;
@@ -181,9 +187,12 @@ bool PointCloudIndex::intersectsSphere(float x, float y, float z, float r) const
     const float da = boxDistance2(nodes_[a].lo, nodes_[a].hi, x, y, z);
     const float db = boxDistance2(nodes_[b].lo, nodes_[b].hi, x, y, z);
     const bool ha = da <= r2, hb = db <= r2;
-    if (ha && hb) {  // nearer first; the farther waits on the stack
-      n = da <= db ? a : b;
-      stack[top++] = da <= db ? b : a;
+    if (ha && hb) {  // nearer first (by box centre when inside both); the farther waits
+      const bool aFirst =
+          da != db ? da < db
+                   : centreDistance2(nodes_[a], x, y, z) <= centreDistance2(nodes_[b], x, y, z);
+      n = aFirst ? a : b;
+      stack[top++] = aFirst ? b : a;
     } else if (ha || hb) {
       n = ha ? a : b;
     } else if (top > 0) {

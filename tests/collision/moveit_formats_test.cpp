@@ -537,7 +537,9 @@ TEST(BulletCone, ContactAtTheApexAndPaddingAsMinkowskiSum) {
     local.translation() = Eigen::Vector3d(0.0325 + gap + 0.05, 0, 0.03);
     local.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
     cone.shape.origin = hand * local;  // local z (apex) -> hand -x
-    return Scene{{cone}};
+    Scene s;
+    s.obstacles.push_back(cone);
+    return s;
   };
   auto contact = [&](double gap, double padding) {
     const RobotWorld world(

@@ -74,6 +74,8 @@ class PointCloudIndex final {
   /// Makes node `node` the root of a subtree over the points order[begin, end), end > begin.
   void build(std::uint32_t node, BuildInput& in, std::uint32_t begin, std::uint32_t end);
   void makeLeaf(std::uint32_t node, const BuildInput& in, std::uint32_t begin, std::uint32_t end);
+  /// 4 x the squared distance from (x, y, z) to the centre of the node's box.
+  [[nodiscard]] static float centreDistance2(const Node& node, float x, float y, float z);
   [[nodiscard]] bool leafHits(const Node& leaf, float x, float y, float z, float r) const;
 
   std::vector<Node> nodes_;
