@@ -1,5 +1,6 @@
-# lesplan::collision: the collision backends none, bullet and cgal. Bullet and CGAL are PRIVATE
-# dependencies, included only by their backend's .cpp file.
+# lesplan::collision: the collision backends none, bullet and cgal, and PointCloudIndex (sphere
+# queries against a point cloud). Bullet and CGAL are PRIVATE dependencies, included only by
+# their backend's .cpp file.
 find_package(Bullet REQUIRED)
 find_package(CGAL REQUIRED)
 
@@ -11,6 +12,7 @@ lesplan_add_library(lesplan_collision collision
   src/sphere_collision_checker.cpp
   src/sphere_kernel_scalar.cpp
   src/sphere_kernel_avx2.cpp
+  src/point_cloud_index.cpp
 )
 # The AVX2 kernel is compiled for AVX2 and FMA and only called on CPUs that have both (checked at
 # run time); everything else is built for the baseline instruction set.

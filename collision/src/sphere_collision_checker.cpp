@@ -216,9 +216,9 @@ void addObstacle(const CollisionPrimitive& s, double pad, const SphereGeneration
 void addCloud(const PointCloud& cloud, double pad, WorldData& w) {
   if (cloud.points.empty()) return;
   auto index = std::make_unique<PointCloudIndex>(cloud.points, cloud.radii, pad);
-  const Eigen::Vector3d lo = index->boundsMin(), hi = index->boundsMax();
-  for (int i = 0; i < 3; ++i) w.cloudBounds.push_back(static_cast<float>(lo[i]));
-  for (int i = 0; i < 3; ++i) w.cloudBounds.push_back(static_cast<float>(hi[i]));
+  const Eigen::Vector3f lo = index->lower(), hi = index->upper();
+  for (int i = 0; i < 3; ++i) w.cloudBounds.push_back(lo[i]);
+  for (int i = 0; i < 3; ++i) w.cloudBounds.push_back(hi[i]);
   w.cloudPointers.push_back(index.get());
   w.clouds.push_back(std::move(index));
 }
