@@ -21,3 +21,6 @@ lesplan_add_test(collision_moveit_formats_test
   LIBS lesplan::robot lesplan::collision)
 target_compile_definitions(collision_moveit_formats_test PRIVATE
   LESPLAN_MOVEIT_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/moveit")
+lesplan_add_test(collision_sphere_test
+  SOURCES sphere_collision_test.cpp
+  LIBS lesplan::testing)

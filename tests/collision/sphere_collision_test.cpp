@@ -1,0 +1,170 @@
+// The spheres backend against the double-precision kinematics, the exact clearance of sphere
+// robots, and Bullet on the robots' original geometry; paths planned with it re-validated by
+// Bullet at a tenth of the resolution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/collision/sphere_collision_checker.h"
+#include "lesplan/core/rng.h"
+#include "lesplan/lesplan.h"
+#include "lesplan/robot/register_robot_environments.h"
+#include "lesplan/testing/sphere_arm.h"
+
+namespace lesplan {
+namespace {
+
+std::unique_ptr<Environment> loadEnvironment(const std::string& name) {
+  return loadRobotEnvironmentFile(robotDataDirectory() + "/" + name + ".yaml");
+}
+
+const RobotWorld& robotWorld(const Environment& env) {
+  return dynamic_cast<const RobotWorld&>(*env.geometry);
+}
+
+std::vector<SphereIsa> isas() {
+  std::vector<SphereIsa> out{SphereIsa::kScalar};
+  SphereCheckerOptions o;
+  o.isa = SphereIsa::kAuto;
+  if (SphereCollisionChecker(robotWorld(*loadEnvironment("panda-shelf")), o).isa() == "avx2") {
+    out.push_back(SphereIsa::kAvx2);
+  }
+  return out;
+}
+
+// The float32 kinematics place every sphere centre within 1e-5 m of the double-precision
+// kinematics, on 10,000 uniform states of each arm, with either kernel.
+TEST(SphereBackend, FloatKinematicsWithinStatedTolerance) {
+  for (const char* name : {"panda-shelf", "baxter-pillar"}) {
+    const auto env = loadEnvironment(name);
+    const RobotWorld& world = robotWorld(*env);
+    const RobotModel& robot = world.robot();
+    const SphereModel model = SphereModel::fromRobot(robot);
+    for (SphereIsa isa : isas()) {
+      SphereCheckerOptions o;
+      o.isa = isa;
+      SphereCollisionChecker c(world, o);
+      Rng rng(3);
+      State q(robot.dof());
+      std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(robot.numLinks()));
+      double worst = 0;
+      for (int s = 0; s < 10000; ++s) {
+        env->problem.space.sampleUniform(rng, q);
+        robot.forwardKinematics(q, poses);
+        for (int l = 0; l < robot.numLinks(); ++l) {
+          const auto posed = c.posedSpheres(q, l);
+          ASSERT_EQ(posed.size(), model.spheres(l).size());
+          for (std::size_t i = 0; i < posed.size(); ++i) {
+            const Eigen::Vector3d exact =
+                poses[static_cast<std::size_t>(l)] * model.spheres(l)[i].centre;
+            worst = std::max(worst, (posed[i] - exact).norm());
+          }
+        }
+      }
+      EXPECT_LT(worst, 1e-5) << name << " " << c.isa();
+      std::printf("%s, %s kernel: largest sphere-centre error %.2e m\n", name, c.isa().c_str(),
+                  worst);
+    }
+  }
+}
+
+// On the shipped spherized Panda and Baxter among their primitive scenes, the spheres backend
+// agrees with the exact clearance on every one of 100,000 uniform states outside a 1e-5 m shell,
+// and with Bullet outside Bullet's 2 mm tolerance.
+TEST(SphereBackend, SphereRobotsAgreeWithExactClearanceAndBullet) {
+  for (const char* name : {"panda-shelf-spheres", "baxter-pillar-spheres"}) {
+    const auto env = loadEnvironment(name);
+    const RobotWorld& world = robotWorld(*env);
+    SphereCollisionChecker spheres(world);
+    BulletCollisionChecker bullet(world, world.resolution());
+    Rng rng(5);
+    State q(world.robot().dof());
+    int outsideShell = 0, wrong = 0, bulletDisagrees = 0, bulletOutside = 0, colliding = 0;
+    for (int s = 0; s < 100000; ++s) {
+      env->problem.space.sampleUniform(rng, q);
+      const double clearance = testing::sphereRobotClearance(world, q);
+      const bool valid = spheres.isValid(q);
+      if (std::abs(clearance) > 1e-5) {
+        ++outsideShell;
+        colliding += clearance < 0;
+        if (valid != (clearance > 0) && ++wrong <= 5) {
+          ADD_FAILURE() << name << ": " << q.transpose() << " clearance " << clearance;
+        }
+      }
+      if (std::abs(clearance) > 2e-3) {
+        ++bulletOutside;
+        bulletDisagrees += bullet.isValid(q) != valid;
+      }
+    }
+    EXPECT_EQ(wrong, 0) << name;
+    EXPECT_EQ(bulletDisagrees, 0) << name;
+    EXPECT_GT(colliding, outsideShell / 20) << name;
+    std::printf("%s: %d of 100000 states outside the 1e-5 m shell (%d colliding), %d compared "
+                "with Bullet, %d disagreements\n",
+                name, outsideShell, colliding, bulletOutside, bulletDisagrees);
+  }
+}
+
+/// Counts of spheres against Bullet on the same states.
+struct Comparison {
+  int states = 0, bulletFree = 0, missed = 0, falseCollisions = 0;
+};
+
+Comparison compareWithBullet(const Environment& env, int states, std::uint64_t seed) {
+  const RobotWorld& world = robotWorld(env);
+  SphereCollisionChecker spheres(world);
+  BulletCollisionChecker bullet(world, world.resolution());
+  Rng rng(seed);
+  State q(world.robot().dof());
+  Comparison c;
+  for (; c.states < states; ++c.states) {
+    env.problem.space.sampleUniform(rng, q);
+    const bool b = bullet.isValid(q), s = spheres.isValid(q);
+    c.bulletFree += b;
+    c.missed += s && !b;
+    c.falseCollisions += !s && b;
+  }
+  return c;
+}
+
+// Generated spheres are conservative: over 100,000 uniform states of each arm with its original
+// link volumes (capsules, boxes, cylinders; the test arm's meshes), no state is free for the
+// spheres where Bullet finds a collision. The false-collision rate is printed per robot.
+TEST(SphereBackend, GeneratedSpheresNeverMissACollision) {
+  for (const char* name : {"panda-shelf", "baxter-pillar"}) {
+    const auto env = loadEnvironment(name);
+    const Comparison c = compareWithBullet(*env, 100000, 9);
+    EXPECT_EQ(c.missed, 0) << name;
+    std::printf("%s: Bullet free in %d of %d states; spheres collide in %d of those (%.2f %%)\n",
+                name, c.bulletFree, c.states, c.falseCollisions,
+                100.0 * c.falseCollisions / std::max(1, c.bulletFree));
+  }
+}
+
+// Paths planned with the spheres backend on the Panda's generated spheres re-validate with
+// Bullet on the original link volumes at a tenth of the resolution.
+TEST(SphereBackend, PathsRevalidateWithBulletAtTenTimesTheResolution) {
+  const Registries& r = builtinRegistries();
+  const auto env = loadEnvironment("panda-shelf");
+  const RobotWorld& world = robotWorld(*env);
+  BulletCollisionChecker fine(world, world.resolution() / 10);
+  for (std::uint64_t seed : {1, 2, 3}) {
+    PipelineSpec s;
+    s.sampler = {"informed", {}};
+    s.processing = {"rrt-sharp", {}};
+    s.collision = {"spheres", {}};
+    s.seed = seed;
+    auto planner = buildPlanner(r, *env, s);
+    planner->run(Termination{20.0, 40000, -kInfinity});
+    const auto path = planner->solutionPath();
+    ASSERT_GE(path.size(), 2u) << "seed " << seed << ": no solution";
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      EXPECT_TRUE(fine.isValidMotion(path[i], path[i + 1])) << "seed " << seed << " edge " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lesplan
