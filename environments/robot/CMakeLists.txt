@@ -20,6 +20,10 @@ lesplan_add_library(lesplan_robot robot
   src/point_world.cpp
   src/register_robot_environments.cpp
   src/moveit_environment.cpp
+  src/convex_hull.cpp
+  src/sphere_model.cpp
+  src/sphere_volume.cpp
+  src/spherized_urdf.cpp
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen

@@ -29,5 +29,6 @@ void addBenchCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addPlotCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
+void addSpherizeCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   lesplan::cli::addExportCommand(app);
   lesplan::cli::addPlotCommand(app);
   lesplan::cli::addReportCommand(app);
+  lesplan::cli::addSpherizeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
