@@ -9,3 +9,14 @@ target_compile_definitions(robot_description_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
   LESPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 add_dependencies(robot_description_test lesplan_cli)
+
+# SphereModel: covers of every primitive, the spherized URDF, the volumes and `lesplan spherize`
+# (the internal convex hull of src/ is tested too).
+lesplan_add_test(sphere_model_test
+  SOURCES sphere_model_test.cpp
+  LIBS lesplan::lesplan)
+target_include_directories(sphere_model_test PRIVATE ${CMAKE_SOURCE_DIR}/environments/robot/src)
+target_compile_definitions(sphere_model_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
+add_dependencies(sphere_model_test lesplan_cli)
