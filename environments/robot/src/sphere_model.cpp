@@ -34,6 +34,17 @@ bool better(const Cover& a, const Cover& b, const SphereGenerationOptions& optio
   return better(a.spheres.size(), a.protrusion, b.spheres.size(), b.protrusion, options.tolerance);
 }
 
+/// The surface-patch cover `patches` when it is within tolerance, or (neither within) has at most
+/// half the protrusion of `simple`; else `simple` (fewer, larger spheres for a small gain are
+/// not worth it).
+Cover clearlyBetter(Cover patches, Cover simple, const SphereGenerationOptions& options) {
+  if (simple.protrusion <= options.tolerance) return simple;
+  if (patches.protrusion <= options.tolerance || patches.protrusion <= 0.5 * simple.protrusion) {
+    return patches;
+  }
+  return simple;
+}
+
 // ---- box ----------------------------------------------------------------------------------
 
 /// The grid with n cells per axis: each cell's circumscribed ball. Protrusion: radius minus
@@ -95,6 +106,17 @@ Cover coverCylinderBySlices(double r, double length, const SphereGenerationOptio
   Cover best;
   for (int k = 1; k <= options.budget; ++k) {
     Cover candidate = axisSlices(r, length, k, std::min(r, 0.5 * length / k));
+    if (better(candidate, best, options)) best = std::move(candidate);
+  }
+  return best;
+}
+
+/// The lateral surface of a cylinder whose end discs are covered otherwise: k slices of the axis
+/// (protrusion measured against the capsule of the same radius and segment).
+Cover coverLateral(double r, double length, const SphereGenerationOptions& options) {
+  Cover best;
+  for (int k = 1; k <= options.budget; ++k) {
+    Cover candidate = axisSlices(r, length, k, r);
     if (better(candidate, best, options)) best = std::move(candidate);
   }
   return best;
@@ -226,14 +248,42 @@ std::pair<Patch, Patch> splitPatch(const Patch& patch) {
   return {first, second};
 }
 
-Cover coverByPatches(const Polytope& body, const SphereGenerationOptions& options) {
-  Patch all;
+/// Appends `t` bisected at its longest edge until no edge is longer than h.
+void subdivide(const Triangle& t, double h, std::vector<Triangle>& out) {
+  double longest = 0.0;
+  for (int k = 0; k < 3; ++k) longest = std::max(longest, (t.v[(k + 1) % 3] - t.v[k]).norm());
+  if (longest <= h) {
+    out.push_back(t);
+    return;
+  }
+  Patch one;
+  one.triangles.push_back(t);
+  const auto [a, b] = splitPatch(one);
+  subdivide(a.triangles[0], h, out);
+  subdivide(b.triangles[0], h, out);
+}
+
+/// The hull's triangles, subdivided to edges of at most half the side of a square of the
+/// surface's area / budget (so that patches of a few triangles are compact), with at most about
+/// 20000 triangles.
+std::vector<Triangle> surfaceTriangles(const Polytope& body, int budget) {
+  std::vector<Triangle> faces;
+  double area = 0.0;
   for (std::size_t j = 0; j < body.hull.triangles.size(); ++j) {
     const auto& f = body.hull.triangles[j];
-    all.triangles.push_back(
-        {{body.hull.points[f[0]], body.hull.points[f[1]], body.hull.points[f[2]]},
-         body.hull.normals[j]});
+    faces.push_back({{body.hull.points[f[0]], body.hull.points[f[1]], body.hull.points[f[2]]},
+                     body.hull.normals[j]});
+    area += faces.back().area();
   }
+  const double h = std::max(0.5 * std::sqrt(area / budget), std::sqrt(area / 5000.0));
+  std::vector<Triangle> out;
+  for (const Triangle& t : faces) subdivide(t, h, out);
+  return out;
+}
+
+Cover coverByPatches(const Polytope& body, const SphereGenerationOptions& options) {
+  Patch all;
+  all.triangles = surfaceTriangles(body, options.budget);
   fitBall(all, body);
   std::vector<Patch> patches{std::move(all)};
   while (static_cast<int>(patches.size()) < options.budget) {
@@ -311,6 +361,15 @@ double ring(double r, double z, int n, std::vector<Eigen::Vector3d>& out) {
   return r * (1.0 - std::cos(std::numbers::pi / n));
 }
 
+Polytope boxPolytope(const Eigen::Vector3d& size) {
+  std::vector<Eigen::Vector3d> corners;
+  for (int i = 0; i < 8; ++i) {
+    corners.emplace_back((i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(),
+                         (i & 4 ? 0.5 : -0.5) * size.z());
+  }
+  return makePolytope(corners, 0.0);
+}
+
 Cover coverCone(double r, double height, const SphereGenerationOptions& options) {
   std::vector<Eigen::Vector3d> points{Eigen::Vector3d(0, 0, 0.5 * height)};
   const double delta = ring(r, -0.5 * height, polygonSides(r, options.tolerance), points);
@@ -324,8 +383,8 @@ Cover coverCylinder(double r, double length, const SphereGenerationOptions& opti
   const int n = polygonSides(r, options.tolerance);
   ring(r, -0.5 * length, n, points);
   const double delta = ring(r, 0.5 * length, n, points);
-  Cover patches = coverByPatches(makePolytope(points, delta), options);
-  return better(patches, best, options) ? patches : best;
+  return clearlyBetter(coverByPatches(makePolytope(points, delta), options), std::move(best),
+                       options);
 }
 
 // ---- the link's bound ---------------------------------------------------------------------
@@ -392,6 +451,10 @@ std::vector<Sphere> coverPrimitive(const CollisionPrimitive& primitive,
     case Type::kBox:
       requirePositive(size.minCoeff() > 0, "box sizes must be > 0");
       cover = coverBox(size, options);
+      if (cover.protrusion > options.tolerance) {  // flat boxes: the surface patches may be better
+        cover =
+            clearlyBetter(coverByPatches(boxPolytope(size), options), std::move(cover), options);
+      }
       break;
     case Type::kCylinder:
       requirePositive(size.x() > 0 && size.y() > 0, "cylinder radius and length must be > 0");
@@ -414,6 +477,37 @@ std::vector<Sphere> coverPrimitive(const CollisionPrimitive& primitive,
   return cover.spheres;
 }
 
+namespace {
+
+/// Whether the cylinder `c` of `link` is a capsule's body: a sphere primitive of radius >= its
+/// own centred at each end disc's centre (within 1e-9 of its size), containing that disc.
+bool hasEndSpheres(const RobotLink& link, const CollisionPrimitive& c) {
+  const double r = c.size.x(), length = c.size.y();
+  for (const double end : {-0.5 * length, 0.5 * length}) {
+    const Eigen::Vector3d centre = c.origin * Eigen::Vector3d(0, 0, end);
+    const bool found = std::any_of(
+        link.collisions.begin(), link.collisions.end(), [&](const CollisionPrimitive& p) {
+          return p.type == Type::kSphere && p.size.x() >= r &&
+                 (p.origin.translation() - centre).norm() <= 1e-9 * (r + length);
+        });
+    if (!found) return false;
+  }
+  return true;
+}
+
+/// The spheres of one primitive of `link` (see fromRobot).
+std::vector<Sphere> linkPrimitiveSpheres(const RobotLink& link, const CollisionPrimitive& p,
+                                         const SphereGenerationOptions& options) {
+  if (p.type == Type::kCylinder && p.size.x() > 0 && p.size.y() > 0 && hasEndSpheres(link, p)) {
+    std::vector<Sphere> spheres = coverLateral(p.size.x(), p.size.y(), options).spheres;
+    for (Sphere& s : spheres) s.centre = p.origin * s.centre;
+    return spheres;
+  }
+  return coverPrimitive(p, options);
+}
+
+}  // namespace
+
 SphereModel SphereModel::fromRobot(const RobotModel& robot,
                                    const SphereGenerationOptions& options) {
   SphereGenerationOptions::paramSet().validate(options);
@@ -427,7 +521,7 @@ SphereModel SphereModel::fromRobot(const RobotModel& robot,
         continue;
       }
       try {
-        for (const Sphere& s : coverPrimitive(p, options)) spheres.push_back(s);
+        for (const Sphere& s : linkPrimitiveSpheres(link, p, options)) spheres.push_back(s);
       } catch (const Error& e) {
         throw Error("link '" + link.name + "': " + e.what());
       }

@@ -50,7 +50,8 @@ struct SphereGenerationOptions {
 ///   sqrt(r^2 + (s/2)^2) on the axis at its centre (covers the solid). When no slice count is
 ///   within tolerance (always for flat discs, r >> L, whose single slice ball reaches about r
 ///   beyond the faces), the surface-patch method below is also run on the inscribed N-gon prism
-///   and the better of the two covers is kept.
+///   and kept when it is within tolerance or halves the protrusion (the same for boxes, against
+///   the grid: flat boxes).
 /// - cone, convex mesh (and flat cylinders): surface patches. The convex hull of the vertices
 ///   (the mesh's; for a cone the inscribed pyramid over an N-gon base, for a cylinder the
 ///   inscribed N-gon prism) is computed and its triangles form one patch; the patch with the
@@ -94,7 +95,12 @@ class PrimitiveSolid final {
 /// Immutable after construction.
 class SphereModel final {
  public:
-  /// Sphere primitives are kept as they are; every other primitive is covered by coverPrimitive.
+  /// Sphere primitives are kept as they are; every other primitive is covered by coverPrimitive,
+  /// except a capsule's body: a cylinder with a sphere primitive of the link of radius >= its
+  /// own centred at the centre of each end disc (how URDF, which has no capsule, writes one).
+  /// Its end discs lie in those spheres, so only its lateral surface is covered, by the axis
+  /// slices of a capsule (protrusion measured against the capsule). Throws Error naming the link
+  /// for a degenerate primitive, or for bad options.
   static SphereModel fromRobot(const RobotModel& robot,
                                const SphereGenerationOptions& options = {});
 
