@@ -264,7 +264,10 @@ inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
   }
   poseSpheres(robot, s, a);
   poseSpheres(robot, s, b);
+  const float rb = robot.bound[4 * b + 3];
   for (int i = robot.linkBegin[a]; i < robot.linkBegin[a + 1]; ++i) {
+    // A sphere of a that misses b's bounding sphere misses all of b's spheres.
+    if (!ballsOverlap(s.centres + 3 * i, s.bounds + 3 * b, robot.sphere[4 * i + 3] + rb)) continue;
     for (int k = robot.linkBegin[b]; k < robot.linkBegin[b + 1]; ++k) {
       if (ballsOverlap(s.centres + 3 * i, s.centres + 3 * k,
                        robot.sphere[4 * i + 3] + robot.sphere[4 * k + 3])) {
