@@ -143,23 +143,24 @@ TEST(SphereBackend, GeneratedSpheresNeverMissACollision) {
   }
 }
 
-// Paths planned with the spheres backend on the Panda's generated spheres re-validate with
-// Bullet on the original link volumes at a tenth of the resolution.
+// Paths planned with the spheres backend on the spherized Panda re-validate with Bullet on the
+// Panda's original link volumes (panda-shelf) at a tenth of the resolution.
 TEST(SphereBackend, PathsRevalidateWithBulletAtTenTimesTheResolution) {
   const Registries& r = builtinRegistries();
-  const auto env = loadEnvironment("panda-shelf");
-  const RobotWorld& world = robotWorld(*env);
+  const auto env = loadEnvironment("panda-shelf-spheres");
+  const auto original = loadEnvironment("panda-shelf");
+  const RobotWorld& world = robotWorld(*original);
   BulletCollisionChecker fine(world, world.resolution() / 10);
   for (std::uint64_t seed : {1, 2, 3}) {
     PipelineSpec s;
     s.sampler = {"informed", {}};
     s.processing = {"rrt-sharp", {}};
-    s.collision = {"spheres", {}};
     s.seed = seed;
     auto planner = buildPlanner(r, *env, s);
     planner->run(Termination{20.0, 40000, -kInfinity});
     const auto path = planner->solutionPath();
     ASSERT_GE(path.size(), 2u) << "seed " << seed << ": no solution";
+    EXPECT_TRUE(fine.isValid(path.front()));
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
       EXPECT_TRUE(fine.isValidMotion(path[i], path[i + 1])) << "seed " << seed << " edge " << i;
     }

@@ -1,11 +1,12 @@
 # panda-shelf with the robot as spheres: panda-spheres.urdf (written by `lesplan spherize`,
 # see its first comment) in place of panda.urdf; the same links, so the same allowed-collision
 # matrix. For the `spheres` collision backend, which this file names as its default.
-# Not yet usable as is: with these spheres the start state below collides (panda_link5 against
-# the shelf at z = 0.2, found with `--collision bullet`): it was chosen just valid for
-# panda.urdf's primitives, and every conservative sphere cover is larger (still colliding with
-# 690 spheres at tolerance 0.001 m). A start state for the sphere model is still to be chosen.
-# (baxter-pillar-spheres.yaml: start and goal are valid with its spheres.)
+# The start state of panda-shelf collides with these spheres (panda_link5 against the shelf at
+# z = 0.2): it was chosen to be just valid for panda.urdf's primitives, and a conservative sphere
+# cover is larger. The start below is the nearest state valid for the spheres found by random
+# search around it (uniform directions, radii 0.02-0.62 rad, 200000 tries, seed 7, rounded to
+# 1e-3 rad, joint 2 then moved inside its limit): 0.20 rad away, mostly joint 6. The goal is
+# valid as it is.
 # LES paper, Panda 7-DOF: path length in joint space among the shelf (the LES paper, Section "Numerical experiments").
 type: robot
 name: panda-shelf-spheres
@@ -33,7 +34,7 @@ resolution: 0.01        # edge-check spacing in joint space (radians); see below
 #          other side of the bookcase.
 # The straight segment between them collides (tests/collision/bullet_robot_test.cpp); RRT# with
 # the Informed sampler finds a first solution in well under a second.
-start: [1.794, -1.761, -2.144, -1.568, -0.805, 2.537, 0.808]
+start: [1.789, -1.762, -2.177, -1.547, -0.788, 2.340, 0.798]
 goal: [1.817, 1.762, -1.196, -1.676, 1.639, 1.871, 0.926]
 eta: 1.2
 collision: spheres

@@ -286,6 +286,12 @@ void registerRobotEnvironments(Registries& registries) {
   addFileEnvironment(registries, "baxter-pillar", "baxter-pillar.yaml",
                      "Baxter 14-DOF (both arms) around a pillar; path length in joint space "
                      "(LES paper)");
+  addFileEnvironment(registries, "panda-shelf-spheres", "panda-shelf-spheres.yaml",
+                     "panda-shelf with the Panda as 67 spheres (panda-spheres.urdf) and the "
+                     "spheres collision backend; start moved 0.20 rad to be valid for them");
+  addFileEnvironment(registries, "baxter-pillar-spheres", "baxter-pillar-spheres.yaml",
+                     "baxter-pillar with the Baxter as 79 spheres (baxter-spheres.urdf) and the "
+                     "spheres collision backend");
   addFileEnvironment(registries, "boxes-2d", "boxes-2d.yaml",
                      "point robot in [-5, 5]^2 among boxes, start (0, 0), goal (0, 4)");
   registries.environments.add(
