@@ -109,7 +109,8 @@ void addSpherizeCommand(CLI::App& app) {
                   "stop splitting once no sphere protrudes more than this (m)")
       ->capture_default_str();
   cmd->add_option("-p,--package-path", o->packagePaths,
-                  "directory searched for package:// URIs (repeatable)");
+                  "directory searched for package:// URIs (repeatable)")
+      ->allow_extra_args(false);  // one directory per -p: the URDF may follow
   cmd->add_option("--samples", o->volumes.samples, "Monte Carlo points per link")
       ->capture_default_str();
   cmd->add_option("--seed", o->volumes.seed, "seed of the Monte Carlo volumes")
