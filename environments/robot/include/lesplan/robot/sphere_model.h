@@ -52,9 +52,13 @@ struct SphereGenerationOptions {
 ///   beyond the faces), the surface-patch method below is also run on the inscribed N-gon prism
 ///   and kept when it is within tolerance or halves the protrusion (the same for boxes, against
 ///   the grid: flat boxes).
-/// - cone, convex mesh (and flat cylinders): surface patches. The convex hull of the vertices
-///   (the mesh's; for a cone the inscribed pyramid over an N-gon base, for a cylinder the
-///   inscribed N-gon prism) is computed and its triangles form one patch; the patch with the
+/// - cone, convex mesh (and flat cylinders and boxes): surface patches. The convex hull of the
+///   vertices (the mesh's; for a cone the inscribed pyramid over an N-gon base, for a cylinder
+///   the inscribed N-gon prism, N >= 8 such that the sagitta below is at most tolerance / 10;
+///   inscribed, not circumscribed: a circumscribed pyramid's surface does not pass through the
+///   cone's) is computed (a flat mesh is first thickened by 1e-6 of its size, which delta
+///   accounts for); its triangles, bisected at their longest edges until they are small against
+///   the patches (half the side of a square of area / budget), form one patch; the patch with the
 ///   largest protrusion is split in two at the median of its triangles' centroids along the
 ///   longest extent of its vertices (a single triangle is bisected at its longest edge). Each
 ///   patch is covered by a ball containing all its triangles' vertices (a ball containing a
