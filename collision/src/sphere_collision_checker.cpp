@@ -87,8 +87,7 @@ struct WorldData {
 
   [[nodiscard]] int count() const {
     return static_cast<int>(spheres.size() / 4 + capsules.size() / 8 + axisBoxes.size() / 6 +
-                            boxes.size() / 15 +
-                            cylinders.size() / 8 + clouds.size()) +
+                            boxes.size() / 15 + cylinders.size() / 8 + clouds.size()) +
            numPolytopes;
   }
   [[nodiscard]] spheres::WorldView view() const {
@@ -187,7 +186,8 @@ void addHull(const CollisionPrimitive& shape, double pad, const SphereGeneration
     w.addPolytope(*planes, points, pad);
     return;
   }
-  for (const Sphere& s : coverPrimitive(shape, cover)) putSphere(s.centre, s.radius + pad, w.spheres);
+  for (const Sphere& s : coverPrimitive(shape, cover))
+    putSphere(s.centre, s.radius + pad, w.spheres);
 }
 
 void addObstacle(const CollisionPrimitive& s, double pad, const SphereGenerationOptions& cover,
@@ -351,7 +351,8 @@ void addPrism(const std::vector<Eigen::Vector2d>& poly, std::size_t index, World
     const Eigen::Vector2d e = poly[(k + 1) % n] - poly[k];
     if (!(e.norm() > 0)) continue;
     // Outward normal: right of the edge for counter-clockwise order (area > 0).
-    Eigen::Vector2d normal = area > 0 ? Eigen::Vector2d(e.y(), -e.x()) : Eigen::Vector2d(-e.y(), e.x());
+    Eigen::Vector2d normal =
+        area > 0 ? Eigen::Vector2d(e.y(), -e.x()) : Eigen::Vector2d(-e.y(), e.x());
     normal.normalize();
     planes.emplace_back(normal.x(), normal.y(), 0.0, normal.dot(poly[k]));
     corners.emplace_back(poly[k].x(), poly[k].y(), -1.0);
@@ -368,13 +369,13 @@ const ParamSet<SphereCheckerOptions>& SphereCheckerOptions::paramSet() {
           .add("resolution", &SphereCheckerOptions::resolution, ParamRange::atLeast(0.0),
                "edge-check spacing; 0 = the environment's stated resolution", "state units")
           .add("isa", &SphereCheckerOptions::isa,
-               {{"auto", SphereIsa::kAuto}, {"avx2", SphereIsa::kAvx2},
+               {{"auto", SphereIsa::kAuto},
+                {"avx2", SphereIsa::kAvx2},
                 {"scalar", SphereIsa::kScalar}},
                "kernel: auto = avx2 (8 lanes) on CPUs with AVX2 and FMA, else scalar")
           .add("point_radius", &SphereCheckerOptions::pointRadius, ParamRange::atLeast(0.0),
                "point worlds: radius of the robot sphere", "state units")
-          .include(&SphereCheckerOptions::spheres, SphereGenerationOptions::paramSet(),
-                   "sphere_");
+          .include(&SphereCheckerOptions::spheres, SphereGenerationOptions::paramSet(), "sphere_");
   return set;
 }
 
@@ -395,9 +396,9 @@ class SphereCollisionChecker::Impl {
   void finish(RobotData fixed) {
     robotView_ = robot_.view();
     worldView_ = world_.view();
-    scratch_.assign(static_cast<std::size_t>((spheres::scratchFloats(robotView_) + kLanes - 1) /
-                                             kLanes),
-                    Block{});
+    scratch_.assign(
+        static_cast<std::size_t>((spheres::scratchFloats(robotView_) + kLanes - 1) / kLanes),
+        Block{});
     q_.assign(static_cast<std::size_t>(std::max(1, dof_)), Block{});
     if (fixed.envLinks.empty() && fixed.pairs.empty()) return;
     std::swap(fixed.envLinks, robot_.envLinks);
@@ -429,7 +430,8 @@ class SphereCollisionChecker::Impl {
       for (int v = 0; v < dof_; ++v) {
         const double from = a[v], step = (b[v] - a[v]) / static_cast<double>(n);
         for (int k = 0; k < kLanes; ++k) {
-          q_[v].f[k] = static_cast<float>(from + step * static_cast<double>(idx[k < lanes ? k : 0]));
+          q_[v].f[k] =
+              static_cast<float>(from + step * static_cast<double>(idx[k < lanes ? k : 0]));
         }
       }
       checked += static_cast<std::uint64_t>(lanes);

@@ -83,8 +83,7 @@ struct Kernel {
   bool (*collides)(const RobotView& robot, const WorldView& world, const float* q, int lanes,
                    float* scratch);
   /// The bodies' poses of configuration `lane` (12 floats per body, as bodyOrigin), for tests.
-  void (*bodyPoses)(const RobotView& robot, const float* q, int lane, float* scratch,
-                    float* poses);
+  void (*bodyPoses)(const RobotView& robot, const float* q, int lane, float* scratch, float* poses);
 };
 
 /// Floats of scratch a kernel needs for `robot`.

@@ -26,12 +26,13 @@ inline void sinCos(V x, V& s, V& c) {
   const V r = (x - j * splat(1.5703125f)) - j * splat(4.837512969970703125e-4f) -
               j * splat(7.549789948768648e-8f);
   const V z = r * r;
-  const V sp =
-      r + r * z * (splat(-1.6666654611e-1f) + z * (splat(8.3321608736e-3f) +
-                                                   z * splat(-1.9515295891e-4f)));
+  const V sp = r + r * z *
+                       (splat(-1.6666654611e-1f) +
+                        z * (splat(8.3321608736e-3f) + z * splat(-1.9515295891e-4f)));
   const V cp = splat(1.0f) - splat(0.5f) * z +
-               z * z * (splat(4.166664568298827e-2f) + z * (splat(-1.388731625493765e-3f) +
-                                                            z * splat(2.443315711809948e-5f)));
+               z * z *
+                   (splat(4.166664568298827e-2f) +
+                    z * (splat(-1.388731625493765e-3f) + z * splat(2.443315711809948e-5f)));
   // Quadrant k = j mod 4: (sin, cos) = (sp, cp), (cp, -sp), (-sp, -cp), (-cp, sp).
   const auto k = quadrant(j);
   const auto swap = (k & 1) != 0;
@@ -159,9 +160,9 @@ inline bool cloudsHit(const WorldView& w, const V* c, float r, int lanes) {
 /// Scratch: body poses, then posed sphere centres (3 V each) and per-link flags.
 struct Scratch {
   Pose* poses;
-  V* centres;      ///< 3 per sphere
-  V* bounds;       ///< 3 per link
-  float* ready;    ///< per link: 1 once its spheres are posed
+  V* centres;    ///< 3 per sphere
+  V* bounds;     ///< 3 per link
+  float* ready;  ///< per link: 1 once its spheres are posed
 };
 
 inline Scratch scratchOf(const RobotView& robot, float* raw) {
@@ -279,8 +280,8 @@ inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
 }
 
 /// The kernel on kW lanes: forward kinematics, link bounds, then the world and self pairs.
-inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q,
-                          int lanes, float* raw) {
+inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+                          float* raw) {
   Scratch s = scratchOf(robot, raw);
   forwardKinematics(robot, q, s.poses);
   for (int l = 0; l < robot.numLinks; ++l) {

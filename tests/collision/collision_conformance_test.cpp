@@ -14,13 +14,15 @@ const lesplan::Registries& builtins() { return lesplan::builtinRegistries(); }
 
 using lesplan::testing::CollisionCase;
 
-LESPLAN_COLLISION_CONFORMANCE(
-    Builtin, builtins, CollisionCase{.backend = "bullet", .robotShell = 2e-3},
-    CollisionCase{.backend = "bullet",
-                  .params = {{"point_radius", 0.001}},
-                  .label = "bullet_sphere",
-                  .robotShell = 2e-3},
-    CollisionCase{.backend = "cgal", .robotWorlds = false}, CollisionCase{.backend = "spheres"},
-    CollisionCase{.backend = "spheres", .params = {{"isa", "scalar"}}},
-    CollisionCase{
-        .backend = "spheres", .params = {{"point_radius", 0.001}}, .label = "spheres_sphere"});
+LESPLAN_COLLISION_CONFORMANCE(Builtin, builtins,
+                              CollisionCase{.backend = "bullet", .robotShell = 2e-3},
+                              CollisionCase{.backend = "bullet",
+                                            .params = {{"point_radius", 0.001}},
+                                            .label = "bullet_sphere",
+                                            .robotShell = 2e-3},
+                              CollisionCase{.backend = "cgal", .robotWorlds = false},
+                              CollisionCase{.backend = "spheres"},
+                              CollisionCase{.backend = "spheres", .params = {{"isa", "scalar"}}},
+                              CollisionCase{.backend = "spheres",
+                                            .params = {{"point_radius", 0.001}},
+                                            .label = "spheres_sphere"});

@@ -101,9 +101,10 @@ TEST(SphereBackend, SphereRobotsAgreeWithExactClearanceAndBullet) {
     EXPECT_EQ(wrong, 0) << name;
     EXPECT_EQ(bulletDisagrees, 0) << name;
     EXPECT_GT(colliding, outsideShell / 20) << name;
-    std::printf("%s: %d of 100000 states outside the 1e-5 m shell (%d colliding), %d compared "
-                "with Bullet, %d disagreements\n",
-                name, outsideShell, colliding, bulletOutside, bulletDisagrees);
+    std::printf(
+        "%s: %d of 100000 states outside the 1e-5 m shell (%d colliding), %d compared "
+        "with Bullet, %d disagreements\n",
+        name, outsideShell, colliding, bulletOutside, bulletDisagrees);
   }
 }
 

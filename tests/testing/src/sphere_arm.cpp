@@ -39,7 +39,8 @@ constexpr const char* kArmUrdf = R"(<robot name="sphere_arm">
 </robot>)";
 
 CollisionPrimitive primitive(CollisionPrimitive::Type type, Eigen::Vector3d size,
-                             Eigen::Vector3d centre, Eigen::Vector3d rpy = Eigen::Vector3d::Zero()) {
+                             Eigen::Vector3d centre,
+                             Eigen::Vector3d rpy = Eigen::Vector3d::Zero()) {
   CollisionPrimitive p;
   p.type = type;
   p.size = size;
@@ -108,14 +109,13 @@ std::unique_ptr<Environment> sphereArmScene() {
   const State lower = robot.lower(), upper = robot.upper();
   State start = State::Zero(4), goal(4);
   goal << 1.0, 0.5, 0.5, 0.0;
-  auto world = std::make_unique<RobotWorld>(std::move(robot), armScene(), 0.01, 0.01,
-                                            std::move(allowed));
-  return std::make_unique<Environment>(
-      Environment{"sphere-arm",
-                  Problem{RealVectorSpace(lower, upper), start,
-                          std::make_unique<GoalState>(goal, 0.0),
-                          std::make_unique<PathLengthObjective>(4)},
-                  0.5, "bullet", std::move(world)});
+  auto world =
+      std::make_unique<RobotWorld>(std::move(robot), armScene(), 0.01, 0.01, std::move(allowed));
+  return std::make_unique<Environment>(Environment{
+      "sphere-arm",
+      Problem{RealVectorSpace(lower, upper), start, std::make_unique<GoalState>(goal, 0.0),
+              std::make_unique<PathLengthObjective>(4)},
+      0.5, "bullet", std::move(world)});
 }
 
 double sphereRobotClearance(const RobotWorld& world, ConstStateRef q) {
