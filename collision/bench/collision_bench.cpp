@@ -5,6 +5,9 @@
 //   FreeStateCheck isValid on valid samples only (every broadphase pair goes to narrowphase)
 //   EdgeCheck      isValidMotion on edges of length eta (1.2 Panda, 2.0 Baxter) from valid
 //                  states, bisection order at the environment's resolution (0.05 rad)
+//   spheres        the same on the spheres backend (generated spheres on the original volumes;
+//                  *SphereModel: the shipped spherized robots); FreeEdgeCheck: edges of length
+//                  eta that it finds collision-free, each checked in full
 // Counters: states/edge = state checks per edge check; valid = fraction of valid answers.
 #include <benchmark/benchmark.h>
 
@@ -102,6 +105,28 @@ void edgeCheck(benchmark::State& st, const std::string& name, bool spheres) {
                                static_cast<double>(after.motionChecks - before.motionChecks);
 }
 
+/// Edges of length eta that the spheres backend finds collision-free, each checked in full.
+void freeEdgeCheck(benchmark::State& st, const std::string& name) {
+  Fixture& f = fixture(name);
+  std::vector<std::pair<State, State>> free;
+  for (const auto& e : f.edges) {
+    if (f.spheres->isValid(e.first) && f.spheres->isValidMotion(e.first, e.second)) {
+      free.push_back(e);
+    }
+  }
+  if (free.empty()) {
+    st.SkipWithError("no collision-free edge");
+    return;
+  }
+  std::size_t i = 0, ok = 0;
+  for (auto _ : st) {
+    const auto& [a, b] = free[i++ % free.size()];
+    ok += f.spheres->isValidMotion(a, b);
+  }
+  st.counters["valid"] = static_cast<double>(ok) / static_cast<double>(st.iterations());
+  st.counters["edges"] = static_cast<double>(free.size());
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(fk, Panda, "panda-shelf");
@@ -116,6 +141,10 @@ BENCHMARK_CAPTURE(stateCheck, PandaFree, "panda-shelf", true, false);
 BENCHMARK_CAPTURE(stateCheck, PandaFreeSpheres, "panda-shelf", true, true);
 BENCHMARK_CAPTURE(stateCheck, BaxterFree, "baxter-pillar", true, false);
 BENCHMARK_CAPTURE(stateCheck, BaxterFreeSpheres, "baxter-pillar", true, true);
+BENCHMARK_CAPTURE(stateCheck, PandaSphereModel, "panda-shelf-spheres", false, true);
+BENCHMARK_CAPTURE(stateCheck, BaxterSphereModel, "baxter-pillar-spheres", false, true);
+BENCHMARK_CAPTURE(freeEdgeCheck, PandaSphereModel, "panda-shelf-spheres");
+BENCHMARK_CAPTURE(freeEdgeCheck, BaxterSphereModel, "baxter-pillar-spheres");
 BENCHMARK_CAPTURE(edgeCheck, Panda, "panda-shelf", false);
 BENCHMARK_CAPTURE(edgeCheck, PandaSpheres, "panda-shelf", true);
 BENCHMARK_CAPTURE(edgeCheck, Baxter, "baxter-pillar", false);
