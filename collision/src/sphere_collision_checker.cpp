@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -33,9 +34,29 @@ Eigen::Matrix3d alignZ(const Eigen::Vector3d& axis) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
 }
 
+/// For a rotation within 1e-12 of a signed permutation: the row of each column's nonzero entry,
+/// with `snapped` set to the exact permutation; otherwise {-1, -1, -1}.
+std::array<int, 3> signedPermutation(const Eigen::Matrix3d& r, Eigen::Matrix3d& snapped) {
+  std::array<int, 3> perm{-1, -1, -1};
+  Eigen::Matrix3d exact = Eigen::Matrix3d::Zero();
+  for (int j = 0; j < 3; ++j) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(std::abs(r(k, j)) - 1.0) < 1e-12) {
+        perm[static_cast<std::size_t>(j)] = k;
+        exact(k, j) = r(k, j) > 0 ? 1.0 : -1.0;
+      }
+    }
+  }
+  if ((r - exact).cwiseAbs().maxCoeff() > 1e-12 || perm[0] < 0 || perm[1] < 0 || perm[2] < 0) {
+    return {-1, -1, -1};
+  }
+  snapped = exact;
+  return perm;
+}
+
 /// The arrays behind a RobotView (see sphere_kernel.h).
 struct RobotData {
-  std::vector<int> bodyParent, bodyVariable, bodyPrismatic;
+  std::vector<int> bodyParent, bodyVariable, bodyPrismatic, bodyPerm;
   std::vector<float> bodyOrigin;
   std::vector<int> linkBody, linkBegin{0};
   std::vector<float> bound, sphere;
@@ -46,7 +67,12 @@ struct RobotData {
     bodyParent.push_back(parent);
     bodyVariable.push_back(variable);
     bodyPrismatic.push_back(prismatic ? 1 : 0);
-    putTransform(origin, bodyOrigin);
+    Eigen::Isometry3d snapped = origin;
+    Eigen::Matrix3d rotation = origin.linear();
+    const auto perm = signedPermutation(origin.linear(), rotation);
+    snapped.linear() = rotation;
+    bodyPerm.insert(bodyPerm.end(), perm.begin(), perm.end());
+    putTransform(snapped, bodyOrigin);
     return static_cast<int>(bodyParent.size()) - 1;
   }
   /// A link of `body` with `spheres` and bounding sphere `b`, all in the body frame.
@@ -64,6 +90,7 @@ struct RobotData {
     v.bodyVariable = bodyVariable.data();
     v.bodyPrismatic = bodyPrismatic.data();
     v.bodyOrigin = bodyOrigin.data();
+    v.bodyPerm = bodyPerm.data();
     v.numLinks = static_cast<int>(linkBody.size());
     v.linkBody = linkBody.data();
     v.linkBegin = linkBegin.data();

@@ -27,6 +27,9 @@ struct RobotView {
   const int* bodyVariable = nullptr;
   const int* bodyPrismatic = nullptr;
   const float* bodyOrigin = nullptr;
+  /// 3 per body: when the origin's rotation is a signed permutation, perm[j] is the row of
+  /// column j's nonzero entry (the entry is +-1); -1 otherwise.
+  const int* bodyPerm = nullptr;
   int numLinks = 0;
   const int* linkBody = nullptr;
   const int* linkBegin = nullptr;  ///< numLinks + 1 entries

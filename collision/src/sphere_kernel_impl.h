@@ -51,12 +51,27 @@ inline void forwardKinematics(const RobotView& robot, const float* q, Pose* pose
     const Pose& p = poses[robot.bodyParent[b]];
     o = robot.bodyOrigin + 12 * b;
     Pose& t = poses[b];
-    for (int i = 0; i < 3; ++i) {
-      const V a0 = p.r[3 * i], a1 = p.r[3 * i + 1], a2 = p.r[3 * i + 2];
+    const int* perm = robot.bodyPerm + 3 * b;
+    if (perm[0] >= 0) {
+      // The origin's rotation is a signed permutation (URDF rpy in multiples of pi/2): column j
+      // of R_p O is sign * column perm[j] of R_p.
       for (int j = 0; j < 3; ++j) {
-        t.r[3 * i + j] = a0 * splat(o[j]) + a1 * splat(o[3 + j]) + a2 * splat(o[6 + j]);
+        const V sign = splat(o[3 * perm[j] + j]);
+        for (int i = 0; i < 3; ++i) t.r[3 * i + j] = p.r[3 * i + perm[j]] * sign;
       }
-      t.t[i] = a0 * splat(o[9]) + a1 * splat(o[10]) + a2 * splat(o[11]) + p.t[i];
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        const V a0 = p.r[3 * i], a1 = p.r[3 * i + 1], a2 = p.r[3 * i + 2];
+        for (int j = 0; j < 3; ++j) {
+          t.r[3 * i + j] = a0 * splat(o[j]) + a1 * splat(o[3 + j]) + a2 * splat(o[6 + j]);
+        }
+      }
+    }
+    for (int i = 0; i < 3; ++i) t.t[i] = p.t[i];
+    for (int k = 0; k < 3; ++k) {
+      if (o[9 + k] == 0.0f) continue;  // origins are sparse: skip zero offsets
+      const V offset = splat(o[9 + k]);
+      for (int i = 0; i < 3; ++i) t.t[i] = t.t[i] + p.r[3 * i + k] * offset;
     }
     const V v = loadLanes(q + robot.bodyVariable[b] * kLanes);
     if (robot.bodyPrismatic[b]) {
