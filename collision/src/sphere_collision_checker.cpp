@@ -111,6 +111,37 @@ struct WorldData {
   std::vector<std::unique_ptr<PointCloudIndex>> clouds;
   std::vector<const void*> cloudPointers;
   std::vector<float> cloudBounds;
+  /// Blocks of kLanes obstacles (spheres::WorldBlocks), built by buildBlocks().
+  std::vector<float> axisBoxBlocks, boxBlocks, sphereBlocks, capsuleBlocks, cylinderBlocks;
+
+  /// Records of `size` floats, regrouped parameter-major in blocks of kLanes; empty slots get
+  /// `far`, a record of an obstacle no robot reaches.
+  static std::vector<float> blocksOf(const std::vector<float>& records, int size,
+                                     const std::vector<float>& far) {
+    const std::size_t n = records.size() / static_cast<std::size_t>(size);
+    const std::size_t blocks = (n + kLanes - 1) / kLanes;
+    std::vector<float> out(blocks * static_cast<std::size_t>(size * kLanes));
+    for (std::size_t b = 0; b < blocks; ++b) {
+      for (int slot = 0; slot < kLanes; ++slot) {
+        const std::size_t k = b * kLanes + static_cast<std::size_t>(slot);
+        for (int i = 0; i < size; ++i) {
+          const float v = k < n ? records[k * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)]
+                                : far[static_cast<std::size_t>(i)];
+          out[(b * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)) * kLanes +
+              static_cast<std::size_t>(slot)] = v;
+        }
+      }
+    }
+    return out;
+  }
+  void buildBlocks() {
+    constexpr float kFar = 1e18f;
+    axisBoxBlocks = blocksOf(axisBoxes, 6, {kFar, kFar, kFar, 0, 0, 0});
+    boxBlocks = blocksOf(boxes, 15, {kFar, kFar, kFar, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
+    sphereBlocks = blocksOf(spheres, 4, {kFar, kFar, kFar, 0});
+    capsuleBlocks = blocksOf(capsules, 8, {kFar, kFar, kFar, 0, 0, 0, 0, 0});
+    cylinderBlocks = blocksOf(cylinders, 8, {kFar, kFar, kFar, 0, 0, 1, 0, 0});
+  }
 
   [[nodiscard]] int count() const {
     return static_cast<int>(spheres.size() / 4 + capsules.size() / 8 + axisBoxes.size() / 6 +
@@ -134,6 +165,19 @@ struct WorldData {
     v.numClouds = static_cast<int>(clouds.size());
     v.clouds = cloudPointers.data();
     v.cloudBounds = cloudBounds.data();
+    auto blocks = [](const std::vector<float>& b, int size) {
+      return static_cast<int>(b.size() / static_cast<std::size_t>(size * kLanes));
+    };
+    v.blocks.numAxisBoxes = blocks(axisBoxBlocks, 6);
+    v.blocks.axisBoxes = axisBoxBlocks.data();
+    v.blocks.numBoxes = blocks(boxBlocks, 15);
+    v.blocks.boxes = boxBlocks.data();
+    v.blocks.numSpheres = blocks(sphereBlocks, 4);
+    v.blocks.spheres = sphereBlocks.data();
+    v.blocks.numCapsules = blocks(capsuleBlocks, 8);
+    v.blocks.capsules = capsuleBlocks.data();
+    v.blocks.numCylinders = blocks(cylinderBlocks, 8);
+    v.blocks.cylinders = cylinderBlocks.data();
     v.cloudQuery = [](const void* cloud, float x, float y, float z, float r) {
       return static_cast<const PointCloudIndex*>(cloud)->intersectsSphere(x, y, z, r);
     };
@@ -421,6 +465,7 @@ class SphereCollisionChecker::Impl {
   /// Views and scratch; then the answer that never changes: `fixed` holds the links fixed to
   /// the root (envLinks) and the rigid pairs (pairs), checked once at q = 0 on robot_'s bodies.
   void finish(RobotData fixed) {
+    world_.buildBlocks();
     robotView_ = robot_.view();
     worldView_ = world_.view();
     scratch_.assign(
@@ -439,7 +484,7 @@ class SphereCollisionChecker::Impl {
   bool validState(ConstStateRef x) {
     if (alwaysCollides_) return false;
     for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
-    return !kernel_->collides(robotView_, worldView_, q_.front().f, 1, scratch());
+    return !kernel_->collidesOne(robotView_, worldView_, q_.front().f, scratch());
   }
 
   /// States a + (i/n)(b - a), i = 1..n, in bisection order, kLanes per kernel call.

@@ -44,6 +44,22 @@ struct RobotView {
 /// A query of a point-cloud structure: is some ball of the cloud within r of (x, y, z)?
 using CloudQuery = bool (*)(const void* cloud, float x, float y, float z, float r);
 
+/// The primitive obstacles again, in blocks of kLanes obstacle slots stored parameter-major
+/// (parameter i of slot k of block b at [(b * size + i) * kLanes + k]), for tests of one
+/// configuration against kLanes obstacles at once. Unused slots hold obstacles far away.
+struct WorldBlocks {
+  int numAxisBoxes = 0;  ///< blocks
+  const float* axisBoxes = nullptr;
+  int numBoxes = 0;
+  const float* boxes = nullptr;
+  int numSpheres = 0;
+  const float* spheres = nullptr;
+  int numCapsules = 0;
+  const float* capsules = nullptr;
+  int numCylinders = 0;
+  const float* cylinders = nullptr;
+};
+
 /// The obstacles, already inflated by the world's padding, as parameter records (one per
 /// obstacle, broadcast to every lane):
 /// - sphere: x y z r (4);
@@ -74,6 +90,7 @@ struct WorldView {
   const void* const* clouds = nullptr;
   const float* cloudBounds = nullptr;
   CloudQuery cloudQuery = nullptr;
+  WorldBlocks blocks;
 };
 
 /// One compiled kernel (an instruction set).
@@ -85,6 +102,10 @@ struct Kernel {
   /// floats, 32-byte aligned.
   bool (*collides)(const RobotView& robot, const WorldView& world, const float* q, int lanes,
                    float* scratch);
+  /// Whether the single configuration q[v * kLanes] (copied into every lane) collides: the same
+  /// answer as collides(..., lanes = 1), with obstacles rather than configurations in the lanes.
+  bool (*collidesOne)(const RobotView& robot, const WorldView& world, const float* q,
+                      float* scratch);
   /// The bodies' poses of configuration `lane` (12 floats per body, as bodyOrigin), for tests.
   void (*bodyPoses)(const RobotView& robot, const float* q, int lane, float* scratch, float* poses);
 };

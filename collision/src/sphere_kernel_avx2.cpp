@@ -33,6 +33,10 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
   return collidesLanes(robot, world, q, lanes, scratch);
 }
 
+bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
+  return collidesOneLane(robot, world, q, scratch);
+}
+
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
   bodyPosesLane(robot, q, lane, scratch, poses);
 }
@@ -40,7 +44,7 @@ void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch,
 }  // namespace
 
 const Kernel& avx2Kernel() {
-  static const Kernel kernel{"avx2", &collides, &bodyPoses};
+  static const Kernel kernel{"avx2", &collides, &collidesOne, &bodyPoses};
   return kernel;
 }
 

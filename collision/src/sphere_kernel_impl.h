@@ -96,48 +96,90 @@ inline void transformPoint(const Pose& p, const float* local, V* out) {
   }
 }
 
-/// Squared distance from each lane's point to an obstacle, the obstacle's record at `o`.
-inline V sphereDistance2(const V* c, const float* o) {
-  const V dx = c[0] - splat(o[0]), dy = c[1] - splat(o[1]), dz = c[2] - splat(o[2]);
+/// Obstacle parameters for the distance tests: Bcast reads one obstacle's record and broadcasts
+/// it to every lane; Slots reads parameter i of kW obstacles stored side by side (a block of
+/// kLanes obstacle slots, parameter-major), one obstacle per lane.
+struct Bcast {
+  const float* p;
+  V operator()(int i) const { return splat(p[i]); }
+};
+struct Slots {
+  const float* p;
+  V operator()(int i) const { return loadLanes(p + i * kLanes); }
+};
+
+/// Squared distance from each lane's point to an obstacle (parameters as in WorldView).
+template <class P>
+inline V sphereDistance2(const V* c, P o) {
+  const V dx = c[0] - o(0), dy = c[1] - o(1), dz = c[2] - o(2);
   return dx * dx + dy * dy + dz * dz;
 }
 
-inline V capsuleDistance2(const V* c, const float* o) {
-  const V px = c[0] - splat(o[0]), py = c[1] - splat(o[1]), pz = c[2] - splat(o[2]);
-  const V dx = splat(o[3]), dy = splat(o[4]), dz = splat(o[5]);
-  const V u = vmin(vmax((px * dx + py * dy + pz * dz) * splat(o[6]), splat(0.0f)), splat(1.0f));
+template <class P>
+inline V capsuleDistance2(const V* c, P o) {
+  const V px = c[0] - o(0), py = c[1] - o(1), pz = c[2] - o(2);
+  const V dx = o(3), dy = o(4), dz = o(5);
+  const V u = vmin(vmax((px * dx + py * dy + pz * dz) * o(6), splat(0.0f)), splat(1.0f));
   const V ex = px - u * dx, ey = py - u * dy, ez = pz - u * dz;
   return ex * ex + ey * ey + ez * ez;
 }
 
-inline V axisBoxDistance2(const V* c, const float* o) {
+template <class P>
+inline V axisBoxDistance2(const V* c, P o) {
   V d2 = splat(0.0f);
   for (int i = 0; i < 3; ++i) {
-    const V out = vmax(vabs(c[i] - splat(o[i])) - splat(o[3 + i]), splat(0.0f));
+    const V out = vmax(vabs(c[i] - o(i)) - o(3 + i), splat(0.0f));
     d2 = d2 + out * out;
   }
   return d2;
 }
 
-inline V boxDistance2(const V* c, const float* o) {
-  const V px = c[0] - splat(o[0]), py = c[1] - splat(o[1]), pz = c[2] - splat(o[2]);
+template <class P>
+inline V boxDistance2(const V* c, P o) {
+  const V px = c[0] - o(0), py = c[1] - o(1), pz = c[2] - o(2);
   V d2 = splat(0.0f);
   for (int i = 0; i < 3; ++i) {
-    const V local = px * splat(o[3 + 3 * i]) + py * splat(o[4 + 3 * i]) + pz * splat(o[5 + 3 * i]);
-    const V out = vmax(vabs(local) - splat(o[12 + i]), splat(0.0f));
+    const V local = px * o(3 + 3 * i) + py * o(4 + 3 * i) + pz * o(5 + 3 * i);
+    const V out = vmax(vabs(local) - o(12 + i), splat(0.0f));
     d2 = d2 + out * out;
   }
   return d2;
 }
 
-inline V cylinderDistance2(const V* c, const float* o) {
-  const V px = c[0] - splat(o[0]), py = c[1] - splat(o[1]), pz = c[2] - splat(o[2]);
-  const V axial = px * splat(o[3]) + py * splat(o[4]) + pz * splat(o[5]);
-  const V rx = px - axial * splat(o[3]), ry = py - axial * splat(o[4]),
-          rz = pz - axial * splat(o[5]);
-  const V radial = vmax(vsqrt(rx * rx + ry * ry + rz * rz) - splat(o[6]), splat(0.0f));
-  const V along = vmax(vabs(axial) - splat(o[7]), splat(0.0f));
+template <class P>
+inline V cylinderDistance2(const V* c, P o) {
+  const V px = c[0] - o(0), py = c[1] - o(1), pz = c[2] - o(2);
+  const V ax = o(3), ay = o(4), az = o(5);
+  const V axial = px * ax + py * ay + pz * az;
+  const V rx = px - axial * ax, ry = py - axial * ay, rz = pz - axial * az;
+  const V radial = vmax(vsqrt(rx * rx + ry * ry + rz * rz) - o(6), splat(0.0f));
+  const V along = vmax(vabs(axial) - o(7), splat(0.0f));
   return radial * radial + along * along;
+}
+
+/// Whether a ball of radius r at the lanes' points meets an obstacle: the obstacle's test as a
+/// function of its parameters (touching counts).
+template <class P>
+inline auto axisBoxHit(const V* c, float r, P o) {
+  return axisBoxDistance2(c, o) <= splat(r * r);
+}
+template <class P>
+inline auto boxHit(const V* c, float r, P o) {
+  return boxDistance2(c, o) <= splat(r * r);
+}
+template <class P>
+inline auto sphereHit(const V* c, float r, P o) {
+  const V s = splat(r) + o(3);
+  return sphereDistance2(c, o) <= s * s;
+}
+template <class P>
+inline auto capsuleHit(const V* c, float r, P o) {
+  const V s = splat(r) + o(7);
+  return capsuleDistance2(c, o) <= s * s;
+}
+template <class P>
+inline auto cylinderHit(const V* c, float r, P o) {
+  return cylinderDistance2(c, o) <= splat(r * r);
 }
 
 /// Largest signed distance from each lane's point to the planes of a polytope (record: m,
@@ -210,54 +252,13 @@ inline bool linkHits(const RobotView& robot, Scratch& s, int link, Hit&& hit) {
   return false;
 }
 
-/// Whether `link` meets an obstacle of the world (touching counts, so a point, radius 0, on a
-/// box's boundary collides). `lanes` bounds the lanes the point-cloud queries look at.
-inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s, int link,
-                          int lanes) {
-  for (int i = 0; i < w.numAxisBoxes; ++i) {
-    const float* o = w.axisBoxes + 6 * i;
-    if (linkHits(robot, s, link, [o](const V* c, float r) {
-          return anyLane(axisBoxDistance2(c, o) <= splat(r * r));
-        })) {
-      return true;
-    }
-  }
-  for (int i = 0; i < w.numBoxes; ++i) {
-    const float* o = w.boxes + 15 * i;
-    if (linkHits(robot, s, link, [o](const V* c, float r) {
-          return anyLane(boxDistance2(c, o) <= splat(r * r));
-        })) {
-      return true;
-    }
-  }
-  for (int i = 0; i < w.numSpheres; ++i) {
-    const float* o = w.spheres + 4 * i;
-    if (linkHits(robot, s, link, [o](const V* c, float r) {
-          return anyLane(sphereDistance2(c, o) <= splat((r + o[3]) * (r + o[3])));
-        })) {
-      return true;
-    }
-  }
-  for (int i = 0; i < w.numCapsules; ++i) {
-    const float* o = w.capsules + 8 * i;
-    if (linkHits(robot, s, link, [o](const V* c, float r) {
-          return anyLane(capsuleDistance2(c, o) <= splat((r + o[7]) * (r + o[7])));
-        })) {
-      return true;
-    }
-  }
-  for (int i = 0; i < w.numCylinders; ++i) {
-    const float* o = w.cylinders + 8 * i;
-    if (linkHits(robot, s, link, [o](const V* c, float r) {
-          return anyLane(cylinderDistance2(c, o) <= splat(r * r));
-        })) {
-      return true;
-    }
-  }
+/// The tail shared by both layouts: polytopes and point clouds, one obstacle at a time.
+inline bool linkHitsPolytopesAndClouds(const RobotView& robot, const WorldView& w, Scratch& s,
+                                       int link, int lanes) {
   const float* p = w.polytopes;
   for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
     if (linkHits(robot, s, link, [p](const V* c, float r) {
-          return anyLane(sphereDistance2(c, p + 1) <= splat((r + p[4]) * (r + p[4]))) &&
+          return anyLane(sphereDistance2(c, Bcast{p + 1}) <= splat((r + p[4]) * (r + p[4]))) &&
                  anyLane(polytopeDistance(c, p) <= splat(r));
         })) {
       return true;
@@ -266,6 +267,72 @@ inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s
   return w.numClouds > 0 && linkHits(robot, s, link, [&w, lanes](const V* c, float r) {
            return cloudsHit(w, c, r, lanes);
          });
+}
+
+/// Whether `link` meets an obstacle of `count` records of `size` floats at `o`, each broadcast
+/// to the lanes (the lanes hold configurations).
+template <class Test>
+inline bool linkHitsEach(const RobotView& robot, Scratch& s, int link, const float* o, int count,
+                         int size, Test test) {
+  for (int i = 0; i < count; ++i, o += size) {
+    if (linkHits(robot, s, link,
+                 [o, test](const V* c, float r) { return anyLane(test(c, r, Bcast{o})); })) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Whether `link` meets an obstacle of the world (touching counts, so a point, radius 0, on a
+/// box's boundary collides). `lanes` bounds the lanes the point-cloud queries look at.
+inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s, int link,
+                          int lanes) {
+  auto axisBox = [](const V* c, float r, Bcast o) { return axisBoxHit(c, r, o); };
+  auto box = [](const V* c, float r, Bcast o) { return boxHit(c, r, o); };
+  auto sphere = [](const V* c, float r, Bcast o) { return sphereHit(c, r, o); };
+  auto capsule = [](const V* c, float r, Bcast o) { return capsuleHit(c, r, o); };
+  auto cylinder = [](const V* c, float r, Bcast o) { return cylinderHit(c, r, o); };
+  return linkHitsEach(robot, s, link, w.axisBoxes, w.numAxisBoxes, 6, axisBox) ||
+         linkHitsEach(robot, s, link, w.boxes, w.numBoxes, 15, box) ||
+         linkHitsEach(robot, s, link, w.spheres, w.numSpheres, 4, sphere) ||
+         linkHitsEach(robot, s, link, w.capsules, w.numCapsules, 8, capsule) ||
+         linkHitsEach(robot, s, link, w.cylinders, w.numCylinders, 8, cylinder) ||
+         linkHitsPolytopesAndClouds(robot, w, s, link, lanes);
+}
+
+/// Whether `link` of a single configuration (every lane holds it) meets an obstacle of the
+/// blocks at `o`: `blocks` blocks of kLanes obstacle slots, `size` parameters each, kW slots per
+/// test (the lanes hold obstacles).
+template <class Test>
+inline bool linkHitsBlocks(const RobotView& robot, Scratch& s, int link, const float* o,
+                           int blocks, int size, Test test) {
+  for (int b = 0; b < blocks; ++b, o += size * kLanes) {
+    if (linkHits(robot, s, link, [o, test](const V* c, float r) {
+          for (int slot = 0; slot < kLanes; slot += kW) {
+            if (anyLane(test(c, r, Slots{o + slot}))) return true;
+          }
+          return false;
+        })) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// linkHitsWorld for one configuration: the primitive obstacles kLanes at a time.
+inline bool linkHitsWorldOne(const RobotView& robot, const WorldView& w, Scratch& s, int link) {
+  auto axisBox = [](const V* c, float r, Slots o) { return axisBoxHit(c, r, o); };
+  auto box = [](const V* c, float r, Slots o) { return boxHit(c, r, o); };
+  auto sphere = [](const V* c, float r, Slots o) { return sphereHit(c, r, o); };
+  auto capsule = [](const V* c, float r, Slots o) { return capsuleHit(c, r, o); };
+  auto cylinder = [](const V* c, float r, Slots o) { return cylinderHit(c, r, o); };
+  const WorldBlocks& b = w.blocks;
+  return linkHitsBlocks(robot, s, link, b.axisBoxes, b.numAxisBoxes, 6, axisBox) ||
+         linkHitsBlocks(robot, s, link, b.boxes, b.numBoxes, 15, box) ||
+         linkHitsBlocks(robot, s, link, b.spheres, b.numSpheres, 4, sphere) ||
+         linkHitsBlocks(robot, s, link, b.capsules, b.numCapsules, 8, capsule) ||
+         linkHitsBlocks(robot, s, link, b.cylinders, b.numCylinders, 8, cylinder) ||
+         linkHitsPolytopesAndClouds(robot, w, s, link, 1);
 }
 
 inline bool ballsOverlap(const V* a, const V* b, float r) {
@@ -308,6 +375,65 @@ inline bool collidesLanes(const RobotView& robot, const WorldView& world, const 
   }
   for (int p = 0; p < robot.numPairs; ++p) {
     if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+  }
+  return false;
+}
+
+/// linksHit for one configuration (every lane holds it): b's spheres go kW to a test, each
+/// sphere of a that meets b's bounding sphere against all of them.
+inline bool linksHitOne(const RobotView& robot, Scratch& s, int a, int b) {
+  const float rb = robot.bound[4 * b + 3];
+  if (!ballsOverlap(s.bounds + 3 * a, s.bounds + 3 * b, robot.bound[4 * a + 3] + rb)) return false;
+  poseSpheres(robot, s, a);
+  poseSpheres(robot, s, b);
+  // b's centres and radii, parameter-major in slots of kLanes; unused slots far away.
+  constexpr int kMax = 4 * kLanes;
+  const int nb = robot.linkBegin[b + 1] - robot.linkBegin[b];
+  if (nb > kMax) return linksHit(robot, s, a, b);
+  alignas(32) float slots[4][kMax];
+  float lane[kW];
+  for (int k = 0; k < kMax; ++k) {
+    if (k >= nb) {
+      slots[0][k] = slots[1][k] = slots[2][k] = 1e18f;
+      slots[3][k] = 0.0f;
+      continue;
+    }
+    const int i = robot.linkBegin[b] + k;
+    for (int d = 0; d < 3; ++d) {
+      storeLanes(lane, s.centres[3 * i + d]);
+      slots[d][k] = lane[0];
+    }
+    slots[3][k] = robot.sphere[4 * i + 3];
+  }
+  for (int i = robot.linkBegin[a]; i < robot.linkBegin[a + 1]; ++i) {
+    const float ra = robot.sphere[4 * i + 3];
+    const V* c = s.centres + 3 * i;
+    if (!ballsOverlap(c, s.bounds + 3 * b, ra + rb)) continue;
+    for (int k = 0; k < nb; k += kW) {
+      const V dx = c[0] - loadLanes(slots[0] + k), dy = c[1] - loadLanes(slots[1] + k),
+              dz = c[2] - loadLanes(slots[2] + k);
+      const V sum = splat(ra) + loadLanes(slots[3] + k);
+      if (anyLane(dx * dx + dy * dy + dz * dz <= sum * sum)) return true;
+    }
+  }
+  return false;
+}
+
+/// The kernel for one configuration, copied into every lane: the same kinematics and self
+/// pairs, the primitive obstacles kLanes per test.
+inline bool collidesOneLane(const RobotView& robot, const WorldView& world, const float* q,
+                            float* raw) {
+  Scratch s = scratchOf(robot, raw);
+  forwardKinematics(robot, q, s.poses);
+  for (int l = 0; l < robot.numLinks; ++l) {
+    transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
+    s.ready[l] = 0.0f;
+  }
+  for (int e = 0; e < robot.numEnvLinks; ++e) {
+    if (linkHitsWorldOne(robot, world, s, robot.envLinks[e])) return true;
+  }
+  for (int p = 0; p < robot.numPairs; ++p) {
+    if (linksHitOne(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
   }
   return false;
 }

@@ -32,6 +32,10 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
   return false;
 }
 
+bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
+  return collidesOneLane(robot, world, q, scratch);
+}
+
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
   bodyPosesLane(robot, q + lane, 0, scratch, poses);
 }
@@ -39,7 +43,7 @@ void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch,
 }  // namespace
 
 const Kernel& scalarKernel() {
-  static const Kernel kernel{"scalar", &collides, &bodyPoses};
+  static const Kernel kernel{"scalar", &collides, &collidesOne, &bodyPoses};
   return kernel;
 }
 
