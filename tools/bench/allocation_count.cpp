@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "lesplan/core/rng.h"
 #include "lesplan/lesplan.h"
 
 namespace {
@@ -21,6 +22,43 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+/// Allocations per state check and per motion check of the collision backends on the arms.
+void countCollisionChecks(const lesplan::Registries& registries) {
+  using namespace lesplan;
+  std::printf("\n%-22s %-8s %14s %15s\n", "env", "backend", "allocs/state", "allocs/motion");
+  for (const char* env : {"panda-shelf-spheres", "baxter-pillar-spheres"}) {
+    auto environment = registries.environments.create(env, {});
+    for (const char* backend : {"spheres", "bullet"}) {
+      auto checker = registries.collision.create(backend, {}, *environment);
+      const RealVectorSpace& space = environment->problem.space;
+      Rng rng(1);
+      State a(space.dimension()), b(space.dimension()), dir(space.dimension());
+      for (int i = 0; i < 100; ++i) {  // warm-up: scratch buffers reach their size
+        space.sampleUniform(rng, a);
+        (void)checker->isValid(a);
+      }
+      constexpr int kChecks = 2000;
+      std::uint64_t before = allocations.load();
+      for (int i = 0; i < kChecks; ++i) {
+        space.sampleUniform(rng, a);
+        (void)checker->isValid(a);
+      }
+      const std::uint64_t states = allocations.load() - before;
+      before = allocations.load();
+      for (int i = 0; i < kChecks; ++i) {
+        space.sampleUniform(rng, a);
+        rng.unitDirection(dir);
+        b = a + environment->defaultEta * dir;
+        space.clamp(b);
+        (void)checker->isValidMotion(a, b);
+      }
+      const std::uint64_t motions = allocations.load() - before;
+      std::printf("%-22s %-8s %14.3f %15.3f\n", env, backend,
+                  static_cast<double>(states) / kChecks, static_cast<double>(motions) / kChecks);
+    }
+  }
+}
 
 int main(int argc, char** argv) {
   using namespace lesplan;
@@ -56,5 +94,6 @@ int main(int argc, char** argv) {
       }
     }
   }
+  countCollisionChecks(registries);
   return 0;
 }
