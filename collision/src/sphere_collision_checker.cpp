@@ -9,6 +9,7 @@
 #include "convex_hull_planes.h"
 #include "lesplan/collision/bullet_collision_checker.h"
 #include "lesplan/collision/point_cloud_index.h"
+#include "lesplan/core/rng.h"
 #include "sphere_kernel.h"
 
 namespace lesplan {
@@ -125,8 +126,9 @@ struct WorldData {
       for (int slot = 0; slot < kLanes; ++slot) {
         const std::size_t k = b * kLanes + static_cast<std::size_t>(slot);
         for (int i = 0; i < size; ++i) {
-          const float v = k < n ? records[k * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)]
-                                : far[static_cast<std::size_t>(i)];
+          const float v =
+              k < n ? records[k * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)]
+                    : far[static_cast<std::size_t>(i)];
           out[(b * static_cast<std::size_t>(size) + static_cast<std::size_t>(i)) * kLanes +
               static_cast<std::size_t>(slot)] = v;
         }
@@ -481,6 +483,57 @@ class SphereCollisionChecker::Impl {
     robotView_ = robot_.view();
   }
 
+  /// Orders the world checks (links) and the self pairs by how often each collides on `samples`
+  /// uniform configurations within [lower, upper] (a fixed seed), most frequent first, and puts
+  /// the group holding the most frequent check first: collisions are then found sooner. The
+  /// answers do not change.
+  void orderChecks(const State& lower, const State& upper, int samples) {
+    std::vector<State> qs;
+    Rng rng(kOrderSeed);
+    for (int i = 0; i < samples; ++i) {
+      State q(lower.size());
+      for (Eigen::Index v = 0; v < q.size(); ++v) q[v] = rng.uniform(lower[v], upper[v]);
+      qs.push_back(std::move(q));
+    }
+    const std::vector<int> envLinks = robot_.envLinks, pairs = robot_.pairs;
+    std::vector<std::pair<int, int>> envHits, pairHits;  // (hits, index)
+    for (std::size_t e = 0; e < envLinks.size(); ++e) {
+      robot_.envLinks = {envLinks[e]};
+      robot_.pairs.clear();
+      envHits.emplace_back(-countHits(qs), static_cast<int>(e));
+    }
+    for (std::size_t p = 0; p < pairs.size() / 2; ++p) {
+      robot_.envLinks.clear();
+      robot_.pairs = {pairs[2 * p], pairs[2 * p + 1]};
+      pairHits.emplace_back(-countHits(qs), static_cast<int>(p));
+    }
+    std::sort(envHits.begin(), envHits.end());
+    std::sort(pairHits.begin(), pairHits.end());
+    robot_.envLinks.clear();
+    robot_.pairs.clear();
+    for (const auto& [h, e] : envHits)
+      robot_.envLinks.push_back(envLinks[static_cast<std::size_t>(e)]);
+    for (const auto& [h, p] : pairHits) {
+      robot_.pairs.push_back(pairs[2 * static_cast<std::size_t>(p)]);
+      robot_.pairs.push_back(pairs[2 * static_cast<std::size_t>(p) + 1]);
+    }
+    robotView_ = robot_.view();
+    robotView_.pairsFirst =
+        !pairHits.empty() && (envHits.empty() || pairHits.front().first < envHits.front().first);
+  }
+
+  int countHits(const std::vector<State>& qs) {
+    const spheres::RobotView v = robot_.view();
+    int hits = 0;
+    for (const State& q : qs) {
+      for (int k = 0; k < dof_; ++k) std::fill_n(q_[k].f, kLanes, static_cast<float>(q[k]));
+      hits += kernel_->collidesOne(v, worldView_, q_.front().f, scratch()) ? 1 : 0;
+    }
+    return hits;
+  }
+
+  static constexpr std::uint64_t kOrderSeed = 1;
+
   bool validState(ConstStateRef x) {
     if (alwaysCollides_) return false;
     for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
@@ -583,6 +636,9 @@ class SphereCollisionChecker::Impl {
 
 namespace {
 
+/// Configurations sampled to order the checks (SphereCollisionChecker::Impl::orderChecks).
+constexpr int kOrderSamples = 256;
+
 double resolutionOf(const SphereCheckerOptions& o, double worldResolution) {
   return o.resolution > 0 ? o.resolution : worldResolution;
 }
@@ -613,6 +669,7 @@ SphereCollisionChecker::SphereCollisionChecker(const RobotWorld& world,
   }
   for (const auto& c : world.scene().pointClouds) addCloud(c, world.padding(), impl.world_);
   impl.finish(std::move(fixed));
+  impl.orderChecks(robot.lower(), robot.upper(), kOrderSamples);
 }
 
 SphereCollisionChecker::SphereCollisionChecker(const PointWorld& world,

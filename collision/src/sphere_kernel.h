@@ -39,6 +39,9 @@ struct RobotView {
   const int* envLinks = nullptr;
   int numPairs = 0;
   const int* pairs = nullptr;  ///< 2 per pair
+  /// Whether self pairs are checked before the world (the order only changes how soon a
+  /// collision is found, never the answer).
+  bool pairsFirst = false;
 };
 
 /// A query of a point-cloud structure: is some ball of the cloud within r of (x, y, z)?

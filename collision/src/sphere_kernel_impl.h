@@ -304,8 +304,8 @@ inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s
 /// blocks at `o`: `blocks` blocks of kLanes obstacle slots, `size` parameters each, kW slots per
 /// test (the lanes hold obstacles).
 template <class Test>
-inline bool linkHitsBlocks(const RobotView& robot, Scratch& s, int link, const float* o,
-                           int blocks, int size, Test test) {
+inline bool linkHitsBlocks(const RobotView& robot, Scratch& s, int link, const float* o, int blocks,
+                           int size, Test test) {
   for (int b = 0; b < blocks; ++b, o += size * kLanes) {
     if (linkHits(robot, s, link, [o, test](const V* c, float r) {
           for (int slot = 0; slot < kLanes; slot += kW) {
@@ -370,13 +370,19 @@ inline bool collidesLanes(const RobotView& robot, const WorldView& world, const 
     transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
     s.ready[l] = 0.0f;
   }
-  for (int e = 0; e < robot.numEnvLinks; ++e) {
-    if (linkHitsWorld(robot, world, s, robot.envLinks[e], lanes)) return true;
-  }
-  for (int p = 0; p < robot.numPairs; ++p) {
-    if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
-  }
-  return false;
+  auto againstWorld = [&] {
+    for (int e = 0; e < robot.numEnvLinks; ++e) {
+      if (linkHitsWorld(robot, world, s, robot.envLinks[e], lanes)) return true;
+    }
+    return false;
+  };
+  auto againstSelf = [&] {
+    for (int p = 0; p < robot.numPairs; ++p) {
+      if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+    }
+    return false;
+  };
+  return robot.pairsFirst ? againstSelf() || againstWorld() : againstWorld() || againstSelf();
 }
 
 /// linksHit for one configuration (every lane holds it): b's spheres go kW to a test, each
@@ -429,13 +435,19 @@ inline bool collidesOneLane(const RobotView& robot, const WorldView& world, cons
     transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
     s.ready[l] = 0.0f;
   }
-  for (int e = 0; e < robot.numEnvLinks; ++e) {
-    if (linkHitsWorldOne(robot, world, s, robot.envLinks[e])) return true;
-  }
-  for (int p = 0; p < robot.numPairs; ++p) {
-    if (linksHitOne(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
-  }
-  return false;
+  auto againstWorld = [&] {
+    for (int e = 0; e < robot.numEnvLinks; ++e) {
+      if (linkHitsWorldOne(robot, world, s, robot.envLinks[e])) return true;
+    }
+    return false;
+  };
+  auto againstSelf = [&] {
+    for (int p = 0; p < robot.numPairs; ++p) {
+      if (linksHitOne(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+    }
+    return false;
+  };
+  return robot.pairsFirst ? againstSelf() || againstWorld() : againstWorld() || againstSelf();
 }
 
 inline void bodyPosesLane(const RobotView& robot, const float* q, int lane, float* raw,

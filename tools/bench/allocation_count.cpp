@@ -54,8 +54,8 @@ void countCollisionChecks(const lesplan::Registries& registries) {
         (void)checker->isValidMotion(a, b);
       }
       const std::uint64_t motions = allocations.load() - before;
-      std::printf("%-22s %-8s %14.3f %15.3f\n", env, backend,
-                  static_cast<double>(states) / kChecks, static_cast<double>(motions) / kChecks);
+      std::printf("%-22s %-8s %14.3f %15.3f\n", env, backend, static_cast<double>(states) / kChecks,
+                  static_cast<double>(motions) / kChecks);
     }
   }
 }
