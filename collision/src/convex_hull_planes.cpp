@@ -35,6 +35,11 @@ std::optional<std::vector<Eigen::Vector4d>> convexHullPlanes(
   Polyhedron hull;
   CGAL::convex_hull_3(in.begin(), in.end(), hull);
   if (hull.size_of_facets() < 4) return std::nullopt;
+  // A point inside the hull: the mean of its vertices. Each plane is oriented so that it lies on
+  // the inner side, whatever the facets' orientation.
+  Eigen::Vector3d inside = Eigen::Vector3d::Zero();
+  for (auto v = hull.vertices_begin(); v != hull.vertices_end(); ++v) inside += toEigen(v->point());
+  inside /= static_cast<double>(hull.size_of_vertices());
   std::vector<Eigen::Vector4d> planes;
   for (auto f = hull.facets_begin(); f != hull.facets_end(); ++f) {
     auto h = f->facet_begin();
@@ -43,7 +48,8 @@ std::optional<std::vector<Eigen::Vector4d>> convexHullPlanes(
     const Eigen::Vector3d c = toEigen((++h)->vertex()->point());
     const Eigen::Vector3d n = (b - a).cross(c - a);
     if (!(n.norm() > 0)) continue;
-    const Eigen::Vector3d u = n.normalized();
+    Eigen::Vector3d u = n.normalized();
+    if (u.dot(inside - a) > 0) u = -u;
     addPlane(Eigen::Vector4d(u.x(), u.y(), u.z(), u.dot(a)), planes);
   }
   if (planes.size() < 4) return std::nullopt;

@@ -168,5 +168,63 @@ TEST(SphereBackend, PathsRevalidateWithBulletAtTenTimesTheResolution) {
   }
 }
 
+// Cones, convex meshes and point clouds: the spheres backend's polytopes are conservative and its
+// point-cloud index exact, so on the spherized Panda (the same spheres for both backends) it is
+// never free where Bullet finds a collision, over 20,000 uniform states. Bullet grows hulls and
+// cones by its 1 mm margin, so the spheres backend's world gets 1 mm more padding.
+TEST(SphereBackend, ConesMeshesAndCloudsAreConservative) {
+  const auto env = loadEnvironment("panda-shelf-spheres");
+  const RobotWorld& base = robotWorld(*env);
+  Scene scene;
+  CollisionPrimitive cone;
+  cone.type = CollisionPrimitive::Type::kCone;
+  cone.size = Eigen::Vector3d(0.15, 0.4, 0);
+  cone.origin.translation() = Eigen::Vector3d(0.5, 0.3, 0.5);
+  CollisionPrimitive mesh;
+  mesh.type = CollisionPrimitive::Type::kConvexMesh;
+  Rng rng(13);
+  for (int i = 0; i < 40; ++i) {
+    mesh.vertices.emplace_back(rng.uniform(-0.15, 0.15), rng.uniform(-0.1, 0.1),
+                               rng.uniform(-0.2, 0.2));
+  }
+  mesh.origin = Eigen::Translation3d(0.4, -0.4, 0.6) *
+                Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized());
+  scene.obstacles = {{"cone", cone}, {"mesh", mesh}};
+  PointCloud cloud{"cloud", {}, {}};
+  for (int i = 0; i < 500; ++i) {
+    cloud.points.emplace_back(rng.uniform(-0.6, -0.2), rng.uniform(-0.3, 0.3),
+                              rng.uniform(0.2, 0.9));
+    cloud.radii.push_back(rng.uniform(0.005, 0.02));
+  }
+  scene.pointClouds = {cloud};
+  const auto acm = [&base] {
+    return base.allowedCollisions([](const RobotModel& r) { return computeAllowedCollisions(r); });
+  };
+  const RobotWorld world(base.robot(), scene, 0.004, base.resolution(), acm());
+  const RobotWorld padded(base.robot(), scene, 0.005, base.resolution(), acm());
+  SphereCollisionChecker spheres(padded);
+  BulletCollisionChecker bullet(world, world.resolution());
+  State q(world.robot().dof());
+  int missed = 0, bulletFree = 0, extra = 0, bulletHits = 0;
+  for (int s = 0; s < 20000; ++s) {
+    env->problem.space.sampleUniform(rng, q);
+    const bool b = bullet.isValid(q), v = spheres.isValid(q);
+    bulletFree += b;
+    bulletHits += !b;
+    missed += v && !b;
+    if (v && !b && missed <= 5) {
+      const auto c = bullet.findContact(q);
+      ADD_FAILURE() << "missed: " << c->first << " / " << c->second;
+    }
+    extra += !v && b;
+  }
+  EXPECT_EQ(missed, 0);
+  EXPECT_GT(bulletHits, 1000);
+  std::printf(
+      "cones, meshes, clouds: Bullet collides in %d of 20000 states, spheres miss %d; "
+      "spheres collide in %d of Bullet's %d free states\n",
+      bulletHits, missed, extra, bulletFree);
+}
+
 }  // namespace
 }  // namespace lesplan
