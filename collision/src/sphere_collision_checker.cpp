@@ -136,7 +136,48 @@ struct WorldData {
     }
     return out;
   }
+  std::vector<float> aabbs;
+
+  /// The boxes of every record, in the order of WorldView::aabbs, grown by 1e-4 relative to
+  /// their size and 1e-6 absolute against float rounding.
+  void buildAabbs() {
+    aabbs.clear();
+    auto put = [this](Eigen::Vector3d lo, Eigen::Vector3d hi) {
+      const Eigen::Vector3d grow = Eigen::Vector3d::Constant(1e-6) + 1e-4 * (hi - lo).cwiseAbs() +
+                                   1e-6 * lo.cwiseAbs().cwiseMax(hi.cwiseAbs());
+      lo -= grow;
+      hi += grow;
+      for (int i = 0; i < 3; ++i) aabbs.push_back(static_cast<float>(lo[i]));
+      for (int i = 0; i < 3; ++i) aabbs.push_back(static_cast<float>(hi[i]));
+    };
+    auto vec = [](const float* p) { return Eigen::Vector3d(p[0], p[1], p[2]); };
+    for (std::size_t i = 0; i < axisBoxes.size(); i += 6) {
+      put(vec(&axisBoxes[i]) - vec(&axisBoxes[i + 3]), vec(&axisBoxes[i]) + vec(&axisBoxes[i + 3]));
+    }
+    for (std::size_t i = 0; i < boxes.size(); i += 15) {
+      Eigen::Matrix3d rt;  // rows of the world-to-box rotation
+      for (int r = 0; r < 3; ++r) rt.row(r) = vec(&boxes[i + 3 + 3 * static_cast<std::size_t>(r)]);
+      const Eigen::Vector3d extent = rt.transpose().cwiseAbs() * vec(&boxes[i + 12]);
+      put(vec(&boxes[i]) - extent, vec(&boxes[i]) + extent);
+    }
+    for (std::size_t i = 0; i < spheres.size(); i += 4) {
+      const Eigen::Vector3d r = Eigen::Vector3d::Constant(spheres[i + 3]);
+      put(vec(&spheres[i]) - r, vec(&spheres[i]) + r);
+    }
+    for (std::size_t i = 0; i < capsules.size(); i += 8) {
+      const Eigen::Vector3d p0 = vec(&capsules[i]), p1 = p0 + vec(&capsules[i + 3]);
+      const Eigen::Vector3d r = Eigen::Vector3d::Constant(capsules[i + 7]);
+      put(p0.cwiseMin(p1) - r, p0.cwiseMax(p1) + r);
+    }
+    for (std::size_t i = 0; i < cylinders.size(); i += 8) {
+      const Eigen::Vector3d extent = vec(&cylinders[i + 3]).cwiseAbs() * cylinders[i + 7] +
+                                     Eigen::Vector3d::Constant(cylinders[i + 6]);
+      put(vec(&cylinders[i]) - extent, vec(&cylinders[i]) + extent);
+    }
+  }
+
   void buildBlocks() {
+    buildAabbs();
     constexpr float kFar = 1e18f;
     axisBoxBlocks = blocksOf(axisBoxes, 6, {kFar, kFar, kFar, 0, 0, 0});
     boxBlocks = blocksOf(boxes, 15, {kFar, kFar, kFar, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
@@ -156,6 +197,7 @@ struct WorldData {
     v.spheres = spheres.data();
     v.numCapsules = static_cast<int>(capsules.size() / 8);
     v.capsules = capsules.data();
+    v.aabbs = aabbs.data();
     v.numAxisBoxes = static_cast<int>(axisBoxes.size() / 6);
     v.axisBoxes = axisBoxes.data();
     v.numBoxes = static_cast<int>(boxes.size() / 15);

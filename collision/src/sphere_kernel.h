@@ -93,6 +93,10 @@ struct WorldView {
   const void* const* clouds = nullptr;
   const float* cloudBounds = nullptr;
   CloudQuery cloudQuery = nullptr;
+  /// Axis-aligned bounding boxes (min xyz, max xyz) of the records above, one per obstacle, in
+  /// the order axis boxes, boxes, spheres, capsules, cylinders: a batch skips an obstacle its
+  /// lanes' link bounds cannot reach.
+  const float* aabbs = nullptr;
   WorldBlocks blocks;
 };
 

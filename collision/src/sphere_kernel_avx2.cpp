@@ -25,6 +25,18 @@ inline V roundNearest(V a) {
 }
 inline I quadrant(V j) { return (I)_mm256_cvtps_epi32((__m256)j); }
 inline bool anyLane(I mask) { return _mm256_movemask_ps((__m256)mask) != 0; }
+inline float laneMin(V a) {
+  const __m128 m =
+      _mm_min_ps(_mm256_castps256_ps128((__m256)a), _mm256_extractf128_ps((__m256)a, 1));
+  const __m128 n = _mm_min_ps(m, _mm_movehl_ps(m, m));
+  return _mm_cvtss_f32(_mm_min_ss(n, _mm_shuffle_ps(n, n, 1)));
+}
+inline float laneMax(V a) {
+  const __m128 m =
+      _mm_max_ps(_mm256_castps256_ps128((__m256)a), _mm256_extractf128_ps((__m256)a, 1));
+  const __m128 n = _mm_max_ps(m, _mm_movehl_ps(m, m));
+  return _mm_cvtss_f32(_mm_max_ss(n, _mm_shuffle_ps(n, n, 1)));
+}
 
 #include "sphere_kernel_impl.h"
 

@@ -3,6 +3,7 @@
 // namespace of their own, after defining
 //   V (float lanes), kW (lane count), splat(float), loadLanes(const float*), vmin, vmax, vabs,
 //   vsqrt, anyLane(mask), roundNearest(V), quadrant(V) -> int lanes, storeLanes(float*, V),
+//   laneMin(V), laneMax(V) (over the lanes),
 // so that each instruction set gets its own copy and no inline function compiled for AVX2 can be
 // picked by the linker for the scalar path. It includes nothing.
 //
@@ -269,12 +270,33 @@ inline bool linkHitsPolytopesAndClouds(const RobotView& robot, const WorldView& 
          });
 }
 
+/// The box around a link's bounding spheres over the lanes: min and max of the centres, grown
+/// by the radius.
+struct LaneBox {
+  float lo[3], hi[3];
+  bool misses(const float* aabb) const {
+    return lo[0] > aabb[3] || lo[1] > aabb[4] || lo[2] > aabb[5] || hi[0] < aabb[0] ||
+           hi[1] < aabb[1] || hi[2] < aabb[2];
+  }
+};
+
+inline LaneBox laneBox(const V* c, float r) {
+  LaneBox b;
+  for (int d = 0; d < 3; ++d) {
+    b.lo[d] = laneMin(c[d]) - r;
+    b.hi[d] = laneMax(c[d]) + r;
+  }
+  return b;
+}
+
 /// Whether `link` meets an obstacle of `count` records of `size` floats at `o`, each broadcast
-/// to the lanes (the lanes hold configurations).
+/// to the lanes (the lanes hold configurations); obstacles whose box `aabb` the lanes' link box
+/// misses are skipped. Advances `aabb` past the records.
 template <class Test>
-inline bool linkHitsEach(const RobotView& robot, Scratch& s, int link, const float* o, int count,
-                         int size, Test test) {
-  for (int i = 0; i < count; ++i, o += size) {
+inline bool linkHitsEach(const RobotView& robot, Scratch& s, int link, const LaneBox& box,
+                         const float*& aabb, const float* o, int count, int size, Test test) {
+  for (int i = 0; i < count; ++i, o += size, aabb += 6) {
+    if (box.misses(aabb)) continue;
     if (linkHits(robot, s, link,
                  [o, test](const V* c, float r) { return anyLane(test(c, r, Bcast{o})); })) {
       return true;
@@ -292,11 +314,13 @@ inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s
   auto sphere = [](const V* c, float r, Bcast o) { return sphereHit(c, r, o); };
   auto capsule = [](const V* c, float r, Bcast o) { return capsuleHit(c, r, o); };
   auto cylinder = [](const V* c, float r, Bcast o) { return cylinderHit(c, r, o); };
-  return linkHitsEach(robot, s, link, w.axisBoxes, w.numAxisBoxes, 6, axisBox) ||
-         linkHitsEach(robot, s, link, w.boxes, w.numBoxes, 15, box) ||
-         linkHitsEach(robot, s, link, w.spheres, w.numSpheres, 4, sphere) ||
-         linkHitsEach(robot, s, link, w.capsules, w.numCapsules, 8, capsule) ||
-         linkHitsEach(robot, s, link, w.cylinders, w.numCylinders, 8, cylinder) ||
+  const LaneBox lanesBox = laneBox(s.bounds + 3 * link, robot.bound[4 * link + 3]);
+  const float* aabb = w.aabbs;
+  return linkHitsEach(robot, s, link, lanesBox, aabb, w.axisBoxes, w.numAxisBoxes, 6, axisBox) ||
+         linkHitsEach(robot, s, link, lanesBox, aabb, w.boxes, w.numBoxes, 15, box) ||
+         linkHitsEach(robot, s, link, lanesBox, aabb, w.spheres, w.numSpheres, 4, sphere) ||
+         linkHitsEach(robot, s, link, lanesBox, aabb, w.capsules, w.numCapsules, 8, capsule) ||
+         linkHitsEach(robot, s, link, lanesBox, aabb, w.cylinders, w.numCylinders, 8, cylinder) ||
          linkHitsPolytopesAndClouds(robot, w, s, link, lanes);
 }
 
