@@ -13,7 +13,7 @@ using I = int __attribute__((vector_size(32), aligned(32)));
 constexpr int kW = 8;
 static_assert(kW == kLanes);
 
-inline V splat(float x) { return V{} + x; }
+inline V splat(float x) { return (V)_mm256_set1_ps(x); }
 inline V loadLanes(const float* p) { return (V)_mm256_loadu_ps(p); }
 inline void storeLanes(float* p, V v) { _mm256_storeu_ps(p, (__m256)v); }
 inline V vmin(V a, V b) { return (V)_mm256_min_ps((__m256)a, (__m256)b); }

@@ -256,6 +256,7 @@ inline bool linkHits(const RobotView& robot, Scratch& s, int link, Hit&& hit) {
 /// The tail shared by both layouts: polytopes and point clouds, one obstacle at a time.
 inline bool linkHitsPolytopesAndClouds(const RobotView& robot, const WorldView& w, Scratch& s,
                                        int link, int lanes) {
+  if (w.numPolytopes == 0 && w.numClouds == 0) return false;
   const float* p = w.polytopes;
   for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
     if (linkHits(robot, s, link, [p](const V* c, float r) {
@@ -422,7 +423,8 @@ inline bool linksHitOne(const RobotView& robot, Scratch& s, int a, int b) {
   if (nb > kMax) return linksHit(robot, s, a, b);
   alignas(32) float slots[4][kMax];
   float lane[kW];
-  for (int k = 0; k < kMax; ++k) {
+  const int filled = (nb + kW - 1) / kW * kW;
+  for (int k = 0; k < filled; ++k) {
     if (k >= nb) {
       slots[0][k] = slots[1][k] = slots[2][k] = 1e18f;
       slots[3][k] = 0.0f;
