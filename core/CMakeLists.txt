@@ -15,6 +15,7 @@ lesplan_add_library(lesplan_core core
   src/sampler.cpp
   src/processing.cpp
   src/extend_growth.cpp
+  src/connect_growth.cpp
   src/goal_bias_sampler.cpp
   src/planner.cpp
   src/pipeline_builder.cpp

@@ -14,7 +14,10 @@ const ParamSet<ExtendOptions>& ExtendOptions::paramSet() {
           .add("rewire_factor", &ExtendOptions::rewireFactor, ParamRange::greaterThan(0.0),
                "OMPL's rewire factor scaling r_rrt and k_rrt")
           .add("goal_connection", &ExtendOptions::goalConnection,
-               "add the goal state once a new vertex is within eta of it");
+               "add the goal state once a new vertex is within eta of it")
+          .add("connect", &ExtendOptions::connect,
+               "repeat the eta step towards the sample until blocked or reached (RRT-Connect's "
+               "CONNECT), each vertex with its near set");
   return set;
 }
 
@@ -38,8 +41,19 @@ std::size_t ExtendGrowth::nearCount(std::size_t n, int d) const {
   return static_cast<std::size_t>(std::ceil(kRrt * std::log(nn)));
 }
 
-void ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from,
-                                        std::vector<NearEdge>& edges, GraphContext& context) {
+bool steerTowards(ConstStateRef from, ConstStateRef to, double eta, State& out) {
+  const double dist = (to - from).norm();
+  if (dist < 1e-12) return false;
+  if (dist > eta) {
+    out = from + (eta / dist) * (to - from);
+  } else {
+    out = to;
+  }
+  return true;
+}
+
+VertexId ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from, GraphContext& context,
+                                            NewVertexBatch& batch) {
   ConnectivityGraph& graph = context.graph;
   const std::size_t n = graph.numVertices() + 1;
   const int d = context.view.space.dimension();
@@ -53,54 +67,61 @@ void ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from,
   context.nearest.add(v);
   const auto xs = graph.state(v);  // x may alias storage that addVertex moved: use the copy
   graph.reserveDegree(v, nearIds_.size() + 1);
-  edges.clear();
+  batch.beginVertex(v, from);
   const double fromCost = context.view.objective.edgeCost(graph.state(from), xs);
   graph.addEdge(from, v, fromCost);
-  edges.push_back({from, fromCost});
+  batch.addEdge(from, fromCost);
   for (VertexId u : nearIds_) {
     if (u == from) continue;
     const auto us = graph.state(u);
     if (!context.collision.isValidMotion(xs, us)) continue;
     const double cost = context.view.objective.edgeCost(us, xs);
     graph.addEdge(u, v, cost);
-    edges.push_back({u, cost});
+    batch.addEdge(u, cost);
   }
+  return v;
+}
+
+ExtendGrowth::Step ExtendGrowth::step(VertexId from, ConstStateRef target, GraphContext& context,
+                                      NewVertexBatch& batch) {
+  if (steered_.size() != target.size()) steered_.resize(target.size());
+  const auto x = context.graph.state(from);
+  if (!steerTowards(x, target, context.view.eta, steered_)) return {};
+  if (!context.collision.isValid(steered_)) return {};
+  if (!context.collision.isValidMotion(x, steered_)) return {};
+  const bool reached = steered_ == target;
+  return {addVertexWithNearSet(steered_, from, context, batch), reached};
+}
+
+bool ExtendGrowth::tryGoalConnection(VertexId v, GraphContext& context) {
+  const Goal& goal = context.view.goal;
+  const auto x = context.graph.state(v);
+  if (!goal.isPointGoal() || !context.view.goalVertices.empty() || goal.isSatisfied(x)) {
+    return false;
+  }
+  const State& target = goal.representative();
+  if ((target - x).norm() <= context.view.eta && context.collision.isValid(target) &&
+      context.collision.isValidMotion(x, target)) {
+    addVertexWithNearSet(target, v, context, batch_);
+    return true;
+  }
+  return false;
 }
 
 std::span<const NewVertex> ExtendGrowth::doExtend(ConstStateRef sample, GraphContext& context,
                                                   Rng&) {
-  ConnectivityGraph& graph = context.graph;
   const VertexId nearest = context.nearest.nearest(sample);
   if (!nearest.valid()) return {};
-  if (steered_.size() != sample.size()) steered_.resize(sample.size());
-  const auto from = graph.state(nearest);
-  const double dist = (sample - from).norm();
-  if (dist < 1e-12) return {};
-  if (dist > context.view.eta) {
-    steered_ = from + (context.view.eta / dist) * (sample - from);
-  } else {
-    steered_ = sample;
+  batch_.clear();
+  bool goalAdded = !options_.goalConnection;
+  for (VertexId from = nearest;;) {
+    const Step s = step(from, sample, context, batch_);
+    if (!s.vertex.valid()) break;
+    if (!goalAdded) goalAdded = tryGoalConnection(s.vertex, context);
+    if (!options_.connect || s.reached) break;
+    from = s.vertex;
   }
-  if (!context.collision.isValid(steered_)) return {};
-  if (!context.collision.isValidMotion(from, steered_)) return {};
-
-  std::size_t count = 0;
-  addVertexWithNearSet(steered_, nearest, edges_[0], context);
-  const VertexId v = VertexId(static_cast<std::uint32_t>(graph.numVertices() - 1));
-  added_[count++] = NewVertex{v, nearest, edges_[0]};
-
-  const Goal& goal = context.view.goal;
-  if (options_.goalConnection && goal.isPointGoal() && context.view.goalVertices.empty() &&
-      !goal.isSatisfied(steered_)) {
-    const State& target = goal.representative();
-    if ((target - steered_).norm() <= context.view.eta && context.collision.isValid(target) &&
-        context.collision.isValidMotion(steered_, target)) {
-      addVertexWithNearSet(target, v, edges_[1], context);
-      const VertexId gv = VertexId(static_cast<std::uint32_t>(graph.numVertices() - 1));
-      added_[count++] = NewVertex{gv, v, edges_[1]};
-    }
-  }
-  return {added_, count};
+  return batch_.finish();
 }
 
 }  // namespace lesplan

@@ -17,6 +17,27 @@ double GoalState::doDistance(ConstStateRef x) const {
   return std::max(0.0, (x - state_).norm() - tolerance_);
 }
 
+GoalStates::GoalStates(std::vector<State> states, double tolerance)
+    : states_(std::move(states)), tolerance_(tolerance) {
+  if (states_.empty()) throw Error("goal states: no state given");
+  const Eigen::Index d = states_.front().size();
+  if (d == 0) throw Error("goal states: empty state");
+  for (const State& s : states_) requireFiniteState(s, d, "goal state");
+  if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) {
+    throw Error("goal tolerance must be finite and >= 0, got " + std::to_string(tolerance));
+  }
+}
+
+double GoalStates::doDistance(ConstStateRef x) const {
+  double best = kInfinity;
+  for (const State& s : states_) best = std::min(best, (x - s).norm());
+  return std::max(0.0, best - tolerance_);
+}
+
+void GoalStates::doSample(Rng& rng, StateRef out) const {
+  out = states_[rng.uniformIndex(states_.size())];
+}
+
 GoalBox::GoalBox(State lower, State upper) : lower_(std::move(lower)), upper_(std::move(upper)) {
   if (lower_.size() == 0 || lower_.size() != upper_.size()) {
     throw Error("goal box: lower and upper corners must have the same, non-zero dimension");

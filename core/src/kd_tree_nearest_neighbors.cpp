@@ -74,6 +74,9 @@ class KdTreeNearestNeighbors final : public NearestNeighbors {
     }
     emitSorted(out);
   }
+  std::unique_ptr<NearestNeighbors> doMakeEmpty(const ConnectivityGraph& graph) const override {
+    return makeKdTreeNearestNeighbors(graph);
+  }
 
  private:
   void emitSorted(std::vector<VertexId>& out) const {

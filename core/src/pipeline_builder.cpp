@@ -1,5 +1,6 @@
 #include "lesplan/core/pipeline_builder.h"
 
+#include "lesplan/core/connect_growth.h"
 #include "lesplan/core/extend_growth.h"
 #include "lesplan/core/goal_bias_sampler.h"
 
@@ -27,7 +28,11 @@ void registerGrowth(Registries& registries) {
   registries.growth.addModule<ExtendGrowth>(
       "extend",
       "RRG Extend: nearest, steer by eta, validate, near set (radius or k-nearest), goal "
-      "connection");
+      "connection; connect=true repeats the step until blocked or reached");
+  registries.growth.addModule<ConnectGrowth>(
+      "connect",
+      "RRT-Connect (Kuffner & LaValle 2000) with RRG near sets: a goal tree and the graph "
+      "alternate extend and greedy connect until they meet, then Extend");
 }
 
 }  // namespace lesplan

@@ -16,6 +16,7 @@ void Problem::validate() const {
   }
   space.requireContains(start, "start state");
   if (goal->isPointGoal()) space.requireContains(goal->representative(), "goal state");
+  for (const State& g : goal->states()) space.requireContains(g, "goal state");
 }
 
 }  // namespace lesplan

@@ -1,6 +1,6 @@
-// The built-in growth module, Extend with each near-set rule, passes the growth conformance suite,
-// created through the registry; the contract checker and the box oracles it relies on catch what
-// they should.
+// The built-in growth modules, Extend with each near-set rule and with connect, and Connect, pass
+// the growth conformance suite, created through the registry; the contract checker and the box
+// oracles it relies on catch what they should.
 #include "lesplan/testing/growth_conformance.h"
 
 #include "lesplan/lesplan.h"
@@ -83,8 +83,11 @@ TEST(BoxOracles, SegmentTestAgreesWithDenseSampling) {
 
 using lesplan::testing::GrowthCase;
 
-LESPLAN_GROWTH_CONFORMANCE(Builtin, builtins,
-                           GrowthCase{"extend", {{"near", std::string("radius")}}, true},
-                           GrowthCase{"extend", {{"near", std::string("k")}}},
-                           GrowthCase{"extend",
-                                      {{"near", std::string("k")}, {"rewire_factor", 2.0}}});
+LESPLAN_GROWTH_CONFORMANCE(
+    Builtin, builtins, GrowthCase{"extend", {{"near", std::string("radius")}}, true},
+    GrowthCase{"extend", {{"near", std::string("k")}}},
+    GrowthCase{"extend", {{"near", std::string("k")}, {"rewire_factor", 2.0}}},
+    GrowthCase{"extend", {{"connect", true}}, true},
+    GrowthCase{"extend", {{"connect", true}, {"near", std::string("k")}}},
+    GrowthCase{"connect", {}, true, "connect"}, GrowthCase{"connect", {{"near", std::string("k")}}},
+    GrowthCase{"connect", {{"range", 0.3}}, true});

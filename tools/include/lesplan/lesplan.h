@@ -2,6 +2,7 @@
 /// @file lesplan.h
 /// The whole framework in one include, and the registration of every built-in module.
 
+#include "lesplan/core/connect_growth.h"
 #include "lesplan/core/extend_growth.h"
 #include "lesplan/core/goal_bias_sampler.h"
 #include "lesplan/core/pipeline_builder.h"

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lesplan/core/growth.h"
+#include "lesplan/core/new_vertex_batch.h"
 #include "lesplan/core/params.h"
 
 namespace lesplan {
@@ -17,9 +18,15 @@ struct ExtendOptions {
   NearRule rule = NearRule::kRadius;  ///< near
   double rewireFactor = 1.1;          ///< rewire_factor
   bool goalConnection = true;         ///< goal_connection
+  bool connect = false;               ///< connect
 
   [[nodiscard]] static const ParamSet<ExtendOptions>& paramSet();
 };
+
+/// Steers from `from` towards `to` by at most eta: writes `to` itself into out when it is within
+/// eta, the point eta along the segment otherwise. Returns false (out untouched) when `to` is
+/// closer than 1e-12 to `from` (no step: it would duplicate a vertex).
+bool steerTowards(ConstStateRef from, ConstStateRef to, double eta, State& out);
 
 /// Extend (Karaman & Frazzoli 2011, RRG): nearest vertex -> steer towards the sample by at most eta
 /// -> validate the motion -> near set, radius min(eta, r_rrt (log n / n)^(1/d)) or k-nearest
@@ -27,6 +34,9 @@ struct ExtendOptions {
 /// k_rrt = rf 2^(d+1) e (1 + 1/d) (OMPL's constants) -> add the vertex with every collision-free
 /// near edge. With goal connection, the goal state is added the first time a new vertex can reach
 /// it. A sample closer than 1e-12 to its nearest vertex is rejected (no duplicate vertices).
+/// With `connect`, the step is repeated from each new vertex towards the same sample until a step
+/// is blocked or the sample is reached (RRT-Connect's CONNECT, Kuffner & LaValle 2000), every
+/// intermediate vertex added with its near set; without it (the default) one step is taken.
 /// No allocation in steady state: all buffers are members reused across calls.
 class ExtendGrowth final : public Growth {
  public:
@@ -40,19 +50,34 @@ class ExtendGrowth final : public Growth {
   /// The near-set size for n vertices in dimension d.
   [[nodiscard]] std::size_t nearCount(std::size_t n, int d) const;
 
+  /// The result of step(): the new vertex (kNoVertex when the step was blocked or had no length)
+  /// and whether it is the target itself.
+  struct Step {
+    VertexId vertex;
+    bool reached = false;
+  };
+  /// One Extend step without goal connection, for growth modules built on Extend: steer from
+  /// vertex `from` towards `target` by at most eta, validate the state and the motion, and add
+  /// the vertex with its near set, recorded in `batch`.
+  Step step(VertexId from, ConstStateRef target, GraphContext& context, NewVertexBatch& batch);
+  /// Adds x to the graph and the nearest-neighbour structure with the edge from `from` and every
+  /// collision-free edge to its near set (the near rule of the options), recorded in `batch`;
+  /// returns the new vertex. Preconditions: x is valid, the motion from -> x is valid and at most
+  /// eta long, and x does not alias graph storage of a vertex other than `from`.
+  VertexId addVertexWithNearSet(ConstStateRef x, VertexId from, GraphContext& context,
+                                NewVertexBatch& batch);
+
  protected:
   std::span<const NewVertex> doExtend(ConstStateRef sample, GraphContext& context,
                                       Rng& rng) override;
 
  private:
-  void addVertexWithNearSet(ConstStateRef x, VertexId from, std::vector<NearEdge>& edges,
-                            GraphContext& context);
+  bool tryGoalConnection(VertexId v, GraphContext& context);
 
   ExtendOptions options_;
   State steered_;
   std::vector<VertexId> nearIds_;
-  std::vector<NearEdge> edges_[2];
-  NewVertex added_[2];
+  NewVertexBatch batch_;
 };
 
 }  // namespace lesplan

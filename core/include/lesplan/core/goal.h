@@ -1,8 +1,10 @@
 #pragma once
 /// @file goal.h
-/// Goals: a state with a tolerance, or an axis-aligned box region.
+/// Goals: a state with a tolerance, several states, or an axis-aligned box region.
 
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "lesplan/core/rng.h"
 #include "lesplan/core/types.h"
@@ -24,6 +26,9 @@ class Goal {
   /// is then a prolate hyperspheroid with foci start and representative().
   [[nodiscard]] virtual bool isPointGoal() const = 0;
   [[nodiscard]] virtual int dimension() const = 0;
+  /// The explicit goal states X_goal is built around (a GoalState's state, a GoalStates' states),
+  /// each in X_goal; empty for a region known only through distance() and sample().
+  [[nodiscard]] virtual std::span<const State> states() const { return {}; }
 
  protected:
   virtual double doDistance(ConstStateRef x) const = 0;
@@ -39,6 +44,7 @@ class GoalState final : public Goal {
   [[nodiscard]] bool isPointGoal() const override { return true; }
   [[nodiscard]] int dimension() const override { return static_cast<int>(state_.size()); }
   [[nodiscard]] double tolerance() const { return tolerance_; }
+  [[nodiscard]] std::span<const State> states() const override { return {&state_, 1}; }
 
  protected:
   double doDistance(ConstStateRef x) const override;
@@ -46,6 +52,28 @@ class GoalState final : public Goal {
 
  private:
   State state_;
+  double tolerance_;
+};
+
+/// X_goal = the union of the closed balls of radius tolerance (>= 0) around several states (one
+/// or more, of one dimension): e.g. several inverse-kinematics solutions of one end-effector pose.
+/// The representative is the first state; it is a point goal only with a single state. sample()
+/// picks one of the states uniformly.
+class GoalStates final : public Goal {
+ public:
+  GoalStates(std::vector<State> states, double tolerance);
+  [[nodiscard]] const State& representative() const override { return states_.front(); }
+  [[nodiscard]] bool isPointGoal() const override { return states_.size() == 1; }
+  [[nodiscard]] int dimension() const override { return static_cast<int>(states_.front().size()); }
+  [[nodiscard]] double tolerance() const { return tolerance_; }
+  [[nodiscard]] std::span<const State> states() const override { return states_; }
+
+ protected:
+  double doDistance(ConstStateRef x) const override;
+  void doSample(Rng& rng, StateRef out) const override;
+
+ private:
+  std::vector<State> states_;
   double tolerance_;
 };
 

@@ -31,6 +31,11 @@ class NearestNeighbors {
   void nearestK(ConstStateRef x, std::size_t k, std::vector<VertexId>& out) const;
   /// Every vertex at distance <= radius.
   void withinRadius(ConstStateRef x, double radius, std::vector<VertexId>& out) const;
+  /// A new, empty structure of the same implementation over another graph (of the same dimension),
+  /// which must outlive it: a growth module's second tree is indexed like the planner's graph.
+  [[nodiscard]] std::unique_ptr<NearestNeighbors> makeEmpty(const ConnectivityGraph& graph) const {
+    return doMakeEmpty(graph);
+  }
 
  protected:
   explicit NearestNeighbors(const ConnectivityGraph& graph) : graph_(graph) {}
@@ -40,6 +45,7 @@ class NearestNeighbors {
   virtual VertexId doNearest(ConstStateRef x) const = 0;
   virtual void doNearestK(ConstStateRef x, std::size_t k, std::vector<VertexId>& out) const = 0;
   virtual void doWithinRadius(ConstStateRef x, double radius, std::vector<VertexId>& out) const = 0;
+  virtual std::unique_ptr<NearestNeighbors> doMakeEmpty(const ConnectivityGraph& graph) const = 0;
 
  private:
   const ConnectivityGraph& graph_;
@@ -56,6 +62,9 @@ class BruteForceNearestNeighbors final : public NearestNeighbors {
   VertexId doNearest(ConstStateRef x) const override;
   void doNearestK(ConstStateRef x, std::size_t k, std::vector<VertexId>& out) const override;
   void doWithinRadius(ConstStateRef x, double radius, std::vector<VertexId>& out) const override;
+  std::unique_ptr<NearestNeighbors> doMakeEmpty(const ConnectivityGraph& graph) const override {
+    return std::make_unique<BruteForceNearestNeighbors>(graph);
+  }
 
  private:
   mutable std::vector<std::pair<double, VertexId>> scratch_;

@@ -32,7 +32,7 @@ struct Problem {
   std::unique_ptr<Objective> objective;
 
   /// Throws Error naming the first inconsistency: dimension mismatch between space, start, goal
-  /// and objective; a start or goal state outside the bounds or not finite.
+  /// and objective; a start or goal state (every explicit one) outside the bounds or not finite.
   void validate() const;
 };
 

@@ -1,0 +1,148 @@
+#include "lesplan/core/connect_growth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lesplan {
+
+const ParamSet<ConnectOptions>& ConnectOptions::paramSet() {
+  static const ParamSet<ConnectOptions> set =
+      ParamSet<ConnectOptions>("growth 'connect'")
+          .include(&ConnectOptions::extend, ExtendOptions::paramSet())
+          .add("range", &ConnectOptions::range, ParamRange{0.0, kInfinity, true, false},
+               "length a greedy CONNECT covers at most before the trees meet (at least one eta "
+               "step; inf: until blocked or reached)",
+               "state units")
+          .add("goal_samples", &ConnectOptions::goalSamples, ParamRange::atLeast(1.0),
+               "goal-tree roots drawn from a goal region without explicit goal states");
+  return set;
+}
+
+ConnectGrowth::ConnectGrowth(ConnectOptions options)
+    : options_(ConnectOptions::paramSet().validated(options)), extend_(options_.extend) {}
+
+ConnectGrowth::~ConnectGrowth() = default;
+
+std::size_t ConnectGrowth::goalTreeSize() const {
+  return goalGraph_ ? goalGraph_->numVertices() : 0;
+}
+
+VertexId ConnectGrowth::addGoalVertex(ConstStateRef x, VertexId parent) {
+  const VertexId v = goalGraph_->addVertex(x);
+  goalNearest_->add(v);
+  goalParent_.push_back(parent);
+  goalGraph_->changes().clear();  // the goal tree's log has no reader
+  return v;
+}
+
+bool ConnectGrowth::addRoot(ConstStateRef x, GraphContext& context) {
+  if (!context.view.space.contains(x) || !context.collision.isValid(x)) return false;
+  const VertexId nearest = goalNearest_->nearest(x);
+  if (nearest.valid() && (goalGraph_->state(nearest) - x).norm() < 1e-12) return false;
+  addGoalVertex(x, kNoVertex);
+  return true;
+}
+
+void ConnectGrowth::setupGoalTree(GraphContext& context, Rng& rng) {
+  phase_ = Phase::kExtend;
+  if (!context.view.goalVertices.empty()) return;
+  const int d = context.view.space.dimension();
+  goalGraph_ = std::make_unique<ConnectivityGraph>(d);
+  goalNearest_ = context.nearest.makeEmpty(*goalGraph_);
+  const Goal& goal = context.view.goal;
+  if (!goal.states().empty()) {
+    for (const State& s : goal.states()) addRoot(s, context);
+  } else {
+    target_.resize(d);
+    std::int64_t roots = 0;
+    for (std::int64_t draws = 0; roots < options_.goalSamples && draws < 100 * options_.goalSamples;
+         ++draws) {
+      goal.sample(rng, target_);
+      if (addRoot(target_, context)) ++roots;
+    }
+  }
+  if (goalGraph_->numVertices() == 0) {
+    dropGoalTree();  // nothing to grow from: Extend (documented fallback)
+    return;
+  }
+  phase_ = Phase::kBidirectional;
+}
+
+void ConnectGrowth::dropGoalTree() {
+  goalNearest_.reset();
+  goalGraph_.reset();
+  goalParent_ = {};
+  phase_ = Phase::kExtend;
+}
+
+void ConnectGrowth::join(VertexId mainVertex, VertexId goalVertex, bool twin,
+                         GraphContext& context) {
+  VertexId from = mainVertex;
+  VertexId v = twin ? goalParent_[goalVertex.value()] : goalVertex;
+  for (; v.valid(); v = goalParent_[v.value()]) {
+    from = extend_.addVertexWithNearSet(goalGraph_->state(v), from, context, batch_);
+  }
+  dropGoalTree();
+}
+
+namespace {
+
+/// The number of eta steps a greedy CONNECT of length `range` may take (at least one).
+double maxConnectSteps(double range, double eta) { return std::max(1.0, std::floor(range / eta)); }
+
+}  // namespace
+
+void ConnectGrowth::extendMainThenConnectGoal(ConstStateRef sample, GraphContext& context) {
+  const VertexId nearest = context.nearest.nearest(sample);
+  if (!nearest.valid()) return;
+  const ExtendGrowth::Step s = extend_.step(nearest, sample, context, batch_);
+  if (!s.vertex.valid()) return;
+  target_ = context.graph.state(s.vertex);
+  const double eta = context.view.eta;
+  VertexId g = goalNearest_->nearest(target_);
+  for (double k = 0, steps = maxConnectSteps(options_.range, eta); k < steps; ++k) {
+    const auto gs = goalGraph_->state(g);
+    if (!steerTowards(gs, target_, eta, steered_)) return join(s.vertex, g, true, context);
+    const bool reached = steered_ == target_;
+    if (!reached && !context.collision.isValid(steered_)) return;
+    if (!context.collision.isValidMotion(gs, steered_)) return;
+    if (reached) return join(s.vertex, g, false, context);
+    g = addGoalVertex(steered_, g);
+  }
+}
+
+void ConnectGrowth::extendGoalThenConnectMain(ConstStateRef sample, GraphContext& context) {
+  const double eta = context.view.eta;
+  const VertexId g = goalNearest_->nearest(sample);
+  const auto gs = goalGraph_->state(g);
+  if (!steerTowards(gs, sample, eta, steered_)) return;
+  if (!context.collision.isValid(steered_) || !context.collision.isValidMotion(gs, steered_)) {
+    return;
+  }
+  const VertexId gNew = addGoalVertex(steered_, g);
+  target_ = goalGraph_->state(gNew);
+  VertexId from = context.nearest.nearest(target_);
+  for (double k = 0, steps = maxConnectSteps(options_.range, eta); k < steps; ++k) {
+    const ExtendGrowth::Step s = extend_.step(from, target_, context, batch_);
+    if (!s.vertex.valid()) return;
+    if (s.reached) return join(s.vertex, gNew, true, context);
+    from = s.vertex;
+  }
+}
+
+std::span<const NewVertex> ConnectGrowth::doExtend(ConstStateRef sample, GraphContext& context,
+                                                   Rng& rng) {
+  if (phase_ == Phase::kUnset) setupGoalTree(context, rng);
+  if (phase_ == Phase::kBidirectional && !context.view.goalVertices.empty()) dropGoalTree();
+  if (phase_ == Phase::kExtend) return extend_.extend(sample, context, rng);
+  batch_.clear();
+  if (mainExtendsNext_) {
+    extendMainThenConnectGoal(sample, context);
+  } else {
+    extendGoalThenConnectMain(sample, context);
+  }
+  mainExtendsNext_ = !mainExtendsNext_;
+  return batch_.finish();
+}
+
+}  // namespace lesplan
