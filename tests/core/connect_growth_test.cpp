@@ -1,0 +1,300 @@
+// Connect (RRT-Connect with RRG near sets) and Extend's connect option on point worlds: Connect
+// finds a goal in a box in far fewer iterations than Extend; once the trees meet the main graph is
+// a valid, start-connected RRG whose solution RRT# improves; several goal states and a goal region
+// each root the goal tree; the same seed gives the same graph.
+#include "lesplan/core/connect_growth.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "lesplan/lesplan.h"
+#include "lesplan/robot/point_world.h"
+#include "lesplan/testing/test_problems.h"
+#include "lesplan/testing/tree_checks.h"
+
+namespace lesplan {
+namespace {
+
+using testing::state2;
+
+AxisBox box2(double x0, double y0, double x1, double y1) {
+  return {state2(x0, y0), state2(x1, y1)};
+}
+
+/// Walls 0.02 thick around [x0, x1] x [y0, y1], with an opening of `gap` in the middle of the right
+/// wall (the side away from the start); closed when gap is 0.
+void addBoxWithOpening(std::vector<AxisBox>& boxes, double x0, double y0, double x1, double y1,
+                       double gap) {
+  const double t = 0.02, yMid = 0.5 * (y0 + y1);
+  boxes.push_back(box2(x0 - t, y0 - t, x1 + t, y0));  // bottom
+  boxes.push_back(box2(x0 - t, y1, x1 + t, y1 + t));  // top
+  boxes.push_back(box2(x0 - t, y0, x0, y1));          // left, facing the start
+  if (gap > 0.0) {
+    boxes.push_back(box2(x1, y0, x1 + t, yMid - 0.5 * gap));
+    boxes.push_back(box2(x1, yMid + 0.5 * gap, x1 + t, y1));
+  } else {
+    boxes.push_back(box2(x1, y0, x1 + t, y1));
+  }
+}
+
+/// [0, 1]^2 from (0.1, 0.5) to `goal` among `boxes` (collision "cgal"), eta `eta`.
+std::unique_ptr<Environment> pointWorld(std::vector<AxisBox> boxes, std::unique_ptr<Goal> goal,
+                                        double eta) {
+  return std::make_unique<Environment>(
+      Environment{"connect-test",
+                  Problem{RealVectorSpace(State::Zero(2), State::Ones(2)), state2(0.1, 0.5),
+                          std::move(goal), std::make_unique<PathLengthObjective>(2)},
+                  eta, "cgal",
+                  std::make_unique<PointWorld>(
+                      2, std::move(boxes), std::vector<std::vector<Eigen::Vector2d>>{}, 0.001)});
+}
+
+/// The goal (0.8, 0.5) inside the box [0.65, 0.9] x [0.3, 0.7], open by 0.1 on the far side.
+std::unique_ptr<Environment> goalInABox() {
+  std::vector<AxisBox> boxes;
+  addBoxWithOpening(boxes, 0.65, 0.3, 0.9, 0.7, 0.1);
+  return pointWorld(std::move(boxes), std::make_unique<GoalState>(state2(0.8, 0.5), 0.0), 0.05);
+}
+
+std::unique_ptr<Planner> makePlanner(const Environment& env, std::unique_ptr<Growth> growth,
+                                     const std::string& sampler, const std::string& processing,
+                                     std::uint64_t seed) {
+  const Registries& r = builtinRegistries();
+  PlannerModules m;
+  m.sampler = r.samplers.create(sampler, {});
+  m.growth = std::move(growth);
+  m.processing = r.processing.create(processing, {});
+  m.collision = r.collision.create("cgal", {}, env);
+  PlannerOptions options;
+  options.eta = env.defaultEta;
+  options.seed = seed;
+  return std::make_unique<Planner>(env.problem, std::move(m), options);
+}
+
+/// Iterates until the first solution or `budget` iterations; returns the iterations taken.
+std::uint64_t iterateToFirstSolution(Planner& planner, std::uint64_t budget) {
+  while (!planner.view().hasSolution() && planner.stats().iterations < budget) planner.iterate();
+  return planner.stats().iterations;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Two rooms: a wall x in [0.49, 0.51] with a passage of 0.1 at y in [0.45, 0.55], the goal
+/// (0.9, 0.9) in the right room; eta 0.05.
+std::unique_ptr<Environment> twoRooms() {
+  std::vector<AxisBox> boxes{box2(0.49, 0.0, 0.51, 0.45), box2(0.49, 0.55, 0.51, 1.0)};
+  return pointWorld(std::move(boxes), std::make_unique<GoalState>(state2(0.9, 0.9), 0.0), 0.05);
+}
+
+// Oracle-free: the medians over 10 seeds of the iterations to the first solution, compared
+// within the test (Extend needs a vertex within eta of the goal; Connect's goal tree fills the
+// right room and greedily connects to the main graph once it is through the passage).
+TEST(ConnectGrowth, FindsANarrowPassageSolutionInFarFewerIterationsThanExtend) {
+  const auto env = twoRooms();
+  const std::uint64_t budget = 20000;
+  std::vector<double> extendIterations, connectIterations;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    auto extend = makePlanner(*env, std::make_unique<ExtendGrowth>(), "uniform", "none", seed);
+    auto connect = makePlanner(*env, std::make_unique<ConnectGrowth>(), "uniform", "none", seed);
+    extendIterations.push_back(static_cast<double>(iterateToFirstSolution(*extend, budget)));
+    connectIterations.push_back(static_cast<double>(iterateToFirstSolution(*connect, budget)));
+    EXPECT_TRUE(connect->view().hasSolution()) << "seed " << seed;
+  }
+  const double e = median(extendIterations), c = median(connectIterations);
+  RecordProperty("extend_median_iterations", std::to_string(e));
+  RecordProperty("connect_median_iterations", std::to_string(c));
+  EXPECT_LT(4.0 * c, e) << "median iterations to the first solution: connect " << c << ", extend "
+                        << e;
+}
+
+/// Every graph edge re-checked by a fresh collision checker and its cached cost by the objective;
+/// every vertex reachable from the start.
+void expectValidConnectedGraph(const Planner& planner, const Environment& env) {
+  const ConnectivityGraph& g = planner.graph();
+  auto checker = builtinRegistries().collision.create("cgal", {}, env);
+  std::size_t edges = 0;
+  for (std::uint32_t i = 0; i < g.numVertices(); ++i) {
+    const VertexId v(i);
+    EXPECT_TRUE(checker->isValid(g.state(v))) << "vertex " << i;
+    g.forEachNeighbor(v, [&](VertexId u, double cost) {
+      ++edges;
+      EXPECT_TRUE(checker->isValidMotion(g.state(v), g.state(u)))
+          << "edge " << i << "-" << u.value();
+      EXPECT_DOUBLE_EQ(cost, env.problem.objective->edgeCost(g.state(u), g.state(v)));
+      EXPECT_LE((g.state(u) - g.state(v)).norm(), env.defaultEta * (1.0 + 1e-9));
+    });
+  }
+  EXPECT_EQ(edges, 2 * g.numEdges());
+  const std::vector<double> d = testing::dijkstra(g, planner.startVertex());
+  EXPECT_TRUE(std::all_of(d.begin(), d.end(), [](double x) { return std::isfinite(x); }))
+      << "a vertex is not connected to the start";
+}
+
+/// The solution's cost is the planner's best cost and the sum of its tree-edge costs.
+void expectPathCostIsSumOfEdges(const Planner& planner) {
+  const ConnectivityGraph& g = planner.graph();
+  double sum = 0.0;
+  for (VertexId v = planner.bestGoalVertex(); g.parent(v).valid(); v = g.parent(v)) {
+    const auto cost = g.edgeCost(g.parent(v), v);
+    ASSERT_TRUE(cost.has_value());
+    sum += *cost;
+  }
+  EXPECT_NEAR(sum, planner.stats().bestCost, 1e-9 * (1.0 + sum));
+  EXPECT_NEAR(planner.solutionPathCost(), sum, 1e-9 * (1.0 + sum));
+}
+
+TEST(ConnectGrowth, AfterTheTreesMeetTheGraphIsAValidRrgThatRrtSharpImproves) {
+  const auto env = goalInABox();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    auto growth = std::make_unique<ConnectGrowth>();
+    const ConnectGrowth& connect = *growth;
+    auto planner = makePlanner(*env, std::move(growth), "informed", "rrt-sharp", seed);
+    EXPECT_EQ(connect.goalTreeSize(), 0u);  // built on the first call
+    iterateToFirstSolution(*planner, 20000);
+    ASSERT_TRUE(planner->view().hasSolution()) << "seed " << seed;
+    EXPECT_FALSE(connect.bidirectional());
+    EXPECT_EQ(connect.goalTreeSize(), 0u);
+    ASSERT_EQ(planner->goalVertices().size(), 1u);
+    EXPECT_EQ(State(planner->graph().state(planner->goalVertices().front())), state2(0.8, 0.5));
+    expectValidConnectedGraph(*planner, *env);
+    expectPathCostIsSumOfEdges(*planner);
+    const double first = planner->stats().bestCost;
+    Termination t;
+    t.iterations = 3000;
+    planner->run(t);
+    EXPECT_LT(planner->stats().bestCost, first) << "seed " << seed;
+    expectValidConnectedGraph(*planner, *env);
+    expectPathCostIsSumOfEdges(*planner);
+    testing::expectAcyclic(planner->graph(), planner->startVertex());
+  }
+}
+
+// Three goal states, each in a box; for each, a world where only its box is open: the solution
+// ends at that state, so each root of the goal tree can meet the main graph.
+TEST(ConnectGrowth, EachOfSeveralGoalStatesCanBeReached) {
+  const std::vector<State> goals{state2(0.8, 0.2), state2(0.8, 0.5), state2(0.8, 0.8)};
+  for (std::size_t open = 0; open < goals.size(); ++open) {
+    std::vector<AxisBox> boxes;
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      addBoxWithOpening(boxes, 0.7, goals[i][1] - 0.08, 0.9, goals[i][1] + 0.08,
+                        i == open ? 0.06 : 0.0);
+    }
+    const auto env = pointWorld(std::move(boxes), std::make_unique<GoalStates>(goals, 0.0), 0.05);
+    auto planner = makePlanner(*env, std::make_unique<ConnectGrowth>(), "uniform", "rrt-sharp", 4);
+    iterateToFirstSolution(*planner, 30000);
+    ASSERT_TRUE(planner->view().hasSolution()) << "goal " << open;
+    const std::vector<State> path = planner->solutionPath();
+    EXPECT_EQ(path.back(), goals[open]);
+    expectValidConnectedGraph(*planner, *env);
+    expectPathCostIsSumOfEdges(*planner);
+  }
+}
+
+TEST(ConnectGrowth, RootsTheGoalTreeAtSamplesOfAGoalRegion) {
+  auto env = pointWorld({box2(0.45, 0.0, 0.55, 0.7)},
+                        std::make_unique<GoalBox>(state2(0.8, 0.4), state2(0.9, 0.6)), 0.05);
+  ConnectOptions options;
+  options.goalSamples = 5;
+  auto growth = std::make_unique<ConnectGrowth>(options);
+  const ConnectGrowth& connect = *growth;
+  auto planner = makePlanner(*env, std::move(growth), "uniform", "rrt-sharp", 3);
+  planner->iterate();
+  EXPECT_GE(connect.goalTreeSize(), 5u);
+  iterateToFirstSolution(*planner, 20000);
+  ASSERT_TRUE(planner->view().hasSolution());
+  EXPECT_TRUE(env->problem.goal->isSatisfied(planner->solutionPath().back()));
+  expectValidConnectedGraph(*planner, *env);
+}
+
+TEST(ConnectGrowth, SameSeedGivesTheSameGraph) {
+  const auto env = goalInABox();
+  auto run = [&](std::uint64_t seed) {
+    auto planner =
+        makePlanner(*env, std::make_unique<ConnectGrowth>(), "uniform", "rrt-sharp", seed);
+    Termination t;
+    t.iterations = 1500;
+    planner->run(t);
+    return planner;
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  testing::expectSameGraph(a->graph(), b->graph());
+  EXPECT_EQ(a->stats().firstSolutionIteration, b->stats().firstSolutionIteration);
+  EXPECT_EQ(a->stats().bestCost, b->stats().bestCost);
+  EXPECT_FALSE(a->graph().numVertices() == c->graph().numVertices() &&
+               a->stats().bestCost == c->stats().bestCost);
+}
+
+TEST(ConnectGrowth, RejectsAnOutOfRangeOption) {
+  ConnectOptions options;
+  options.range = 0.0;
+  EXPECT_THROW(ConnectGrowth{options}, Error);
+  options = {};
+  options.goalSamples = 0;
+  EXPECT_THROW(ConnectGrowth{options}, Error);
+  EXPECT_TRUE(builtinRegistries().growth.contains("connect"));
+}
+
+/// A growth call on a one-vertex graph in the obstacle-free unit square, eta 0.2.
+struct OneCall {
+  std::size_t added = 0;
+  State last;
+};
+OneCall extendOnce(ExtendOptions options, const State& sample) {
+  const Problem problem = testing::unitSquareProblem(2);
+  ConnectivityGraph graph(2);
+  BruteForceNearestNeighbors nearest(graph);
+  NoCollisionChecker collision;
+  nearest.add(graph.addVertex(problem.start));
+  const std::vector<VertexId> goals;
+  const PlannerView view{
+      problem.space, *problem.objective, *problem.goal, graph, problem.start, VertexId(0),
+      goals,         kNoVertex,          kInfinity,     0.2};
+  GraphContext context{graph, nearest, collision, view};
+  options.goalConnection = false;
+  ExtendGrowth growth(options);
+  Rng rng(1);
+  const auto added = growth.extend(sample, context, rng);
+  OneCall out;
+  out.added = added.size();
+  for (std::size_t i = 0; i < added.size(); ++i) {
+    EXPECT_EQ(added[i].id, VertexId(static_cast<std::uint32_t>(i + 1)));
+    EXPECT_EQ(added[i].from, VertexId(static_cast<std::uint32_t>(i)));
+  }
+  out.last = graph.state(VertexId(static_cast<std::uint32_t>(graph.numVertices() - 1)));
+  return out;
+}
+
+TEST(ExtendGrowth, ConnectStepsByEtaUntilItReachesTheSample) {
+  const State sample = state2(0.8, 0.1);  // 0.7 from the start (0.1, 0.1): four steps
+  const OneCall one = extendOnce({}, sample);
+  EXPECT_EQ(one.added, 1u);
+  EXPECT_NEAR(one.last[0], 0.3, 1e-12);
+  ExtendOptions connect;
+  connect.connect = true;
+  const OneCall many = extendOnce(connect, sample);
+  EXPECT_EQ(many.added, 4u);
+  EXPECT_EQ(many.last, sample);
+}
+
+TEST(ExtendGrowth, ConnectStopsWhereTheMotionIsBlocked) {
+  const auto env = goalInABox();
+  ExtendOptions options;
+  options.connect = true;
+  auto planner =
+      makePlanner(*env, std::make_unique<ExtendGrowth>(options), "uniform", "rrt-sharp", 5);
+  Termination t;
+  t.iterations = 2000;
+  planner->run(t);
+  expectValidConnectedGraph(*planner, *env);
+}
+
+}  // namespace
+}  // namespace lesplan
