@@ -13,8 +13,9 @@ namespace lesplan {
 /// new vertices are added to the graph and to the nearest-neighbour structure, with g = lmc =
 /// infinity and no parent (parents are the processing module's business); every edge added is
 /// collision-free and has its cost cached; the returned span lists the new vertices in the order
-/// they were added (at most a few; empty when the sample was rejected). The planner registers goal
-/// vertices and then hands the span to the processing module.
+/// they were added (a few for one Extend step, a whole path when a module joins two trees; empty
+/// when the sample was rejected). The planner registers goal vertices and then hands the span to
+/// the processing module.
 class Growth {
  public:
   virtual ~Growth() = default;
