@@ -16,6 +16,12 @@ lesplan_add_library(lesplan_core core
   src/processing.cpp
   src/extend_growth.cpp
   src/goal_bias_sampler.cpp
+  src/refinement.cpp
+  src/shortcut_refinement.cpp
+  src/reduce_refinement.cpp
+  src/relax_refinement.cpp
+  src/chain_refinement.cpp
+  src/path_insertion.cpp
   src/planner.cpp
   src/pipeline_builder.cpp
 )

@@ -14,7 +14,8 @@ Planner::Planner(const Problem& problem, PlannerModules modules, PlannerOptions 
       modules_(std::move(modules)),
       options_(options),
       rng_(options.seed),
-      graph_(problem.space.dimension()) {
+      graph_(problem.space.dimension()),
+      refineRng_(options.seed ^ 0x9e3779b97f4a7c15ULL) {
   validateInputs();
   nearest_ = options_.bruteForceNearest ? std::make_unique<BruteForceNearestNeighbors>(graph_)
                                         : makeKdTreeNearestNeighbors(graph_);
@@ -38,6 +39,7 @@ void Planner::validateInputs() const {
   if (!modules_.growth) throw Error("planner: no growth module");
   if (!modules_.processing) throw Error("planner: no processing module");
   if (!modules_.collision) throw Error("planner: no collision checker");
+  if (modules_.refinement) RefinementSchedule::paramSet().validate({options_.refineShare});
   if (!(options_.eta > 0.0) || !std::isfinite(options_.eta)) {
     throw Error("eta (range) must be positive and finite, got " + std::to_string(options_.eta));
   }
@@ -64,20 +66,21 @@ void Planner::registerGoalVertices(std::span<const NewVertex> added) {
   }
 }
 
-void Planner::updateBestCost() {
+bool Planner::updateBestCost(bool byRefinement) {
   const BestGoal current = view().currentBestGoal();
   bestGoal_ = current.vertex;
   const double best = current.cost;
-  if (best < stats_.bestCost) {
-    const double now = stopwatchSeconds();
-    if (!std::isfinite(stats_.bestCost)) {
-      stats_.firstSolutionTime = now;
-      stats_.firstSolutionIteration = stats_.iterations;
-      stats_.firstSolutionCost = best;
-    }
-    stats_.bestCost = best;
-    stats_.trace.push_back({now, stats_.iterations, best});
+  if (!(best < stats_.bestCost)) return false;
+  const double now = stopwatchSeconds();
+  if (!std::isfinite(stats_.bestCost)) {
+    stats_.firstSolutionTime = now;
+    stats_.firstSolutionIteration = stats_.iterations;
+    stats_.firstSolutionCost = best;
   }
+  stats_.bestCost = best;
+  if (!byRefinement) stats_.bestUnrefinedCost = best;
+  stats_.trace.push_back({now, stats_.iterations, best});
+  return true;
 }
 
 double Planner::stopwatchSeconds() const {
@@ -103,7 +106,7 @@ void Planner::iterate() {
   registerGoalVertices(added);
   modules_.processing->process(added, ctx);
   ++stats_.iterations;
-  updateBestCost();
+  if (updateBestCost() && modules_.refinement) refineNewBest();
   modules_.sampler->update(view(), graph_.changes());
   graph_.changes().clear();
 }
@@ -145,15 +148,21 @@ const PlannerStats& Planner::stats() const {
   return stats_;
 }
 
+std::vector<VertexId> Planner::solutionVertices() const {
+  std::vector<VertexId> vertices;
+  if (!bestGoal_.valid()) return vertices;
+  for (VertexId v = bestGoal_; v.valid(); v = graph_.parent(v)) {
+    vertices.push_back(v);
+    if (vertices.size() > graph_.numVertices()) throw Error("internal error: cycle in the tree");
+  }
+  if (vertices.back() != start_) throw Error("internal error: solution does not reach start");
+  std::reverse(vertices.begin(), vertices.end());
+  return vertices;
+}
+
 std::vector<State> Planner::solutionPath() const {
   std::vector<State> path;
-  if (!bestGoal_.valid()) return path;
-  for (VertexId v = bestGoal_; v.valid(); v = graph_.parent(v)) {
-    path.emplace_back(graph_.state(v));
-    if (path.size() > graph_.numVertices()) throw Error("internal error: cycle in the tree");
-  }
-  if (path.back() != problem_.start) throw Error("internal error: solution does not reach start");
-  std::reverse(path.begin(), path.end());
+  for (VertexId v : solutionVertices()) path.emplace_back(graph_.state(v));
   return path;
 }
 
@@ -171,7 +180,59 @@ CounterList Planner::moduleCounters() const {
   CounterList out;
   modules_.sampler->counters(out);
   modules_.processing->counters(out);
+  if (modules_.refinement) {
+    const RefinementStats& r = stats_.refinement;
+    const auto i64 = [](std::uint64_t v) { return static_cast<std::int64_t>(v); };
+    out.emplace_back("refinement_calls", i64(r.calls));
+    out.emplace_back("refinement_improvements", i64(r.improvements));
+    out.emplace_back("refinement_skipped", i64(r.skipped));
+    out.emplace_back("refinement_deadline_hits", i64(r.deadlineHits));
+    out.emplace_back("refinement_rejected", i64(r.rejected));
+    out.emplace_back("refinement_inserted_vertices", i64(r.insertedVertices));
+  }
   return out;
+}
+
+// ---- Refinement (planner.h: "Refinement"; only with a refinement module) ----
+
+void Planner::refineNewBest() {
+  RefinementStats& r = stats_.refinement;
+  const double t0 = stopwatchSeconds();
+  const double allowance = options_.refineShare * t0 - r.seconds;
+  if (!(allowance > 0.0)) {
+    ++r.skipped;
+    return;
+  }
+  const std::vector<VertexId> vertices = solutionVertices();
+  std::vector<State> path;
+  for (VertexId v : vertices) path.emplace_back(graph_.state(v));
+  if (path.size() >= 2) {
+    const RefinementContext context{problem_.space, *problem_.objective, *modules_.collision};
+    const RefinedPath refined =
+        modules_.refinement->refine(path, context, refineRng_, Deadline::after(allowance));
+    ++r.calls;
+    if (refined.deadlineReached) ++r.deadlineHits;
+    r.lastRefinedCost = refined.cost;
+    if (refined.cost < refined.inputCost) insertRefinedPath(refined, vertices);
+    r.lastBestCost = stats_.bestCost;
+  }
+  r.seconds += stopwatchSeconds() - t0;
+}
+
+void Planner::insertRefinedPath(const RefinedPath& refined, std::span<const VertexId> vertices) {
+  RefinementStats& r = stats_.refinement;
+  GraphContext ctx = context();
+  const std::span<const NewVertex> added = insertion_.insert(refined.states, vertices, ctx);
+  if (insertion_.rejected()) ++r.rejected;
+  if (added.empty()) return;
+  r.insertedVertices += added.size();
+  registerGoalVertices(added);
+  modules_.processing->process(added, ctx);
+  const double before = stats_.bestCost;
+  if (updateBestCost(true)) {
+    ++r.improvements;
+    r.improvement += before - stats_.bestCost;
+  }
 }
 
 }  // namespace lesplan

@@ -217,10 +217,27 @@ std::vector<SqlValue> runValues(std::int64_t experimentId, std::int64_t plannerI
 
 }  // namespace
 
+namespace {
+
+/// The REAL columns of a refining pipeline's runs row (none without refinement, so that such
+/// databases keep OMPL's columns only).
+std::vector<std::pair<std::string, double>> refinementColumns(const TrialResult& r) {
+  if (!r.refinement) return {};
+  return {{"best_unrefined_cost", r.stats.bestUnrefinedCost},
+          {"refinement_time", r.stats.refinement.seconds},
+          {"refinement_improvement", r.stats.refinement.improvement}};
+}
+
+}  // namespace
+
 void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t plannerId,
                                   const TrialResult& r) {
   SqliteTransaction transaction(db_);
   ensureCounterColumns(r.counters);
+  const auto reals = refinementColumns(r);
+  for (const auto& [column, value] : reals) {
+    if (runColumns_.insert(column).second) db_.exec("ALTER TABLE runs ADD " + column + " REAL");
+  }
   std::string columns =
       "experimentid, plannerid, approximate_solution, best_cost, collision_checks, edges, error, "
       "first_solution_cost, first_solution_iteration, first_solution_time, graph_motions, "
@@ -233,9 +250,14 @@ void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t planne
     columns += ", " + counterColumn(name);
     values += ", ?";
   }
+  for (const auto& [column, value] : reals) {
+    columns += ", " + column;
+    values += ", ?";
+  }
   SqliteStatement s = db_.prepare("INSERT INTO runs (" + columns + ") VALUES (" + values + ")");
   std::vector<SqlValue> v = runValues(experimentId, plannerId, r);
   for (const auto& [name, value] : r.counters) v.emplace_back(value);
+  for (const auto& [column, value] : reals) v.emplace_back(value);
   for (std::size_t i = 0; i < v.size(); ++i) s.bind(static_cast<int>(i) + 1, v[i]);
   s.run();
   insertProgress(db_, db_.lastInsertId(), r);

@@ -143,12 +143,28 @@ ModuleSpec& moduleOf(PipelineSpec& spec, int index) {
       return spec.growth;
     case 2:
       return spec.processing;
-    default:
+    case 3:
       return spec.collision;
+    default:
+      return spec.refinement;
   }
 }
 
-constexpr const char* kModuleKeys[4] = {"sampler", "growth", "processing", "collision"};
+constexpr int kModuleCount = 5;
+constexpr const char* kModuleKeys[kModuleCount] = {"sampler", "growth", "processing", "collision",
+                                                   "refinement"};
+
+/// refine_share, checked by its one declaration (RefinementSchedule::paramSet()).
+double refineShare(const YamlReader& ctx, const YAML::Node& node) {
+  const std::string s = ctx.readScalar(node, "pipelines[].refine_share");
+  try {
+    const ParamSpec spec = RefinementSchedule::paramSet().specs().front();
+    return std::get<double>(checkParamValue(spec, ParamValue(s)));
+  } catch (const Error& e) {
+    ctx.fail(node, "pipelines[].refine_share", e.what());
+  }
+  return 0.0;
+}
 
 struct SweepAxis {
   int module;
@@ -157,7 +173,7 @@ struct SweepAxis {
 };
 
 /// The sweep axis of an OMPL pipeline's `params` (a pseudo module index).
-constexpr int kOmplParamsAxis = 4;
+constexpr int kOmplParamsAxis = kModuleCount;
 
 std::vector<SweepAxis> parseSweep(const YamlReader& ctx, const YAML::Node& node, bool ompl) {
   if (!node.IsMap()) ctx.fail(node, "sweep", "expected a mapping 'module.param: [values]'");
@@ -166,7 +182,7 @@ std::vector<SweepAxis> parseSweep(const YamlReader& ctx, const YAML::Node& node,
     const std::string key = item.first.as<std::string>();
     const auto dot = key.find('.');
     int module = -1;
-    for (int m = 0; m < 4 && dot != std::string::npos && !ompl; ++m) {
+    for (int m = 0; m < kModuleCount && dot != std::string::npos && !ompl; ++m) {
       if (key.substr(0, dot) == kModuleKeys[m]) module = m;
     }
     if (ompl && dot != std::string::npos && key.substr(0, dot) == "params") {
@@ -176,7 +192,7 @@ std::vector<SweepAxis> parseSweep(const YamlReader& ctx, const YAML::Node& node,
       ctx.fail(item.first, "sweep." + key,
                ompl ? "expected params.PARAM (an OMPL pipeline sweeps its OMPL parameters)"
                     : "expected MODULE.PARAM with MODULE one of sampler, growth, processing, "
-                      "collision");
+                      "collision, refinement");
     }
     SweepAxis axis{module, key.substr(dot + 1), {}};
     const YAML::Node& values = item.second;
@@ -253,13 +269,13 @@ std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Nod
       isOmplName(node["name"].Scalar())) {
     return parseOmplPipeline(ctx, node, goalBias);
   }
-  ctx.checkKeys(
-      node, "pipelines[]",
-      {"name", "sampler", "growth", "processing", "collision", "goal_bias", "eta", "sweep"});
+  ctx.checkKeys(node, "pipelines[]",
+                {"name", "sampler", "growth", "processing", "collision", "refinement",
+                 "refine_share", "goal_bias", "eta", "sweep"});
   PipelineConfig p;
   p.line = node.Mark().line + 1;
   p.spec.goalBias = goalBias;
-  for (int m = 0; m < 4; ++m) {
+  for (int m = 0; m < kModuleCount; ++m) {
     p.moduleLines[m] = p.line;
     if (const YAML::Node n = node[kModuleKeys[m]]) {
       moduleOf(p.spec, m) = parseModule(ctx, n, std::string("pipelines[].") + kModuleKeys[m]);
@@ -272,6 +288,7 @@ std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Nod
   }
   if (node["goal_bias"])
     p.spec.goalBias = probability(ctx, node["goal_bias"], "pipelines[].goal_bias");
+  if (node["refine_share"]) p.spec.refineShare = refineShare(ctx, node["refine_share"]);
   if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
   if (!node["sweep"]) return {p};
   return expandSweep(p, parseSweep(ctx, node["sweep"], false));
@@ -374,6 +391,11 @@ void validateExperiment(const ExperimentConfig& config, const Registries& regist
       validateModule(ctx, registries.growth, p.spec.growth, p.moduleLines[1], k + "growth");
       validateModule(ctx, registries.processing, p.spec.processing, p.moduleLines[2],
                      k + "processing");
+      try {
+        (void)resolvedRefinementParams(registries, p.spec.refinement);
+      } catch (const Error& e) {
+        ctx.failAt(p.moduleLines[4], k + "refinement", e.what());
+      }
     }
     if (!p.spec.collision.name.empty()) {
       validateModule(ctx, registries.collision, p.spec.collision, p.moduleLines[3],
@@ -448,6 +470,14 @@ std::vector<std::pair<std::string, std::string>> pipelineSettings(const Pipeline
   }
   out.emplace_back("goal_bias", formatNumber(p.spec.goalBias));
   out.emplace_back("range", formatNumber(eta));
+  if (!p.isOmpl() && p.spec.refinement.name != "none") {  // settings without refinement unchanged
+    out.emplace_back("refinement", p.spec.refinement.name);
+    const Params params = resolvedRefinementParams(registries, p.spec.refinement);
+    for (const auto& [name, value] : params.values()) {
+      out.emplace_back("refinement." + name, formatParamValue(value));
+    }
+    out.emplace_back("refine_share", formatNumber(p.spec.refineShare));
+  }
   std::sort(out.begin(), out.end());
   return out;
 }

@@ -23,6 +23,8 @@
 ///     growth: extend           # default extend
 ///     processing: rrt-sharp    # default rrt-sharp
 ///     collision: none          # default: the environment's backend
+///     refinement: shortcut+relax   # default none; {name: relax, params: {sweeps: 20}}
+///     refine_share: 0.1        # share of planning time refinement may use, (0, 1]
 ///     goal_bias: 0.05
 ///     eta: 2.0
 ///     sweep: {sampler.p_les: [0.25, 0.5, 0.75], sampler.depth: [1, 2, 3, exact]}
@@ -63,9 +65,10 @@ struct EnvironmentConfig {
 struct PipelineConfig {
   std::string name;
   PipelineSpec spec;
-  /// Lines of the sampler, growth, processing and collision entries (for error messages).
+  /// Lines of the sampler, growth, processing, collision and refinement entries (for error
+  /// messages).
   int line = 0;
-  int moduleLines[4] = {0, 0, 0, 0};
+  int moduleLines[5] = {0, 0, 0, 0, 0};
   /// OMPL pipelines (name "ompl:..."): OMPL's planner class name and its ParamSet values; empty
   /// for lesplan pipelines. Only spec.collision, spec.goalBias and spec.eta apply to them.
   std::string omplPlanner;

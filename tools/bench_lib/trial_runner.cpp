@@ -39,6 +39,7 @@ TrialResult runTrial(const Registries& registries, const Environment& environmen
                      PipelineSpec spec, double seconds, double period) {
   TrialResult r;
   r.seed = spec.seed;
+  r.refinement = spec.refinement.name != "none";
   const auto wall0 = std::chrono::steady_clock::now();
   try {
     const std::unique_ptr<Planner> planner = buildPlanner(registries, environment, spec);

@@ -53,6 +53,9 @@ struct TrialResult {
   /// iterations, no OMPL planner reports rewirings): the database stores NULL, not 0.
   bool iterationsKnown = true;
   bool rewiringsKnown = true;
+  /// The pipeline refines paths: the runs row gets best_unrefined_cost, refinement_time and
+  /// refinement_improvement (REAL; the refinement_* counters come with `counters`).
+  bool refinement = false;
 };
 
 /// Runs one trial; never throws for planner errors (they become kCrash with `error`).

@@ -32,6 +32,7 @@ void addListCommand(CLI::App& app) {
     printRegistry(r.samplers);
     printRegistry(r.growth);
     printRegistry(r.processing);
+    printRegistry(r.refinement);
     printRegistry(r.collision);
   });
 }

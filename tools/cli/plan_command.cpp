@@ -26,6 +26,9 @@ struct PlanOptions {
   std::vector<std::string> processingParams;
   std::string collision;
   std::vector<std::string> collisionParams;
+  std::string refinement = "none";
+  std::vector<std::string> refinementParams;
+  double refineShare = RefinementSchedule{}.share;
   double goalBias = 0.05;
   double eta = 0.0;  // 0: the environment's default
   double seconds = 5.0;
@@ -90,6 +93,28 @@ nlohmann::json jsonNumber(double v) {
 
 std::vector<double> toVector(const State& x) { return {x.data(), x.data() + x.size()}; }
 
+/// The refinement's settings and statistics (only with a refinement, so that summaries without
+/// one stay as they were): best_unrefined_cost next to best_cost, and a "refinement" object.
+void addRefinementJson(nlohmann::json& j, const Planner& planner, const PipelineSpec& spec) {
+  const PlannerStats& s = planner.stats();
+  const RefinementStats& r = s.refinement;
+  j["best_unrefined_cost"] = jsonNumber(s.bestUnrefinedCost);
+  nlohmann::json params = nlohmann::json::object();
+  const Params resolved = resolvedRefinementParams(registries(), spec.refinement);
+  for (const auto& [key, value] : resolved.values()) params[key] = displayParamValue(value);
+  j["refinement"] = {{"name", spec.refinement.name},
+                     {"params", params},
+                     {"refine_share", spec.refineShare},
+                     {"calls", r.calls},
+                     {"improvements", r.improvements},
+                     {"skipped", r.skipped},
+                     {"deadline_hits", r.deadlineHits},
+                     {"rejected", r.rejected},
+                     {"inserted_vertices", r.insertedVertices},
+                     {"time", r.seconds},
+                     {"improvement", r.improvement}};
+}
+
 /// summary.json: the run's settings, statistics, module counters and best-cost trace.
 nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const Planner& planner,
                            const PipelineSpec& spec) {
@@ -131,6 +156,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
     trace.push_back({{"time", p.time}, {"iteration", p.iteration}, {"cost", p.cost}});
   }
   j["trace"] = trace;
+  if (spec.refinement.name != "none") addRefinementJson(j, planner, spec);
   return j;
 }
 
@@ -238,6 +264,15 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
       static_cast<unsigned long long>(s.rewirings), static_cast<unsigned long long>(s.vertices),
       static_cast<unsigned long long>(s.edges), s.planningTime,
       s.planningTime > 0 ? static_cast<double>(s.iterations) / s.planningTime : 0.0);
+  if (o.refinement != "none") {
+    const RefinementStats& r = s.refinement;
+    std::printf(
+        "refinement %s: best unrefined cost %.6f  calls %llu  improvements %llu  skipped %llu  "
+        "time %.3f s  improvement %.6f\n",
+        o.refinement.c_str(), s.bestUnrefinedCost, static_cast<unsigned long long>(r.calls),
+        static_cast<unsigned long long>(r.improvements), static_cast<unsigned long long>(r.skipped),
+        r.seconds, r.improvement);
+  }
 }
 
 void runPlan(const PlanOptions& o) {
@@ -248,6 +283,8 @@ void runPlan(const PlanOptions& o) {
   spec.growth = {o.growth, parseAssignments(o.growthParams)};
   spec.processing = {o.processing, parseAssignments(o.processingParams)};
   spec.collision = {o.collision, parseAssignments(o.collisionParams)};
+  spec.refinement = {o.refinement, parseAssignments(o.refinementParams)};
+  spec.refineShare = o.refineShare;
   spec.goalBias = o.goalBias;
   if (o.eta != 0.0) spec.eta = o.eta;
   spec.seed = o.seed;
@@ -294,6 +331,14 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--processing-param", o->processingParams, "processing parameter key=value");
   cmd->add_option("--collision", o->collision, "collision backend (default: the environment's)");
   cmd->add_option("--collision-param", o->collisionParams, "collision parameter key=value");
+  cmd->add_option("--refinement", o->refinement,
+                  "path refinement on each new best solution: a module or stages joined by '+'")
+      ->capture_default_str();
+  cmd->add_option("--refinement-param", o->refinementParams,
+                  "refinement parameter key=value (STAGE.key for a chain)");
+  cmd->add_option("--refine-share", o->refineShare,
+                  "share of planning time refinement may use, in (0, 1]")
+      ->capture_default_str();
   cmd->add_option("--goal-bias", o->goalBias, "probability of sampling the goal")
       ->capture_default_str();
   cmd->add_option("--eta", o->eta, "range: maximum edge length (default: the environment's)");

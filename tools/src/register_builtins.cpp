@@ -9,6 +9,7 @@ namespace lesplan {
 
 void registerBuiltins(Registries& registries) {
   registerGrowth(registries);
+  registerRefinement(registries);
   registerSamplers(registries);
   registerProcessing(registries);
   registerCollisionBackends(registries);

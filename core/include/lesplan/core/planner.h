@@ -12,8 +12,10 @@
 #include "lesplan/core/collision_checker.h"
 #include "lesplan/core/growth.h"
 #include "lesplan/core/nearest_neighbors.h"
+#include "lesplan/core/path_insertion.h"
 #include "lesplan/core/problem.h"
 #include "lesplan/core/processing.h"
+#include "lesplan/core/refinement.h"
 #include "lesplan/core/sampler.h"
 
 namespace lesplan {
@@ -24,6 +26,8 @@ struct PlannerModules {
   std::unique_ptr<Growth> growth;
   std::unique_ptr<Processing> processing;
   std::unique_ptr<CollisionChecker> collision;
+  /// Optional: refines each new best solution (see Planner). Null: no refinement.
+  std::unique_ptr<Refinement> refinement;
 };
 
 struct PlannerOptions {
@@ -33,6 +37,8 @@ struct PlannerOptions {
   std::uint64_t seed = 1;
   /// Use the brute-force nearest-neighbour structure instead of the k-d tree (tests, baselines).
   bool bruteForceNearest = false;
+  /// With a refinement module: the share of planning time it may use (RefinementSchedule, (0, 1]).
+  double refineShare = RefinementSchedule{}.share;
 };
 
 /// When run() stops: whichever budget is reached first, or as soon as the best cost reaches the
@@ -51,6 +57,21 @@ struct TracePoint {
   double cost;
 };
 
+/// Counters of the refinement module, cumulative since construction (all 0 without one).
+struct RefinementStats {
+  std::uint64_t calls = 0;         ///< refine() calls
+  std::uint64_t improvements = 0;  ///< calls after which the best cost went down
+  std::uint64_t skipped = 0;       ///< new best solutions not refined: time share used up
+  std::uint64_t deadlineHits = 0;  ///< calls that ran into their deadline
+  std::uint64_t rejected = 0;      ///< refined paths whose insertion failed a check
+  std::uint64_t insertedVertices = 0;
+  double seconds = 0.0;      ///< time spent refining and inserting (planning time)
+  double improvement = 0.0;  ///< sum of the best-cost decreases refinement made
+  /// The last call: the cost refine() returned and the best cost after insertion and processing.
+  double lastRefinedCost = kInfinity;
+  double lastBestCost = kInfinity;
+};
+
 /// Counters of a planner, cumulative since construction.
 struct PlannerStats {
   std::uint64_t iterations = 0;
@@ -65,7 +86,14 @@ struct PlannerStats {
   std::uint64_t firstSolutionIteration = 0;
   double firstSolutionCost = kInfinity;
   double bestCost = kInfinity;
-  /// The best cost over time: one point per improvement.
+  /// The best cost as growth and processing alone last lowered it: the c_best of the last
+  /// iteration whose growth and processing found a new best, taken before that iteration's
+  /// refinement. Refinement's own improvements are not counted (the paths refinement inserts are
+  /// not), but such an iteration's path may pass through vertices an earlier refinement
+  /// inserted. bestCost <= bestUnrefinedCost; they are equal without refinement.
+  double bestUnrefinedCost = kInfinity;
+  RefinementStats refinement;
+  /// The best cost over time: one point per improvement (refinement's included).
   std::vector<TracePoint> trace;
 };
 
@@ -75,6 +103,15 @@ struct PlannerStats {
 /// Construction validates the problem (dimensions, bounds, finite states), eta, and the validity
 /// of the start and goal, and throws Error with a one-line message otherwise.
 /// Under an iteration budget, the same problem, modules and seed give the same graph bit for bit.
+///
+/// Refinement (optional module): when an iteration of run() finds a new best solution and the
+/// refinement time so far is below refineShare x planning time, the best path is refined with
+/// the rest of that allowance as deadline (and a generator of its own, seeded from the seed, so
+/// the sampler's stream is unchanged); a cheaper result is inserted into the graph (PathInsertion)
+/// and handed to the processing module like growth's vertices, so c_best, the informed set and
+/// the samplers' bookkeeping see it, and the reported cost stays that of a path in the graph.
+/// With refinement, runs under an iteration budget are reproducible only while no refinement
+/// call reaches its deadline (RefinementStats::deadlineHits).
 class Planner final {
  public:
   using ProgressCallback = std::function<void(const PlannerStats&)>;
@@ -103,7 +140,7 @@ class Planner final {
   [[nodiscard]] std::vector<State> solutionPath() const;
   /// Cost of solutionPath() recomputed from the objective's edge costs.
   [[nodiscard]] double solutionPathCost() const;
-  /// Counters of the sampler and the processing module.
+  /// Counters of the sampler and the processing module (and refinement_* with a refinement).
   [[nodiscard]] CounterList moduleCounters() const;
   [[nodiscard]] Sampler& sampler() { return *modules_.sampler; }
   [[nodiscard]] const PlannerOptions& options() const { return options_; }
@@ -111,7 +148,11 @@ class Planner final {
  private:
   void validateInputs() const;
   void registerGoalVertices(std::span<const NewVertex> added);
-  void updateBestCost();
+  /// Updates bestGoal_ and c_best; true when c_best went down.
+  bool updateBestCost(bool byRefinement = false);
+  [[nodiscard]] std::vector<VertexId> solutionVertices() const;
+  void refineNewBest();
+  void insertRefinedPath(const RefinedPath& refined, std::span<const VertexId> vertices);
   GraphContext context();
   double stopwatchSeconds() const;
   void pauseClock();
@@ -133,6 +174,9 @@ class Planner final {
   double accumulated_ = 0.0;
   bool running_ = false;
   std::chrono::steady_clock::time_point resumedAt_;
+  // Refinement: its own generator and the insertion's buffers.
+  Rng refineRng_;
+  PathInsertion insertion_;
 };
 
 }  // namespace lesplan

@@ -97,6 +97,7 @@ class Sampler;
 class Growth;
 class Processing;
 class CollisionChecker;
+class Refinement;
 struct Environment;
 
 /// Every registry of the framework. Fill it with registerBuiltins() (lesplan::lesplan) and with
@@ -107,6 +108,7 @@ struct Registries {
   Registry<Processing> processing{"processing"};
   Registry<CollisionChecker, const Environment&> collision{"collision"};
   Registry<Environment> environments{"environment"};
+  Registry<Refinement> refinement{"refinement"};
 };
 
 /// The symbol a plugin shared library exports: `extern "C" void lesplan_register_plugin(
