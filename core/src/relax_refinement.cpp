@@ -82,7 +82,7 @@ double RelaxRefinement::moveWaypoint(std::vector<State>& path, std::size_t i,
     steps_[i] = 2.0 * delta;
     return local - cost;
   }
-  steps_[i] = delta;
+  steps_[i] *= 0.5;  // the next sweep starts from half this one's first trial
   return 0.0;
 }
 

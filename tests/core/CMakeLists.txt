@@ -5,3 +5,6 @@ lesplan_add_test(core_test
 lesplan_add_test(growth_conformance_test
   SOURCES growth_conformance_test.cpp
   LIBS lesplan::testing)
+lesplan_add_test(refinement_conformance_test
+  SOURCES refinement_conformance_test.cpp
+  LIBS lesplan::testing)

@@ -1,3 +1,3 @@
 lesplan_add_test(processing_test
-  SOURCES processing_test.cpp planner_test.cpp
+  SOURCES processing_test.cpp planner_test.cpp refinement_test.cpp
   LIBS lesplan::lesplan lesplan::testing)

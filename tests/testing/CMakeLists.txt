@@ -9,6 +9,7 @@ lesplan_add_library(lesplan_testing testing
   src/hand_made_tree.cpp
   src/processing_case.cpp
   src/recording_sampler.cpp
+  src/refinement_case.cpp
   src/sampler_case.cpp
   src/sphere_arm.cpp
   src/test_problems.cpp

@@ -69,6 +69,51 @@ TEST(BenchCli, TinyExperimentEndToEnd) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4) << csv;
 }
 
+TEST(BenchCli, ARefiningPipelineStoresTheUnrefinedCostToo) {
+  TempDir dir("refine");
+  testing::writeFile(dir / "r.yaml", R"(name: r
+time: 0.3
+trials: 1
+environments: [potential-2d]
+pipelines:
+  - {name: plain, sampler: informed}
+  - {name: relax, sampler: informed, refinement: relax, refine_share: 0.5}
+)");
+  const std::string db = (dir / "r.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::runBench(kCli, dir / "r.yaml", db, log), 0) << testing::readFile(log);
+  BenchmarkDatabase d(db, false);
+  SqliteConnection& c = d.connection();
+  EXPECT_EQ(count(c,
+                  "SELECT COUNT(*) FROM runs WHERE best_unrefined_cost IS NOT NULL AND "
+                  "best_cost <= best_unrefined_cost AND refinement_calls > 0 AND "
+                  "refinement_time > 0"),
+            1);
+  // The pipeline without refinement has NULL there.
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs WHERE best_unrefined_cost IS NULL"), 1);
+}
+
+TEST(PlanCli, SummaryCarriesBothCostsOnlyWithRefinement) {
+  TempDir dir("plan");
+  const std::string log = (dir / "log.txt").string();
+  for (const char* refinement : {"none", "shortcut+relax"}) {
+    const std::string out = (dir / refinement).string();
+    const bool refined = std::string(refinement) != "none";
+    std::vector<std::string> argv{
+        kCli,   "plan",    "--env",        "potential-2d", "--time", "10", "--iterations",
+        "1500", "--quiet", "--refinement", refinement,     "--out",  out};
+    if (refined) {
+      for (const char* a : {"--refinement-param", "relax.sweeps=20", "--refine-share", "0.5"})
+        argv.emplace_back(a);
+    }
+    ASSERT_EQ(testing::run(argv, log), 0) << testing::readFile(log);
+    const std::string summary = testing::readFile(dir / refinement / "summary.json");
+    EXPECT_EQ(summary.find("\"best_unrefined_cost\"") != std::string::npos, refined) << summary;
+    EXPECT_EQ(summary.find("\"refinement\"") != std::string::npos, refined) << summary;
+    EXPECT_EQ(summary.find("refinement_calls") != std::string::npos, refined) << summary;
+  }
+}
+
 TEST(BenchCli, ExportLoadsWithOmplBenchmarkStatistics) {
   if (!std::filesystem::exists(OMPL_BENCHMARK_STATISTICS)) {
     GTEST_SKIP() << OMPL_BENCHMARK_STATISTICS << " is not installed";

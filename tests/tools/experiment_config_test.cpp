@@ -128,6 +128,49 @@ TEST(ExperimentConfig, ModulesAndParamsAreValidatedThroughTheRegistries) {
       << env;
 }
 
+TEST(ExperimentConfig, PipelinesTakeARefinementAsTheyTakeAGrowthModule) {
+  const ExperimentConfig c = parseExperiment(R"(name: t
+time: 1
+environments: [potential-2d]
+pipelines:
+  - name: plain
+  - name: r
+    refinement: {name: shortcut+relax, params: {relax.sweeps: 20}}
+    refine_share: 0.25
+    sweep: {refinement.shortcut.attempts: [10, 30]}
+)",
+                                             "r.yaml");
+  validateExperiment(c, testRegistries());
+  ASSERT_EQ(c.pipelines.size(), 3u);
+  EXPECT_EQ(c.pipelines[0].spec.refinement.name, "none");
+  const PipelineConfig& r = c.pipelines[1];
+  EXPECT_EQ(r.name, "r[shortcut.attempts=10]");
+  EXPECT_EQ(r.spec.refinement.name, "shortcut+relax");
+  EXPECT_DOUBLE_EQ(r.spec.refineShare, 0.25);
+  const auto settings = pipelineSettings(r, testRegistries(), 0.4);
+  const auto has = [&settings](const std::string& k, const std::string& v) {
+    return std::find(settings.begin(), settings.end(), std::make_pair(k, v)) != settings.end();
+  };
+  EXPECT_TRUE(has("refinement", "shortcut+relax"));
+  EXPECT_TRUE(has("refinement.relax.sweeps", "20"));
+  EXPECT_TRUE(has("refinement.shortcut.attempts", "10"));
+  EXPECT_TRUE(has("refine_share", "0.25"));
+  // Without refinement the settings are what they were (no refinement keys).
+  for (const auto& [k, v] : pipelineSettings(c.pipelines[0], testRegistries(), 0.4)) {
+    EXPECT_EQ(k.find("refine"), std::string::npos) << k;
+  }
+  const std::string share = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n"
+      "    refinement: shortcut\n    refine_share: 0\n");
+  EXPECT_NE(share.find("key 'pipelines[].refine_share'"), std::string::npos) << share;
+  const std::string unknown = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n"
+      "    refinement: smooth\n");
+  EXPECT_NE(unknown.find("bad.yaml:6: key 'pipelines[a].refinement': unknown refinement 'smooth'"),
+            std::string::npos)
+      << unknown;
+}
+
 TEST(ExperimentConfig, OmplPipelinesTakePlannerParamsAndSweeps) {
   const ExperimentConfig c = parseExperiment(R"(name: t
 time: 1

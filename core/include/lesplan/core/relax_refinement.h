@@ -26,7 +26,8 @@ struct RelaxOptions {
 /// interior waypoints in order: waypoint x between a and b moves against the gradient
 ///   g = d c(a, x) / dx + d c(x, b) / dx   (Objective::edgeCostGradient, kTo and kFrom)
 /// by a distance delta (initially step x the shorter adjacent edge; halved up to `backtracks`
-/// times, doubled after a success): a move is accepted when the new point is inside the space,
+/// times; the next sweep starts from twice the accepted delta, or half the first one after a
+/// failure): a move is accepted when the new point is inside the space,
 /// c(a, y) + c(y, b) is lower by more than the refinement margin, and isValidMotion accepts both
 /// new edges. Sweeps stop when one lowers the cost by less than tolerance x the cost, after
 /// `sweeps`, or at the deadline. So the cost decreases monotonically and every edge is valid.

@@ -1,0 +1,217 @@
+// Refinement oracles (a zig-zag shortcuts to the straight line; relax lowers a cost-map path's
+// exact cost) and its integration in the planner: the refined path is in the graph (the best goal
+// vertex's lmc is the refined cost) and planning with refinement is no worse for the same seed and
+// iteration budget.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "lesplan/core/reduce_refinement.h"
+#include "lesplan/core/relax_refinement.h"
+#include "lesplan/core/shortcut_refinement.h"
+#include "lesplan/lesplan.h"
+#include "lesplan/testing/test_problems.h"
+
+namespace lesplan {
+namespace {
+
+using testing::state2;
+
+const Registries& builtins() { return builtinRegistries(); }
+
+std::vector<State> zigzag() {
+  std::vector<State> path;
+  for (int i = 0; i <= 8; ++i) {
+    const double t = 0.1 + 0.1 * i;
+    path.push_back(state2(t, i == 0 || i == 8 ? t : t + (i % 2 ? 0.08 : -0.08)));
+  }
+  return path;
+}
+
+TEST(RefinementOracle, ShortcutAndReduceStraightenAZigZagInFreeSpace) {
+  const Problem problem = testing::unitSquareProblem(2);
+  NoCollisionChecker free;
+  const RefinementContext context{problem.space, *problem.objective, free};
+  const std::vector<State> path = zigzag();
+  const double distance = (path.back() - path.front()).norm();
+  Rng rng(1);
+  ShortcutRefinement shortcut(ShortcutOptions{500});
+  const RefinedPath a = shortcut.refine(path, context, rng, Deadline::never());
+  EXPECT_EQ(a.states.size(), 2u);
+  EXPECT_NEAR(a.cost, distance, 1e-12);
+  ReduceRefinement reduce;
+  const RefinedPath b = reduce.refine(path, context, rng, Deadline::never());
+  EXPECT_EQ(b.states.size(), 2u);
+  EXPECT_NEAR(b.cost, distance, 1e-12);
+  // Relax under path length (an exact gradient) straightens it too, to within its tolerance.
+  RelaxRefinement relax(RelaxOptions{.sweeps = 2000, .tolerance = 0.0});
+  const RefinedPath c = relax.refine(path, context, rng, Deadline::never());
+  EXPECT_LT(c.cost, a.cost + 1e-4);
+  EXPECT_LT(c.cost, c.inputCost);
+}
+
+std::vector<State> plannerPath(const Environment& env, std::uint64_t iterations) {
+  PipelineSpec spec;
+  spec.sampler = {"uniform", {}};
+  spec.seed = 2;
+  const auto planner = buildPlanner(builtins(), env, spec);
+  Termination t;
+  t.iterations = iterations;
+  planner->run(t);
+  return planner->solutionPath();
+}
+
+TEST(RefinementOracle, RelaxLowersTheExactCostOfAPotentialPath) {
+  const auto env = builtins().environments.create("potential-2d", {});
+  const Problem& p = env->problem;
+  ASSERT_TRUE(p.objective->hasAnalyticGradient());
+  const std::vector<State> path = plannerPath(*env, 1500);
+  ASSERT_GE(path.size(), 3u);
+  const auto checker = builtins().collision.create(env->defaultCollision, {}, *env);
+  const RefinementContext context{p.space, *p.objective, *checker};
+  Rng rng(1);
+  RelaxRefinement relax;
+  const RefinedPath out = relax.refine(path, context, rng, Deadline::never());
+  EXPECT_LT(out.cost, out.inputCost * 0.999) << "relax should lower a 1500-iteration path's cost";
+  EXPECT_DOUBLE_EQ(out.cost, pathCost(*p.objective, out.states));
+  double recomputed = 0.0;
+  for (std::size_t i = 1; i < out.states.size(); ++i)
+    recomputed += p.objective->numericalEdgeCost(out.states[i - 1], out.states[i]);
+  EXPECT_NEAR(recomputed, out.cost, 1e-6 * out.cost);  // the closed form against Simpson's rule
+  EXPECT_GT(out.cost, 17.626 * (1 - 1e-4));            // never below the reference optimum
+}
+
+/// An objective with only the numerical gradient (no closed form).
+class NumericOnlyObjective final : public Objective {
+ public:
+  NumericOnlyObjective() : Objective(2, 1.0) {}
+  [[nodiscard]] std::string name() const override { return "numeric-only"; }
+
+ protected:
+  double doStateCost(ConstStateRef x) const override { return 1.0 + x.squaredNorm(); }
+};
+
+TEST(RefinementOracle, RelaxIsANoOpWithoutAnAnalyticGradient) {
+  const Problem problem = testing::unitSquareProblem(2);
+  NumericOnlyObjective objective;
+  NoCollisionChecker free;
+  const RefinementContext context{problem.space, objective, free};
+  const std::vector<State> path = zigzag();
+  Rng rng(1);
+  RelaxRefinement relax;
+  const RefinedPath out = relax.refine(path, context, rng, Deadline::never());
+  ASSERT_EQ(out.states.size(), path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) EXPECT_TRUE(out.states[i] == path[i]);
+}
+
+TEST(RefinementRegistry, NamesChainsAndParametersAreChecked) {
+  const Registries& r = builtins();
+  EXPECT_EQ(r.refinement.names(),
+            (std::vector<std::string>{"none", "reduce", "relax", "shortcut"}));
+  try {
+    (void)makeRefinement(r, {"smooth", {}});
+    ADD_FAILURE() << "unknown name accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("known: none, reduce, relax, shortcut"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)makeRefinement(r, {"shortcut+", {}}), Error);
+  EXPECT_THROW((void)makeRefinement(r, {"shortcut+relax", {{"attempts", 3}}}), Error);
+  EXPECT_THROW((void)makeRefinement(r, {"shortcut", {{"attempts", -1}}}), Error);
+  EXPECT_NO_THROW((void)makeRefinement(r, {"shortcut+relax", {{"shortcut.attempts", 3}}}));
+  const Params p = resolvedRefinementParams(r, {"shortcut+relax", {{"shortcut.attempts", 3}}});
+  EXPECT_EQ(p.getInt("shortcut.attempts"), 3);
+  EXPECT_EQ(p.getInt("relax.sweeps"), 50);
+}
+
+TEST(RefinementPlanner, RefineShareMustBeInItsRange) {
+  const auto env = builtins().environments.create("boxes-2d", {});
+  PipelineSpec spec;
+  spec.refinement = {"shortcut", {}};
+  for (double bad : {0.0, -0.5, 1.5}) {
+    spec.refineShare = bad;
+    EXPECT_THROW((void)buildPlanner(builtins(), *env, spec), Error) << bad;
+  }
+  spec.refineShare = 1.0;
+  EXPECT_NO_THROW((void)buildPlanner(builtins(), *env, spec));
+}
+
+/// One iteration at a time, checking after each refinement that the graph holds the refined
+/// path: the best goal vertex's lmc is the refined cost, and the tree's path costs it.
+void expectRefinedPathsInTheGraph(const std::string& envName, const std::string& processing,
+                                  const std::string& refinement) {
+  const auto env = builtins().environments.create(envName, {});
+  PipelineSpec spec;
+  spec.sampler = {"informed", {}};
+  spec.processing = {processing, {}};
+  spec.refinement = {refinement, {}};
+  spec.refineShare = 1.0;
+  spec.seed = 4;
+  const auto planner = buildPlanner(builtins(), *env, spec);
+  Termination one;
+  one.iterations = 1;
+  std::uint64_t improvements = 0;
+  for (int i = 0; i < 1500; ++i) {
+    planner->run(one);
+    const PlannerStats& s = planner->stats();
+    if (s.refinement.improvements == improvements) continue;
+    improvements = s.refinement.improvements;
+    const double refined = s.refinement.lastRefinedCost;
+    EXPECT_NEAR(s.refinement.lastBestCost, refined, 1e-9 * refined)
+        << envName << " " << processing << " iteration " << s.iterations;
+    EXPECT_EQ(planner->graph().lmc(planner->bestGoalVertex()), s.bestCost);
+    EXPECT_NEAR(planner->solutionPathCost(), s.bestCost, 1e-9 * s.bestCost);
+  }
+  const PlannerStats& s = planner->stats();
+  EXPECT_GT(s.refinement.improvements, 0u) << envName << " " << processing;
+  EXPECT_GT(s.refinement.insertedVertices, 0u);
+  EXPECT_LE(s.bestCost, s.bestUnrefinedCost);
+}
+
+TEST(RefinementPlanner, TheRefinedPathIsInTheGraphUnderRrtSharp) {
+  expectRefinedPathsInTheGraph("potential-2d", "rrt-sharp", "shortcut+relax");
+  expectRefinedPathsInTheGraph("boxes-2d", "rrt-sharp", "shortcut");
+}
+
+TEST(RefinementPlanner, TheRefinedPathIsInTheGraphUnderRrtStar) {
+  expectRefinedPathsInTheGraph("potential-2d", "rrt-star", "relax");
+  expectRefinedPathsInTheGraph("boxes-2d", "rrt-star", "reduce+shortcut");
+}
+
+double plannedCost(const std::string& envName, const std::string& refinement, std::uint64_t seed,
+                   PlannerStats* stats = nullptr) {
+  const auto env = builtins().environments.create(envName, {});
+  PipelineSpec spec;
+  spec.sampler = {"les", {}};
+  spec.refinement = {refinement, {}};
+  spec.refineShare = 1.0;
+  spec.seed = seed;
+  const auto planner = buildPlanner(builtins(), *env, spec);
+  Termination t;
+  t.iterations = 2000;
+  planner->run(t);
+  if (stats) *stats = planner->stats();
+  return planner->stats().bestCost;
+}
+
+TEST(RefinementPlanner, PlanningWithRefinementIsNoWorse) {
+  for (const char* envName : {"boxes-2d", "potential-2d"}) {
+    for (std::uint64_t seed : {1, 2}) {
+      PlannerStats plain;
+      const double without = plannedCost(envName, "none", seed, &plain);
+      EXPECT_EQ(plain.bestUnrefinedCost, plain.bestCost);
+      EXPECT_EQ(plain.refinement.calls, 0u);
+      for (const char* refinement : {"shortcut", "relax", "shortcut+relax"}) {
+        PlannerStats s;
+        const double with = plannedCost(envName, refinement, seed, &s);
+        EXPECT_LE(with, without) << envName << " seed " << seed << " " << refinement;
+        EXPECT_LE(s.bestCost, s.bestUnrefinedCost);
+        EXPECT_GT(s.refinement.calls, 0u);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lesplan
