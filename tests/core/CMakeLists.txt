@@ -8,3 +8,6 @@ lesplan_add_test(growth_conformance_test
 lesplan_add_test(connect_growth_test
   SOURCES connect_growth_test.cpp
   LIBS lesplan::lesplan lesplan::testing)
+lesplan_add_test(refinement_conformance_test
+  SOURCES refinement_conformance_test.cpp
+  LIBS lesplan::testing)
