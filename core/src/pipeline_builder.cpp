@@ -1,9 +1,9 @@
 #include "lesplan/core/pipeline_builder.h"
 
-#include "lesplan/core/connect_growth.h"
 #include <algorithm>
 
 #include "lesplan/core/chain_refinement.h"
+#include "lesplan/core/connect_growth.h"
 #include "lesplan/core/extend_growth.h"
 #include "lesplan/core/goal_bias_sampler.h"
 #include "lesplan/core/reduce_refinement.h"
