@@ -23,6 +23,7 @@ add_executable(lesplan_cli
   cli/plot_command.cpp
   cli/report_command.cpp
   cli/spherize_command.cpp
+  cli/generate_problems_command.cpp
 )
 set_target_properties(lesplan_cli PROPERTIES OUTPUT_NAME lesplan)
 target_link_libraries(lesplan_cli PRIVATE lesplan::lesplan CLI11::CLI11 nlohmann_json::nlohmann_json)

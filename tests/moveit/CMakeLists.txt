@@ -9,3 +9,15 @@ target_compile_definitions(moveit_problem_test PRIVATE
   LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
 target_include_directories(moveit_problem_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tools)
 add_dependencies(moveit_problem_test lesplan_cli)
+
+# `lesplan generate-problems`: the shipped arm sets regenerate byte for byte and every problem
+# needs planning; bad input fails with one line.
+lesplan_add_test(problem_generator_test
+  SOURCES problem_generator_test.cpp
+  LIBS lesplan_benchtools)
+target_compile_definitions(problem_generator_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_MOVEIT_DATA="${CMAKE_SOURCE_DIR}/tests/data/moveit"
+  LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
+target_include_directories(problem_generator_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tools)
+add_dependencies(problem_generator_test lesplan_cli)

@@ -14,6 +14,7 @@ add_library(lesplan_benchtools STATIC
   statistics.cpp
   report_writer.cpp
   problem_set_report.cpp
+  problem_generator.cpp
   plot_runner.cpp
   ompl_trial.cpp
   write_file_atomically.cpp

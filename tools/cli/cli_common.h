@@ -30,5 +30,6 @@ void addExportCommand(CLI::App& app);
 void addPlotCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addSpherizeCommand(CLI::App& app);
+void addGenerateProblemsCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   lesplan::cli::addPlotCommand(app);
   lesplan::cli::addReportCommand(app);
   lesplan::cli::addSpherizeCommand(app);
+  lesplan::cli::addGenerateProblemsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
