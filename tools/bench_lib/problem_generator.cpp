@@ -155,7 +155,8 @@ ScenarioDraw drawCage(Rng& rng) {
       return xFace ? Eigen::Vector3d(s * a, u, z) : Eigen::Vector3d(u, s * a, z);
     };
     std::vector<double> posts = offsets(rng, a, static_cast<int>(rng.uniformInt(1, 2)));
-    posts.push_back(-a);  // one corner per face: the four faces cover the four corners
+    // One corner per face, (a, -a), (-a, a), (a, a), (-a, -a): the four faces cover the four.
+    posts.push_back(xFace ? -s * a : s * a);
     for (const double u : posts) cage.shapes.push_back(box(t, t, h, along(u, 0.5 * h)));
     const int rails = static_cast<int>(rng.uniformInt(1, 2));
     for (int r = 0; r < rails; ++r) {

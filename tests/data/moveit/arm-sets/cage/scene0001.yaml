@@ -44,12 +44,12 @@ world:
         - {position: [0.5932, 0, 0.98], orientation: [0, 0, 0, 1]}
         - {position: [-0.5932, 0.3402, 0.49], orientation: [0, 0, 0, 1]}
         - {position: [-0.5932, 0.363, 0.49], orientation: [0, 0, 0, 1]}
-        - {position: [-0.5932, -0.5932, 0.49], orientation: [0, 0, 0, 1]}
+        - {position: [-0.5932, 0.5932, 0.49], orientation: [0, 0, 0, 1]}
         - {position: [-0.5932, 0, 0.6285], orientation: [0, 0, 0, 1]}
         - {position: [-0.5932, 0, 0.98], orientation: [0, 0, 0, 1]}
         - {position: [-0.2431, 0.5932, 0.49], orientation: [0, 0, 0, 1]}
         - {position: [-0.3739, 0.5932, 0.49], orientation: [0, 0, 0, 1]}
-        - {position: [-0.5932, 0.5932, 0.49], orientation: [0, 0, 0, 1]}
+        - {position: [0.5932, 0.5932, 0.49], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.5932, 0.6813], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.5932, 0.2267], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.5932, 0.98], orientation: [0, 0, 0, 1]}

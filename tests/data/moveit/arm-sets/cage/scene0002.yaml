@@ -47,12 +47,12 @@ world:
         - {position: [0.6518, 0, 1.0552], orientation: [0, 0, 0, 1]}
         - {position: [-0.6518, -0.0833, 0.5276], orientation: [0, 0, 0, 1]}
         - {position: [-0.6518, 0.3751, 0.5276], orientation: [0, 0, 0, 1]}
-        - {position: [-0.6518, -0.6518, 0.5276], orientation: [0, 0, 0, 1]}
+        - {position: [-0.6518, 0.6518, 0.5276], orientation: [0, 0, 0, 1]}
         - {position: [-0.6518, 0, 0.3333], orientation: [0, 0, 0, 1]}
         - {position: [-0.6518, 0, 0.6423], orientation: [0, 0, 0, 1]}
         - {position: [-0.6518, 0, 1.0552], orientation: [0, 0, 0, 1]}
         - {position: [0.3107, 0.6518, 0.5276], orientation: [0, 0, 0, 1]}
-        - {position: [-0.6518, 0.6518, 0.5276], orientation: [0, 0, 0, 1]}
+        - {position: [0.6518, 0.6518, 0.5276], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.6518, 0.3317], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.6518, 0.556], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.6518, 1.0552], orientation: [0, 0, 0, 1]}

@@ -43,12 +43,12 @@ world:
         - {position: [0.5674, 0, 0.4496], orientation: [0, 0, 0, 1]}
         - {position: [0.5674, 0, 0.928], orientation: [0, 0, 0, 1]}
         - {position: [-0.5674, -0.3206, 0.464], orientation: [0, 0, 0, 1]}
-        - {position: [-0.5674, -0.5674, 0.464], orientation: [0, 0, 0, 1]}
+        - {position: [-0.5674, 0.5674, 0.464], orientation: [0, 0, 0, 1]}
         - {position: [-0.5674, 0, 0.2816], orientation: [0, 0, 0, 1]}
         - {position: [-0.5674, 0, 0.4206], orientation: [0, 0, 0, 1]}
         - {position: [-0.5674, 0, 0.928], orientation: [0, 0, 0, 1]}
         - {position: [0.1738, 0.5674, 0.464], orientation: [0, 0, 0, 1]}
-        - {position: [-0.5674, 0.5674, 0.464], orientation: [0, 0, 0, 1]}
+        - {position: [0.5674, 0.5674, 0.464], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.5674, 0.6722], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.5674, 0.3929], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.5674, 0.928], orientation: [0, 0, 0, 1]}

@@ -47,12 +47,12 @@ world:
         - {position: [0.6043, 0, 1.1452], orientation: [0, 0, 0, 1]}
         - {position: [-0.6043, -0.2844, 0.5726], orientation: [0, 0, 0, 1]}
         - {position: [-0.6043, 0.3111, 0.5726], orientation: [0, 0, 0, 1]}
-        - {position: [-0.6043, -0.6043, 0.5726], orientation: [0, 0, 0, 1]}
+        - {position: [-0.6043, 0.6043, 0.5726], orientation: [0, 0, 0, 1]}
         - {position: [-0.6043, 0, 0.3682], orientation: [0, 0, 0, 1]}
         - {position: [-0.6043, 0, 1.1452], orientation: [0, 0, 0, 1]}
         - {position: [-0.2603, 0.6043, 0.5726], orientation: [0, 0, 0, 1]}
         - {position: [-0.234, 0.6043, 0.5726], orientation: [0, 0, 0, 1]}
-        - {position: [-0.6043, 0.6043, 0.5726], orientation: [0, 0, 0, 1]}
+        - {position: [0.6043, 0.6043, 0.5726], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.6043, 0.776], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.6043, 0.4582], orientation: [0, 0, 0, 1]}
         - {position: [0, 0.6043, 1.1452], orientation: [0, 0, 0, 1]}
