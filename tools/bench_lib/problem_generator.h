@@ -37,7 +37,7 @@
 /// adjacent links, the SRDF's disable_collisions and the scene's matrix allowed) and, where the
 /// scenario has a region for it, until the hand link's origin lies in the region. A problem whose
 /// straight start-goal segment is free at the world's resolution is rejected (the goal is drawn
-/// again, then the scene), so every problem needs planning.
+/// again, then the scene), so every problem needs planning. That a path exists is not checked.
 /// Determinism: problem i (1-based) draws from lesplan::Rng(problemSeed(seed, i)) only, so a seed
 /// gives the same files, and problem i does not depend on the count.
 
