@@ -14,6 +14,7 @@
 
 #include "bench_lib/write_file_atomically.h"
 #include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/collision/sphere_collision_checker.h"
 #include "lesplan/core/rng.h"
 #include "lesplan/robot/moveit_environment.h"
 #include "lesplan/robot/package_resolver.h"
@@ -368,7 +369,9 @@ RobotInfo robotInfo(const ProblemGeneratorOptions& o) {
   return info;
 }
 
-/// The scene's world as makeMoveItEnvironment builds it, with a Bullet checker on it.
+/// The scene's world as makeMoveItEnvironment builds it, with a Bullet checker and a spheres
+/// checker (its spheres generated from the link volumes, conservative) on it: a state is valid
+/// when both find it free, so the problems suit either backend.
 class CheckedWorld {
  public:
   CheckedWorld(const ProblemGeneratorOptions& o, const RobotInfo& info,
@@ -389,6 +392,7 @@ class CheckedWorld {
     world_ = dynamic_cast<const RobotWorld*>(env_->geometry.get());
     if (world_ == nullptr) throw Error("the moveit environment has no robot world");
     checker_ = std::make_unique<BulletCollisionChecker>(*world_, world_->resolution());
+    spheres_ = std::make_unique<SphereCollisionChecker>(*world_);
     poses_.resize(static_cast<std::size_t>(world_->robot().numLinks()));
   }
 
@@ -397,13 +401,14 @@ class CheckedWorld {
     world_->robot().forwardKinematics(q, poses_);
     return poses_[static_cast<std::size_t>(link)].translation();
   }
-  bool valid(const State& q) { return checker_->isValid(q); }
+  bool valid(const State& q) { return checker_->isValid(q) && spheres_->isValid(q); }
   bool validMotion(const State& a, const State& b) { return checker_->isValidMotion(a, b); }
 
  private:
   std::unique_ptr<Environment> env_;
   const RobotWorld* world_ = nullptr;
   std::unique_ptr<BulletCollisionChecker> checker_;
+  std::unique_ptr<SphereCollisionChecker> spheres_;
   std::vector<Eigen::Isometry3d> poses_;
 };
 

@@ -33,8 +33,10 @@
 /// width U[0.8, 1.2], top 0.04 thick, four legs 0.04 x 0.04 from the floor (z = 0).
 ///
 /// States: the start and the goal are drawn uniformly within the group's joint limits (rounded to
-/// 1e-6 rad) until valid for Bullet on the scene as makeMoveItEnvironment builds it (padding 0;
-/// adjacent links, the SRDF's disable_collisions and the scene's matrix allowed) and, where the
+/// 1e-6 rad) until valid on the scene as makeMoveItEnvironment builds it (padding 0; adjacent
+/// links, the SRDF's disable_collisions and the scene's matrix allowed) for both Bullet and the
+/// spheres backend (spheres generated at its defaults: conservative, so these states are also
+/// valid for Bullet on the link volumes) and, where the
 /// scenario has a region for it, until the hand link's origin lies in the region. A problem whose
 /// straight start-goal segment is free at the world's resolution is rejected (the goal is drawn
 /// again, then the scene), so every problem needs planning. That a path exists is not checked.

@@ -11,13 +11,13 @@ start_state:
     position: [1.976056, -1.529059, 2.047112, -2.69488, -1.011216, 1.059287, -1.507264]
 goal_constraints:
   - joint_constraints:
-      - {joint_name: panda_joint1, position: 2.616321, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint2, position: 0.879285, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint3, position: 2.181812, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint4, position: -0.286602, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint5, position: -2.082048, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint6, position: 2.461203, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint7, position: -1.008992, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint1, position: -2.869297, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint2, position: -1.522403, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint3, position: 0.419252, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint4, position: -2.625105, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint5, position: 1.486865, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint6, position: 1.208794, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint7, position: 0.649042, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
     position_constraints: []
     orientation_constraints: []
     visibility_constraints: []

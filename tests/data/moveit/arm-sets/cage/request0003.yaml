@@ -8,16 +8,16 @@ num_planning_attempts: 1
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
-    position: [1.027777, -1.654209, 1.537052, -2.624032, 2.29825, 2.388638, 0.481423]
+    position: [2.427531, 0.895983, 0.372238, -1.78529, -1.392784, 1.192081, 1.973316]
 goal_constraints:
   - joint_constraints:
-      - {joint_name: panda_joint1, position: -1.99094, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint2, position: 0.766333, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint3, position: -0.325089, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint4, position: -2.05033, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint5, position: 1.603534, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint6, position: 2.468852, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint7, position: 1.12041, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint1, position: -2.864823, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint2, position: -0.472868, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint3, position: 0.120551, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint4, position: -2.450286, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint5, position: 2.696988, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint6, position: 0.946953, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint7, position: -0.239931, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
     position_constraints: []
     orientation_constraints: []
     visibility_constraints: []

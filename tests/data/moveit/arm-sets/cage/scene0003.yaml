@@ -7,7 +7,7 @@ robot_model_name: panda
 robot_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
-    position: [1.027777, -1.654209, 1.537052, -2.624032, 2.29825, 2.388638, 0.481423]
+    position: [2.427531, 0.895983, 0.372238, -1.78529, -1.392784, 1.192081, 1.973316]
 world:
   collision_objects:
     - id: cage

@@ -7,16 +7,16 @@ num_planning_attempts: 1
 start_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
-    position: [-1.428046, 0.561316, -0.437443, -0.550328, 1.414518, 0.749302, 1.014199]
+    position: [0.21338, 0.199972, 0.196583, -1.262728, 2.115553, 2.231672, 2.607432]
 goal_constraints:
   - joint_constraints:
-      - {joint_name: panda_joint1, position: 0.21338, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint2, position: 0.199972, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint3, position: 0.196583, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint4, position: -1.262728, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint5, position: 2.115553, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint6, position: 2.231672, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint7, position: 2.607432, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint1, position: -0.530153, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint2, position: 0.480656, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint3, position: 1.20506, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint4, position: -1.24123, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint5, position: 0.200881, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint6, position: 1.629546, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint7, position: -0.29399, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
     position_constraints: []
     orientation_constraints: []
     visibility_constraints: []

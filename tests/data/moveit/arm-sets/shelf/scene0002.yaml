@@ -6,7 +6,7 @@ robot_model_name: panda
 robot_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
-    position: [-1.428046, 0.561316, -0.437443, -0.550328, 1.414518, 0.749302, 1.014199]
+    position: [0.21338, 0.199972, 0.196583, -1.262728, 2.115553, 2.231672, 2.607432]
 world:
   collision_objects:
     - id: shelf

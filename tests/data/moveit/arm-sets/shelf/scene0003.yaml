@@ -6,7 +6,7 @@ robot_model_name: panda
 robot_state:
   joint_state:
     name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7]
-    position: [-2.457939, -1.209049, 0.511032, -2.607955, -0.475782, 0.591371, 1.077039]
+    position: [2.621177, 1.390474, -0.780775, -0.91892, -0.273516, 1.725429, -0.658753]
 world:
   collision_objects:
     - id: shelf

@@ -10,13 +10,13 @@ start_state:
     position: [0.952784, 0.359571, 1.079111, -0.980145, -0.780233, 1.717234, -2.535635]
 goal_constraints:
   - joint_constraints:
-      - {joint_name: panda_joint1, position: -0.323755, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint2, position: 0.08326, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint3, position: -0.850619, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint4, position: -2.69282, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint5, position: 1.55636, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint6, position: 1.273687, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint7, position: 2.325283, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint1, position: 0.125315, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint2, position: 0.296613, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint3, position: -1.280399, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint4, position: -2.299304, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint5, position: 1.198775, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint6, position: 1.385995, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint7, position: -2.714738, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
     position_constraints: []
     orientation_constraints: []
     visibility_constraints: []

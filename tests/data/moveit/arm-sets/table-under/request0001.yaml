@@ -10,13 +10,13 @@ start_state:
     position: [0.52146, 0.527065, -2.456503, -3.044456, -2.158317, 1.022437, 2.359053]
 goal_constraints:
   - joint_constraints:
-      - {joint_name: panda_joint1, position: 1.156185, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint2, position: 1.066307, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint3, position: -1.029504, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint4, position: -1.81128, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint5, position: -0.310123, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint6, position: 1.681283, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
-      - {joint_name: panda_joint7, position: 1.393938, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint1, position: 2.845771, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint2, position: -1.739004, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint3, position: 1.805453, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint4, position: -0.705419, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint5, position: -1.057172, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint6, position: 0.964699, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
+      - {joint_name: panda_joint7, position: -1.580413, tolerance_above: 0.001, tolerance_below: 0.001, weight: 1}
     position_constraints: []
     orientation_constraints: []
     visibility_constraints: []
