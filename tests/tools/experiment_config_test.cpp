@@ -232,7 +232,8 @@ std::string experimentText(const std::filesystem::path& path) {
   std::string s = text.str();
   const std::string source = path.parent_path().parent_path().string();
   auto replaceAll = [&s](const std::string& from, const std::string& to) {
-    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) {
+    for (std::size_t at = s.find(from); at != std::string::npos;
+         at = s.find(from, at + to.size())) {
       s.replace(at, from.size(), to);
     }
   };
