@@ -1,0 +1,33 @@
+# How close the first second gets to a minute on the generated arm problem sets (README,
+# "Generated arm problem sets"; problems/ at the top of the source tree): RRT# with Connect and
+# the `spheres` backend, Informed and LES, 60 s, one trial on each of the first 2 problems of each
+# scenario; the progress table holds each run's cost at 1 s.
+#
+#   lesplan bench experiments/arm-sets-convergence.yaml -o results/arm-sets-convergence
+#
+# 2 pipelines x 10 problems x 60 s = 1200 s, about 10 min on two cores.
+name: arm-sets-convergence
+time: 60.0
+trials: 1
+seed: 1
+goal_bias: 0.05
+period: 0.05
+environments:
+  - {name: shelf, problem_set: ../problems/shelf, moveit: ../tests/data/moveit/panda.yaml,
+     max_problems: 2}
+  - {name: cage, problem_set: ../problems/cage, moveit: ../tests/data/moveit/panda.yaml,
+     max_problems: 2}
+  - {name: box, problem_set: ../problems/box, moveit: ../tests/data/moveit/panda.yaml,
+     max_problems: 2}
+  - {name: table-pick, problem_set: ../problems/table-pick, moveit: ../tests/data/moveit/panda.yaml,
+     max_problems: 2}
+  - {name: table-under, problem_set: ../problems/table-under,
+     moveit: ../tests/data/moveit/panda.yaml, max_problems: 2}
+pipelines:
+  - {name: informed-connect, sampler: informed, growth: connect, processing: rrt-sharp,
+     collision: spheres}
+  - name: les-connect
+    sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
+    growth: connect
+    processing: rrt-sharp
+    collision: spheres
