@@ -1,7 +1,7 @@
 # Refinement on the potential cost-maps: LES with RRT# and the k-nearest near rule
 # (`near: k`), without refinement, with `relax` (gradient descent on the waypoints under the
 # exact edge cost) and with `shortcut+relax`, each with the default refine_share 0.1.
-# 10 trials of 5 s. Reference optimum of potential-2d: 17.626
+# 10 trials of 5 s. Optimum of potential-2d within its bounds: 17.799
 # (tests/samplers/reference_cost_test.cpp).
 #
 #   lesplan bench experiments/refinement-maps.yaml -o results/refinement-maps

@@ -79,7 +79,7 @@ TEST(RefinementOracle, RelaxLowersTheExactCostOfAPotentialPath) {
   for (std::size_t i = 1; i < out.states.size(); ++i)
     recomputed += p.objective->numericalEdgeCost(out.states[i - 1], out.states[i]);
   EXPECT_NEAR(recomputed, out.cost, 1e-6 * out.cost);  // the closed form against Simpson's rule
-  EXPECT_GT(out.cost, 17.626 * (1 - 1e-4));            // never below the reference optimum
+  EXPECT_GT(out.cost, 17.7989 * (1 - 1e-4));           // never below the optimum in the bounds
 }
 
 /// An objective with only the numerical gradient (no closed form).

@@ -4,8 +4,11 @@
 // The reference cost kPotential2dReference is an upper bound of the optimum, tight to about
 // 1e-4 relative: a Dijkstra on a 16-connected grid of spacing 0.025 over [0, 10]^2 with the
 // closed-form edge costs, whose path is then resampled to 400 waypoints and relaxed by gradient
-// descent on the waypoints with the analytic edge-cost gradient (the continuous optimum of that
-// homotopy class up to the polyline's discretisation). Recompute it with
+// descent on the waypoints with the analytic edge-cost gradient, each waypoint projected onto
+// [0, 10]^2 (the continuous optimum of that homotopy class within the space, up to the
+// polyline's discretisation). The optimal path runs along the bound x = 0 past the peaks at
+// x = 2; relaxed without the projection it leaves the space (to x = -0.24) and costs 17.626.
+// Recompute it with
 //   samplers_test --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_ComputeReference*'
 #include <gtest/gtest.h>
 
@@ -22,7 +25,7 @@
 namespace lesplan {
 namespace {
 
-constexpr double kPotential2dReference = 17.6263;  // DISABLED_ComputeReference: 17.626342
+constexpr double kPotential2dReference = 17.7989;  // DISABLED_ComputeReference: 17.798887
 
 const Registries& builtins() { return builtinRegistries(); }
 
@@ -90,7 +93,9 @@ double computeReference(double spacing, int waypoints, int descentSteps) {
       obj.edgeCostGradient(w[k - 1], w[k], EdgeEnd::kTo, ga);
       obj.edgeCostGradient(w[k], w[k + 1], EdgeEnd::kFrom, gb);
       grad = ga + gb;
-      w[k] -= step * grad;
+      // Projected descent: the optimum presses against the bound x = 0 (the peaks at x = 2
+      // push the path out), and a path outside [0, 10]^2 is no path of the problem.
+      w[k] = (w[k] - step * grad).cwiseMax(0.0).cwiseMin(10.0);
     }
     const double next = cost();
     if (next > current) {
