@@ -386,9 +386,12 @@ inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
   return false;
 }
 
-/// The kernel on kW lanes: forward kinematics, link bounds, then the world and self pairs.
-inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
-                          float* raw) {
+/// Forward kinematics and link bounds, then the world tests worldHit(s, link) of every moving
+/// link and the self tests pairHit(s, a, b) of every checked pair, in the order the robot
+/// states; true at the first hit. The two layouts differ only in those two tests.
+template <class WorldHit, class PairHit>
+inline bool collidesWith(const RobotView& robot, const float* q, float* raw, WorldHit worldHit,
+                         PairHit pairHit) {
   Scratch s = scratchOf(robot, raw);
   forwardKinematics(robot, q, s.poses);
   for (int l = 0; l < robot.numLinks; ++l) {
@@ -397,17 +400,26 @@ inline bool collidesLanes(const RobotView& robot, const WorldView& world, const 
   }
   auto againstWorld = [&] {
     for (int e = 0; e < robot.numEnvLinks; ++e) {
-      if (linkHitsWorld(robot, world, s, robot.envLinks[e], lanes)) return true;
+      if (worldHit(s, robot.envLinks[e])) return true;
     }
     return false;
   };
   auto againstSelf = [&] {
     for (int p = 0; p < robot.numPairs; ++p) {
-      if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+      if (pairHit(s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
     }
     return false;
   };
   return robot.pairsFirst ? againstSelf() || againstWorld() : againstWorld() || againstSelf();
+}
+
+/// The kernel on kW lanes, one configuration per lane.
+inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+                          float* raw) {
+  return collidesWith(
+      robot, q, raw,
+      [&](Scratch& s, int link) { return linkHitsWorld(robot, world, s, link, lanes); },
+      [&](Scratch& s, int a, int b) { return linksHit(robot, s, a, b); });
 }
 
 /// linksHit for one configuration (every lane holds it): b's spheres go kW to a test, each
@@ -451,29 +463,13 @@ inline bool linksHitOne(const RobotView& robot, Scratch& s, int a, int b) {
   return false;
 }
 
-/// The kernel for one configuration, copied into every lane: the same kinematics and self
-/// pairs, the primitive obstacles kLanes per test.
+/// The kernel for one configuration, copied into every lane: the same kinematics, the
+/// primitive obstacles kLanes per test, the other link's spheres kW per test.
 inline bool collidesOneLane(const RobotView& robot, const WorldView& world, const float* q,
                             float* raw) {
-  Scratch s = scratchOf(robot, raw);
-  forwardKinematics(robot, q, s.poses);
-  for (int l = 0; l < robot.numLinks; ++l) {
-    transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
-    s.ready[l] = 0.0f;
-  }
-  auto againstWorld = [&] {
-    for (int e = 0; e < robot.numEnvLinks; ++e) {
-      if (linkHitsWorldOne(robot, world, s, robot.envLinks[e])) return true;
-    }
-    return false;
-  };
-  auto againstSelf = [&] {
-    for (int p = 0; p < robot.numPairs; ++p) {
-      if (linksHitOne(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
-    }
-    return false;
-  };
-  return robot.pairsFirst ? againstSelf() || againstWorld() : againstWorld() || againstSelf();
+  return collidesWith(
+      robot, q, raw, [&](Scratch& s, int link) { return linkHitsWorldOne(robot, world, s, link); },
+      [&](Scratch& s, int a, int b) { return linksHitOne(robot, s, a, b); });
 }
 
 inline void bodyPosesLane(const RobotView& robot, const float* q, int lane, float* raw,
