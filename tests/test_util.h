@@ -1,7 +1,9 @@
 #pragma once
 // Small helpers shared by the tests.
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -44,6 +46,25 @@ class TempDir final {
 inline void writeFile(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << text;
+}
+
+/// What a command printed (stdout and stderr together) and its exit status (-1 when it did not
+/// exit normally or could not be started).
+struct CommandResult {
+  int status = -1;
+  std::string output;
+};
+
+/// Runs `command` through the shell.
+inline CommandResult runCommand(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 }  // namespace lesplan::testing

@@ -4,7 +4,6 @@
 #include "lesplan/robot/sphere_model.h"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -487,27 +486,16 @@ TEST(Volumes, PrimitiveSolidsHaveTheirVolumes) {
 
 // ---- the command line ---------------------------------------------------------------------
 
-struct CliResult {
-  int status = -1;
-  std::string output;
-};
-
-CliResult runCli(const std::string& args) {
-  CliResult r;
-  FILE* pipe = popen((std::string(LESPLAN_CLI_PATH) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+/// Runs `lesplan <args>`.
+testing::CommandResult runCli(const std::string& args) {
+  return testing::runCommand(std::string(LESPLAN_CLI_PATH) + " " + args);
 }
 
 TEST(SpherizeCommand, WritesALoadableUrdf) {
   TempDir tmp("spherize_cli");
   const std::string panda = robotDataDirectory() + "/panda.urdf";
   const std::string out = (tmp / "panda-spheres.urdf").string();
-  const CliResult r =
+  const testing::CommandResult r =
       runCli("spherize " + panda + " -o " + out + " --budget 6 --tolerance 0.01 --samples 2000");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("panda_link0"), std::string::npos) << r.output;
@@ -525,10 +513,10 @@ TEST(SpherizeCommand, WritesALoadableUrdf) {
 TEST(SpherizeCommand, PackagePathsMayPrecedeTheUrdf) {
   TempDir tmp("spherize_cli_arm");
   const std::string out = (tmp / "arm.urdf").string();
-  const CliResult r = runCli("spherize -p " + tmp.path().string() + " --package-path " +
-                             testing::testDataDir().string() + " " +
-                             (testing::fixturePackage() / "urdf/lesplan_test_arm.urdf").string() +
-                             " -o " + out + " --samples 1000");
+  const testing::CommandResult r = runCli(
+      "spherize -p " + tmp.path().string() + " --package-path " + testing::testDataDir().string() +
+      " " + (testing::fixturePackage() / "urdf/lesplan_test_arm.urdf").string() + " -o " + out +
+      " --samples 1000");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(SphereModel::fromRobot(RobotModel::loadUrdfFile(out)).exact());
   std::ifstream in(out);
@@ -542,7 +530,7 @@ TEST(SpherizeCommand, BadInputIsOneLineAndStatus2) {
   for (const std::string& args :
        {"spherize " + panda + " --budget 0", "spherize " + panda + " --tolerance -0.5",
         std::string("spherize /no/such/robot.urdf")}) {
-    const CliResult r = runCli(args);
+    const testing::CommandResult r = runCli(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;
     ASSERT_FALSE(r.output.empty()) << args;
     EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << args << ": " << r.output;

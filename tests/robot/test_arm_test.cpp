@@ -2,7 +2,6 @@
 // the Bullet backend checks it, and `lesplan plan --env-file` plans on it; an unresolvable
 // package makes `lesplan plan` exit with status 2 and a one-line error.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
@@ -23,22 +22,9 @@ using testing::TempDir;
 
 std::string envFile() { return (testing::testDataDir() / "lesplan_test_arm_env.yaml").string(); }
 
-struct CliResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-/// Runs `lesplan <args>` through the shell, stdout and stderr captured together.
-CliResult runCli(const std::string& args) {
-  CliResult r;
-  const std::string command = std::string(LESPLAN_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+/// Runs `lesplan <args>`.
+testing::CommandResult runCli(const std::string& args) {
+  return testing::runCommand(std::string(LESPLAN_CLI_PATH) + " " + args);
 }
 
 TEST(TestArm, EnvironmentFileLoadsWithBullet) {
@@ -61,8 +47,9 @@ TEST(TestArm, EnvironmentFileLoadsWithBullet) {
 TEST(TestArm, LesplanPlanFindsAPath) {
   TempDir tmp("test_arm_plan");
   const ScopedEnv ros("ROS_PACKAGE_PATH", std::nullopt);
-  const CliResult r = runCli("plan --env-file " + envFile() +
-                             " --time 10 --iterations 3000 --seed 1 --out " + tmp.path().string());
+  const testing::CommandResult r =
+      runCli("plan --env-file " + envFile() + " --time 10 --iterations 3000 --seed 1 --out " +
+             tmp.path().string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream path(tmp / "path.csv");
   ASSERT_TRUE(path) << r.output;
@@ -83,7 +70,7 @@ TEST(TestArm, UnresolvablePackageExitsWithStatus2) {
   fs::create_directories(tmp / "empty");
   const std::string file = (tmp / "env.yaml").string();
   testing::writeFile(file, yaml);
-  const CliResult r = runCli("plan --quiet --env-file " + file + " --iterations 10");
+  const testing::CommandResult r = runCli("plan --quiet --env-file " + file + " --iterations 10");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("package 'lesplan_test_description' not found"), std::string::npos)
       << r.output;
