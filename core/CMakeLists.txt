@@ -12,11 +12,13 @@ lesplan_add_library(lesplan_core core
   src/params.cpp
   src/registry.cpp
   src/collision_checker.cpp
+  src/text_file.cpp
   src/sampler.cpp
   src/processing.cpp
   src/extend_growth.cpp
   src/connect_growth.cpp
   src/goal_bias_sampler.cpp
+  src/deadline.cpp
   src/refinement.cpp
   src/shortcut_refinement.cpp
   src/reduce_refinement.cpp

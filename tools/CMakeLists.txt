@@ -26,6 +26,7 @@ add_executable(lesplan_cli
   cli/generate_problems_command.cpp
 )
 set_target_properties(lesplan_cli PROPERTIES OUTPUT_NAME lesplan)
+target_compile_definitions(lesplan_cli PRIVATE LESPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lesplan_cli PRIVATE lesplan::lesplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_subdirectory(bench_lib)
 target_link_libraries(lesplan_cli PRIVATE lesplan_benchtools)

@@ -105,7 +105,7 @@ class CgalCollisionChecker::Impl {
 };
 
 CgalCollisionChecker::CgalCollisionChecker(const PointWorld& world)
-    : CollisionChecker(world.resolution()), impl_(std::make_unique<Impl>(world)) {}
+    : CollisionChecker(world.resolution(), false), impl_(std::make_unique<Impl>(world)) {}
 
 CgalCollisionChecker::~CgalCollisionChecker() = default;
 

@@ -89,7 +89,12 @@ std::unique_ptr<Planner> buildPlanner(const Registries& registries, const Enviro
     modules.refinement = makeRefinement(registries, spec.refinement);
     options.refineShare = spec.refineShare;
   }
-  return std::make_unique<Planner>(environment.problem, std::move(modules), options);
+  try {
+    return std::make_unique<Planner>(environment.problem, std::move(modules), options);
+  } catch (const Error& e) {
+    if (environment.source.empty()) throw;
+    throw Error(environment.source + ": " + e.what());
+  }
 }
 
 void registerGrowth(Registries& registries) {

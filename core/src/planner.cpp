@@ -43,6 +43,9 @@ void Planner::validateInputs() const {
   if (!(options_.eta > 0.0) || !std::isfinite(options_.eta)) {
     throw Error("eta (range) must be positive and finite, got " + std::to_string(options_.eta));
   }
+  // Every edge (growth, connection, refinement shortcut) lies inside the space's box.
+  modules_.collision->requireResolutionFor(
+      (problem_.space.upper() - problem_.space.lower()).norm());
   if (!modules_.collision->isValid(problem_.start)) throw Error("start state is in collision");
   if (problem_.goal->isPointGoal() &&
       !modules_.collision->isValid(problem_.goal->representative())) {
@@ -116,6 +119,13 @@ const PlannerStats& Planner::run(const Termination& termination, const ProgressC
   const std::uint64_t firstIteration = stats_.iterations;
   resumeClock();
   const double t0 = stopwatchSeconds();
+  // Motion checks stop at the end of the time budget (re-armed after each progress callback,
+  // whose time is not planning time).
+  const auto armDeadline = [&] {
+    modules_.collision->setDeadline(
+        Deadline::after(termination.seconds - (stopwatchSeconds() - t0)));
+  };
+  armDeadline();
   double nextReport = progress ? (std::floor(t0 / period) + 1.0) * period : kInfinity;
   for (;;) {
     if (stats_.iterations - firstIteration >= termination.iterations) break;
@@ -129,11 +139,13 @@ const PlannerStats& Planner::run(const Termination& termination, const ProgressC
       pauseClock();
       progress(stats());
       resumeClock();
+      armDeadline();
       while (nextReport <= t) nextReport += period;
     }
     iterate();
   }
   pauseClock();
+  modules_.collision->setDeadline(Deadline::never());
   if (progress) progress(stats());
   return stats();
 }

@@ -34,21 +34,6 @@ void checkOutput(std::span<const State> in, const std::vector<State>& out) {
 
 }  // namespace
 
-Deadline Deadline::after(double seconds) {
-  Deadline d;
-  if (seconds == kInfinity) return d;
-  d.never_ = false;
-  if (!(seconds > 0.0)) {
-    d.at_ = Clock::time_point::min();
-    return d;
-  }
-  d.at_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double>(std::min(seconds, 1e9)));
-  return d;
-}
-
-bool Deadline::expired() const { return !never_ && Clock::now() >= at_; }
-
 double pathCost(const Objective& objective, std::span<const State> path) {
   double cost = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) cost += objective.edgeCost(path[i - 1], path[i]);

@@ -3,6 +3,7 @@
 # motion-plan requests) and the environments built from YAML files (panda-shelf, baxter-pillar,
 # boxes-2d, scene-file, moveit files and problems).
 find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)  # urdfdom logs through it: parse errors are captured
 find_package(tinyxml2 REQUIRED)
 find_package(assimp REQUIRED)
 
@@ -28,7 +29,7 @@ lesplan_add_library(lesplan_robot robot
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 assimp::assimp lesplan::yaml)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp lesplan::yaml)
 target_compile_definitions(lesplan_robot PRIVATE
   LESPLAN_ROBOT_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LESPLAN_ROBOT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lesplan/robot")

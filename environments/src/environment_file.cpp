@@ -10,6 +10,7 @@
 
 #include "lesplan/core/goal.h"
 #include "lesplan/core/state_space.h"
+#include "lesplan/core/text_file.h"
 #include "lesplan/environments/potential_costmap.h"
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/register_robot_environments.h"
@@ -172,12 +173,7 @@ std::unique_ptr<Environment> parseEnvironmentYaml(const std::string& text,
   const YamlReader reader(source);
   std::unique_ptr<Environment> env;
   try {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& e) {
-      throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = reader.load(text);
     if (!root.IsMap()) {
       reader.fail(root, "", "expected a map of environment keys at the top level");
     }
@@ -204,20 +200,12 @@ std::unique_ptr<Environment> parseEnvironmentYaml(const std::string& text,
   } catch (const Error& e) {
     throw Error(source + ": " + e.what());
   }
+  env->source = source;
   return env;
 }
 
 std::unique_ptr<Environment> loadEnvironmentFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw Error("cannot open environment file '" + path + "': no such file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open environment file '" + path + "': not readable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error("cannot read environment file '" + path + "'");
-  return parseEnvironmentYaml(text.str(), path);
+  return parseEnvironmentYaml(readTextFile(path, "environment file"), path);
 }
 
 }  // namespace lesplan

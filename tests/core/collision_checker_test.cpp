@@ -46,5 +46,38 @@ TEST(CollisionChecker, BadResolutionIsAnError) {
   EXPECT_THROW(SlabChecker(std::nan("")), Error);
 }
 
+TEST(CollisionChecker, MotionNeedingTooManyStatesIsAnError) {
+  SlabChecker c(1e-12);
+  const State a = State::Zero(2);
+  State b = State::Zero(2);
+  b[1] = 1.0;  // 10^12 states: the motion is refused before any state is checked
+  EXPECT_THROW((void)c.isValidMotion(a, b), Error);
+  EXPECT_TRUE(c.checked.empty());
+  EXPECT_THROW(c.requireResolutionFor(1.0), Error);
+  EXPECT_NO_THROW(c.requireResolutionFor(1e-12 * static_cast<double>(kMaxStatesPerMotion)));
+  EXPECT_EQ(c.statesFor(1e-12 * static_cast<double>(kMaxStatesPerMotion)), kMaxStatesPerMotion);
+  EXPECT_THROW(c.requireResolutionFor(kInfinity), Error);
+  // Exact backends (no states per motion) accept any finite length.
+  NoCollisionChecker none;
+  EXPECT_NO_THROW(none.requireResolutionFor(1e300));
+}
+
+TEST(CollisionChecker, ExpiredDeadlineEndsAMotionCheckAsInvalid) {
+  SlabChecker c(1e-5);
+  State a = State::Zero(2), b = State::Zero(2);
+  a[1] = 1.0;
+  b[1] = 2.0;  // valid everywhere (x0 = 0 is outside the slab): 10^5 states
+  EXPECT_TRUE(c.isValidMotion(a, b));
+  EXPECT_EQ(c.checked.size(), 100000u);
+  c.checked.clear();
+  c.setDeadline(Deadline::after(0.0));
+  EXPECT_FALSE(c.isValidMotion(a, b));  // not checked to the end: not valid
+  EXPECT_LE(c.checked.size(), CollisionChecker::kDeadlinePollStates);
+  c.checked.clear();
+  c.setDeadline(Deadline::never());
+  EXPECT_TRUE(c.isValidMotion(a, b));
+  EXPECT_EQ(c.checked.size(), 100000u);
+}
+
 }  // namespace
 }  // namespace lesplan

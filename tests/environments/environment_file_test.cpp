@@ -171,7 +171,8 @@ TEST(EnvironmentFile, MissingFile) {
     (void)loadEnvironmentFile("/nonexistent/dir/env.yaml");
     FAIL() << "no Error";
   } catch (const Error& e) {
-    EXPECT_HAS(std::string(e.what()), "cannot open environment file '/nonexistent/dir/env.yaml'");
+    EXPECT_HAS(std::string(e.what()),
+               "cannot read environment file '/nonexistent/dir/env.yaml': no such file");
   }
 }
 

@@ -6,6 +6,17 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
+# The installed command-line tool starts (every library it links is installed) and plans.
+execute_process(COMMAND ${PREFIX}/bin/lesplan --version RESULT_VARIABLE rc OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^lesplan [0-9]+\\.[0-9]+\\.[0-9]+")
+  message(FATAL_ERROR "the installed lesplan --version failed (${rc}): ${out}${err}")
+endif()
+execute_process(COMMAND ${PREFIX}/bin/lesplan plan --env potential-2d --iterations 3000 --quiet
+  --out ${PREFIX}/plan-out RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${PREFIX}/plan-out/summary.json)
+  message(FATAL_ERROR "the installed lesplan plan failed (${rc}): ${err}")
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${CONSUMER_BUILD}
   -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
   "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}"

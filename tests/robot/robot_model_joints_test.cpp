@@ -2,6 +2,7 @@
 // and withHeldPositions.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "lesplan/robot/register_robot_environments.h"
@@ -179,6 +180,70 @@ TEST(RobotModelJoints, LoadThenPickEqualsFromUrdfFileBitForBit) {
   a.forwardKinematics(q, pa);
   b.forwardKinematics(q, pb);
   for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(pa[i].matrix() == pb[i].matrix()) << i;
+}
+
+/// A URDF of links a, b, c, d (boxes 0.1 m) with the joints given as (name, parent, child).
+std::string treeUrdf(const std::vector<std::array<std::string, 3>>& joints,
+                     const std::string& box = "0.1 0.1 0.1") {
+  std::string xml = "<robot name='t'>";
+  for (const char* l : {"a", "b", "c", "d"}) {
+    xml += std::string("<link name='") + l + "'><collision><geometry><box size='" + box +
+           "'/></geometry></collision></link>";
+  }
+  for (const auto& [name, parent, child] : joints) {
+    xml += "<joint name='" + name + "' type='revolute'><parent link='" + parent +
+           "'/><child link='" + child +
+           "'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>";
+  }
+  return xml + "</robot>";
+}
+
+TEST(RobotModelTree, ALinkWithTwoParentsIsAnError) {
+  // The chain a-b-c-d plus a joint from d back to b: b has two parents (a loop through the root's
+  // tree, which a depth-first walk would follow forever).
+  const std::string xml =
+      treeUrdf({{"j1", "a", "b"}, {"j2", "b", "c"}, {"j3", "c", "d"}, {"loop", "d", "b"}});
+  EXPECT_EQ(errorOf([&] { (void)RobotModel::loadUrdfString(xml); }),
+            "link 'b' has two parents: 'a' (joint 'j1') and 'd' (joint 'loop')");
+  EXPECT_NE(errorOf([&] { (void)RobotModel::fromUrdfString(xml, {"j1"}); }).find("two parents"),
+            std::string::npos);
+}
+
+TEST(RobotModelTree, ACycleOffTheRootsTreeIsAnError) {
+  // a-b is the tree; c and d are each other's parent: not reached from the root.
+  const std::string xml = treeUrdf({{"j1", "a", "b"}, {"j2", "c", "d"}, {"j3", "d", "c"}});
+  EXPECT_EQ(errorOf([&] { (void)RobotModel::loadUrdfString(xml); }),
+            "joint cycle: c -> d -> c (the links of a URDF must form a tree with root 'a')");
+  // With a joint of the cycle asked for as active, the cycle is reported (not "unknown joint").
+  EXPECT_NE(errorOf([&] { (void)RobotModel::fromUrdfString(xml, {"j2"}); }).find("joint cycle"),
+            std::string::npos);
+}
+
+TEST(RobotModelTree, ATreeWithoutOrWithTwoRootsIsAnError) {
+  const std::string none = treeUrdf({{"j1", "a", "b"},
+                                     {"j2", "b", "c"},
+                                     {"j3", "c", "d"},
+                                     {"j4", "d", "a"}});  // every link has a parent
+  EXPECT_NE(errorOf([&] { (void)RobotModel::loadUrdfString(none); }).find("malformed URDF"),
+            std::string::npos);
+  const std::string two = treeUrdf({{"j1", "a", "b"}, {"j2", "c", "d"}});  // roots a and c
+  const std::string message = errorOf([&] { (void)RobotModel::loadUrdfString(two); });
+  EXPECT_NE(message.find("root"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST(RobotModelTree, UrdfdomsLogIsTheMessage) {
+  const std::vector<std::array<std::string, 3>> chain = {
+      {"j1", "a", "b"}, {"j2", "b", "c"}, {"j3", "c", "d"}};
+  EXPECT_EQ(RobotModel::loadUrdfString(treeUrdf(chain)).numLinks(), 4);
+  // urdfdom drops a collision element it cannot parse (and logs why): that is an error here.
+  const std::string message =
+      errorOf([&] { (void)RobotModel::loadUrdfString(treeUrdf(chain, "5 nan 5")); });
+  EXPECT_NE(message.find("malformed URDF"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  for (const char* box : {"5 1e300 5", "5 0 5", "5 -1 5", "5 five 5", "5 inf 5"}) {
+    EXPECT_NE(errorOf([&] { (void)RobotModel::loadUrdfString(treeUrdf(chain, box)); }), "") << box;
+  }
 }
 
 }  // namespace

@@ -63,10 +63,34 @@ TEST(SceneCapsule, Errors) {
         (void)Scene::fromYamlString("obstacles:\n  - {type: capsule, radius: 0.1, length: 1}");
       },
       {"obstacle 0.centre"});
-  // The older types still ignore keys they do not know (unchanged behaviour).
-  const Scene box = Scene::fromYamlString(
-      "obstacles:\n  - {type: box, size: [1, 1, 1], centre: [0, 0, 0], colour: red}");
-  EXPECT_EQ(box.obstacles.size(), 1u);
+  // Every type rejects keys it does not know, and the top level too.
+  for (const char* entry :
+       {"{type: box, size: [1, 1, 1], centre: [0, 0, 0], colour: red}",
+        "{type: sphere, radius: 1, centre: [0, 0, 0], colour: red}",
+        "{type: cylinder, radius: 1, length: 1, centre: [0, 0, 0], colour: red}"}) {
+    expectError([&] { (void)Scene::fromYamlString(std::string("obstacles:\n  - ") + entry); },
+                {"obstacle 0.colour: unknown key", "valid keys"});
+  }
+  expectError([] { (void)Scene::fromYamlString("obstacle: []"); }, {"obstacle: unknown key"});
+  expectError(
+      [] {
+        (void)Scene::fromYamlString(
+            "obstacles:\n  - {type: box, size: [1, 1, 1], centre: [0, 0, 0], center: [1, 1, 1]}");
+      },
+      {"one of 'centre' and 'center'"});
+}
+
+TEST(SceneFile, NonFiniteOrAbsurdNumbersAreErrors) {
+  for (const char* entry : {"{type: box, size: [1, .nan, 1], centre: [0, 0, 0]}",
+                            "{type: box, size: [1, 1e300, 1], centre: [0, 0, 0]}",
+                            "{type: box, size: [1, 1, 1], centre: [0, 1e300, 0]}",
+                            "{type: box, size: [1, 1, 1], centre: [0, 0, 0], rpy: [0, .inf, 0]}",
+                            "{type: box, size: [1, 1, 1], centre: [0, 0, 0], rpy: [0, 1e300, 0]}",
+                            "{type: sphere, radius: 1e300, centre: [0, 0, 0]}",
+                            "{type: points, radius: 0.1, points: [[0, 0, 1e300]]}"}) {
+    expectError([&] { (void)Scene::fromYamlString(std::string("obstacles:\n  - ") + entry); },
+                {"obstacle 0"});
+  }
 }
 
 TEST(ScenePoints, InlineWithOwnRadiiAndPose) {
@@ -91,7 +115,7 @@ TEST(ScenePoints, InlineWithOwnRadiiAndPose) {
 
 TEST(ScenePoints, InlineErrors) {
   auto parse = [](const std::string& entry) {
-    return [entry] { (void)Scene::fromYamlString("obstacles:\n  - " + entry + "\n"); };
+    return [entry] { (void)Scene::fromYamlString(std::string("obstacles:\n  - ") + entry + "\n"); };
   };
   expectError(parse("{type: points, points: [[0, 0, 0]]}"), {"obstacle 0.points[0]", "no radius"});
   expectError(parse("{type: points, radius: 0.1, points: [[0, 0, 0], [1, .nan, 0]]}"),

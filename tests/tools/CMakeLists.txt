@@ -17,3 +17,13 @@ lesplan_add_test(shipped_fingerprint_test
 target_compile_definitions(shipped_fingerprint_test PRIVATE
   LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
   LESPLAN_FINGERPRINTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/shipped_experiment_fingerprints.txt")
+
+# The `lesplan` binary on bad input: exit statuses and one-line messages (README's table).
+lesplan_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_errors_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data"
+  LESPLAN_ENV_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/data"
+  LESPLAN_README="${CMAKE_SOURCE_DIR}/README.md")
+target_link_libraries(cli_errors_test PRIVATE lesplan::core)
+add_dependencies(cli_errors_test lesplan_cli)

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "bench_lib/ompl_trial.h"
+#include "lesplan/core/text_file.h"
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/moveit_environment.h"
 
@@ -315,12 +316,7 @@ void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConf
 
 ExperimentConfig parseExperiment(const std::string& yaml, const std::string& file) {
   const YamlReader ctx = contextOf(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
+  const YAML::Node root = YamlReader(file).load(yaml);
   if (!root.IsMap()) throw Error(file + ":1: an experiment file is a YAML mapping");
   ExperimentConfig config;
   config.file = file;
@@ -358,11 +354,7 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
 }
 
 ExperimentConfig loadExperimentFile(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw Error("cannot read experiment file '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parseExperiment(ss.str(), path);
+  return parseExperiment(readTextFile(path, "experiment file"), path);
 }
 
 namespace {

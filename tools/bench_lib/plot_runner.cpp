@@ -26,14 +26,17 @@ std::string shellQuote(const std::string& s) {
   return q;
 }
 
-void runCommand(const std::vector<std::string>& argv, const std::string& what) {
+/// Runs argv; throws unless it exits with 0 or, with `noSolutionIsFine`, 1 (`lesplan plan`'s
+/// status for a run without a solution, whose tree is still worth drawing).
+void runCommand(const std::vector<std::string>& argv, const std::string& what,
+                bool noSolutionIsFine = false) {
   std::string cmd;
   for (const std::string& a : argv) {
     if (!cmd.empty()) cmd.push_back(' ');
     cmd.append(shellQuote(a));
   }
   const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
+  if (rc != 0 && !(noSolutionIsFine && WIFEXITED(rc) && WEXITSTATUS(rc) == 1)) {
     throw Error(what + " failed (exit status " +
                 std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) + "): " + cmd);
   }
@@ -82,7 +85,7 @@ std::vector<std::string> plotTrees(BenchmarkDatabase& db, const ExperimentRecord
                                  std::to_string(seconds), std::string("--out"), runDir.string()}) {
       argv.push_back(a);
     }
-    runCommand(argv, "representative trial of " + p.name + " on " + e.environment);
+    runCommand(argv, "representative trial of " + p.name + " on " + e.environment, true);
     runCommand(
         {o.python, scriptDir + "/plot_plan.py", runDir.string(), "--output", runDir.string()},
         "plot_plan.py");

@@ -40,7 +40,8 @@ void runBench(BenchCommandOptions o) {
   bench::ExperimentConfig config = bench::loadExperimentFile(o.experiment);
   if (o.bench.database.empty()) o.bench.database = "results/" + config.name + ".db";
   const std::filesystem::path parent = std::filesystem::path(o.bench.database).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
+  if (!parent.empty() && !o.bench.dryRun) std::filesystem::create_directories(parent);
+  if (!o.out.empty() && !o.bench.dryRun) prepareOutputDirectory(o.out, "--out");
   const std::string name = config.name;
   const bench::BenchSummary s = bench::runBenchmark(std::move(config), registries(), o.bench);
   if (o.bench.dryRun) return;
@@ -48,9 +49,11 @@ void runBench(BenchCommandOptions o) {
               name.c_str(), s.completed, s.skipped, s.completed + s.skipped, s.planned,
               o.bench.database.c_str(), s.wallSeconds);
   if (s.interrupted) {
-    std::printf("interrupted: re-run the same command to run the %zu missing trial(s)\n",
-                s.planned - s.completed - s.skipped);
-    throw Error("interrupted");
+    std::fflush(stdout);
+    std::fprintf(stderr,
+                 "lesplan: interrupted: re-run the same command to run the %zu missing trial(s)\n",
+                 s.planned - s.completed - s.skipped);
+    throw ExitStatus{130};
   }
   if (!o.out.empty()) plotAndReport(o, name);
 }
@@ -65,8 +68,10 @@ void addBenchCommand(CLI::App& app) {
                                  "re-running resumes an interrupted experiment");
   cmd->add_option("experiment", o->experiment, "experiment file (YAML)")->required();
   cmd->add_option("--db", o->bench.database, "results database (default: results/NAME.db)");
-  cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)");
-  cmd->add_option("--trials", o->bench.trials, "override the file's trial count");
+  cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)")
+      ->check(integerIn(1, 4096));
+  cmd->add_option("--trials", o->bench.trials, "override the file's trial count (>= 1)")
+      ->check(integerIn(1, 1000000));
   cmd->add_option("--pipeline", o->bench.pipelines,
                   "run only this pipeline (repeatable; a "
                   "swept pipeline's base name selects all)");

@@ -3,6 +3,8 @@
 /// Pieces shared by the `lesplan` sub-commands.
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +13,27 @@
 
 namespace lesplan::cli {
 
+/// Thrown by a command that has reported what it did and ends the process with `status` (see
+/// the exit-status table in README.md: 1 for a plan without a solution, 130 for an interrupted
+/// bench).
+struct ExitStatus {
+  int status;
+};
+
+/// Validators of numeric options, run on the text before CLI11 converts it, so that no value
+/// wraps ("-5" for an unsigned count), overflows or is NaN. A failure is a CLI11 parse error:
+/// exit status 2 and one line naming the option.
+/// The largest magnitude a real-valued flag takes (times, lengths, costs): larger values are
+/// typing errors, and their squares would overflow.
+inline constexpr double kMaxFlagMagnitude = 1e100;
+/// An unsigned decimal integer (no sign) >= `min` that fits in 64 bits.
+CLI::Validator unsignedAtLeast(std::uint64_t min);
+/// A decimal integer in [min, max].
+CLI::Validator integerIn(long long min, long long max);
+/// A finite real number in [min, max] (min exclusive when `minOpen`); `allowInfinity` also
+/// accepts "inf" (an option whose infinity means "no limit").
+CLI::Validator realIn(double min, double max, bool minOpen, bool allowInfinity = false);
+
 /// The registries of the process: builtins plus plugins named with --plugin.
 Registries& registries();
 /// Loads every plugin in `paths` into registries().
@@ -18,6 +41,10 @@ void loadPlugins(const std::vector<std::string>& paths);
 
 /// Parses "k=v" strings into Params (types are checked later against the module's specs).
 Params parseAssignments(const std::vector<std::string>& assignments);
+
+/// Before a long run: `dir` (the value of `option`) exists, created if needed, as a directory
+/// this process can write in; otherwise throws Error naming the option and the directory.
+void prepareOutputDirectory(const std::filesystem::path& dir, const std::string& option);
 
 /// Creates the environment named `name` (a registered one), or loads it from `file` when given.
 std::unique_ptr<Environment> makeEnvironment(const std::string& name, const std::string& file,

@@ -45,8 +45,12 @@ void addGenerateProblemsCommand(CLI::App& app) {
   cmd->add_option("--scenario", o->generator.scenario,
                   "shelf, cage, box, table-pick or table-under")
       ->required();
-  cmd->add_option("--count", o->generator.count, "number of problems (>= 1)")->required();
-  cmd->add_option("--seed", o->generator.seed, "seed of lesplan::Rng")->capture_default_str();
+  cmd->add_option("--count", o->generator.count, "number of problems (>= 1)")
+      ->required()
+      ->check(integerIn(1, 9999));
+  cmd->add_option("--seed", o->generator.seed, "seed of lesplan::Rng")
+      ->capture_default_str()
+      ->check(unsignedAtLeast(0));
   cmd->add_option("-o,--out", o->out, "output directory (created)")->required();
   // The project's Panda, relative to the source tree's top (where the README runs the command).
   o->generator.urdf = "environments/robot/data/panda.urdf";
@@ -61,10 +65,12 @@ void addGenerateProblemsCommand(CLI::App& app) {
                   "directory searched for package:// URIs (repeatable)");
   cmd->add_option("--max-scenes", o->generator.maxSceneDraws,
                   "scenes drawn per problem before giving up")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integerIn(1, 1000000));
   cmd->add_option("--max-state-draws", o->generator.maxStateDraws,
                   "joint draws per start or goal before drawing another scene")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integerIn(1, 1000000000));
   cmd->add_flag("-q,--quiet", o->quiet, "print only the summary line");
   cmd->callback([o] { runGenerate(*o); });
 }

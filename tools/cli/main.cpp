@@ -1,12 +1,67 @@
-// lesplan: the command-line tool of the lesplan framework.
+// lesplan: the command-line tool of the lesplan framework. Exit statuses (README.md, "Exit
+// statuses"): 0 done (plan: solved), 1 plan found no solution within its budget, 2 a usage or
+// input error (one line on stderr), 130 interrupted.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "cli_common.h"
+
+#ifndef LESPLAN_VERSION
+#define LESPLAN_VERSION "unknown"
+#endif
+
+namespace {
+
+/// Levenshtein distance between a and b.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+/// Throws Error when the first argument is neither an option nor a sub-command: it names the
+/// word, the nearest sub-command by edit distance and the list of sub-commands.
+void requireKnownCommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string word = argv[1];
+  std::string nearest, all;
+  std::size_t best = std::string::npos;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    const std::string& name = sub->get_name();
+    if (name == word) return;
+    all += (all.empty() ? "" : ", ") + name;
+    const std::size_t d = editDistance(word, name);
+    if (d < best) best = d, nearest = name;
+  }
+  throw lesplan::Error("unknown command '" + word + "'; did you mean '" + nearest +
+                       "'? (commands: " + all + ")");
+}
+
+/// CLI11's message on one line (it may hold newlines, e.g. a list of the options it expected).
+std::string oneLine(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"lesplan: sampling-based motion planning with Locally Exploitative Sampling"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("lesplan ") + LESPLAN_VERSION);
   lesplan::cli::addPlanCommand(app);
   lesplan::cli::addListCommand(app);
   lesplan::cli::addBenchCommand(app);
@@ -16,14 +71,17 @@ int main(int argc, char** argv) {
   lesplan::cli::addSpherizeCommand(app);
   lesplan::cli::addGenerateProblemsCommand(app);
   try {
+    requireKnownCommand(app, argc, argv);
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version: printed on stdout, status 0
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const lesplan::Error& e) {
-    std::fprintf(stderr, "lesplan: error: %s\n", e.what());
+    std::fprintf(stderr, "lesplan: error: %s (see --help)\n", oneLine(e.what()).c_str());
     return 2;
+  } catch (const lesplan::cli::ExitStatus& e) {
+    return e.status;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "lesplan: error: %s\n", e.what());
+    std::fprintf(stderr, "lesplan: error: %s\n", oneLine(e.what()).c_str());
     return 2;
   }
   return 0;

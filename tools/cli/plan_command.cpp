@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -30,7 +31,9 @@ struct PlanOptions {
   std::vector<std::string> refinementParams;
   double refineShare = RefinementSchedule{}.share;
   double goalBias = 0.05;
-  double eta = 0.0;  // 0: the environment's default
+  double eta = 0.0;  // used when --eta is given (etaGiven); otherwise the environment's default
+  bool etaGiven = false;
+  bool envGiven = false;
   double seconds = 5.0;
   std::uint64_t iterations = 0;  // 0: no iteration budget
   double targetCost = -kInfinity;
@@ -44,13 +47,18 @@ struct PlanOptions {
 
 /// The environment: a MoveIt problem (--urdf), an environment file or a registered one.
 std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
+  if (o.envGiven && !o.envFile.empty()) {
+    throw Error("--env and --env-file both name the environment: give one of them");
+  }
   if (o.moveit.urdf.empty())
     return makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
-  if (!o.envFile.empty() || !o.envParams.empty()) {
-    throw Error("--urdf describes the environment: not with --env-file or --env-param");
+  if (o.envGiven || !o.envFile.empty() || !o.envParams.empty()) {
+    throw Error("--urdf describes the environment: not with --env, --env-file or --env-param");
   }
   if (o.moveit.srdf.empty()) throw Error("--urdf needs --srdf (the planning groups)");
-  return makeMoveItEnvironment(o.moveit);
+  std::unique_ptr<Environment> env = makeMoveItEnvironment(o.moveit);
+  env->source = o.moveit.request.empty() ? o.moveit.urdf : o.moveit.request;
+  return env;
 }
 
 /// The names of the state's coordinates: the environment's (a robot's joints) or x0, x1, ...
@@ -133,7 +141,8 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   j["time_budget"] = jsonNumber(o.seconds);
   j["iteration_budget"] = o.iterations;
   j["first_solution_time"] = jsonNumber(s.firstSolutionTime);
-  j["first_solution_iteration"] = s.firstSolutionIteration;
+  j["first_solution_iteration"] =
+      std::isfinite(s.bestCost) ? nlohmann::json(s.firstSolutionIteration) : nlohmann::json();
   j["first_solution_cost"] = jsonNumber(s.firstSolutionCost);
   j["best_cost"] = jsonNumber(s.bestCost);
   j["path_cost"] = jsonNumber(planner.solutionPathCost());
@@ -224,11 +233,21 @@ std::string trajectoryYaml(const Planner& planner, const std::vector<std::string
   return y;
 }
 
+/// The files `plan --out` may write (a run writes some of them).
+const std::vector<std::string> kOutputFiles = {"summary.json", "path.csv", "tree.csv",
+                                               "trajectory.yaml", "costmap.csv"};
+
 /// Writes summary.json, path.csv, tree.csv, and trajectory.yaml for robots (coordinates with
-/// names) or costmap.csv in 2-D, into `dir` (created).
+/// names) or costmap.csv in 2-D, into `dir`; removes the other files of kOutputFiles an earlier
+/// run left there, so that the directory describes this run only.
 void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
                   const Planner& planner, const PipelineSpec& spec) {
   std::filesystem::create_directories(dir);
+  for (const std::string& f : kOutputFiles) {
+    if (f == "trajectory.yaml" && hasJointNames(env)) continue;
+    if (f == "costmap.csv" && env.problem.space.dimension() == 2) continue;
+    std::filesystem::remove(dir / f);
+  }
   const std::vector<std::string> names = coordinateNames(env);
   writeFileAtomically(dir / "summary.json", summaryJson(o, env, planner, spec).dump(2) + "\n");
   writeFileAtomically(dir / "path.csv", pathCsv(planner, names));
@@ -286,10 +305,11 @@ void runPlan(const PlanOptions& o) {
   spec.refinement = {o.refinement, parseAssignments(o.refinementParams)};
   spec.refineShare = o.refineShare;
   spec.goalBias = o.goalBias;
-  if (o.eta != 0.0) spec.eta = o.eta;
+  if (o.etaGiven) spec.eta = o.eta;
   spec.seed = o.seed;
   if (!(o.seconds > 0.0)) throw Error("--time must be positive, got " + std::to_string(o.seconds));
   const std::unique_ptr<Planner> planner = buildPlanner(registries(), *env, spec);
+  if (!o.out.empty()) prepareOutputDirectory(o.out, "--out");
   Termination t;
   t.seconds = o.seconds;
   if (o.iterations > 0) t.iterations = o.iterations;
@@ -303,6 +323,7 @@ void runPlan(const PlanOptions& o) {
                   hasJointNames(*env) ? ",trajectory.yaml" : "",
                   env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
   }
+  if (!std::isfinite(planner->stats().bestCost)) throw ExitStatus{1};  // no solution
 }
 
 }  // namespace
@@ -311,7 +332,8 @@ void addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   auto* cmd = app.add_subcommand("plan", "plan once on an environment and report the result");
   cmd->add_option("--env", o->env, "registered environment (see `lesplan list`)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->envGiven = true; });
   cmd->add_option("--env-file", o->envFile, "environment defined in a YAML file");
   cmd->add_option("--env-param", o->envParams, "environment parameter key=value (repeatable)");
   cmd->add_option("--urdf", o->moveit.urdf,
@@ -338,14 +360,25 @@ void addPlanCommand(CLI::App& app) {
                   "refinement parameter key=value (STAGE.key for a chain)");
   cmd->add_option("--refine-share", o->refineShare,
                   "share of planning time refinement may use, in (0, 1]")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(realIn(0.0, 1.0, true));
   cmd->add_option("--goal-bias", o->goalBias, "probability of sampling the goal")
-      ->capture_default_str();
-  cmd->add_option("--eta", o->eta, "range: maximum edge length (default: the environment's)");
-  cmd->add_option("--time", o->seconds, "time budget in seconds")->capture_default_str();
-  cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)");
-  cmd->add_option("--target-cost", o->targetCost, "stop once the best cost is <= this");
-  cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
+      ->capture_default_str()
+      ->check(realIn(0.0, 1.0, false));
+  cmd->add_option("--eta", o->eta, "range: maximum edge length (default: the environment's)")
+      ->check(realIn(0.0, kMaxFlagMagnitude, true))
+      ->each([o](const std::string&) { o->etaGiven = true; });
+  cmd->add_option("--time", o->seconds, "time budget in seconds (inf: none)")
+      ->capture_default_str()
+      ->check(realIn(0.0, kMaxFlagMagnitude, true, true));
+  cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)")
+      ->check(unsignedAtLeast(0));
+  cmd->add_option("--target-cost", o->targetCost,
+                  "stop once the best cost is <= this (finite; default: no target)")
+      ->check(realIn(-kMaxFlagMagnitude, kMaxFlagMagnitude, false));
+  cmd->add_option("--seed", o->seed, "random seed")
+      ->capture_default_str()
+      ->check(unsignedAtLeast(0));
   cmd->add_option("--out", o->out, "directory for summary.json, path.csv, tree.csv");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing");

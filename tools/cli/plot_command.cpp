@@ -32,7 +32,8 @@ void addPlotCommand(CLI::App& app) {
   cmd->add_option("--script-dir", o->scriptDir, "folder of plot_bench.py and plot_plan.py");
   cmd->add_option("--tree-time", o->treeSeconds,
                   "seconds of the representative 2-D trials "
-                  "(default: the experiment's budget)");
+                  "(default: the experiment's budget)")
+      ->check(realIn(0.0, kMaxFlagMagnitude, true));
   cmd->add_flag("!--no-trees", o->trees, "skip the representative 2-D trials and tree pictures");
   cmd->add_option("--plugin", *plugins, "plugin shared library (for the representative trials)");
   cmd->callback([o, plugins] { runPlot(*o, *plugins); });

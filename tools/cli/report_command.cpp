@@ -42,7 +42,8 @@ void addReportCommand(CLI::App& app) {
   cmd->add_option("--experiment", o->report.experiment,
                   "only this experiment (NAME/ENV, NAME or ENV)");
   cmd->add_option("--checkpoints", o->report.fractions, "checkpoints as fractions of the budget")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(realIn(0.0, 1.0, true));
   cmd->add_flag("--quiet", o->quiet, "do not print the Markdown");
   cmd->callback([o] { runReport(*o); });
 }

@@ -7,6 +7,7 @@
 
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
+#include "lesplan/core/text_file.h"
 #include "lesplan/robot/sphere_model.h"
 
 namespace lesplan::cli {
@@ -20,13 +21,7 @@ struct SpherizeOptions {
   VolumeEstimateOptions volumes;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read URDF file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string readText(const std::string& path) { return readTextFile(path, "URDF file"); }
 
 std::string shortest(double x) {
   char buf[64];
@@ -104,17 +99,21 @@ void addSpherizeCommand(CLI::App& app) {
   cmd->add_option("urdf", o->urdf, "the robot's URDF file")->required();
   cmd->add_option("-o,--out", o->out, "write the spherized URDF here");
   cmd->add_option("-b,--budget", o->generation.budget, "at most this many spheres per primitive")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integerIn(1, 1000000));
   cmd->add_option("-t,--tolerance", o->generation.tolerance,
                   "stop splitting once no sphere protrudes more than this (m)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(realIn(0.0, kMaxFlagMagnitude, true));
   cmd->add_option("-p,--package-path", o->packagePaths,
                   "directory searched for package:// URIs (repeatable)")
       ->allow_extra_args(false);  // one directory per -p: the URDF may follow
   cmd->add_option("--samples", o->volumes.samples, "Monte Carlo points per link")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integerIn(1, 1000000000000LL));
   cmd->add_option("--seed", o->volumes.seed, "seed of the Monte Carlo volumes")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(unsignedAtLeast(0));
   cmd->callback([o] { runSpherize(*o); });
 }
 

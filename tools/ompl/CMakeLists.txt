@@ -1,7 +1,7 @@
 # lesplan_ompl (lesplan::ompl): the optional OMPL 1.5 comparison backend. Only this
 # library links OMPL; the core libraries stay OMPL-free. Built when LESPLAN_WITH_OMPL is ON.
-# Not installed or exported: it is a benchmarking tool, and consumers of find_package(lesplan)
-# must not need OMPL.
+# Installed (the installed `lesplan` executable links it) but not exported: it is a benchmarking
+# tool, and consumers of find_package(lesplan) must not need OMPL.
 find_package(ompl CONFIG REQUIRED)  # /usr/share/ompl/cmake/omplConfig.cmake (Debian libompl-dev)
 find_package(Threads REQUIRED)
 
@@ -17,6 +17,8 @@ target_include_directories(lesplan_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_include_directories(lesplan_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(lesplan_ompl PUBLIC lesplan::lesplan ${OMPL_LIBRARIES} Threads::Threads)
 lesplan_warnings(lesplan_ompl)
+install(TARGETS lesplan_ompl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # OMPL's RRT# against lesplan's rrt-sharp + informed: iterations per second and final cost.
 add_executable(ompl_vs_lesplan ompl_vs_lesplan_bench.cpp)

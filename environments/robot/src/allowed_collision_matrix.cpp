@@ -3,6 +3,7 @@
 #include <fstream>
 #include <map>
 
+#include "lesplan/core/text_file.h"
 #include "lesplan/environments/yaml_reader.h"
 
 namespace lesplan {
@@ -22,14 +23,8 @@ void AllowedCollisionMatrix::allow(int i, int j, const std::string& reason) {
 
 AllowedCollisionMatrix AllowedCollisionMatrix::fromYamlFile(const std::string& path,
                                                             const RobotModel& robot) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error("cannot read allowed-collision file '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw Error("allowed-collision file '" + path + "': malformed YAML: " + e.what());
-  }
+  const YAML::Node root = YamlReader("allowed-collision file '" + path + "'")
+                              .load(readTextFile(path, "allowed-collision file"));
   AllowedCollisionMatrix acm(robot.numLinks());
   const YAML::Node list = root["allowed"];
   if (list && !list.IsSequence()) {

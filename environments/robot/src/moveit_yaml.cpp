@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "lesplan/core/text_file.h"
+
 namespace lesplan::moveit_yaml {
 namespace {
 
@@ -39,20 +41,10 @@ std::vector<double> components(const YAML::Node& node, const std::string& key,
 
 }  // namespace
 
-YAML::Node load(const std::string& text, const YamlReader& reader) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    reader.failAt(e.mark.is_null() ? 0 : e.mark.line + 1, "", "malformed YAML: " + e.msg);
-  }
-}
+YAML::Node load(const std::string& text, const YamlReader& reader) { return reader.load(text); }
 
 std::string readFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read " + what + " '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return readTextFile(path, what);
 }
 
 bool has(const YAML::Node& node, const std::string& name) {

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lesplan/core/text_file.h"
 #include "lesplan/core/types.h"
 
 namespace lesplan {
@@ -368,11 +369,7 @@ PointCloud readPointCloudFile(const std::string& path, std::optional<double> def
   if (ext != ".xyz" && ext != ".txt" && ext != ".ply") {
     out.fail("", "unsupported format '" + ext + "' (supported: .xyz, .txt, .ply)");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read point cloud file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string data = ss.str();
+  const std::string data = readTextFile(path, "point cloud file");
   if (ext == ".ply") {
     readPly(data, out);
   } else {

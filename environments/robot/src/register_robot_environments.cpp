@@ -7,6 +7,7 @@
 
 #include "lesplan/core/goal.h"
 #include "lesplan/core/objective.h"
+#include "lesplan/core/text_file.h"
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/moveit_environment.h"
 #include "lesplan/robot/package_resolver.h"
@@ -34,6 +35,14 @@ std::string resolve(const std::string& file, const fs::path& dir) {
   return p.lexically_normal().string();
 }
 
+/// The required key `name` of `root`: a finite number > 0.
+double positive(const YAML::Node& root, const std::string& name) {
+  const YAML::Node n = kYaml.require(root, "", name);
+  const double v = kYaml.readDouble(n, name);
+  if (!(v > 0.0)) kYaml.fail(n, name, "must be > 0");
+  return v;
+}
+
 std::vector<std::string> strings(const YAML::Node& n, const std::string& what) {
   if (!n || !n.IsSequence()) throw Error(what + ": expected a list of names");
   std::vector<std::string> out;
@@ -55,8 +64,11 @@ std::vector<std::string> packagePaths(const YAML::Node& root, const fs::path& di
 
 std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::path& dir,
                                               State& lower, State& upper) {
-  const YAML::Node r = root["robot"];
-  if (!r.IsMap()) throw Error("'robot' must be a map with urdf and joints");
+  kYaml.checkKeys(root, "",
+                  {"type", "name", "robot", "scene", "package_paths", "padding", "resolution",
+                   "start", "goal", "eta", "collision"});
+  const YAML::Node r = kYaml.require(root, "", "robot");
+  kYaml.checkKeys(r, "robot", {"urdf", "joints", "allowed_collisions"});
   const UrdfLoadOptions options{packagePaths(root, dir)};
   const std::string urdf = PackageResolver(options.packagePaths)
                                .resolve(kYaml.readScalar(r["urdf"], "robot.urdf"), dir.string());
@@ -73,10 +85,14 @@ std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::
   if (r["allowed_collisions"]) {
     const std::string acmPath =
         resolve(kYaml.readScalar(r["allowed_collisions"], "allowed_collisions"), dir);
+    // An absent matrix is computed at load (documented); anything else there must be a file.
     if (fs::exists(acmPath)) acm = AllowedCollisionMatrix::fromYamlFile(acmPath, robot);
   }
   const double padding = root["padding"] ? kYaml.readDouble(root["padding"], "padding") : 0.0;
-  const double resolution = kYaml.readDouble(root["resolution"], "resolution");
+  if (padding < 0.0 || padding > kMaxGeometryMagnitude) {
+    kYaml.fail(root["padding"], "padding", "must be in [0, 1e4] m");
+  }
+  const double resolution = positive(root, "resolution");
   lower = robot.lower();
   upper = robot.upper();
   return std::make_unique<RobotWorld>(std::move(robot), std::move(scene), padding, resolution,
@@ -84,10 +100,13 @@ std::unique_ptr<WorldGeometry> loadRobotWorld(const YAML::Node& root, const fs::
 }
 
 std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& lower, State& upper) {
-  const YAML::Node b = root["bounds"];
-  if (!b || !b.IsMap()) throw Error("'bounds' must be a map {lower: [...], upper: [...]}");
-  lower = kYaml.readVector(b["lower"], "bounds.lower");
-  upper = kYaml.readVector(b["upper"], "bounds.upper");
+  kYaml.checkKeys(
+      root, "",
+      {"type", "name", "bounds", "obstacles", "resolution", "start", "goal", "eta", "collision"});
+  const YAML::Node b = kYaml.require(root, "", "bounds");
+  kYaml.checkKeys(b, "bounds", {"lower", "upper"});
+  lower = kYaml.readVector(kYaml.require(b, "bounds", "lower"), "bounds.lower");
+  upper = kYaml.readVector(kYaml.require(b, "bounds", "upper"), "bounds.upper");
   std::vector<AxisBox> boxes;
   std::vector<std::vector<Eigen::Vector2d>> polygons;
   const YAML::Node list = root["obstacles"];
@@ -95,11 +114,14 @@ std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& low
   for (std::size_t i = 0; list && i < list.size(); ++i) {
     const YAML::Node o = list[i];
     const std::string what = "obstacles[" + std::to_string(i) + "]";
+    if (!o.IsMap()) throw Error(what + ": expected a map");
     const std::string type = kYaml.readScalar(o["type"], what + ".type");
     if (type == "box") {
+      kYaml.checkKeys(o, what, {"type", "lower", "upper"});
       boxes.push_back({kYaml.readVector(o["lower"], what + ".lower"),
                        kYaml.readVector(o["upper"], what + ".upper")});
     } else if (type == "polygon") {
+      kYaml.checkKeys(o, what, {"type", "vertices"});
       const YAML::Node vs = o["vertices"];
       if (!vs || !vs.IsSequence()) throw Error(what + ".vertices: expected a list of [x, y]");
       std::vector<Eigen::Vector2d> poly;
@@ -114,15 +136,16 @@ std::unique_ptr<WorldGeometry> loadPointWorld(const YAML::Node& root, State& low
     }
   }
   return std::make_unique<PointWorld>(static_cast<int>(lower.size()), std::move(boxes),
-                                      std::move(polygons),
-                                      kYaml.readDouble(root["resolution"], "resolution"));
+                                      std::move(polygons), positive(root, "resolution"));
 }
 
 void readGoal(const YAML::Node& n, State& goal, double& tolerance) {
   tolerance = 0.0;
   if (n && n.IsMap()) {
+    kYaml.checkKeys(n, "goal", {"state", "tolerance"});
     goal = kYaml.readVector(n["state"], "goal.state");
     if (n["tolerance"]) tolerance = kYaml.readDouble(n["tolerance"], "goal.tolerance");
+    if (tolerance < 0.0) kYaml.fail(n["tolerance"], "goal.tolerance", "must be >= 0");
   } else {
     goal = kYaml.readVector(n, "goal");
   }
@@ -176,17 +199,7 @@ MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
 }
 
 YAML::Node loadYamlFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!fs::is_regular_file(path) || !in) {
-    throw Error("cannot open environment file '" + path + "'");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  try {
-    return YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw Error(path + ": malformed YAML: " + e.what());
-  }
+  return YamlReader(path).load(readTextFile(path, "environment file"));
 }
 
 /// The moveit environment file at `path`, with its scene and request replaced when given.
@@ -202,7 +215,9 @@ std::unique_ptr<Environment> loadMoveItProblem(const std::string& path, const st
     if (!scene.empty()) spec.scene = scene;
     if (!request.empty()) spec.request = request;
     if (!name.empty()) spec.name = name;
-    return makeMoveItEnvironment(spec);
+    std::unique_ptr<Environment> env = makeMoveItEnvironment(spec);
+    env->source = spec.request.empty() ? path : spec.request;
+    return env;
   } catch (const Error& e) {
     throw Error(path + ": " + e.what());
   }
@@ -228,16 +243,15 @@ std::string robotDataDirectory() {
 std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
                                                        const std::string& source) {
   try {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw Error(std::string("malformed YAML: ") + e.what());
-    }
+    const YAML::Node root = kYaml.load(text);
     if (!root.IsMap()) throw Error("expected a YAML map");
     const fs::path dir = fs::path(source).parent_path();
     const std::string type = kYaml.readScalar(root["type"], "type");
-    if (type == "moveit") return makeMoveItEnvironment(readMoveItSpec(root, dir, source));
+    if (type == "moveit") {
+      std::unique_ptr<Environment> env = makeMoveItEnvironment(readMoveItSpec(root, dir, source));
+      env->source = source;
+      return env;
+    }
     State lower, upper;
     std::unique_ptr<WorldGeometry> geometry;
     if (type == "robot") {
@@ -257,12 +271,12 @@ std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
         root["name"] ? kYaml.readScalar(root["name"], "name") : fs::path(source).stem().string(),
         Problem{std::move(space), start, std::make_unique<GoalState>(goal, tolerance),
                 std::make_unique<PathLengthObjective>(d)},
-        kYaml.readDouble(root["eta"], "eta"),
+        positive(root, "eta"),
         root["collision"] ? kYaml.readScalar(root["collision"], "collision")
                           : std::string(type == "robot" ? "bullet" : "cgal"),
         std::move(geometry)});
     env->problem.validate();
-    if (!(env->defaultEta > 0)) throw Error("eta must be > 0");
+    env->source = source;
     return env;
   } catch (const Error& e) {
     throw Error(source + ": " + e.what());
@@ -270,13 +284,7 @@ std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
 }
 
 std::unique_ptr<Environment> loadRobotEnvironmentFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!fs::is_regular_file(path) || !in) {
-    throw Error("cannot open environment file '" + path + "'");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseRobotEnvironmentYaml(text.str(), path);
+  return parseRobotEnvironmentYaml(readTextFile(path, "environment file"), path);
 }
 
 void registerRobotEnvironments(Registries& registries) {

@@ -1,15 +1,19 @@
 #include "lesplan/robot/robot_model.h"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 
+#include "lesplan/core/text_file.h"
 #include "lesplan/robot/mesh_file.h"
 #include "lesplan/robot/package_resolver.h"
 
@@ -23,6 +27,23 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   t.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   return t;
+}
+
+/// Throws "<what>: <field> = <value> ..." unless every coefficient of `m` is finite and of
+/// magnitude <= kMaxGeometryMagnitude.
+template <class M>
+void requireBounded(const M& m, const std::string& what, const std::string& field) {
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    const double v = m.data()[i];
+    if (!std::isfinite(v))
+      throw Error(what + ": " + field + " is not finite (" + std::to_string(v) + ")");
+    if (std::abs(v) > kMaxGeometryMagnitude) {
+      std::ostringstream s;
+      s << what << ": " << field << " has " << v << ", larger in magnitude than "
+        << kMaxGeometryMagnitude << " m";
+      throw Error(s.str());
+    }
+  }
 }
 
 /// Shape and origin of the primitive `prim` from a URDF box, sphere or cylinder.
@@ -96,17 +117,91 @@ JointType toJointType(const urdf::Joint& j) {
   }
 }
 
+/// Collects what urdfdom logs through console_bridge while it parses, as one line ("; "
+/// between messages), instead of printing it.
+class UrdfLogCapture final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    std::string line = text;
+    for (char& c : line) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      errors_ += (errors_.empty() ? "" : "; ") + line;
+    }
+  }
+  [[nodiscard]] const std::string& errors() const { return errors_; }
+
+ private:
+  std::string errors_;
+};
+
+/// Parses the URDF text. urdfdom reports problems by logging them (and, for some, by dropping
+/// the element: a `<box size="5 nan 5"/>` loses its collision element): any error it logs is an
+/// Error carrying the log, so nothing is dropped silently. console_bridge's handler is global,
+/// so parses are serialised.
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml) {
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  UrdfLogCapture capture;
+  console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr model;
+  std::string thrown;
   try {
     model = urdf::parseURDF(xml);
   } catch (const std::exception& e) {
-    throw Error(std::string("malformed URDF: ") + e.what());
+    thrown = e.what();
   }
-  if (!model || !model->getRoot()) {
-    throw Error("malformed URDF (urdfdom could not parse it; see its log above)");
-  }
+  console_bridge::restorePreviousOutputHandler();
+  std::string log = capture.errors();
+  if (!thrown.empty()) log = thrown + (log.empty() ? "" : "; " + log);
+  if (!log.empty()) throw Error("malformed URDF: " + log);
+  if (!model || !model->getRoot()) throw Error("malformed URDF: urdfdom found no robot in it");
   return model;
+}
+
+/// Throws unless the joints of `model` form a tree: every link is the child of at most one
+/// joint, and every link is reached from the root (a link off the root's tree lies on a joint
+/// cycle, as every link but the root has a parent).
+void checkTree(const urdf::ModelInterface& model) {
+  std::map<std::string, const urdf::Joint*> parentJoint;
+  for (const auto& [name, joint] : model.joints_) {
+    const auto [it, added] = parentJoint.emplace(joint->child_link_name, joint.get());
+    if (!added) {
+      const urdf::Joint& first = *it->second;
+      throw Error("link '" + joint->child_link_name + "' has two parents: '" +
+                  first.parent_link_name + "' (joint '" + first.name + "') and '" +
+                  joint->parent_link_name + "' (joint '" + joint->name + "')");
+    }
+  }
+  std::set<std::string> reached;
+  std::vector<const urdf::Link*> stack{model.getRoot().get()};
+  while (!stack.empty()) {
+    const urdf::Link* link = stack.back();
+    stack.pop_back();
+    if (!reached.insert(link->name).second)
+      throw Error("joint cycle through link '" + link->name + "'");
+    for (const auto& child : link->child_links) stack.push_back(child.get());
+  }
+  for (const auto& [name, link] : model.links_) {
+    if (reached.count(name)) continue;
+    // Follow the parents from `name` until a link repeats: that loop is the cycle.
+    std::vector<std::string> chain{name};
+    std::set<std::string> onChain{name};
+    for (;;) {
+      const std::string& parent = parentJoint.at(chain.back())->parent_link_name;
+      chain.push_back(parent);
+      if (!onChain.insert(parent).second) break;
+    }
+    std::string cycle;
+    for (auto it = std::find(chain.begin(), chain.end(), chain.back()); it != chain.end(); ++it) {
+      cycle += (cycle.empty() ? "" : " -> ") + *it;
+    }
+    throw Error("joint cycle: " + cycle + " (the links of a URDF must form a tree with root '" +
+                model.getRoot()->name + "')");
+  }
 }
 
 /// Active joint name -> its index in the state; throws for a name listed twice.
@@ -154,6 +249,19 @@ void readParentJoint(const urdf::Joint& j, RobotLink& out) {
   }
 }
 
+/// Throws unless the joint's origin, axis and limits are finite (and the origin bounded).
+void requireFiniteJoint(const urdf::Joint& j) {
+  const std::string what = "joint '" + j.name + "'";
+  const urdf::Pose& o = j.parent_to_joint_origin_transform;
+  requireBounded(Eigen::Vector3d(o.position.x, o.position.y, o.position.z), what, "origin xyz");
+  requireBounded(Eigen::Vector4d(o.rotation.x, o.rotation.y, o.rotation.z, o.rotation.w), what,
+                 "origin rotation");
+  requireBounded(Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z), what, "axis");
+  if (j.limits && !(std::isfinite(j.limits->lower) && std::isfinite(j.limits->upper))) {
+    throw Error(what + ": limits are not finite");
+  }
+}
+
 /// The link `link` with parent index `parent` (-1 for the root): its joint and collision volumes
 /// (mesh URIs resolved by `resolver` against `baseDir`). Visual geometry is not read.
 RobotLink toRobotLink(const urdf::Link& link, int parent, const std::string& baseDir,
@@ -161,21 +269,21 @@ RobotLink toRobotLink(const urdf::Link& link, int parent, const std::string& bas
   RobotLink out;
   out.name = link.name;
   out.parent = parent;
-  if (link.parent_joint) readParentJoint(*link.parent_joint, out);
+  if (link.parent_joint) {
+    requireFiniteJoint(*link.parent_joint);
+    readParentJoint(*link.parent_joint, out);
+  }
   for (const auto& c : link.collision_array) {
     if (c) appendPrimitives(*c, baseDir, resolver, out.name, out.collisions);
+  }
+  for (const CollisionPrimitive& p : out.collisions) {
+    requireValidGeometry(p, "link '" + out.name + "' collision");
   }
   return out;
 }
 
 /// The text of the URDF file at `path`.
-std::string readUrdfText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read URDF file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string readUrdfText(const std::string& path) { return readTextFile(path, "URDF file"); }
 
 /// The directory of the file at `path` ("." for a bare file name).
 std::string directoryOf(const std::string& path) {
@@ -184,6 +292,13 @@ std::string directoryOf(const std::string& path) {
 }
 
 }  // namespace
+
+void requireValidGeometry(const CollisionPrimitive& p, const std::string& what) {
+  requireBounded(p.size, what, "size");
+  requireBounded(p.origin.translation(), what, "position");
+  requireBounded(p.origin.linear(), what, "rotation");
+  for (const Eigen::Vector3d& v : p.vertices) requireBounded(v, what, "a mesh vertex");
+}
 
 RobotModel RobotModel::loadUrdfFile(const std::string& path, const UrdfLoadOptions& options) {
   const std::string xml = readUrdfText(path);
@@ -197,6 +312,7 @@ RobotModel RobotModel::loadUrdfFile(const std::string& path, const UrdfLoadOptio
 RobotModel RobotModel::loadUrdfString(const std::string& xml, const std::string& baseDir,
                                       const UrdfLoadOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = parseUrdf(xml);
+  checkTree(*model);
   const PackageResolver resolver(options.packagePaths);
   RobotModel robot;
   robot.name_ = model->getName();

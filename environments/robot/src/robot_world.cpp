@@ -12,7 +12,24 @@ RobotWorld::RobotWorld(RobotModel robot, Scene scene, double padding, double res
       resolution_(resolution),
       stored_(allowed.has_value()),
       allowed_(std::move(allowed)) {
-  if (!(padding >= 0) || !std::isfinite(padding)) throw Error("robot world: padding must be >= 0");
+  if (!(padding >= 0) || !(padding <= kMaxGeometryMagnitude)) {
+    throw Error("robot world: padding must be in [0, 1e4] m");
+  }
+  // Every obstacle, whichever reader made it (scene files, MoveIt planning scenes): finite and
+  // bounded, so that no backend drops one.
+  for (const Obstacle& o : scene_.obstacles)
+    requireValidGeometry(o.shape, "obstacle '" + o.name + "'");
+  for (const PointCloud& c : scene_.pointClouds) {
+    if (c.radii.size() != c.points.size()) {
+      throw Error("point cloud '" + c.name + "': one radius per point is needed");
+    }
+    CollisionPrimitive ball;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      ball.origin.translation() = c.points[i];
+      ball.size.x() = c.radii[i];
+      requireValidGeometry(ball, "point cloud '" + c.name + "'");
+    }
+  }
   if (!(resolution > 0) || !std::isfinite(resolution)) {
     throw Error("robot world: resolution must be > 0");
   }

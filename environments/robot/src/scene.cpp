@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "lesplan/core/text_file.h"
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/mesh_file.h"
 #include "lesplan/robot/point_cloud_file.h"
@@ -37,10 +38,18 @@ double requirePositive(double v, const std::string& what) {
 /// The pose given by an entry's `centre` (or `center`; the origin when absent and optional) and
 /// optional `rpy`.
 Eigen::Isometry3d entryPose(const YAML::Node& n, const std::string& what, bool centreRequired) {
+  if (n["centre"] && n["center"]) throw Error(what + ": give one of 'centre' and 'center'");
   const YAML::Node centre = n["centre"] ? n["centre"] : n["center"];
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (centre || centreRequired) pose.translation() = vec3(centre, what + ".centre");
-  if (n["rpy"]) pose.linear() = rpyMatrix(vec3(n["rpy"], what + ".rpy"));
+  if (n["rpy"]) {
+    const Eigen::Vector3d rpy = vec3(n["rpy"], what + ".rpy");
+    // Beyond 1e4 rad a double resolves an angle only to ~2e-12 rad, and 1e300 to nothing.
+    if (!(rpy.cwiseAbs().maxCoeff() <= kMaxGeometryMagnitude)) {
+      throw Error(what + ".rpy: angles must be at most 1e4 rad in magnitude");
+    }
+    pose.linear() = rpyMatrix(rpy);
+  }
   return pose;
 }
 
@@ -88,8 +97,35 @@ PointCloud parsePointCloud(const YAML::Node& n, const std::string& what,
   }
   cloud.name = n["name"] ? kYaml.readScalar(n["name"], what + ".name") : what;
   const Eigen::Isometry3d pose = entryPose(n, what, false);
+  CollisionPrimitive frame;
+  frame.origin = pose;
+  requireValidGeometry(frame, what);
   for (Eigen::Vector3d& q : cloud.points) q = pose * q;
+  CollisionPrimitive ball;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    ball.origin.translation() = cloud.points[i];
+    ball.size.x() = cloud.radii[i];
+    requireValidGeometry(ball, YamlReader::element(what + ".points", i));
+  }
   return cloud;
+}
+
+/// The keys of an obstacle entry of type `type` (the entry is `what`, for the message).
+std::vector<std::string> obstacleKeys(const std::string& type, const std::string& what) {
+  std::vector<std::string> keys{"name", "type", "centre", "center", "rpy"};
+  if (type == "box") {
+    keys.push_back("size");
+  } else if (type == "sphere") {
+    keys.push_back("radius");
+  } else if (type == "cylinder" || type == "capsule") {
+    keys.insert(keys.end(), {"radius", "length"});
+  } else if (type == "mesh") {
+    keys.insert(keys.end(), {"file", "scale"});
+  } else {
+    throw Error(what + ": unknown obstacle type '" + type +
+                "' (known: box, sphere, cylinder, capsule, mesh, points)");
+  }
+  return keys;
 }
 
 /// Appends the obstacles of entry `n` (at key `what`) to the scene: one for a box, sphere,
@@ -103,9 +139,7 @@ void parseObstacle(const YAML::Node& n, const std::string& what, const std::stri
     scene.pointClouds.push_back(parsePointCloud(n, what, baseDir));
     return;
   }
-  if (type == "capsule") {
-    kYaml.checkKeys(n, what, {"name", "type", "radius", "length", "centre", "center", "rpy"});
-  }
+  kYaml.checkKeys(n, what, obstacleKeys(type, what));
   std::vector<Obstacle>& out = scene.obstacles;
   Obstacle o;
   o.name = n["name"] ? kYaml.readScalar(n["name"], what + ".name") : what;
@@ -139,26 +173,22 @@ void parseObstacle(const YAML::Node& n, const std::string& what, const std::stri
       Obstacle part = o;
       if (parts.size() > 1) part.name = YamlReader::element(part.name, i);
       part.shape.vertices = std::move(parts[i]);
+      requireValidGeometry(part.shape, what);
       out.push_back(std::move(part));
     }
     return;
-  } else {
-    throw Error(what + ": unknown obstacle type '" + type +
-                "' (known: box, sphere, cylinder, capsule, mesh, points)");
   }
+  requireValidGeometry(o.shape, what);
   out.push_back(std::move(o));
 }
 
 }  // namespace
 
 Scene Scene::fromYamlString(const std::string& text, const std::string& baseDir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw Error(std::string("scene: malformed YAML: ") + e.what());
-  }
+  const YAML::Node root = YamlReader("scene").load(text);
   Scene scene;
+  if (root.IsNull()) return scene;  // an empty file: no obstacles
+  kYaml.checkKeys(root, "", {"obstacles"});
   const YAML::Node list = root["obstacles"];
   if (!list) return scene;
   if (!list.IsSequence()) throw Error("scene: 'obstacles' must be a list");
@@ -169,13 +199,10 @@ Scene Scene::fromYamlString(const std::string& text, const std::string& baseDir)
 }
 
 Scene Scene::fromYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read scene file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readTextFile(path, "scene file");
   const std::string dir = std::filesystem::path(path).parent_path().string();
   try {
-    return fromYamlString(ss.str(), dir.empty() ? "." : dir);
+    return fromYamlString(text, dir.empty() ? "." : dir);
   } catch (const Error& e) {
     throw Error("scene file '" + path + "': " + e.what());
   }

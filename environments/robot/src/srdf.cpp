@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "lesplan/core/text_file.h"
+
 namespace lesplan {
 namespace {
 
@@ -42,11 +44,7 @@ bool isAncestorOrSelf(const RobotModel& robot, int a, int b) {
 void Srdf::fail(const std::string& message) const { throw Error(source_ + ": " + message); }
 
 Srdf Srdf::fromFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot read SRDF file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return fromString(ss.str(), path);
+  return fromString(readTextFile(path, "SRDF file"), path);
 }
 
 Srdf Srdf::fromString(const std::string& xml, const std::string& source) {

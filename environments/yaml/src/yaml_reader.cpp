@@ -1,5 +1,7 @@
 #include "lesplan/environments/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -15,6 +17,17 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 }  // namespace
+
+YAML::Node YamlReader::load(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    failAt(e.mark.is_null() ? 0 : e.mark.line + 1, "",
+           "YAML nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+  } catch (const YAML::Exception& e) {
+    failAt(e.mark.is_null() ? 0 : e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+}
 
 std::string YamlReader::child(const std::string& parent, std::string_view name) {
   return parent.empty() ? std::string(name) : parent + "." + std::string(name);

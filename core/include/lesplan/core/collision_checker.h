@@ -4,9 +4,17 @@
 
 #include <cstdint>
 
+#include "lesplan/core/deadline.h"
 #include "lesplan/core/types.h"
 
 namespace lesplan {
+
+/// The most states one motion check may test: a resolution that would need more on the longest
+/// edge a planner can make is refused at set-up (requireResolutionFor). 10^6 states take about a
+/// second with the slowest backend (Bullet, ~1 us per state on the Panda), so that no single
+/// check outlasts a planning budget by much, and they keep the bisection's index arithmetic far
+/// from overflow.
+inline constexpr std::uint64_t kMaxStatesPerMotion = 1'000'000;
 
 /// Counters of a collision checker.
 struct CollisionCounters {
@@ -20,7 +28,10 @@ struct CollisionCounters {
 ///   (backends with exact segment tests ignore the resolution). Endpoints are assumed checked by
 ///   the caller (b is checked too, a is not). The default orders the checks by bisection
 ///   (VAMP-style raking: midpoint first, then quarter points, ...) so that a collision is found
-///   early.
+///   early. A motion needing more than kMaxStatesPerMotion states is an Error.
+/// - setDeadline(d): motion checks that use the resolution stop once d has passed (the default
+///   polls it every kDeadlinePollStates states) and report the motion invalid, so an expired
+///   planning budget never waits for a long check and never accepts an edge it did not check.
 /// Thread safety: a checker is used by one planner thread (counters and scratch are
 /// unsynchronised); make one per trial.
 class CollisionChecker {
@@ -40,9 +51,26 @@ class CollisionChecker {
   [[nodiscard]] double resolution() const { return resolution_; }
   [[nodiscard]] const CollisionCounters& counters() const { return counters_; }
 
+  /// States between two polls of the deadline in the default motion check.
+  static constexpr std::uint64_t kDeadlinePollStates = 64;
+  /// The deadline of motion checks (Deadline::never() by default; the planner sets its budget).
+  void setDeadline(const Deadline& deadline) { deadline_ = deadline; }
+  [[nodiscard]] const Deadline& deadline() const { return deadline_; }
+
+  /// The number of states a motion of length `length` is checked at: ceil(length / resolution),
+  /// at least 1. Throws Error for a length that is not finite and >= 0, or one that needs more
+  /// than kMaxStatesPerMotion states.
+  [[nodiscard]] std::uint64_t statesFor(double length) const;
+  /// Throws Error (naming the resolution, the length and the limit) unless a motion of length
+  /// `longestEdge` (the longest a planner makes: the diagonal of its space) needs at most
+  /// kMaxStatesPerMotion states. Backends with exact motion tests accept every finite length.
+  void requireResolutionFor(double longestEdge) const;
+
  protected:
-  /// Throws Error unless resolution > 0 and finite.
-  explicit CollisionChecker(double resolution);
+  /// Throws Error unless resolution > 0 and finite. `sampledMotions`: whether motion checks test
+  /// states at the resolution (false for backends with exact segment tests, whose motions need
+  /// no limit on their number of states).
+  explicit CollisionChecker(double resolution, bool sampledMotions = true);
 
   virtual bool doIsValid(ConstStateRef x) = 0;
   /// Default: bisection order over ceil(||b - a|| / resolution) segments, b included.
@@ -52,14 +80,16 @@ class CollisionChecker {
 
  private:
   double resolution_;
+  bool sampledMotions_;
   CollisionCounters counters_;
   State scratch_;
+  Deadline deadline_ = Deadline::never();
 };
 
 /// Obstacle-free space: every state and motion is valid.
 class NoCollisionChecker final : public CollisionChecker {
  public:
-  NoCollisionChecker() : CollisionChecker(1.0) {}
+  NoCollisionChecker() : CollisionChecker(1.0, false) {}
 
  protected:
   bool doIsValid(ConstStateRef) override { return true; }

@@ -46,6 +46,9 @@ struct Environment {
   std::string defaultCollision = "none";
   /// Geometry for collision backends; null for obstacle-free environments.
   std::unique_ptr<WorldGeometry> geometry;
+  /// The file the environment was read from, or empty; buildPlanner's errors about the problem
+  /// (a start or goal in collision, ...) name it.
+  std::string source = {};
 };
 
 }  // namespace lesplan

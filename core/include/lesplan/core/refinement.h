@@ -8,26 +8,13 @@
 #include <vector>
 
 #include "lesplan/core/collision_checker.h"
+#include "lesplan/core/deadline.h"
 #include "lesplan/core/objective.h"
 #include "lesplan/core/params.h"
 #include "lesplan/core/rng.h"
 #include "lesplan/core/state_space.h"
 
 namespace lesplan {
-
-/// A point in time after which a refinement returns what it has (steady clock).
-class Deadline {
- public:
-  /// `seconds` from now; seconds <= 0 (or NaN) is already expired, infinity never expires.
-  [[nodiscard]] static Deadline after(double seconds);
-  [[nodiscard]] static Deadline never() { return Deadline(); }
-  [[nodiscard]] bool expired() const;
-
- private:
-  Deadline() = default;
-  bool never_ = true;
-  std::chrono::steady_clock::time_point at_{};
-};
 
 /// What a refinement works with: the space (bounds), the objective (edge costs and gradients) and
 /// the collision checker that validates every edge it creates.

@@ -29,6 +29,15 @@ struct CollisionPrimitive {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
 };
 
+/// The largest magnitude of a length or coordinate of collision geometry (sizes, positions, mesh
+/// vertices), in metres. Bullet stores geometry in single precision, where 1e4 m still resolves
+/// 1 mm; larger values (1e300 overflows to infinity there) would make obstacles vanish.
+inline constexpr double kMaxGeometryMagnitude = 1e4;
+
+/// Throws Error "<what>: <field> ..." unless every number of `p` (size, origin, vertices) is
+/// finite and of magnitude <= kMaxGeometryMagnitude.
+void requireValidGeometry(const CollisionPrimitive& p, const std::string& what);
+
 enum class JointType { kFixed, kRevolute, kPrismatic };
 
 /// A link with the joint that connects it to its parent.

@@ -44,7 +44,8 @@ struct PointCloud {
 /// optional `centre` and `rpy` (file frame to world). A point's own radius (a 4th number inline or
 /// in .xyz, a `radius` vertex property in PLY) overrides the entry's `radius`, which is then
 /// optional; every coordinate and radius must be finite and every radius > 0. An empty cloud is
-/// valid. Capsule and point-cloud entries reject unknown keys; the older types ignore them.
+/// valid. Unknown keys (at the top level and in every entry) are errors listing the valid ones;
+/// every number must be finite, and sizes and coordinates at most kMaxGeometryMagnitude.
 struct Scene {
   std::vector<Obstacle> obstacles;
   std::vector<PointCloud> pointClouds;

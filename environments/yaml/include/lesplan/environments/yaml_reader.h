@@ -33,6 +33,15 @@ class YamlReader final {
 
   [[nodiscard]] const std::string& source() const { return source_; }
 
+  /// yaml-cpp's limit on the nesting of lists and maps (its DepthGuard); deeper documents are an
+  /// error.
+  static constexpr int kMaxNesting = 2000;
+
+  /// Parses YAML text. Throws "<source>:<line>: YAML syntax error: ..." for malformed text and
+  /// "<source>:<line>: YAML nesting deeper than 2000 levels" (kMaxNesting) for a document nested
+  /// deeper than yaml-cpp parses.
+  [[nodiscard]] YAML::Node load(const std::string& text) const;
+
   /// "<parent>.<name>" (or "<name>" at top level).
   [[nodiscard]] static std::string child(const std::string& parent, std::string_view name);
   /// "<parent>[<index>]".

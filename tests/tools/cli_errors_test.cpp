@@ -1,0 +1,399 @@
+// The `lesplan` binary on bad input: every case exits with the status of the README's table and,
+// for errors, writes exactly one line to stderr that names the problem.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "test_util.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using lesplan::testing::TempDir;
+using lesplan::testing::writeFile;
+
+const std::string kCli = LESPLAN_CLI_PATH;
+const std::string kRobotData = LESPLAN_ROBOT_DATA_DIR;
+const std::string kEnvData = LESPLAN_ENV_DATA_DIR;
+const std::string kReadme = LESPLAN_README;
+/// Every command runs under timeout(1): a hang fails the test in this many seconds.
+const std::string kTimeoutSeconds = "60";
+
+std::string readFile(const fs::path& path) {
+  std::ifstream f(path);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+struct CliRun {
+  int status = -1;  ///< exit status; 128 + n when killed by signal n
+  std::string out;
+  std::string err;
+};
+
+/// Starts `lesplan args...` in `cwd` (under timeout(1)) with stdout and stderr in files of `dir`.
+pid_t start(const std::vector<std::string>& args, const fs::path& dir, const fs::path& cwd) {
+  std::vector<std::string> argv{"/usr/bin/timeout", kTimeoutSeconds, kCli};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargs;
+  for (const std::string& a : argv) cargs.push_back(const_cast<char*>(a.c_str()));
+  cargs.push_back(nullptr);
+  const std::string out = (dir / "stdout").string();
+  const std::string err = (dir / "stderr").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, cargs[0], &actions, nullptr, cargs.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+CliRun finish(pid_t pid, const fs::path& dir) {
+  CliRun r;
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) return r;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = readFile(dir / "stdout");
+  r.err = readFile(dir / "stderr");
+  return r;
+}
+
+class CliErrors : public ::testing::Test {
+ protected:
+  CliRun lesplan(const std::vector<std::string>& args) { return lesplan(args, tmp_.path()); }
+  CliRun lesplan(const std::vector<std::string>& args, const fs::path& cwd) {
+    const fs::path logs = tmp_ / "logs";
+    fs::create_directories(logs);
+    return finish(start(args, logs, cwd), logs);
+  }
+  /// Expects exit status 2 and exactly one line on stderr containing every one of `parts`.
+  void expectUsageError(const std::vector<std::string>& args,
+                        const std::vector<std::string>& parts) {
+    const CliRun r = lesplan(args);
+    std::string command;
+    for (const std::string& a : args) command += " " + a;
+    EXPECT_EQ(r.status, 2) << "lesplan" << command << "\nstderr: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1)
+        << "lesplan" << command << ": stderr is not one line:\n"
+        << r.err;
+    for (const std::string& p : parts) {
+      EXPECT_NE(r.err.find(p), std::string::npos)
+          << "lesplan" << command << ": stderr lacks '" << p << "':\n"
+          << r.err;
+    }
+  }
+  fs::path file(const std::string& name, const std::string& text) {
+    const fs::path p = tmp_ / name;
+    writeFile(p, text);
+    return p;
+  }
+  /// A robot environment file (the Panda among the shelf) with `extra` appended.
+  fs::path pandaFile(const std::string& name, const std::string& extra,
+                     const std::string& scene = "") {
+    return file(name, "type: robot\nrobot:\n  urdf: " + kRobotData +
+                          "/panda.urdf\n  joints: [panda_joint1, panda_joint2, panda_joint3, "
+                          "panda_joint4, panda_joint5, panda_joint6, panda_joint7]\n" +
+                          (scene.empty() ? "" : "scene: " + scene + "\n") +
+                          "resolution: 0.05\nstart: [0, 0, 0, -1.5, 0, 1.5, 0]\n"
+                          "goal: [0.5, 0, 0, -1.5, 0, 1.5, 0]\neta: 1.2\n" +
+                          extra);
+  }
+  TempDir tmp_{"cli_errors"};
+};
+
+// ---- exit statuses and parse errors ----
+
+TEST_F(CliErrors, ParseErrorsExit2WithOneLine) {
+  expectUsageError({"plan", "--no-such-flag"}, {"--no-such-flag"});
+  expectUsageError({"plan", "--time"}, {"--time"});
+  expectUsageError({}, {"subcommand"});
+}
+
+TEST_F(CliErrors, UnknownCommandSuggestsTheNearest) {
+  expectUsageError({"frobnicate"}, {"unknown command 'frobnicate'", "did you mean"});
+  expectUsageError({"pln", "--env", "potential-2d"}, {"unknown command 'pln'", "'plan'"});
+  expectUsageError({"benhc"}, {"'bench'"});
+}
+
+TEST_F(CliErrors, VersionPrintsTheProjectVersion) {
+  const CliRun r = lesplan({"--version"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(^lesplan [0-9]+\.[0-9]+\.[0-9]+\n$)")))
+      << r.out;
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(CliErrors, PlanWithoutSolutionExits1AndWritesNull) {
+  // 3 iterations cannot reach the goal of potential-2d (eta 0.5 over a distance > 10).
+  const CliRun r = lesplan({"plan", "--env", "potential-2d", "--iterations", "3", "--out", "o"});
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(readFile(tmp_ / "o" / "summary.json"));
+  EXPECT_TRUE(j["first_solution_iteration"].is_null()) << j["first_solution_iteration"];
+  EXPECT_TRUE(j["best_cost"].is_null());
+  // Solved: 0, with the iteration of the first solution.
+  const CliRun solved =
+      lesplan({"plan", "--env", "potential-2d", "--iterations", "3000", "--out", "s"});
+  EXPECT_EQ(solved.status, 0) << solved.err;
+  const nlohmann::json s = nlohmann::json::parse(readFile(tmp_ / "s" / "summary.json"));
+  EXPECT_TRUE(s["first_solution_iteration"].is_number_unsigned());
+  EXPECT_GT(s["first_solution_iteration"].get<std::uint64_t>(), 0u);
+}
+
+TEST_F(CliErrors, InterruptedBenchExits130) {
+  const fs::path experiment = file("long.yaml", R"(name: long
+trials: 4
+time: 30
+environments: [potential-2d]
+pipelines:
+  - {name: informed, sampler: informed, processing: rrt-sharp}
+)");
+  const fs::path logs = tmp_ / "bench-logs";
+  fs::create_directories(logs);
+  const pid_t pid = start(
+      {"bench", experiment.string(), "--db", (tmp_ / "long.db").string(), "-j", "1", "--quiet"},
+      logs, tmp_.path());
+  ASSERT_GT(pid, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  // The child is timeout(1): interrupt its child, lesplan, as a terminal's Ctrl-C would.
+  const std::string pids = lesplan::testing::runCommand("pgrep -P " + std::to_string(pid)).output;
+  ASSERT_FALSE(pids.empty());
+  ::kill(std::stoi(pids), SIGINT);
+  const CliRun r = finish(pid, logs);
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+}
+
+// ---- numbers that wrapped or were ignored ----
+
+TEST_F(CliErrors, NumbersAreCheckedWhenParsed) {
+  expectUsageError({"plan", "--iterations", "-5"}, {"--iterations", "-5"});
+  expectUsageError({"plan", "--seed", "-1"}, {"--seed", "-1"});
+  expectUsageError({"plan", "--seed", "184467440737095516160"}, {"--seed"});
+  expectUsageError({"plan", "--eta", "0"}, {"--eta", "0"});
+  expectUsageError({"plan", "--eta", "nan"}, {"--eta"});
+  expectUsageError({"plan", "--target-cost", "nan"}, {"--target-cost"});
+  expectUsageError({"plan", "--target-cost", "inf"}, {"--target-cost"});
+  expectUsageError({"plan", "--time", "nan"}, {"--time"});
+  expectUsageError({"plan", "--time", "-1"}, {"--time"});
+  expectUsageError({"plan", "--goal-bias", "1.5"}, {"--goal-bias"});
+  expectUsageError({"plan", "--refine-share", "0"}, {"--refine-share"});
+  expectUsageError({"bench", "x.yaml", "--trials", "0"}, {"--trials"});
+  expectUsageError({"bench", "x.yaml", "--trials", "-2"}, {"--trials"});
+  expectUsageError({"bench", "x.yaml", "--jobs", "-1"}, {"--jobs"});
+  expectUsageError({"generate-problems", "--scenario", "shelf", "--count", "0", "-o", "g"},
+                   {"--count"});
+  expectUsageError({"spherize", "r.urdf", "--budget", "0"}, {"--budget"});
+  expectUsageError({"spherize", "r.urdf", "--tolerance", "nan"}, {"--tolerance"});
+  expectUsageError({"spherize", "r.urdf", "--samples", "-3"}, {"--samples"});
+}
+
+TEST_F(CliErrors, InfiniteTimeIsNoTimeLimit) {
+  const CliRun r = lesplan({"plan", "--env", "potential-2d", "--time", "inf", "--iterations", "50",
+                            "--quiet", "--out", "o"});
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(readFile(tmp_ / "o" / "summary.json"));
+  EXPECT_EQ(j["iterations"], 50);
+}
+
+// ---- environment and input files ----
+
+TEST_F(CliErrors, EnvFileThatIsADirectory) {
+  fs::create_directories(tmp_ / "adir");
+  expectUsageError({"plan", "--env-file", (tmp_ / "adir").string()}, {"adir", "is a directory"});
+  expectUsageError({"plan", "--env-file", (tmp_ / "nothing.yaml").string()},
+                   {"nothing.yaml", "no such file"});
+}
+
+TEST_F(CliErrors, EnvAndEnvFileTogether) {
+  expectUsageError(
+      {"plan", "--env", "potential-6d", "--env-file", kEnvData + "/potential-3d-example.yaml"},
+      {"--env", "--env-file"});
+}
+
+TEST_F(CliErrors, DeeplyNestedYamlNamesTheLimit) {
+  std::string deep = "type: potential\nname: ";
+  for (int i = 0; i < 10000; ++i) deep += "[";
+  for (int i = 0; i < 10000; ++i) deep += "]";
+  expectUsageError({"plan", "--env-file", file("deep.yaml", deep + "\n").string()},
+                   {"deep.yaml", "nesting deeper than 2000"});
+}
+
+TEST_F(CliErrors, StartInCollisionNamesTheFile) {
+  const fs::path env = file("blocked.yaml", R"(type: point
+bounds: {lower: [0, 0], upper: [10, 10]}
+obstacles:
+  - {type: box, lower: [0, 0], upper: [2, 2]}
+resolution: 0.01
+start: [1, 1]
+goal: [9, 9]
+eta: 0.5
+)");
+  expectUsageError({"plan", "--env-file", env.string()}, {"blocked.yaml", "start state"});
+}
+
+TEST_F(CliErrors, UnknownKeysInRobotFilesAreErrors) {
+  expectUsageError({"plan", "--env-file", pandaFile("pad.yaml", "paddding: 0.5\n").string()},
+                   {"pad.yaml", "paddding", "unknown key", "padding"});
+  expectUsageError({"plan", "--env-file", pandaFile("dir.yaml", "", ".").string()},
+                   {"dir.yaml", "is a directory"});
+}
+
+TEST_F(CliErrors, UnknownKeysInPointAndSceneFilesAreErrors) {
+  const fs::path point = file("p.yaml", R"(type: point
+bounds: {lower: [0, 0], upper: [10, 10]}
+obstacles:
+  - {type: box, lower: [3, 3], upper: [4, 4], colour: red}
+resolution: 0.01
+start: [1, 1]
+goal: [9, 9]
+eta: 0.5
+)");
+  expectUsageError({"plan", "--env-file", point.string()}, {"colour", "unknown key"});
+  const fs::path scene = file("s.yaml",
+                              "obstacles:\n  - {type: box, size: [1, 1, 1], "
+                              "centre: [2, 2, 2], rotation: [0, 0, 1]}\n");
+  expectUsageError({"plan", "--env-file", pandaFile("ps.yaml", "", scene.string()).string()},
+                   {"rotation", "unknown key", "rpy"});
+  const fs::path top = file("t.yaml", "obstacle:\n  - {type: box, size: [1, 1, 1]}\n");
+  expectUsageError({"plan", "--env-file", pandaFile("pt.yaml", "", top.string()).string()},
+                   {"obstacle", "unknown key"});
+}
+
+TEST_F(CliErrors, AbsurdSceneNumbersAreErrors) {
+  for (const std::string box :
+       {"size: [1, .nan, 1], centre: [2, 2, 2]", "size: [1, 1e300, 1], centre: [2, 2, 2]",
+        "size: [1, 1, 1], centre: [2, .nan, 2]", "size: [1, 1, 1], centre: [2, 1e300, 2]",
+        "size: [1, 1, 1], centre: [2, 2, 2], rpy: [0, .nan, 0]",
+        "size: [1, 1, 1], centre: [2, 2, 2], rpy: [0, 1e300, 0]"}) {
+    const fs::path scene = file("s.yaml", "obstacles:\n  - {type: box, " + box + "}\n");
+    expectUsageError({"plan", "--env-file", pandaFile("e.yaml", "", scene.string()).string()},
+                     {"obstacle 0"});
+  }
+}
+
+TEST_F(CliErrors, UrdfWithTwoParentsIsAnErrorNotAHang) {
+  std::string urdf = readFile(kRobotData + "/panda.urdf");
+  const std::string extra = R"(<joint name="extra" type="fixed">
+    <parent link="panda_link7"/><child link="panda_link1"/></joint>
+</robot>)";
+  urdf.replace(urdf.rfind("</robot>"), 8, extra);
+  const fs::path robot = file("two-parents.urdf", urdf);
+  std::string env = readFile(pandaFile("e.yaml", ""));
+  env.replace(env.find(kRobotData + "/panda.urdf"), kRobotData.size() + 11, robot.string());
+  expectUsageError({"plan", "--env-file", file("tp.yaml", env).string()},
+                   {"link 'panda_link1' has two parents", "'extra'"});
+}
+
+TEST_F(CliErrors, UrdfGeometryUrdfdomDropsIsAnError) {
+  for (const char* size : {"5 nan 5", "5 1e300 5", "5 five 5"}) {
+    std::string urdf = readFile(kRobotData + "/panda.urdf");
+    const std::string link = R"(<link name="panda_link0">)";
+    urdf.replace(urdf.find(link), link.size(),
+                 link + "<collision><geometry><box size=\"" + size + "\"/></geometry></collision>");
+    const fs::path robot = file("bad.urdf", urdf);
+    std::string env = readFile(pandaFile("e.yaml", ""));
+    env.replace(env.find(kRobotData + "/panda.urdf"), kRobotData.size() + 11, robot.string());
+    expectUsageError({"plan", "--env-file", file("n.yaml", env).string()}, {"bad.urdf", "URDF"});
+  }
+}
+
+// ---- collision resolution ----
+
+TEST_F(CliErrors, ResolutionNeedingTooManyStatesIsAnErrorAtSetUp) {
+  expectUsageError({"plan", "--env", "panda-shelf", "--collision-param", "resolution=1e-12"},
+                   {"resolution", "states per motion"});
+  expectUsageError({"plan", "--env", "boxes-2d", "--collision", "bullet", "--collision-param",
+                    "resolution=1e-300"},
+                   {"resolution", "states per motion"});
+}
+
+// ---- output directory ----
+
+TEST_F(CliErrors, OutIsCheckedBeforePlanning) {
+  file("taken", "a file, not a directory\n");
+  const CliRun r = lesplan({"plan", "--env", "potential-2d", "--time", "30", "--out", "taken"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("'taken'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("best cost"), std::string::npos) << "it planned first:\n" << r.out;
+}
+
+TEST_F(CliErrors, ReusedOutKeepsNoStaleFiles) {
+  ASSERT_EQ(lesplan({"plan", "--env", "potential-2d", "--iterations", "200", "--out", "o"}).status,
+            0);
+  ASSERT_TRUE(fs::exists(tmp_ / "o" / "costmap.csv"));
+  const CliRun r = lesplan({"plan", "--env-file", kEnvData + "/potential-3d-example.yaml",
+                            "--iterations", "200", "--out", "o"});
+  EXPECT_LE(r.status, 1) << r.err;
+  EXPECT_TRUE(fs::exists(tmp_ / "o" / "summary.json"));
+  EXPECT_FALSE(fs::exists(tmp_ / "o" / "costmap.csv")) << "a 2-D costmap.csv of the earlier run";
+  const nlohmann::json j = nlohmann::json::parse(readFile(tmp_ / "o" / "summary.json"));
+  EXPECT_EQ(j["dimension"], 3);
+}
+
+TEST_F(CliErrors, BenchDryRunCreatesNothing) {
+  const fs::path experiment = file("dry.yaml", R"(name: dry
+trials: 2
+time: 1
+environments: [potential-2d]
+pipelines:
+  - {name: informed, sampler: informed, processing: rrt-sharp}
+)");
+  const fs::path cwd = tmp_ / "cwd";
+  fs::create_directories(cwd);
+  const CliRun r = lesplan({"bench", experiment.string(), "--dry-run"}, cwd);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_empty(cwd)) << "bench --dry-run created "
+                                 << fs::directory_iterator(cwd)->path();
+}
+
+// ---- the README's exit-status table ----
+
+/// The words of `command` (split at spaces; the table's commands quote nothing).
+std::vector<std::string> words(const std::string& command) {
+  std::vector<std::string> out;
+  std::istringstream in(command);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+TEST_F(CliErrors, ReadmeExitStatusTableIsTrue) {
+  const std::string readme = readFile(kReadme);
+  const std::size_t begin = readme.find("### Exit statuses");
+  ASSERT_NE(begin, std::string::npos);
+  const std::string section = readme.substr(begin, readme.find("\n#", begin + 1) - begin);
+  // Rows "| status | meaning | example |"; an example in backticks starting with "lesplan " is run.
+  const std::regex row(R"(\n\| (\d+) \| [^|]+ \| ([^|\n]+) \|)");
+  std::vector<int> statuses;
+  for (std::sregex_iterator it(section.begin(), section.end(), row), end; it != end; ++it) {
+    const int status = std::stoi((*it)[1]);
+    statuses.push_back(status);
+    std::smatch command;
+    const std::string example = (*it)[2];
+    if (!std::regex_match(example, command, std::regex(R"(`lesplan ([^`]+)`)"))) continue;
+    const CliRun r = lesplan(words(command[1]));
+    EXPECT_EQ(r.status, status) << "README: lesplan " << command[1] << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), status == 2 ? 1 : 0) << r.err;
+  }
+  // 130 is checked by InterruptedBenchExits130.
+  EXPECT_EQ(statuses, (std::vector<int>{0, 1, 2, 130}));
+}
+
+}  // namespace
