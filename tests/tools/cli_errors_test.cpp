@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -26,7 +27,8 @@ namespace fs = std::filesystem;
 using lesplan::testing::TempDir;
 using lesplan::testing::writeFile;
 
-const std::string kCli = LESPLAN_CLI_PATH;
+/// The binary under test; LESPLAN_CLI overrides it (to see these tests fail on another build).
+const std::string kCli = std::getenv("LESPLAN_CLI") ? std::getenv("LESPLAN_CLI") : LESPLAN_CLI_PATH;
 const std::string kRobotData = LESPLAN_ROBOT_DATA_DIR;
 const std::string kEnvData = LESPLAN_ENV_DATA_DIR;
 const std::string kReadme = LESPLAN_README;
@@ -159,7 +161,7 @@ TEST_F(CliErrors, PlanWithoutSolutionExits1AndWritesNull) {
 TEST_F(CliErrors, InterruptedBenchExits130) {
   const fs::path experiment = file("long.yaml", R"(name: long
 trials: 4
-time: 30
+time: 3
 environments: [potential-2d]
 pipelines:
   - {name: informed, sampler: informed, processing: rrt-sharp}
@@ -170,15 +172,16 @@ pipelines:
       {"bench", experiment.string(), "--db", (tmp_ / "long.db").string(), "-j", "1", "--quiet"},
       logs, tmp_.path());
   ASSERT_GT(pid, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(2));
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   // The child is timeout(1): interrupt its child, lesplan, as a terminal's Ctrl-C would.
   const std::string pids = lesplan::testing::runCommand("pgrep -P " + std::to_string(pid)).output;
   ASSERT_FALSE(pids.empty());
   ::kill(std::stoi(pids), SIGINT);
   const CliRun r = finish(pid, logs);
   EXPECT_EQ(r.status, 130) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  // The last line says what to do (the bench also reports the interrupt when it happens).
+  EXPECT_NE(r.err.find("lesplan: interrupted: re-run the same command"), std::string::npos)
+      << r.err;
 }
 
 // ---- numbers that wrapped or were ignored ----

@@ -26,6 +26,10 @@ AllowedCollisionMatrix AllowedCollisionMatrix::fromYamlFile(const std::string& p
   const YAML::Node root = YamlReader("allowed-collision file '" + path + "'")
                               .load(readTextFile(path, "allowed-collision file"));
   AllowedCollisionMatrix acm(robot.numLinks());
+  if (root.IsNull()) return acm;  // an empty file: no allowed pairs
+  if (!root.IsMap()) throw Error("allowed-collision file '" + path + "': expected a YAML map");
+  YamlReader("allowed-collision file '" + path + "'")
+      .checkKeys(root, "", {"robot", "samples", "seed", "allowed"});
   const YAML::Node list = root["allowed"];
   if (list && !list.IsSequence()) {
     throw Error("allowed-collision file '" + path + "': 'allowed' must be a list");
@@ -34,7 +38,7 @@ AllowedCollisionMatrix AllowedCollisionMatrix::fromYamlFile(const std::string& p
   try {
     for (std::size_t k = 0; list && k < list.size(); ++k) {
       const YAML::Node e = list[k];
-      if (!e.IsSequence() || e.size() < 2) {
+      if (!e.IsSequence() || e.size() < 2 || e.size() > 3) {
         throw Error("entry " + std::to_string(k) + " must be [link_a, link_b, reason]");
       }
       const std::string what = "entry " + std::to_string(k);

@@ -54,9 +54,11 @@ namespace lesplan {
 /// `resolution`, start, goal, eta. Relative paths are resolved against the file's directory.
 /// The state space is the joint limits (robot) or the bounds (point); the objective is path
 /// length; start and goal are checked against the bounds only (obstacles need a collision
-/// backend; the planner rejects a start in collision). Throws Error naming the file and the
-/// problem. (lesplan::loadEnvironmentFile of lesplan::environments can dispatch these types
-/// here.)
+/// backend; the planner rejects a start in collision). Unknown keys (at the top level, in
+/// `robot`, `bounds`, `goal` and each obstacle) are errors listing the valid keys; resolution and
+/// eta must be > 0, padding in [0, 1e4] m, a goal tolerance >= 0; a file or scene path that is a
+/// directory is an error naming it. Throws Error naming the file and the problem.
+/// (lesplan::loadEnvironmentFile of lesplan::environments can dispatch these types here.)
 [[nodiscard]] std::unique_ptr<Environment> loadRobotEnvironmentFile(const std::string& path);
 /// The same for YAML text; `source` is the file name (errors, default name, relative paths).
 [[nodiscard]] std::unique_ptr<Environment> parseRobotEnvironmentYaml(const std::string& text,
