@@ -1,6 +1,7 @@
 // The pipeline: determinism, budgets, progress, and clear errors for bad input.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "lesplan/lesplan.h"
@@ -205,6 +206,55 @@ TEST(Planner, KNearestRuleAndBruteForceNeighboursGiveTheSameTree) {
     return std::make_pair(planner.graph().numEdges(), planner.stats().bestCost);
   };
   EXPECT_EQ(run(false), run(true));
+}
+
+/// Valid everywhere, at a cost of a busy loop per state (about 1 us): a motion of
+/// kMaxStatesPerMotion states takes about a second.
+class SlowFreeChecker final : public CollisionChecker {
+ public:
+  explicit SlowFreeChecker(double resolution) : CollisionChecker(resolution) {}
+
+ protected:
+  bool doIsValid(ConstStateRef x) override {
+    volatile double sum = 0.0;
+    for (int i = 0; i < 2000; ++i) sum = sum + x[0] * i;
+    return true;
+  }
+};
+
+TEST(Planner, MotionChecksStopAtTheTimeBudget) {
+  const auto env = builtins().environments.create("potential-2d", {});
+  const double diagonal = (env->problem.space.upper() - env->problem.space.lower()).norm();
+  PlannerModules m;
+  m.sampler = builtins().samplers.create("informed", {});
+  m.growth = builtins().growth.create("extend", {});
+  m.processing = builtins().processing.create("rrt-sharp", {});
+  // The longest edge needs exactly the maximum number of states.
+  m.collision =
+      std::make_unique<SlowFreeChecker>(diagonal / static_cast<double>(kMaxStatesPerMotion));
+  PlannerOptions options;
+  options.eta = diagonal;
+  Planner planner(env->problem, std::move(m), options);
+  Termination t;
+  t.seconds = 0.05;
+  const auto begin = std::chrono::steady_clock::now();
+  planner.run(t);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  // Without the deadline in the motion checks, the first edge alone (~10^5 to 10^6 states) runs
+  // for a large part of a second or more.
+  EXPECT_LT(wall, 0.5);
+  EXPECT_LT(planner.stats().stateChecks, 200000u);
+  // A resolution one step finer is refused when the planner is built.
+  PlannerModules finer;
+  finer.sampler = builtins().samplers.create("informed", {});
+  finer.growth = builtins().growth.create("extend", {});
+  finer.processing = builtins().processing.create("rrt-sharp", {});
+  finer.collision =
+      std::make_unique<SlowFreeChecker>(diagonal / static_cast<double>(kMaxStatesPerMotion) / 2);
+  EXPECT_NE(
+      errorOf([&] { Planner(env->problem, std::move(finer), options); }).find("states per motion"),
+      std::string::npos);
 }
 
 }  // namespace
