@@ -203,6 +203,9 @@ TEST_F(CliErrors, NumbersAreCheckedWhenParsed) {
   expectUsageError({"bench", "x.yaml", "--jobs", "-1"}, {"--jobs"});
   expectUsageError({"generate-problems", "--scenario", "shelf", "--count", "0", "-o", "g"},
                    {"--count"});
+  expectUsageError(
+      {"generate-problems", "--scenario", "shelf", "--count", "1", "--seed", "-1", "-o", "g"},
+      {"--seed"});
   expectUsageError({"spherize", "r.urdf", "--budget", "0"}, {"--budget"});
   expectUsageError({"spherize", "r.urdf", "--tolerance", "nan"}, {"--tolerance"});
   expectUsageError({"spherize", "r.urdf", "--samples", "-3"}, {"--samples"});

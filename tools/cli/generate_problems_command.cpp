@@ -45,9 +45,7 @@ void addGenerateProblemsCommand(CLI::App& app) {
   cmd->add_option("--scenario", o->generator.scenario,
                   "shelf, cage, box, table-pick or table-under")
       ->required();
-  cmd->add_option("--count", o->generator.count, "number of problems (>= 1)")
-      ->required()
-      ->check(integerIn(1, 9999));
+  cmd->add_option("--count", o->generator.count, "number of problems (>= 1)")->required();
   cmd->add_option("--seed", o->generator.seed, "seed of lesplan::Rng")
       ->capture_default_str()
       ->check(unsignedAtLeast(0));
