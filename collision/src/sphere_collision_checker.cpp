@@ -137,6 +137,8 @@ struct WorldData {
     return out;
   }
   std::vector<float> aabbs;
+  /// An empty AABB slot: min above max, so nothing overlaps it.
+  static constexpr float kFarBox = 1e30f;
 
   /// The boxes of every record, in the order of WorldView::aabbs, grown by 1e-4 relative to
   /// their size and 1e-6 absolute against float rounding.
@@ -176,8 +178,11 @@ struct WorldData {
     }
   }
 
+  std::vector<float> aabbBlocks;
+
   void buildBlocks() {
     buildAabbs();
+    aabbBlocks = blocksOf(aabbs, 6, {kFarBox, kFarBox, kFarBox, -kFarBox, -kFarBox, -kFarBox});
     constexpr float kFar = 1e18f;
     axisBoxBlocks = blocksOf(axisBoxes, 6, {kFar, kFar, kFar, 0, 0, 0});
     boxBlocks = blocksOf(boxes, 15, {kFar, kFar, kFar, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
@@ -198,6 +203,8 @@ struct WorldData {
     v.numCapsules = static_cast<int>(capsules.size() / 8);
     v.capsules = capsules.data();
     v.aabbs = aabbs.data();
+    v.numAabbBlocks = static_cast<int>(aabbBlocks.size() / (6 * kLanes));
+    v.aabbBlocks = aabbBlocks.data();
     v.numAxisBoxes = static_cast<int>(axisBoxes.size() / 6);
     v.axisBoxes = axisBoxes.data();
     v.numBoxes = static_cast<int>(boxes.size() / 15);
@@ -594,12 +601,11 @@ class SphereCollisionChecker::Impl {
     long idx[kLanes];
     checked = 0;
     for (int lanes; (lanes = order.next(idx)) > 0;) {
+      double t[kLanes];  // lanes beyond `lanes` repeat the first
+      for (int k = 0; k < kLanes; ++k) t[k] = static_cast<double>(idx[k < lanes ? k : 0]);
       for (int v = 0; v < dof_; ++v) {
         const double from = a[v], step = (b[v] - a[v]) / static_cast<double>(n);
-        for (int k = 0; k < kLanes; ++k) {
-          q_[v].f[k] =
-              static_cast<float>(from + step * static_cast<double>(idx[k < lanes ? k : 0]));
-        }
+        for (int k = 0; k < kLanes; ++k) q_[v].f[k] = static_cast<float>(from + step * t[k]);
       }
       checked += static_cast<std::uint64_t>(lanes);
       if (kernel_->collides(robotView_, worldView_, q_.front().f, lanes, scratch())) return false;

@@ -97,6 +97,10 @@ struct WorldView {
   /// the order axis boxes, boxes, spheres, capsules, cylinders: a batch skips an obstacle its
   /// lanes' link bounds cannot reach.
   const float* aabbs = nullptr;
+  /// The same boxes in blocks of kLanes obstacles, parameter-major (min x of the kLanes slots,
+  /// then min y, ..., max z: 6 * kLanes floats a block); empty slots never overlap anything.
+  int numAabbBlocks = 0;
+  const float* aabbBlocks = nullptr;
   WorldBlocks blocks;
 };
 

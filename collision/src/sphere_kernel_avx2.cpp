@@ -25,6 +25,7 @@ inline V roundNearest(V a) {
 }
 inline I quadrant(V j) { return (I)_mm256_cvtps_epi32((__m256)j); }
 inline bool anyLane(I mask) { return _mm256_movemask_ps((__m256)mask) != 0; }
+inline unsigned laneBits(I mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
 inline float laneMin(V a) {
   const __m128 m =
       _mm_min_ps(_mm256_castps256_ps128((__m256)a), _mm256_extractf128_ps((__m256)a, 1));

@@ -2,8 +2,8 @@
 // header: sphere_kernel_avx2.cpp and sphere_kernel_scalar.cpp include it inside an anonymous
 // namespace of their own, after defining
 //   V (float lanes), kW (lane count), splat(float), loadLanes(const float*), vmin, vmax, vabs,
-//   vsqrt, anyLane(mask), roundNearest(V), quadrant(V) -> int lanes, storeLanes(float*, V),
-//   laneMin(V), laneMax(V) (over the lanes),
+//   vsqrt, anyLane(mask), laneBits(mask) (bit k set when lane k is), roundNearest(V),
+//   quadrant(V) -> int lanes, storeLanes(float*, V), laneMin(V), laneMax(V) (over the lanes),
 // so that each instruction set gets its own copy and no inline function compiled for AVX2 can be
 // picked by the linker for the scalar path. It includes nothing.
 //
@@ -275,10 +275,6 @@ inline bool linkHitsPolytopesAndClouds(const RobotView& robot, const WorldView& 
 /// by the radius.
 struct LaneBox {
   float lo[3], hi[3];
-  bool misses(const float* aabb) const {
-    return lo[0] > aabb[3] || lo[1] > aabb[4] || lo[2] > aabb[5] || hi[0] < aabb[0] ||
-           hi[1] < aabb[1] || hi[2] < aabb[2];
-  }
 };
 
 inline LaneBox laneBox(const V* c, float r) {
@@ -290,38 +286,66 @@ inline LaneBox laneBox(const V* c, float r) {
   return b;
 }
 
-/// Whether `link` meets an obstacle of `count` records of `size` floats at `o`, each broadcast
-/// to the lanes (the lanes hold configurations); obstacles whose box `aabb` the lanes' link box
-/// misses are skipped. Advances `aabb` past the records.
-template <class Test>
-inline bool linkHitsEach(const RobotView& robot, Scratch& s, int link, const LaneBox& box,
-                         const float*& aabb, const float* o, int count, int size, Test test) {
-  for (int i = 0; i < count; ++i, o += size, aabb += 6) {
-    if (box.misses(aabb)) continue;
-    if (linkHits(robot, s, link,
-                 [o, test](const V* c, float r) { return anyLane(test(c, r, Bcast{o})); })) {
-      return true;
-    }
+/// Bit k set when the box overlaps slot k of an AABB block (WorldView::aabbBlocks).
+inline unsigned overlapBits(const LaneBox& box, const float* block) {
+  unsigned bits = (1u << kLanes) - 1u;
+  for (int slot = 0; slot < kLanes; slot += kW) {
+    const float* p = block + slot;
+    const auto hit = (splat(box.hi[0]) >= loadLanes(p)) &
+                     (splat(box.hi[1]) >= loadLanes(p + kLanes)) &
+                     (splat(box.hi[2]) >= loadLanes(p + 2 * kLanes)) &
+                     (splat(box.lo[0]) <= loadLanes(p + 3 * kLanes)) &
+                     (splat(box.lo[1]) <= loadLanes(p + 4 * kLanes)) &
+                     (splat(box.lo[2]) <= loadLanes(p + 5 * kLanes));
+    bits &= ~(((1u << kW) - 1u) << slot) | (laneBits(hit) << slot);
   }
-  return false;
+  return bits;
+}
+
+/// Whether `link` meets obstacle g of the world (numbered as WorldView::aabbs), its record
+/// broadcast to the lanes (the lanes hold configurations).
+inline bool linkHitsObstacle(const RobotView& robot, const WorldView& w, Scratch& s, int link,
+                             int g) {
+  auto test = [&](auto hit) {
+    return linkHits(robot, s, link, [hit](const V* c, float r) { return anyLane(hit(c, r)); });
+  };
+  if (g < w.numAxisBoxes) {
+    const Bcast o{w.axisBoxes + 6 * g};
+    return test([o](const V* c, float r) { return axisBoxHit(c, r, o); });
+  }
+  g -= w.numAxisBoxes;
+  if (g < w.numBoxes) {
+    const Bcast o{w.boxes + 15 * g};
+    return test([o](const V* c, float r) { return boxHit(c, r, o); });
+  }
+  g -= w.numBoxes;
+  if (g < w.numSpheres) {
+    const Bcast o{w.spheres + 4 * g};
+    return test([o](const V* c, float r) { return sphereHit(c, r, o); });
+  }
+  g -= w.numSpheres;
+  if (g < w.numCapsules) {
+    const Bcast o{w.capsules + 8 * g};
+    return test([o](const V* c, float r) { return capsuleHit(c, r, o); });
+  }
+  g -= w.numCapsules;
+  const Bcast o{w.cylinders + 8 * g};
+  return test([o](const V* c, float r) { return cylinderHit(c, r, o); });
 }
 
 /// Whether `link` meets an obstacle of the world (touching counts, so a point, radius 0, on a
-/// box's boundary collides). `lanes` bounds the lanes the point-cloud queries look at.
+/// box's boundary collides). The primitive obstacles whose boxes the lanes' link box misses are
+/// skipped, kLanes boxes per test. `lanes` bounds the lanes the point-cloud queries look at.
 inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s, int link,
                           int lanes) {
-  auto axisBox = [](const V* c, float r, Bcast o) { return axisBoxHit(c, r, o); };
-  auto box = [](const V* c, float r, Bcast o) { return boxHit(c, r, o); };
-  auto sphere = [](const V* c, float r, Bcast o) { return sphereHit(c, r, o); };
-  auto capsule = [](const V* c, float r, Bcast o) { return capsuleHit(c, r, o); };
-  auto cylinder = [](const V* c, float r, Bcast o) { return cylinderHit(c, r, o); };
-  const LaneBox lanesBox = laneBox(s.bounds + 3 * link, robot.bound[4 * link + 3]);
-  const float* aabb = w.aabbs;
-  return linkHitsEach(robot, s, link, lanesBox, aabb, w.axisBoxes, w.numAxisBoxes, 6, axisBox) ||
-         linkHitsEach(robot, s, link, lanesBox, aabb, w.boxes, w.numBoxes, 15, box) ||
-         linkHitsEach(robot, s, link, lanesBox, aabb, w.spheres, w.numSpheres, 4, sphere) ||
-         linkHitsEach(robot, s, link, lanesBox, aabb, w.capsules, w.numCapsules, 8, capsule) ||
-         linkHitsEach(robot, s, link, lanesBox, aabb, w.cylinders, w.numCylinders, 8, cylinder) ||
+  const LaneBox box = laneBox(s.bounds + 3 * link, robot.bound[4 * link + 3]);
+  for (int b = 0; b < w.numAabbBlocks; ++b) {
+    for (unsigned bits = overlapBits(box, w.aabbBlocks + 6 * kLanes * b); bits != 0;
+         bits &= bits - 1) {
+      if (linkHitsObstacle(robot, w, s, link, kLanes * b + __builtin_ctz(bits))) return true;
+    }
+  }
+  return (w.numPolytopes > 0 || w.numClouds > 0) &&
          linkHitsPolytopesAndClouds(robot, w, s, link, lanes);
 }
 
@@ -357,7 +381,8 @@ inline bool linkHitsWorldOne(const RobotView& robot, const WorldView& w, Scratch
          linkHitsBlocks(robot, s, link, b.spheres, b.numSpheres, 4, sphere) ||
          linkHitsBlocks(robot, s, link, b.capsules, b.numCapsules, 8, capsule) ||
          linkHitsBlocks(robot, s, link, b.cylinders, b.numCylinders, 8, cylinder) ||
-         linkHitsPolytopesAndClouds(robot, w, s, link, 1);
+         ((w.numPolytopes > 0 || w.numClouds > 0) &&
+          linkHitsPolytopesAndClouds(robot, w, s, link, 1));
 }
 
 inline bool ballsOverlap(const V* a, const V* b, float r) {

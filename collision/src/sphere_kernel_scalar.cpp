@@ -21,6 +21,7 @@ inline V vsqrt(V a) { return std::sqrt(a); }
 inline V roundNearest(V a) { return std::nearbyint(a); }
 inline int quadrant(V j) { return static_cast<int>(j); }
 inline bool anyLane(bool mask) { return mask; }
+inline unsigned laneBits(bool mask) { return mask ? 1u : 0u; }
 inline float laneMin(V a) { return a; }
 inline float laneMax(V a) { return a; }
 
