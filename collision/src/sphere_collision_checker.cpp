@@ -59,8 +59,8 @@ std::array<int, 3> signedPermutation(const Eigen::Matrix3d& r, Eigen::Matrix3d& 
 struct RobotData {
   std::vector<int> bodyParent, bodyVariable, bodyPrismatic, bodyPerm;
   std::vector<float> bodyOrigin;
-  std::vector<int> linkBody, linkBegin{0};
-  std::vector<float> bound, sphere;
+  std::vector<int> linkBody, linkBegin{0}, linkBlock{0};
+  std::vector<float> bound, sphere, sphereBlocks;
   std::vector<int> envLinks, pairs;
   std::vector<int> robotLink;  ///< view link -> link of the robot model (-1: point robot)
 
@@ -81,6 +81,20 @@ struct RobotData {
     linkBody.push_back(body);
     for (const Sphere& s : spheres) putSphere(s.centre, s.radius, sphere);
     linkBegin.push_back(linkBegin.back() + static_cast<int>(spheres.size()));
+    const int blocks = (static_cast<int>(spheres.size()) + kLanes - 1) / kLanes;
+    for (int b = 0; b < blocks; ++b) {
+      float block[4][kLanes] = {};
+      for (int k = 0; k < kLanes; ++k) {
+        const std::size_t i = static_cast<std::size_t>(b * kLanes + k);
+        const bool real = i < spheres.size();
+        block[0][k] = real ? static_cast<float>(spheres[i].centre.x()) : 1e18f;
+        block[1][k] = real ? static_cast<float>(spheres[i].centre.y()) : 0.0f;
+        block[2][k] = real ? static_cast<float>(spheres[i].centre.z()) : 0.0f;
+        block[3][k] = real ? static_cast<float>(spheres[i].radius) : 0.0f;
+      }
+      for (const auto& row : block) sphereBlocks.insert(sphereBlocks.end(), row, row + kLanes);
+    }
+    linkBlock.push_back(linkBlock.back() + blocks);
     putSphere(b.centre, b.radius, bound);
     robotLink.push_back(modelLink);
   }
@@ -97,6 +111,8 @@ struct RobotData {
     v.linkBegin = linkBegin.data();
     v.bound = bound.data();
     v.sphere = sphere.data();
+    v.linkBlock = linkBlock.data();
+    v.sphereBlocks = sphereBlocks.data();
     v.numEnvLinks = static_cast<int>(envLinks.size());
     v.envLinks = envLinks.data();
     v.numPairs = static_cast<int>(pairs.size() / 2);
@@ -585,7 +601,8 @@ class SphereCollisionChecker::Impl {
 
   bool validState(ConstStateRef x) {
     if (alwaysCollides_) return false;
-    for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
+    for (int v = 0; v < dof_; ++v)
+      q_[v].f[0] = static_cast<float>(x[v]);  // collidesOne reads lane 0
     return !kernel_->collidesOne(robotView_, worldView_, q_.front().f, scratch());
   }
 

@@ -35,6 +35,12 @@ struct RobotView {
   const int* linkBegin = nullptr;  ///< numLinks + 1 entries
   const float* bound = nullptr;    ///< 4 per link: x y z r
   const float* sphere = nullptr;   ///< 4 per sphere: x y z r
+  /// The spheres again in blocks of kLanes per link, parameter-major (x of the kLanes slots,
+  /// then y, z, r: 4 * kLanes floats a block); link l owns blocks [linkBlock[l],
+  /// linkBlock[l + 1]), its spheres in order from slot 0, the slots after them far away
+  /// (centre 1e18 along x, radius 0).
+  const int* linkBlock = nullptr;  ///< numLinks + 1 entries
+  const float* sphereBlocks = nullptr;
   int numEnvLinks = 0;
   const int* envLinks = nullptr;
   int numPairs = 0;
@@ -113,8 +119,9 @@ struct Kernel {
   /// floats, 32-byte aligned.
   bool (*collides)(const RobotView& robot, const WorldView& world, const float* q, int lanes,
                    float* scratch);
-  /// Whether the single configuration q[v * kLanes] (copied into every lane) collides: the same
-  /// answer as collides(..., lanes = 1), with obstacles rather than configurations in the lanes.
+  /// Whether the single configuration q[v * kLanes] collides: the same answer as
+  /// collides(..., lanes = 1) up to float rounding, with spheres rather than configurations in
+  /// the lanes (sphere_kernel_one.h).
   bool (*collidesOne)(const RobotView& robot, const WorldView& world, const float* q,
                       float* scratch);
   /// The bodies' poses of configuration `lane` (12 floats per body, as bodyOrigin), for tests.

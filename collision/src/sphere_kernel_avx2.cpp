@@ -47,7 +47,7 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
 }
 
 bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
-  return collidesOneLane(robot, world, q, scratch);
+  return collidesOneConfiguration(robot, world, q, scratch);
 }
 
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {

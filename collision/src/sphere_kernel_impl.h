@@ -5,7 +5,8 @@
 //   vsqrt, anyLane(mask), laneBits(mask) (bit k set when lane k is), roundNearest(V),
 //   quadrant(V) -> int lanes, storeLanes(float*, V), laneMin(V), laneMax(V) (over the lanes),
 // so that each instruction set gets its own copy and no inline function compiled for AVX2 can be
-// picked by the linker for the scalar path. It includes nothing.
+// picked by the linker for the scalar path. It includes only sphere_kernel_one.h (the
+// one-configuration layout, under the same rules).
 //
 // Method (VAMP: Thomason, Kingston & Kavraki, "Motions in Microseconds via Vectorized
 // Sampling-Based Planning", ICRA 2024): the lanes hold kW configurations; forward kinematics
@@ -158,29 +159,29 @@ inline V cylinderDistance2(const V* c, P o) {
   return radial * radial + along * along;
 }
 
-/// Whether a ball of radius r at the lanes' points meets an obstacle: the obstacle's test as a
-/// function of its parameters (touching counts).
+/// Whether a ball of radius r (per lane) at the lanes' points meets an obstacle: the obstacle's
+/// test as a function of its parameters (touching counts).
 template <class P>
-inline auto axisBoxHit(const V* c, float r, P o) {
-  return axisBoxDistance2(c, o) <= splat(r * r);
+inline auto axisBoxHit(const V* c, V r, P o) {
+  return axisBoxDistance2(c, o) <= r * r;
 }
 template <class P>
-inline auto boxHit(const V* c, float r, P o) {
-  return boxDistance2(c, o) <= splat(r * r);
+inline auto boxHit(const V* c, V r, P o) {
+  return boxDistance2(c, o) <= r * r;
 }
 template <class P>
-inline auto sphereHit(const V* c, float r, P o) {
-  const V s = splat(r) + o(3);
+inline auto sphereHit(const V* c, V r, P o) {
+  const V s = r + o(3);
   return sphereDistance2(c, o) <= s * s;
 }
 template <class P>
-inline auto capsuleHit(const V* c, float r, P o) {
-  const V s = splat(r) + o(7);
+inline auto capsuleHit(const V* c, V r, P o) {
+  const V s = r + o(7);
   return capsuleDistance2(c, o) <= s * s;
 }
 template <class P>
-inline auto cylinderHit(const V* c, float r, P o) {
-  return cylinderDistance2(c, o) <= splat(r * r);
+inline auto cylinderHit(const V* c, V r, P o) {
+  return cylinderDistance2(c, o) <= r * r;
 }
 
 /// Largest signed distance from each lane's point to the planes of a polytope (record: m,
@@ -196,23 +197,33 @@ inline V polytopeDistance(const V* c, const float* o) {
   return d;
 }
 
-/// Whether some lane's point is strictly within r of some ball of the clouds.
-inline bool cloudsHit(const WorldView& w, const V* c, float r, int lanes) {
-  float x[kW], y[kW], z[kW];
+/// Whether some lane's point is strictly within its lane's r of some ball of the clouds.
+inline bool cloudsHit(const WorldView& w, const V* c, V r, int lanes) {
+  float x[kW], y[kW], z[kW], radius[kW];
   storeLanes(x, c[0]);
   storeLanes(y, c[1]);
   storeLanes(z, c[2]);
+  storeLanes(radius, r);
   for (int k = 0; k < w.numClouds; ++k) {
     const float* b = w.cloudBounds + 6 * k;
     for (int l = 0; l < lanes && l < kW; ++l) {
-      if (x[l] + r <= b[0] || y[l] + r <= b[1] || z[l] + r <= b[2] || x[l] - r >= b[3] ||
-          y[l] - r >= b[4] || z[l] - r >= b[5]) {
+      const float rl = radius[l];
+      if (x[l] + rl <= b[0] || y[l] + rl <= b[1] || z[l] + rl <= b[2] || x[l] - rl >= b[3] ||
+          y[l] - rl >= b[4] || z[l] - rl >= b[5]) {
         continue;
       }
-      if (w.cloudQuery(w.clouds[k], x[l], y[l], z[l], r)) return true;
+      if (w.cloudQuery(w.clouds[k], x[l], y[l], z[l], rl)) return true;
     }
   }
   return false;
+}
+
+/// Polytope p (record as in WorldView) against balls at the lanes' points: its bounding sphere
+/// first, then its planes.
+inline bool polytopeHit(const V* c, V r, const float* p) {
+  const V reach = r + splat(p[4]);
+  return anyLane(sphereDistance2(c, Bcast{p + 1}) <= reach * reach) &&
+         anyLane(polytopeDistance(c, p) <= r);
 }
 
 /// Scratch: body poses, then posed sphere centres (3 V each) and per-link flags.
@@ -253,21 +264,18 @@ inline bool linkHits(const RobotView& robot, Scratch& s, int link, Hit&& hit) {
   return false;
 }
 
-/// The tail shared by both layouts: polytopes and point clouds, one obstacle at a time.
+/// Polytopes and point clouds, one obstacle at a time, against `link`'s spheres (batch layout).
 inline bool linkHitsPolytopesAndClouds(const RobotView& robot, const WorldView& w, Scratch& s,
                                        int link, int lanes) {
-  if (w.numPolytopes == 0 && w.numClouds == 0) return false;
   const float* p = w.polytopes;
   for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
-    if (linkHits(robot, s, link, [p](const V* c, float r) {
-          return anyLane(sphereDistance2(c, Bcast{p + 1}) <= splat((r + p[4]) * (r + p[4]))) &&
-                 anyLane(polytopeDistance(c, p) <= splat(r));
-        })) {
+    if (linkHits(robot, s, link,
+                 [p](const V* c, float r) { return polytopeHit(c, splat(r), p); })) {
       return true;
     }
   }
   return w.numClouds > 0 && linkHits(robot, s, link, [&w, lanes](const V* c, float r) {
-           return cloudsHit(w, c, r, lanes);
+           return cloudsHit(w, c, splat(r), lanes);
          });
 }
 
@@ -307,30 +315,31 @@ inline unsigned overlapBits(const LaneBox& box, const float* block) {
 inline bool linkHitsObstacle(const RobotView& robot, const WorldView& w, Scratch& s, int link,
                              int g) {
   auto test = [&](auto hit) {
-    return linkHits(robot, s, link, [hit](const V* c, float r) { return anyLane(hit(c, r)); });
+    return linkHits(robot, s, link,
+                    [hit](const V* c, float r) { return anyLane(hit(c, splat(r))); });
   };
   if (g < w.numAxisBoxes) {
     const Bcast o{w.axisBoxes + 6 * g};
-    return test([o](const V* c, float r) { return axisBoxHit(c, r, o); });
+    return test([o](const V* c, V r) { return axisBoxHit(c, r, o); });
   }
   g -= w.numAxisBoxes;
   if (g < w.numBoxes) {
     const Bcast o{w.boxes + 15 * g};
-    return test([o](const V* c, float r) { return boxHit(c, r, o); });
+    return test([o](const V* c, V r) { return boxHit(c, r, o); });
   }
   g -= w.numBoxes;
   if (g < w.numSpheres) {
     const Bcast o{w.spheres + 4 * g};
-    return test([o](const V* c, float r) { return sphereHit(c, r, o); });
+    return test([o](const V* c, V r) { return sphereHit(c, r, o); });
   }
   g -= w.numSpheres;
   if (g < w.numCapsules) {
     const Bcast o{w.capsules + 8 * g};
-    return test([o](const V* c, float r) { return capsuleHit(c, r, o); });
+    return test([o](const V* c, V r) { return capsuleHit(c, r, o); });
   }
   g -= w.numCapsules;
   const Bcast o{w.cylinders + 8 * g};
-  return test([o](const V* c, float r) { return cylinderHit(c, r, o); });
+  return test([o](const V* c, V r) { return cylinderHit(c, r, o); });
 }
 
 /// Whether `link` meets an obstacle of the world (touching counts, so a point, radius 0, on a
@@ -347,42 +356,6 @@ inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s
   }
   return (w.numPolytopes > 0 || w.numClouds > 0) &&
          linkHitsPolytopesAndClouds(robot, w, s, link, lanes);
-}
-
-/// Whether `link` of a single configuration (every lane holds it) meets an obstacle of the
-/// blocks at `o`: `blocks` blocks of kLanes obstacle slots, `size` parameters each, kW slots per
-/// test (the lanes hold obstacles).
-template <class Test>
-inline bool linkHitsBlocks(const RobotView& robot, Scratch& s, int link, const float* o, int blocks,
-                           int size, Test test) {
-  for (int b = 0; b < blocks; ++b, o += size * kLanes) {
-    if (linkHits(robot, s, link, [o, test](const V* c, float r) {
-          for (int slot = 0; slot < kLanes; slot += kW) {
-            if (anyLane(test(c, r, Slots{o + slot}))) return true;
-          }
-          return false;
-        })) {
-      return true;
-    }
-  }
-  return false;
-}
-
-/// linkHitsWorld for one configuration: the primitive obstacles kLanes at a time.
-inline bool linkHitsWorldOne(const RobotView& robot, const WorldView& w, Scratch& s, int link) {
-  auto axisBox = [](const V* c, float r, Slots o) { return axisBoxHit(c, r, o); };
-  auto box = [](const V* c, float r, Slots o) { return boxHit(c, r, o); };
-  auto sphere = [](const V* c, float r, Slots o) { return sphereHit(c, r, o); };
-  auto capsule = [](const V* c, float r, Slots o) { return capsuleHit(c, r, o); };
-  auto cylinder = [](const V* c, float r, Slots o) { return cylinderHit(c, r, o); };
-  const WorldBlocks& b = w.blocks;
-  return linkHitsBlocks(robot, s, link, b.axisBoxes, b.numAxisBoxes, 6, axisBox) ||
-         linkHitsBlocks(robot, s, link, b.boxes, b.numBoxes, 15, box) ||
-         linkHitsBlocks(robot, s, link, b.spheres, b.numSpheres, 4, sphere) ||
-         linkHitsBlocks(robot, s, link, b.capsules, b.numCapsules, 8, capsule) ||
-         linkHitsBlocks(robot, s, link, b.cylinders, b.numCylinders, 8, cylinder) ||
-         ((w.numPolytopes > 0 || w.numClouds > 0) &&
-          linkHitsPolytopesAndClouds(robot, w, s, link, 1));
 }
 
 inline bool ballsOverlap(const V* a, const V* b, float r) {
@@ -411,91 +384,42 @@ inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
   return false;
 }
 
-/// Forward kinematics and link bounds, then the world tests worldHit(s, link) of every moving
-/// link and the self tests pairHit(s, a, b) of every checked pair, in the order the robot
-/// states; true at the first hit. The two layouts differ only in those two tests.
+/// The world tests worldHit(link) of every moving link and the self tests pairHit(a, b) of
+/// every checked pair, in the order the robot states; true at the first hit. Both layouts run
+/// their checks through it: they differ in their kinematics and in those two tests.
 template <class WorldHit, class PairHit>
-inline bool collidesWith(const RobotView& robot, const float* q, float* raw, WorldHit worldHit,
-                         PairHit pairHit) {
-  Scratch s = scratchOf(robot, raw);
-  forwardKinematics(robot, q, s.poses);
-  for (int l = 0; l < robot.numLinks; ++l) {
-    transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
-    s.ready[l] = 0.0f;
-  }
+inline bool checksInOrder(const RobotView& robot, WorldHit worldHit, PairHit pairHit) {
   auto againstWorld = [&] {
     for (int e = 0; e < robot.numEnvLinks; ++e) {
-      if (worldHit(s, robot.envLinks[e])) return true;
+      if (worldHit(robot.envLinks[e])) return true;
     }
     return false;
   };
   auto againstSelf = [&] {
     for (int p = 0; p < robot.numPairs; ++p) {
-      if (pairHit(s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+      if (pairHit(robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
     }
     return false;
   };
   return robot.pairsFirst ? againstSelf() || againstWorld() : againstWorld() || againstSelf();
 }
 
-/// The kernel on kW lanes, one configuration per lane.
+/// The kernel on kW lanes, one configuration per lane: forward kinematics and link bounds,
+/// then the checks.
 inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
                           float* raw) {
-  return collidesWith(
-      robot, q, raw,
-      [&](Scratch& s, int link) { return linkHitsWorld(robot, world, s, link, lanes); },
-      [&](Scratch& s, int a, int b) { return linksHit(robot, s, a, b); });
+  Scratch s = scratchOf(robot, raw);
+  forwardKinematics(robot, q, s.poses);
+  for (int l = 0; l < robot.numLinks; ++l) {
+    transformPoint(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 3 * l);
+    s.ready[l] = 0.0f;
+  }
+  return checksInOrder(
+      robot, [&](int link) { return linkHitsWorld(robot, world, s, link, lanes); },
+      [&](int a, int b) { return linksHit(robot, s, a, b); });
 }
 
-/// linksHit for one configuration (every lane holds it): b's spheres go kW to a test, each
-/// sphere of a that meets b's bounding sphere against all of them.
-inline bool linksHitOne(const RobotView& robot, Scratch& s, int a, int b) {
-  const float rb = robot.bound[4 * b + 3];
-  if (!ballsOverlap(s.bounds + 3 * a, s.bounds + 3 * b, robot.bound[4 * a + 3] + rb)) return false;
-  poseSpheres(robot, s, a);
-  poseSpheres(robot, s, b);
-  // b's centres and radii, parameter-major in slots of kLanes; unused slots far away.
-  constexpr int kMax = 4 * kLanes;
-  const int nb = robot.linkBegin[b + 1] - robot.linkBegin[b];
-  if (nb > kMax) return linksHit(robot, s, a, b);
-  alignas(32) float slots[4][kMax];
-  float lane[kW];
-  const int filled = (nb + kW - 1) / kW * kW;
-  for (int k = 0; k < filled; ++k) {
-    if (k >= nb) {
-      slots[0][k] = slots[1][k] = slots[2][k] = 1e18f;
-      slots[3][k] = 0.0f;
-      continue;
-    }
-    const int i = robot.linkBegin[b] + k;
-    for (int d = 0; d < 3; ++d) {
-      storeLanes(lane, s.centres[3 * i + d]);
-      slots[d][k] = lane[0];
-    }
-    slots[3][k] = robot.sphere[4 * i + 3];
-  }
-  for (int i = robot.linkBegin[a]; i < robot.linkBegin[a + 1]; ++i) {
-    const float ra = robot.sphere[4 * i + 3];
-    const V* c = s.centres + 3 * i;
-    if (!ballsOverlap(c, s.bounds + 3 * b, ra + rb)) continue;
-    for (int k = 0; k < nb; k += kW) {
-      const V dx = c[0] - loadLanes(slots[0] + k), dy = c[1] - loadLanes(slots[1] + k),
-              dz = c[2] - loadLanes(slots[2] + k);
-      const V sum = splat(ra) + loadLanes(slots[3] + k);
-      if (anyLane(dx * dx + dy * dy + dz * dz <= sum * sum)) return true;
-    }
-  }
-  return false;
-}
-
-/// The kernel for one configuration, copied into every lane: the same kinematics, the
-/// primitive obstacles kLanes per test, the other link's spheres kW per test.
-inline bool collidesOneLane(const RobotView& robot, const WorldView& world, const float* q,
-                            float* raw) {
-  return collidesWith(
-      robot, q, raw, [&](Scratch& s, int link) { return linkHitsWorldOne(robot, world, s, link); },
-      [&](Scratch& s, int a, int b) { return linksHitOne(robot, s, a, b); });
-}
+#include "sphere_kernel_one.h"
 
 inline void bodyPosesLane(const RobotView& robot, const float* q, int lane, float* raw,
                           float* out) {

@@ -36,7 +36,7 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
 }
 
 bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
-  return collidesOneLane(robot, world, q, scratch);
+  return collidesOneConfiguration(robot, world, q, scratch);
 }
 
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
@@ -56,11 +56,17 @@ bool hasAvx2Fma() {
 }
 
 std::int64_t scratchFloats(const RobotView& robot) {
-  // Pose: 12 lanes-vectors; centres and bounds: 3 each; ready flags: one float per link. Sized
-  // for the widest kernel (kLanes floats per vector).
+  // Batch layout: pose 12 lane-vectors per body; centres and bounds: 3 each; ready flags: one
+  // float per link. Sized for the widest kernel (kLanes floats per vector).
   const std::int64_t vectors =
       12LL * robot.numBodies + 3LL * robot.linkBegin[robot.numLinks] + 3LL * robot.numLinks;
-  return vectors * kLanes + robot.numLinks + kLanes;
+  const std::int64_t lanes = vectors * kLanes + robot.numLinks + kLanes;
+  // One-configuration layout: 3 * kLanes centres per block, 12 per body, 4 per link, sines,
+  // cosines and angles of the padded bodies, ready flags.
+  const std::int64_t padded = (robot.numBodies + kLanes - 1) / kLanes * kLanes;
+  const std::int64_t one = 3LL * kLanes * robot.linkBlock[robot.numLinks] + 12LL * robot.numBodies +
+                           5LL * robot.numLinks + 3 * padded + kLanes;
+  return lanes > one ? lanes : one;
 }
 
 }  // namespace lesplan::spheres

@@ -1,0 +1,247 @@
+// sphere_kernel_one.h: the `spheres` kernel for one configuration, included by
+// sphere_kernel_impl.h (and so compiled once per instruction set, inside its anonymous
+// namespace; see there). It includes nothing.
+//
+// Layout: the lanes hold spheres, not configurations. Forward kinematics poses each body once,
+// with its rotation's columns and its translation in four-float vectors (SSE on x86-64, also in
+// the scalar build), and the sines and cosines of every joint in one lane-wise call. A link's
+// spheres sit in blocks of kLanes (RobotView::sphereBlocks), so posing a block is nine
+// multiply-adds per kW spheres; each obstacle is then broadcast against kW spheres. A link's
+// bounding sphere goes against kLanes obstacles at once (WorldView::blocks) first, and only the
+// obstacles it meets are tested against its spheres. For a self pair, each sphere of the smaller
+// link that meets the other's bounding sphere goes against the other's spheres, kW at a time.
+
+/// Four floats: one column of a pose.
+using F4 = float __attribute__((vector_size(16), aligned(16)));
+
+/// A body's pose for one configuration: the rotation's columns, then the translation (the
+/// fourth float of each is 0).
+struct Pose1 {
+  F4 col[4];
+};
+
+/// Scratch of the one-configuration layout (see oneScratchFloats).
+struct Scratch1 {
+  float* centres;  ///< per block of kLanes spheres: x[kLanes], y[kLanes], z[kLanes]
+  Pose1* poses;    ///< per body
+  float* bounds;   ///< per link: posed bounding-sphere centre x y z, then a spare float
+  float* sines;    ///< per body (padded to kLanes): sin, then (at +paddedBodies) cos, then angles
+  float* ready;    ///< per link: 1 once its spheres are posed
+};
+
+inline int paddedBodies(const RobotView& robot) {
+  return (robot.numBodies + kLanes - 1) / kLanes * kLanes;
+}
+
+inline Scratch1 scratchOfOne(const RobotView& robot, float* raw) {
+  Scratch1 s;
+  s.centres = raw;
+  s.poses = reinterpret_cast<Pose1*>(raw + 3 * kLanes * robot.linkBlock[robot.numLinks]);
+  s.bounds = reinterpret_cast<float*>(s.poses + robot.numBodies);
+  s.sines = s.bounds + 4 * robot.numLinks;
+  s.ready = s.sines + 3 * paddedBodies(robot);
+  return s;
+}
+
+/// sin and cos of every body's joint variable, kW bodies per call (bodies without a revolute
+/// joint get those of 0 or of their prismatic offset, unused).
+inline void jointSinCos(const RobotView& robot, const float* q, Scratch1& s) {
+  const int n = paddedBodies(robot);
+  float* angle = s.sines + 2 * n;
+  for (int b = 0; b < n; ++b) {
+    angle[b] = b > 0 && b < robot.numBodies ? q[robot.bodyVariable[b] * kLanes] : 0.0f;
+  }
+  for (int b = 0; b < n; b += kW) {
+    V sn, cs;
+    sinCos(loadLanes(angle + b), sn, cs);
+    storeLanes(s.sines + b, sn);
+    storeLanes(s.sines + n + b, cs);
+  }
+}
+
+/// Poses of every body for the configuration q[v * kLanes] (the same frames as
+/// forwardKinematics, composed in another order, so equal up to float rounding): a body's
+/// columns are its parent's rotation times its origin's columns.
+inline void forwardKinematicsOne(const RobotView& robot, const float* q, Scratch1& s) {
+  jointSinCos(robot, q, s);
+  const int n = paddedBodies(robot);
+  const float* o = robot.bodyOrigin;
+  Pose1& root = s.poses[0];
+  for (int j = 0; j < 3; ++j) root.col[j] = F4{o[j], o[3 + j], o[6 + j], 0.0f};
+  root.col[3] = F4{o[9], o[10], o[11], 0.0f};
+  for (int b = 1; b < robot.numBodies; ++b) {
+    const Pose1& p = s.poses[robot.bodyParent[b]];
+    o = robot.bodyOrigin + 12 * b;
+    Pose1& t = s.poses[b];
+    for (int j = 0; j < 3; ++j) {
+      t.col[j] = p.col[0] * o[j] + p.col[1] * o[3 + j] + p.col[2] * o[6 + j];
+    }
+    t.col[3] = p.col[0] * o[9] + p.col[1] * o[10] + p.col[2] * o[11] + p.col[3];
+    if (robot.bodyPrismatic[b]) {  // t <- t + v * (column 2 of R)
+      t.col[3] = t.col[3] + t.col[2] * q[robot.bodyVariable[b] * kLanes];
+      continue;
+    }
+    const float sn = s.sines[b], cs = s.sines[n + b];
+    const F4 c0 = t.col[0], c1 = t.col[1];  // R <- R Rz
+    t.col[0] = c0 * cs + c1 * sn;
+    t.col[1] = c1 * cs - c0 * sn;
+  }
+}
+
+/// The point `local` (x y z) of a body, posed: out (x y z, then 0) = R local + t.
+inline void posePointOne(const Pose1& p, const float* local, float* out) {
+  const F4 x = p.col[0] * local[0] + p.col[1] * local[1] + p.col[2] * local[2] + p.col[3];
+  __builtin_memcpy(out, &x, sizeof x);
+}
+
+/// Poses `link`'s sphere blocks, on first use.
+inline void poseSpheresOne(const RobotView& robot, Scratch1& s, int link) {
+  if (s.ready[link] != 0.0f) return;
+  const float* m = reinterpret_cast<const float*>(&s.poses[robot.linkBody[link]]);
+  for (int blk = robot.linkBlock[link]; blk < robot.linkBlock[link + 1]; ++blk) {
+    const float* local = robot.sphereBlocks + 4 * kLanes * blk;
+    float* out = s.centres + 3 * kLanes * blk;
+    for (int slot = 0; slot < kLanes; slot += kW) {
+      const V x = loadLanes(local + slot), y = loadLanes(local + kLanes + slot),
+              z = loadLanes(local + 2 * kLanes + slot);
+      for (int i = 0; i < 3; ++i) {  // R_ij is m[4 j + i], t_i is m[12 + i]
+        storeLanes(out + i * kLanes + slot,
+                   splat(m[i]) * x + splat(m[4 + i]) * y + splat(m[8 + i]) * z + splat(m[12 + i]));
+      }
+    }
+  }
+  s.ready[link] = 1.0f;
+}
+
+/// Whether a test's answer holds in some lane (tests answer with a lane mask, or with a bool
+/// already reduced over the lanes).
+template <class M>
+inline bool inSomeLane(M m) {
+  if constexpr (__is_same(M, bool)) {
+    return m;
+  } else {
+    return anyLane(m);
+  }
+}
+
+/// Whether some sphere of `link` meets the obstacle whose lane-wise test is hit(centres, radii).
+template <class Hit>
+inline bool spheresHitOne(const RobotView& robot, Scratch1& s, int link, Hit&& hit) {
+  poseSpheresOne(robot, s, link);
+  for (int blk = robot.linkBlock[link]; blk < robot.linkBlock[link + 1]; ++blk) {
+    const float* c = s.centres + 3 * kLanes * blk;
+    const float* r = robot.sphereBlocks + 4 * kLanes * blk + 3 * kLanes;
+    for (int slot = 0; slot < kLanes; slot += kW) {
+      const V centre[3] = {loadLanes(c + slot), loadLanes(c + kLanes + slot),
+                           loadLanes(c + 2 * kLanes + slot)};
+      if (inSomeLane(hit(centre, loadLanes(r + slot)))) return true;
+    }
+  }
+  return false;
+}
+
+/// Whether `link` meets one of `blocks` blocks of kLanes obstacles (records of `size` floats at
+/// `records`, the same parameter-major at `slots`): its bounding sphere against kW slots per
+/// test, then its spheres against each obstacle the bounding sphere meets.
+template <class Test>
+inline bool linkHitsBlocksOne(const RobotView& robot, Scratch1& s, int link, const float* slots,
+                              const float* records, int blocks, int size, Test test) {
+  const float* b = s.bounds + 4 * link;
+  const V bound[3] = {splat(b[0]), splat(b[1]), splat(b[2])};
+  const V radius = splat(robot.bound[4 * link + 3]);
+  for (int blk = 0; blk < blocks; ++blk, slots += size * kLanes) {
+    unsigned bits = 0;
+    for (int slot = 0; slot < kLanes; slot += kW) {
+      bits |= laneBits(test(bound, radius, Slots{slots + slot})) << slot;
+    }
+    for (; bits != 0; bits &= bits - 1) {
+      const Bcast o{records + size * (kLanes * blk + __builtin_ctz(bits))};
+      if (spheresHitOne(robot, s, link, [o, test](const V* c, V r) { return test(c, r, o); })) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Whether `link` of the configuration meets an obstacle of the world (touching counts).
+inline bool linkHitsWorldOne(const RobotView& robot, const WorldView& w, Scratch1& s, int link) {
+  auto axisBox = [](const V* c, V r, auto o) { return axisBoxHit(c, r, o); };
+  auto box = [](const V* c, V r, auto o) { return boxHit(c, r, o); };
+  auto sphere = [](const V* c, V r, auto o) { return sphereHit(c, r, o); };
+  auto capsule = [](const V* c, V r, auto o) { return capsuleHit(c, r, o); };
+  auto cylinder = [](const V* c, V r, auto o) { return cylinderHit(c, r, o); };
+  const WorldBlocks& b = w.blocks;
+  if (linkHitsBlocksOne(robot, s, link, b.axisBoxes, w.axisBoxes, b.numAxisBoxes, 6, axisBox) ||
+      linkHitsBlocksOne(robot, s, link, b.boxes, w.boxes, b.numBoxes, 15, box) ||
+      linkHitsBlocksOne(robot, s, link, b.spheres, w.spheres, b.numSpheres, 4, sphere) ||
+      linkHitsBlocksOne(robot, s, link, b.capsules, w.capsules, b.numCapsules, 8, capsule) ||
+      linkHitsBlocksOne(robot, s, link, b.cylinders, w.cylinders, b.numCylinders, 8, cylinder)) {
+    return true;
+  }
+  if (w.numPolytopes == 0 && w.numClouds == 0) return false;
+  const float* p = w.polytopes;
+  for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
+    if (spheresHitOne(robot, s, link, [p](const V* c, V r) { return polytopeHit(c, r, p); })) {
+      return true;
+    }
+  }
+  return w.numClouds > 0 &&
+         spheresHitOne(robot, s, link, [&w](const V* c, V r) { return cloudsHit(w, c, r, kW); });
+}
+
+inline float distance2(const float* a, const float* b) {
+  const float dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/// Whether a sphere of b meets a sphere of a (a's spheres fill the lanes): each sphere of b
+/// that meets a's bounding sphere against a's spheres, kW at a time.
+inline bool spheresOfHitOne(const RobotView& robot, Scratch1& s, int a, int b) {
+  const float ra = robot.bound[4 * a + 3];
+  const float* boundA = s.bounds + 4 * a;
+  const int nb = robot.linkBegin[b + 1] - robot.linkBegin[b];
+  for (int k = 0; k < nb; ++k) {
+    const int blk = robot.linkBlock[b] + k / kLanes, slot = k % kLanes;
+    const float* c = s.centres + 3 * kLanes * blk + slot;
+    const float centre[3] = {c[0], c[kLanes], c[2 * kLanes]};
+    const float r = robot.sphereBlocks[4 * kLanes * blk + 3 * kLanes + slot];
+    if (distance2(centre, boundA) > (r + ra) * (r + ra)) continue;
+    const V other[3] = {splat(centre[0]), splat(centre[1]), splat(centre[2])};
+    const V radius = splat(r);
+    if (spheresHitOne(robot, s, a, [&other, radius](const V* x, V rx) {
+          return sphereDistance2(x, [&other](int i) { return other[i]; }) <=
+                 (rx + radius) * (rx + radius);
+        })) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Whether links a and b of the configuration touch: bounding spheres first, then the spheres
+/// of the link with fewer against those of the other.
+inline bool linksHitOne(const RobotView& robot, Scratch1& s, int a, int b) {
+  const float ra = robot.bound[4 * a + 3], rb = robot.bound[4 * b + 3];
+  if (distance2(s.bounds + 4 * a, s.bounds + 4 * b) > (ra + rb) * (ra + rb)) return false;
+  poseSpheresOne(robot, s, a);
+  poseSpheresOne(robot, s, b);
+  const int na = robot.linkBegin[a + 1] - robot.linkBegin[a];
+  const int nb = robot.linkBegin[b + 1] - robot.linkBegin[b];
+  return nb > na ? spheresOfHitOne(robot, s, b, a) : spheresOfHitOne(robot, s, a, b);
+}
+
+/// The kernel for one configuration q[v * kLanes]: the same checks, in the same order, as
+/// collidesLanes.
+inline bool collidesOneConfiguration(const RobotView& robot, const WorldView& world, const float* q,
+                                     float* raw) {
+  Scratch1 s = scratchOfOne(robot, raw);
+  forwardKinematicsOne(robot, q, s);
+  for (int l = 0; l < robot.numLinks; ++l) {
+    posePointOne(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 4 * l);
+    s.ready[l] = 0.0f;
+  }
+  return checksInOrder(
+      robot, [&](int link) { return linkHitsWorldOne(robot, world, s, link); },
+      [&](int a, int b) { return linksHitOne(robot, s, a, b); });
+}
