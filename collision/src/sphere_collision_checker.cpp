@@ -62,6 +62,8 @@ struct RobotData {
   std::vector<int> linkBody, linkBegin{0}, linkBlock{0};
   std::vector<float> bound, sphere, sphereBlocks;
   std::vector<int> envLinks, pairs;
+  std::vector<int> pairBoundIndex;  ///< built from pairs by view()
+  std::vector<float> pairReach;
   std::vector<int> robotLink;  ///< view link -> link of the robot model (-1: point robot)
 
   int addBody(int parent, int variable, bool prismatic, const Eigen::Isometry3d& origin) {
@@ -98,7 +100,20 @@ struct RobotData {
     putSphere(b.centre, b.radius, bound);
     robotLink.push_back(modelLink);
   }
-  [[nodiscard]] spheres::RobotView view() const {
+  /// The view of the arrays (the pairs' blocks rebuilt from `pairs`).
+  [[nodiscard]] spheres::RobotView view() {
+    const std::size_t numPairs = pairs.size() / 2;
+    const std::size_t blocks = (numPairs + kLanes - 1) / kLanes;
+    pairBoundIndex.assign(2 * kLanes * blocks, 0);
+    pairReach.assign(kLanes * blocks, 0.0f);
+    for (std::size_t p = 0; p < numPairs; ++p) {
+      const std::size_t blk = p / kLanes, slot = p % kLanes;
+      const int a = pairs[2 * p], b = pairs[2 * p + 1];
+      pairBoundIndex[2 * kLanes * blk + slot] = 4 * a;
+      pairBoundIndex[2 * kLanes * blk + kLanes + slot] = 4 * b;
+      pairReach[kLanes * blk + slot] =
+          bound[4 * static_cast<std::size_t>(a) + 3] + bound[4 * static_cast<std::size_t>(b) + 3];
+    }
     spheres::RobotView v;
     v.numBodies = static_cast<int>(bodyParent.size());
     v.bodyParent = bodyParent.data();
@@ -117,6 +132,8 @@ struct RobotData {
     v.envLinks = envLinks.data();
     v.numPairs = static_cast<int>(pairs.size() / 2);
     v.pairs = pairs.data();
+    v.pairBoundIndex = pairBoundIndex.data();
+    v.pairReach = pairReach.data();
     return v;
   }
 };

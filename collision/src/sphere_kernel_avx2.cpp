@@ -25,6 +25,10 @@ inline V roundNearest(V a) {
 }
 inline I quadrant(V j) { return (I)_mm256_cvtps_epi32((__m256)j); }
 inline bool anyLane(I mask) { return _mm256_movemask_ps((__m256)mask) != 0; }
+inline V gatherLanes(const float* base, const int* indices) {
+  return (V)_mm256_i32gather_ps(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices)),
+                                4);
+}
 inline unsigned laneBits(I mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
 inline float laneMin(V a) {
   const __m128 m =

@@ -2,7 +2,8 @@
 // header: sphere_kernel_avx2.cpp and sphere_kernel_scalar.cpp include it inside an anonymous
 // namespace of their own, after defining
 //   V (float lanes), kW (lane count), splat(float), loadLanes(const float*), vmin, vmax, vabs,
-//   vsqrt, anyLane(mask), laneBits(mask) (bit k set when lane k is), roundNearest(V),
+//   vsqrt, anyLane(mask), laneBits(mask) (bit k set when lane k is), gatherLanes(const float*,
+//   const int* indices), roundNearest(V),
 //   quadrant(V) -> int lanes, storeLanes(float*, V), laneMin(V), laneMax(V) (over the lanes),
 // so that each instruction set gets its own copy and no inline function compiled for AVX2 can be
 // picked by the linker for the scalar path. It includes only sphere_kernel_one.h (the
@@ -384,24 +385,18 @@ inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
   return false;
 }
 
-/// The world tests worldHit(link) of every moving link and the self tests pairHit(a, b) of
-/// every checked pair, in the order the robot states; true at the first hit. Both layouts run
-/// their checks through it: they differ in their kinematics and in those two tests.
-template <class WorldHit, class PairHit>
-inline bool checksInOrder(const RobotView& robot, WorldHit worldHit, PairHit pairHit) {
+/// The world tests worldHit(link) of every moving link and the self tests selfHit() of the
+/// checked pairs, in the order the robot states; true at the first hit. Both layouts run their
+/// checks through it: they differ in their kinematics and in those tests.
+template <class WorldHit, class SelfHit>
+inline bool checksInOrder(const RobotView& robot, WorldHit worldHit, SelfHit selfHit) {
   auto againstWorld = [&] {
     for (int e = 0; e < robot.numEnvLinks; ++e) {
       if (worldHit(robot.envLinks[e])) return true;
     }
     return false;
   };
-  auto againstSelf = [&] {
-    for (int p = 0; p < robot.numPairs; ++p) {
-      if (pairHit(robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
-    }
-    return false;
-  };
-  return robot.pairsFirst ? againstSelf() || againstWorld() : againstWorld() || againstSelf();
+  return robot.pairsFirst ? selfHit() || againstWorld() : againstWorld() || selfHit();
 }
 
 /// The kernel on kW lanes, one configuration per lane: forward kinematics and link bounds,
@@ -416,7 +411,12 @@ inline bool collidesLanes(const RobotView& robot, const WorldView& world, const 
   }
   return checksInOrder(
       robot, [&](int link) { return linkHitsWorld(robot, world, s, link, lanes); },
-      [&](int a, int b) { return linksHit(robot, s, a, b); });
+      [&] {
+        for (int p = 0; p < robot.numPairs; ++p) {
+          if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+        }
+        return false;
+      });
 }
 
 #include "sphere_kernel_one.h"

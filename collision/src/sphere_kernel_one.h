@@ -8,8 +8,9 @@
 // spheres sit in blocks of kLanes (RobotView::sphereBlocks), so posing a block is nine
 // multiply-adds per kW spheres; each obstacle is then broadcast against kW spheres. A link's
 // bounding sphere goes against kLanes obstacles at once (WorldView::blocks) first, and only the
-// obstacles it meets are tested against its spheres. For a self pair, each sphere of the smaller
-// link that meets the other's bounding sphere goes against the other's spheres, kW at a time.
+// obstacles it meets are tested against its spheres. The self pairs' bounding spheres go kW
+// pairs to a test; for a pair whose bounding spheres meet, each sphere of the smaller link that
+// meets the other's bounding sphere goes against the other's spheres, kW at a time.
 
 /// Four floats: one column of a pose.
 using F4 = float __attribute__((vector_size(16), aligned(16)));
@@ -48,9 +49,9 @@ inline Scratch1 scratchOfOne(const RobotView& robot, float* raw) {
 inline void jointSinCos(const RobotView& robot, const float* q, Scratch1& s) {
   const int n = paddedBodies(robot);
   float* angle = s.sines + 2 * n;
-  for (int b = 0; b < n; ++b) {
-    angle[b] = b > 0 && b < robot.numBodies ? q[robot.bodyVariable[b] * kLanes] : 0.0f;
-  }
+  angle[0] = 0.0f;
+  for (int b = 1; b < robot.numBodies; ++b) angle[b] = q[robot.bodyVariable[b] * kLanes];
+  for (int b = robot.numBodies; b < n; ++b) angle[b] = 0.0f;
   for (int b = 0; b < n; b += kW) {
     V sn, cs;
     sinCos(loadLanes(angle + b), sn, cs);
@@ -219,16 +220,39 @@ inline bool spheresOfHitOne(const RobotView& robot, Scratch1& s, int a, int b) {
   return false;
 }
 
-/// Whether links a and b of the configuration touch: bounding spheres first, then the spheres
-/// of the link with fewer against those of the other.
-inline bool linksHitOne(const RobotView& robot, Scratch1& s, int a, int b) {
-  const float ra = robot.bound[4 * a + 3], rb = robot.bound[4 * b + 3];
-  if (distance2(s.bounds + 4 * a, s.bounds + 4 * b) > (ra + rb) * (ra + rb)) return false;
+/// Whether the spheres of links a and b touch (their bounding spheres do): the spheres of the
+/// link with fewer against those of the other.
+inline bool linkSpheresHitOne(const RobotView& robot, Scratch1& s, int a, int b) {
   poseSpheresOne(robot, s, a);
   poseSpheresOne(robot, s, b);
   const int na = robot.linkBegin[a + 1] - robot.linkBegin[a];
   const int nb = robot.linkBegin[b + 1] - robot.linkBegin[b];
   return nb > na ? spheresOfHitOne(robot, s, b, a) : spheresOfHitOne(robot, s, a, b);
+}
+
+/// Whether a checked pair of links touches: the pairs' bounding spheres kW at a time, then in
+/// order the spheres of each pair whose bounding spheres meet.
+inline bool selfHitsOne(const RobotView& robot, Scratch1& s) {
+  for (int blk = 0; blk * kLanes < robot.numPairs; ++blk) {
+    const int* ia = robot.pairBoundIndex + 2 * kLanes * blk;
+    const int* ib = ia + kLanes;
+    const float* reach = robot.pairReach + kLanes * blk;
+    unsigned bits = 0;
+    for (int slot = 0; slot < kLanes; slot += kW) {
+      const V dx = gatherLanes(s.bounds, ia + slot) - gatherLanes(s.bounds, ib + slot);
+      const V dy = gatherLanes(s.bounds + 1, ia + slot) - gatherLanes(s.bounds + 1, ib + slot);
+      const V dz = gatherLanes(s.bounds + 2, ia + slot) - gatherLanes(s.bounds + 2, ib + slot);
+      const V r = loadLanes(reach + slot);
+      bits |= laneBits(dx * dx + dy * dy + dz * dz <= r * r) << slot;
+    }
+    const int remaining = robot.numPairs - blk * kLanes;
+    if (remaining < kLanes) bits &= (1u << remaining) - 1u;
+    for (; bits != 0; bits &= bits - 1) {
+      const int p = blk * kLanes + __builtin_ctz(bits);
+      if (linkSpheresHitOne(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+    }
+  }
+  return false;
 }
 
 /// The kernel for one configuration q[v * kLanes]: the same checks, in the same order, as
@@ -243,5 +267,5 @@ inline bool collidesOneConfiguration(const RobotView& robot, const WorldView& wo
   }
   return checksInOrder(
       robot, [&](int link) { return linkHitsWorldOne(robot, world, s, link); },
-      [&](int a, int b) { return linksHitOne(robot, s, a, b); });
+      [&] { return selfHitsOne(robot, s); });
 }

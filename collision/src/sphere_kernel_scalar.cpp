@@ -22,6 +22,7 @@ inline V roundNearest(V a) { return std::nearbyint(a); }
 inline int quadrant(V j) { return static_cast<int>(j); }
 inline bool anyLane(bool mask) { return mask; }
 inline unsigned laneBits(bool mask) { return mask ? 1u : 0u; }
+inline V gatherLanes(const float* base, const int* indices) { return base[indices[0]]; }
 inline float laneMin(V a) { return a; }
 inline float laneMax(V a) { return a; }
 
