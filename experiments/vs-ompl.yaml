@@ -1,10 +1,12 @@
 # This project's RRT# (informed / relevant-region / les) against OMPL 1.5.2's optimal planners on
 # the same problems: same state costs, edge costs, heuristics and collision checks (the
 # OMPL planners run through tools/ompl's adapter), same time budgets, seeds (trial i = seed + i),
-# range eta (each environment's default), goal bias 5 % and the same connection rule where the
-# planner has one (radius rule, rewire factor 1.1: OMPL's use_k_nearest = 0, rewire_factor = 1.1,
-# applied by the backend by default). Progress (best cost, iterations where OMPL reports them,
-# vertices) is sampled on the same 50 ms grid of planning time.
+# range eta (each environment's default) and goal bias 5 %. Every other OMPL parameter is at OMPL's
+# default, the near-set rule among them (k-nearest, k = rf e (1 + 1/d) log n, rf = 1.1). The
+# `-radius` pipelines run the same planners with the radius rule of lesplan's default extend
+# (use_k_nearest = 0, rewire_factor = 1.1), so both configurations stand side by side; lesplan's
+# own pipelines use its default radius rule. Progress (best cost, iterations where OMPL reports
+# them, vertices) is sampled on the same 50 ms grid of planning time.
 #
 #   cmake -DLESPLAN_WITH_OMPL=ON ...   # the OMPL backend is optional
 #   lesplan bench experiments/vs-ompl.yaml -o results/vs-ompl
@@ -24,7 +26,7 @@
 # report no rewirings (NULL in the database, not drawn in the figures); what an "iteration" is
 # differs between planners (BIT*'s iterations are edge expansions, not samples).
 #
-# Cost: 11 pipelines x 20 trials x 225 s = 49 500 s of planning (about 14 h on one core; OMPL
+# Cost: 19 pipelines x 20 trials x 225 s = 85 500 s of planning (about 24 h on one core; OMPL
 # trials are serial, so two cores do not halve it).
 # `--environment NAME` runs one environment only; interrupting and re-running resumes.
 name: vs-ompl
@@ -50,8 +52,7 @@ pipelines:
   - name: les
     sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
     processing: rrt-sharp
-  # ---- OMPL 1.5.2 (backend defaults: range = eta, goal_bias = 0.05, rewire_factor = 1.1,
-  #      use_k_nearest = 0 where the planner has the parameter) ----
+  # ---- OMPL 1.5.2 at its defaults (the backend sets range = eta and goal_bias = 0.05 only) ----
   - name: ompl:RRTsharp              # the reference of the iterations/s ratio in RESULTS.md
   - name: ompl:RRTsharp-informed     # RRT# with OMPL's informed sampling, as lesplan's `informed`
     planner: RRTsharp
@@ -60,9 +61,34 @@ pipelines:
     params: {epsilon: 0.01}
   - name: ompl:InformedRRTstar
   - name: ompl:RRTstar
-  - name: ompl:BITstar               # batch planners: no range or goal bias; radius rule, rf 1.1
+  - name: ompl:BITstar               # batch planners: no range or goal bias
     params: {samples_per_batch: 100}
   - name: ompl:ABITstar
     params: {samples_per_batch: 100}
   - name: ompl:AITstar
     params: {samples_per_batch: 100}
+  # ---- the same planners with the radius rule (use_k_nearest = 0, rewire_factor = 1.1) ----
+  - name: ompl:RRTsharp-radius
+    planner: RRTsharp
+    params: {use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:RRTsharp-informed-radius
+    planner: RRTsharp
+    params: {informed_sampling: true, use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:RRTXstatic-radius
+    planner: RRTXstatic
+    params: {epsilon: 0.01, use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:InformedRRTstar-radius
+    planner: InformedRRTstar
+    params: {use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:RRTstar-radius
+    planner: RRTstar
+    params: {use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:BITstar-radius
+    planner: BITstar
+    params: {samples_per_batch: 100, use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:ABITstar-radius
+    planner: ABITstar
+    params: {samples_per_batch: 100, use_k_nearest: false, rewire_factor: 1.1}
+  - name: ompl:AITstar-radius
+    planner: AITstar
+    params: {samples_per_batch: 100, use_k_nearest: false, rewire_factor: 1.1}

@@ -9,8 +9,15 @@ const ParamSet<ExtendOptions>& ExtendOptions::paramSet() {
   static const ParamSet<ExtendOptions> set =
       ParamSet<ExtendOptions>("growth 'extend'")
           .add("near", &ExtendOptions::rule,
-               {{"radius", NearRule::kRadius}, {"k", NearRule::kKNearest}},
-               "near-set rule: 'radius' (min(eta, r(n))) or 'k' (k-nearest, k(n))")
+               {{"radius", NearRule::kRadius},
+                {"k", NearRule::kKNearest},
+                {"complete", NearRule::kComplete}},
+               "near-set rule: 'radius' (min(eta, r(n))), 'k' (k-nearest, k(n)) or 'complete' "
+               "(every vertex: O(n) edges per vertex, for small graphs)")
+          .add("k_constant", &ExtendOptions::kConstant,
+               {{"rrg", KConstant::kRrg}, {"ompl", KConstant::kOmpl}},
+               "constant of the k rule: 'rrg' (2^(d+1) e (1 + 1/d), Karaman & Frazzoli 2011) or "
+               "'ompl' (e (1 + 1/d), OMPL's RRTstar)")
           .add("rewire_factor", &ExtendOptions::rewireFactor, ParamRange::greaterThan(0.0),
                "OMPL's rewire factor scaling r_rrt and k_rrt")
           .add("goal_connection", &ExtendOptions::goalConnection,
@@ -35,8 +42,8 @@ double ExtendGrowth::nearRadius(std::size_t n, int d, double mu) const {
 
 std::size_t ExtendGrowth::nearCount(std::size_t n, int d) const {
   const double dd = static_cast<double>(d);
-  const double kRrt =
-      options_.rewireFactor * std::pow(2.0, dd + 1.0) * std::numbers::e * (1.0 + 1.0 / dd);
+  const double scale = options_.kConstant == KConstant::kRrg ? std::pow(2.0, dd + 1.0) : 1.0;
+  const double kRrt = options_.rewireFactor * scale * std::numbers::e * (1.0 + 1.0 / dd);
   const double nn = static_cast<double>(std::max<std::size_t>(n, 2));
   return static_cast<std::size_t>(std::ceil(kRrt * std::log(nn)));
 }
@@ -60,8 +67,11 @@ VertexId ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from, Grap
   if (options_.rule == NearRule::kRadius) {
     const double r = std::min(context.view.eta, nearRadius(n, d, context.view.space.measure()));
     context.nearest.withinRadius(x, r, nearIds_);
-  } else {
+  } else if (options_.rule == NearRule::kKNearest) {
     context.nearest.nearestK(x, nearCount(n, d), nearIds_);
+  } else {
+    nearIds_.clear();
+    for (std::uint32_t u = 0; u + 1 < n; ++u) nearIds_.emplace_back(u);
   }
   const VertexId v = graph.addVertex(x);
   context.nearest.add(v);

@@ -46,9 +46,8 @@ TEST_F(OmplRunnerTest, RrtSharpSolvesPotential2dWithin2s) {
   ASSERT_GE(r.solutionPath.size(), 2u);
   EXPECT_EQ(r.solutionPath.front(), problem.start);
   EXPECT_LE((r.solutionPath.back() - problem.goal->representative()).norm(), 1e-9);
-  for (std::size_t i = 1; i < r.solutionPath.size(); ++i) {
-    EXPECT_LE((r.solutionPath[i] - r.solutionPath[i - 1]).norm(), environment_->defaultEta + 1e-9);
-  }
+  // No bound on the segments: under OMPL's default k-nearest rule an edge may be longer than the
+  // range (the range bounds the steering step only).
   // The 50 ms grid (+ the final sample) and the reported counters.
   EXPECT_GE(r.progress.size(), 20u);
   EXPECT_EQ(static_cast<std::size_t>(calls), r.progress.size());
@@ -62,12 +61,13 @@ TEST_F(OmplRunnerTest, RrtSharpSolvesPotential2dWithin2s) {
     EXPECT_GE(r.progress[i].time, r.progress[i - 1].time);
     EXPECT_LE(r.progress[i].bestCost, r.progress[i - 1].bestCost + 1e-6);
   }
-  // The defaults of the backend were applied.
+  // The backend's two defaults were applied; the near-set rule is OMPL's own (k-nearest, rewire
+  // factor 1.1).
   std::map<std::string, std::string> settings(r.settings.begin(), r.settings.end());
   EXPECT_EQ(std::stod(settings.at("range")), environment_->defaultEta);
   EXPECT_EQ(std::stod(settings.at("goal_bias")), 0.05);
   EXPECT_EQ(std::stod(settings.at("rewire_factor")), 1.1);
-  EXPECT_EQ(settings.at("use_k_nearest"), "0");
+  EXPECT_EQ(settings.at("use_k_nearest"), "1");
 }
 
 TEST_F(OmplRunnerTest, EveryPlannerRunsBriefly) {

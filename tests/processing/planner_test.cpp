@@ -6,6 +6,7 @@
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/samplers/informed_sampler.h"
+#include "lesplan/samplers/uniform_sampler.h"
 #include "lesplan/testing/test_problems.h"
 #include "test_util.h"
 
@@ -175,7 +176,7 @@ TEST(Planner, BuildPlannerReportsUnknownNamesAndKeys) {
   spec.growth = {"extend", {{"near", std::string("kk")}}};
   EXPECT_NE(errorOf([&] {
               (void)buildPlanner(builtins(), *env, spec);
-            }).find("parameter 'near' must be one of radius, k; got 'kk'"),
+            }).find("parameter 'near' must be one of radius, k, complete; got 'kk'"),
             std::string::npos);
   spec.growth = {"extend", {}};
   spec.eta = -1.0;
@@ -205,6 +206,36 @@ TEST(Planner, KNearestRuleAndBruteForceNeighboursGiveTheSameTree) {
     return std::make_pair(planner.graph().numEdges(), planner.stats().bestCost);
   };
   EXPECT_EQ(run(false), run(true));
+}
+
+TEST(ExtendGrowth, KNearestConstantsAreTheClosedForms) {
+  // k(n) = ceil(rf c e (1 + 1/d) log n): c = 2^(d+1) for RRG's constant, 1 for OMPL's.
+  ExtendOptions rrg, ompl;
+  rrg.kConstant = KConstant::kRrg;
+  ompl.kConstant = KConstant::kOmpl;
+  // rf = 1.1, d = 4, n = 1000: 1.1 e 1.25 ln 1000 = 25.82 and 32 times that = 826.2.
+  EXPECT_EQ(ExtendGrowth(rrg).nearCount(1000, 4), 827u);
+  EXPECT_EQ(ExtendGrowth(ompl).nearCount(1000, 4), 26u);
+}
+
+TEST(Planner, CompleteRuleConnectsEveryPairInFreeSpace) {
+  // Without obstacles every motion is valid, so the complete rule gives the complete graph:
+  // n (n - 1) / 2 edges on n vertices.
+  const Problem problem = testing::unitSquareProblem(2);
+  PlannerOptions o;
+  o.eta = 0.3;
+  ExtendOptions e;
+  e.rule = NearRule::kComplete;
+  Planner planner(problem,
+                  testing::modules(std::make_unique<UniformSampler>(),
+                                   std::make_unique<RrtSharpProcessing>(), e),
+                  o);
+  Termination t;
+  t.iterations = 200;
+  planner.run(t);
+  const std::size_t n = planner.graph().numVertices();
+  ASSERT_GE(n, 5u);  // the complete graph holds the straight path: the planner stops there
+  EXPECT_EQ(planner.graph().numEdges(), n * (n - 1) / 2);
 }
 
 }  // namespace

@@ -407,10 +407,7 @@ std::uint32_t omplSeed(std::uint64_t seed) {
   return s == 0 ? 1u : s;
 }
 
-Params defaultOmplParams(double eta) {
-  return Params{
-      {"range", eta}, {"goal_bias", 0.05}, {"rewire_factor", 1.1}, {"use_k_nearest", false}};
-}
+Params defaultOmplParams(double eta) { return Params{{"range", eta}, {"goal_bias", 0.05}}; }
 
 std::vector<std::pair<std::string, std::string>> validateOmplPlanner(const Registries& registries,
                                                                      const Environment& environment,

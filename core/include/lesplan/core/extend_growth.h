@@ -11,14 +11,21 @@
 namespace lesplan {
 
 /// How the near set of a new vertex is chosen.
-enum class NearRule { kRadius, kKNearest };
+enum class NearRule { kRadius, kKNearest, kComplete };
+
+/// The constant of the k-nearest rule k(n) = ceil(k_rrt log n).
+enum class KConstant {
+  kRrg,   ///< k_rrt = rf 2^(d+1) e (1 + 1/d) (Karaman & Frazzoli 2011, RRG's bound)
+  kOmpl,  ///< k_rrt = rf e (1 + 1/d) (OMPL's RRTstar and RRTsharp)
+};
 
 /// The parameters of ExtendGrowth; names, ranges and docs in paramSet() (`lesplan list`).
 struct ExtendOptions {
-  NearRule rule = NearRule::kRadius;  ///< near
-  double rewireFactor = 1.1;          ///< rewire_factor
-  bool goalConnection = true;         ///< goal_connection
-  bool connect = false;               ///< connect
+  NearRule rule = NearRule::kRadius;      ///< near
+  KConstant kConstant = KConstant::kRrg;  ///< k_constant
+  double rewireFactor = 1.1;              ///< rewire_factor
+  bool goalConnection = true;             ///< goal_connection
+  bool connect = false;                   ///< connect
 
   [[nodiscard]] static const ParamSet<ExtendOptions>& paramSet();
 };
@@ -29,15 +36,17 @@ struct ExtendOptions {
 bool steerTowards(ConstStateRef from, ConstStateRef to, double eta, State& out);
 
 /// Extend (Karaman & Frazzoli 2011, RRG): nearest vertex -> steer towards the sample by at most eta
-/// -> validate the motion -> near set, radius min(eta, r_rrt (log n / n)^(1/d)) or k-nearest
-/// ceil(k_rrt log n), with r_rrt = rf (2 (1 + 1/d) mu(X) / zeta_d)^(1/d) and
-/// k_rrt = rf 2^(d+1) e (1 + 1/d) (OMPL's constants) -> add the vertex with every collision-free
-/// near edge. With goal connection, the goal state is added the first time a new vertex can reach
-/// it. A sample closer than 1e-12 to its nearest vertex is rejected (no duplicate vertices).
-/// With `connect`, the step is repeated from each new vertex towards the same sample until a step
-/// is blocked or the sample is reached (RRT-Connect's CONNECT, Kuffner & LaValle 2000), every
-/// intermediate vertex added with its near set; without it (the default) one step is taken.
-/// No allocation in steady state: all buffers are members reused across calls.
+/// -> validate the motion -> near set, radius min(eta, r_rrt (log n / n)^(1/d)) with
+/// r_rrt = rf (2 (1 + 1/d) mu(X) / zeta_d)^(1/d), or the k-nearest with k = ceil(k_rrt log n) and
+/// k_rrt = rf 2^(d+1) e (1 + 1/d) (RRG's constant) or rf e (1 + 1/d) (OMPL's, `k_constant`), or
+/// every vertex (`complete`: O(n) edges per vertex, for small graphs and as an oracle) -> add the
+/// vertex with every collision-free near edge. With goal connection, the goal state is added the
+/// first time a new vertex can reach it. A sample closer than 1e-12 to its nearest vertex is
+/// rejected (no duplicate vertices). With `connect`, the step is repeated from each new vertex
+/// towards the same sample until a step is blocked or the sample is reached (RRT-Connect's CONNECT,
+/// Kuffner & LaValle 2000), every intermediate vertex added with its near set; without it (the
+/// default) one step is taken. No allocation in steady state: all buffers are members reused across
+/// calls.
 class ExtendGrowth final : public Growth {
  public:
   using Options = ExtendOptions;

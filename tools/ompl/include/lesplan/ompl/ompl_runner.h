@@ -112,8 +112,11 @@ struct OmplTrialSpec {
 };
 
 /// The defaults the runner applies before `params` (only where the planner has the parameter):
-/// range = eta, goal_bias = 0.05, rewire_factor = 1.1, use_k_nearest = 0 (radius rule, the same
-/// connection rule as lesplan's extend defaults). Other parameters keep OMPL's defaults.
+/// range = eta (the problem's step, as lesplan's planners use it) and goal_bias = 0.05 (OMPL's
+/// own default). Every other parameter keeps OMPL's default, the near-set rule among them
+/// (OMPL 1.5.2: use_k_nearest = 1 and rewire_factor = 1.1 for RRT*, RRT#, RRTXstatic and BIT*,
+/// rewire_factor = 1.0 for AIT*); an experiment that wants OMPL's radius rule says so in the
+/// pipeline's `params`.
 [[nodiscard]] Params defaultOmplParams(double eta);
 
 /// Creates the planner on the environment and applies the defaults and `params` without planning:
