@@ -90,7 +90,7 @@ TEST(ExperimentConfig, BadValuesNameFileLineKey) {
       std::string::npos);
   EXPECT_NE(errorOf("name: x\ntime: 1\ntrials: many\nenvironments: [potential-2d]\npipelines: "
                     "[{sampler: uniform}]\n")
-                .find("bad.yaml:3: key 'trials': expected an integer >= 1"),
+                .find("bad.yaml:3: key 'trials': expected an integer in [1, 1000000]"),
             std::string::npos);
   EXPECT_NE(errorOf("name: x\ntime: 1\ngoal_bias: 2\nenvironments: [potential-2d]\npipelines: "
                     "[{sampler: uniform}]\n")
@@ -104,6 +104,38 @@ TEST(ExperimentConfig, BadValuesNameFileLineKey) {
   EXPECT_NE(errorOf("time: 1\nenvironments: [potential-2d]\npipelines: [{sampler: uniform}]\n")
                 .find("key 'name': missing"),
             std::string::npos);
+}
+
+// Every numeric key is range-checked where it is read: a period that would need more than
+// kMaxProgressSamples progress samples in one trial (time / period) used to be accepted, and every
+// trial then crashed allocating them; a trial count beyond an int used to wrap.
+TEST(ExperimentConfig, NumericKeysAreRangeChecked) {
+  const std::string tail = "environments: [potential-2d]\npipelines: [{sampler: uniform}]\n";
+  const std::string period = errorOf("name: x\ntime: 1\nperiod: 1e-9\n" + tail);
+  EXPECT_NE(period.find("bad.yaml:3: key 'period': 1e-09 s gives 1e+09 progress samples in a 1 s "
+                        "trial (at most 100000); use a period >= 1e-05"),
+            std::string::npos)
+      << period;
+  // An environment's own time budget counts too.
+  const std::string env = errorOf(
+      "name: x\ntime: 1\nperiod: 0.001\nenvironments:\n  - {name: potential-2d, time: 500}\n"
+      "pipelines: [{sampler: uniform}]\n");
+  EXPECT_NE(env.find("bad.yaml:5: key 'environments[].time': 500 s at a period of 0.001 s gives "
+                     "500000 progress samples (at most 100000)"),
+            std::string::npos)
+      << env;
+  EXPECT_EQ(errorOf("name: x\ntime: 1000\nperiod: 0.01\n" + tail), "no error");  // 100000
+  const std::string trials = errorOf("name: x\ntime: 1\ntrials: 3000000000\n" + tail);
+  EXPECT_NE(trials.find("bad.yaml:3: key 'trials': expected an integer in [1, 1000000]"),
+            std::string::npos)
+      << trials;
+  for (const char* bad : {"time: .inf", "time: .nan", "time: 0"}) {
+    EXPECT_NE(errorOf("name: x\n" + std::string(bad) + "\n" + tail), "no error") << bad;
+  }
+  for (const char* bad :
+       {"period: -1", "period: .inf", "eta: .inf", "goal_bias: .nan", "seed: -1", "trials: 0"}) {
+    EXPECT_NE(errorOf("name: x\ntime: 1\n" + std::string(bad) + "\n" + tail), "no error") << bad;
+  }
 }
 
 TEST(ExperimentConfig, ModulesAndParamsAreValidatedThroughTheRegistries) {

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "bench_lib/benchmark_database.h"
@@ -93,10 +94,22 @@ ExperimentRecord experimentRecord(const ExperimentConfig& c, const EnvironmentCo
   return r;
 }
 
-/// Creates the experiments and plannerConfigs rows and lists the missing trials.
-std::vector<BenchTask> planTasks(const ExperimentConfig& c, const Registries& registries,
-                                 BenchmarkDatabase& db, BenchSummary& summary) {
+/// The (experiment, planner) rows of the run and the trials to run, in order.
+struct BenchPlan {
+  std::vector<std::pair<std::int64_t, std::int64_t>> rows;
   std::vector<BenchTask> tasks;
+};
+
+/// Whether a stored run of a trial is final (not a crash to run again under `policy`).
+bool isFinal(const StoredTrial& t, const ClaimPolicy& policy) {
+  return t.status != RunStatus::kCrash || t.retries >= policy.maxRetries;
+}
+
+/// Creates the experiments and plannerConfigs rows and lists the missing trials (and the crashed
+/// ones to retry).
+BenchPlan planTasks(const ExperimentConfig& c, const Registries& registries, BenchmarkDatabase& db,
+                    const ClaimPolicy& policy, BenchSummary& summary) {
+  BenchPlan plan;
   const std::string host = hostName();
   const std::string cpu = cpuInfo();
   for (std::size_t e = 0; e < c.environments.size(); ++e) {
@@ -111,18 +124,21 @@ std::vector<BenchTask> planTasks(const ExperimentConfig& c, const Registries& re
           pipe.name,
           plannerSettingsText(pipe.isOmpl() ? omplPipelineSettings(registries, *made, pipe, eta)
                                             : pipelineSettings(pipe, registries, eta)));
-      const std::set<int> done = db.completedTrials(experimentId, plannerId);
+      plan.rows.emplace_back(experimentId, plannerId);
+      std::map<int, bool> final;
+      for (const StoredTrial& t : db.storedTrials(experimentId, plannerId))
+        final[t.trial] = isFinal(t, policy);
       for (int t = 0; t < c.trials; ++t) {
         ++summary.planned;
-        if (done.count(t)) {
+        if (final.count(t) && final[t]) {
           ++summary.skipped;
         } else {
-          tasks.push_back({e, p, t, experimentId, plannerId});
+          plan.tasks.push_back({e, p, t, experimentId, plannerId});
         }
       }
     }
   }
-  return tasks;
+  return plan;
 }
 
 void printPlan(const ExperimentConfig& c, const BenchSummary& s, unsigned jobs) {
@@ -133,32 +149,177 @@ void printPlan(const ExperimentConfig& c, const BenchSummary& s, unsigned jobs) 
                s.planned - s.skipped, jobs);
 }
 
-/// The writer loop: commits results as they arrive until every dispatched trial is stored.
-void writeResults(const ExperimentConfig& c, BenchmarkDatabase& db, WorkerPool& pool,
-                  ResultQueue& queue, ProgressDisplay& display, unsigned jobs,
-                  BenchSummary& summary, std::size_t total) {
-  bool announced = false;
-  while (summary.completed < total) {
-    std::pair<BenchTask, TrialResult> item;
-    if (queue.pop(item, std::chrono::milliseconds(250))) {
-      db.insertRun(item.first.experimentId, item.first.plannerId, item.second);
-      db.addTotalTime(item.first.experimentId, item.second.wallTime / jobs);
-      ++summary.completed;
-      display.trialDone(c, item.first, item.second);
-      continue;
-    }
-    display.tick();
-    if (gInterrupts.load() > 0) {
-      if (!announced) {
-        std::fprintf(stderr,
-                     "\nlesplan bench: interrupted; finishing %d running trial(s) "
-                     "(Ctrl-C again to abandon them)\n",
-                     pool.running());
-        announced = true;
-      }
-      if (pool.running() == 0 && summary.completed >= pool.dispatched()) break;
+/// The crashed trials of the run's rows (trials below the experiment's count) into `s`.
+void countCrashes(const ExperimentConfig& c, BenchmarkDatabase& db, const BenchPlan& plan,
+                  BenchSummary& s) {
+  for (const auto& [experimentId, plannerId] : plan.rows) {
+    for (const StoredTrial& t : db.storedTrials(experimentId, plannerId)) {
+      if (t.status != RunStatus::kCrash || t.trial >= c.trials) continue;
+      if (s.crashed++ == 0) s.firstCrash = t.error;
     }
   }
+}
+
+/// The writer (the calling thread, the only one that uses the database): claims each trial just
+/// before a worker needs it, commits results as they arrive, refreshes the claims' heartbeat,
+/// and on Ctrl-C stops dispatching and waits for the running trials.
+class ResultWriter final {
+ public:
+  ResultWriter(const ExperimentConfig& c, BenchmarkDatabase& db, WorkerPool& pool,
+               ResultQueue& queue, ProgressDisplay& display, const ClaimOwner& owner,
+               const ClaimPolicy& policy, unsigned jobs, BenchSummary& summary)
+      : c_(c),
+        db_(db),
+        pool_(pool),
+        queue_(queue),
+        display_(display),
+        owner_(owner),
+        policy_(policy),
+        jobs_(jobs),
+        summary_(summary) {}
+
+  void run(std::vector<BenchTask> tasks) {
+    pending_ = std::move(tasks);
+    lastBeat_ = unixNow();
+    for (;;) {
+      if (gInterrupts.load() == 0) claimUpToJobs();
+      if (inFlight_ == 0 && (gInterrupts.load() > 0 || next_ >= pending_.size())) break;
+      std::pair<BenchTask, TrialResult> item;
+      if (queue_.pop(item, std::chrono::milliseconds(250))) {
+        store(item);
+      } else {
+        display_.tick();
+      }
+      if (unixNow() - lastBeat_ > kHeartbeatSeconds) beat();
+      if (gInterrupts.load() > 0) onInterrupt();
+    }
+    summary_.elsewhere += taken_.size();
+  }
+
+ private:
+  /// Claims and submits tasks until `jobs` are in flight; trials another live process holds are
+  /// tried once more when everything else is done (their process may have died meanwhile).
+  void claimUpToJobs() {
+    while (inFlight_ < jobs_) {
+      if (next_ >= pending_.size()) {
+        if (inFlight_ > 0 || taken_.empty() || retriedTaken_) return;
+        pending_.insert(pending_.end(), taken_.begin(), taken_.end());
+        taken_.clear();
+        retriedTaken_ = true;
+      }
+      const BenchTask& t = pending_[next_++];
+      switch (db_.claimTrial({t.experimentId, t.plannerId, t.trial}, owner_, policy_, unixNow())) {
+        case ClaimOutcome::kClaimed:
+          pool_.submit(t);
+          ++inFlight_;
+          break;
+        case ClaimOutcome::kStored:
+          ++summary_.elsewhere;
+          display_.notRun();
+          break;
+        case ClaimOutcome::kTaken:
+          taken_.push_back(t);
+          break;
+      }
+    }
+  }
+
+  void store(const std::pair<BenchTask, TrialResult>& item) {
+    const BenchTask& t = item.first;
+    --inFlight_;
+    if (db_.insertRun(t.experimentId, t.plannerId, item.second, item.second.wallTime / jobs_)) {
+      ++summary_.completed;
+    } else {
+      ++summary_.elsewhere;  // another process stored it first (after our claim went stale)
+    }
+    display_.trialDone(c_, t, item.second);
+  }
+
+  void beat() {
+    db_.heartbeat(owner_, unixNow());
+    lastBeat_ = unixNow();
+  }
+
+  void onInterrupt() {
+    if (!announced_) {
+      std::fprintf(stderr,
+                   "\nlesplan bench: interrupted; finishing %d running trial(s) "
+                   "(Ctrl-C again to abandon them)\n",
+                   pool_.running());
+      announced_ = true;
+    }
+    inFlight_ -= pool_.stop().size();  // claimed, never started: released at the end
+  }
+
+  const ExperimentConfig& c_;
+  BenchmarkDatabase& db_;
+  WorkerPool& pool_;
+  ResultQueue& queue_;
+  ProgressDisplay& display_;
+  const ClaimOwner& owner_;
+  const ClaimPolicy& policy_;
+  const unsigned jobs_;
+  BenchSummary& summary_;
+  std::vector<BenchTask> pending_;
+  std::vector<BenchTask> taken_;
+  std::size_t next_ = 0;
+  std::size_t inFlight_ = 0;
+  bool retriedTaken_ = false;
+  bool announced_ = false;
+  double lastBeat_ = 0.0;
+};
+
+/// Installs the SIGINT handler for its lifetime.
+class SigintGuard final {
+ public:
+  SigintGuard() : previous_(std::signal(SIGINT, onSigint)) { gInterrupts.store(0); }
+  ~SigintGuard() { std::signal(SIGINT, previous_); }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
+
+/// Removes this process's claims without waiting long for a lock (after a database error the
+/// claims of a process that is gone are abandoned by the next claimer anyway).
+void releaseClaimsQuietly(BenchmarkDatabase& db, const ClaimOwner& owner) {
+  try {
+    db.connection().setBusyTimeout(500);
+    db.releaseClaims(owner);
+  } catch (const Error&) {
+  }
+}
+
+/// Runs the tasks on `jobs` workers; on a database error, stops the workers, waits for the
+/// running trials and throws Error quoting it.
+void runTasks(const ExperimentConfig& config, const Registries& registries, BenchmarkDatabase& db,
+              const ClaimPolicy& policy, std::vector<BenchTask> tasks, unsigned jobs, bool quiet,
+              BenchSummary& summary) {
+  const SigintGuard sigint;
+  const ClaimOwner owner = ClaimOwner::thisProcess();
+  ResultQueue queue;
+  ProgressDisplay display(tasks.size(), quiet, gInterrupts);
+  {
+    WorkerPool pool(config, registries, queue, gInterrupts);
+    pool.start(std::min<unsigned>(jobs, static_cast<unsigned>(tasks.size())));
+    ResultWriter writer(config, db, pool, queue, display, owner, policy, jobs, summary);
+    try {
+      writer.run(std::move(tasks));
+    } catch (const Error& e) {
+      (void)pool.stop();
+      pool.join();
+      display.finish();
+      releaseClaimsQuietly(db, owner);
+      throw Error(std::string("bench stopped by a database error: ") + e.what() + "; the " +
+                  std::to_string(summary.completed) +
+                  " trial(s) committed by this run are kept, re-run to resume");
+    }
+  }
+  display.finish();
+  summary.interrupted = gInterrupts.load() > 0;
+  summary.wallSeconds = display.elapsed();
+  db.releaseClaims(owner);
 }
 
 }  // namespace
@@ -198,22 +359,17 @@ BenchSummary runBenchmark(ExperimentConfig config, const Registries& registries,
   // A dry run leaves no database behind when there is none yet.
   const bool scratch = options.dryRun && !std::filesystem::exists(options.database);
   BenchmarkDatabase db(scratch ? std::string(":memory:") : options.database, true);
-  const std::vector<BenchTask> tasks = planTasks(config, registries, db, summary);
+  for (const std::string& w : db.migrationWarnings())
+    std::fprintf(stderr, "lesplan bench: warning: %s\n", w.c_str());
+  ClaimPolicy policy;
+  policy.maxRetries = options.retryCrashes ? 1 : 0;
+  BenchPlan plan = planTasks(config, registries, db, policy, summary);
   if (!options.quiet || options.dryRun) printPlan(config, summary, jobs);
-  if (options.dryRun || tasks.empty()) return summary;
-
-  gInterrupts.store(0);
-  const auto previous = std::signal(SIGINT, onSigint);
-  ResultQueue queue;
-  WorkerPool pool(config, registries, tasks, queue, gInterrupts);
-  ProgressDisplay display(tasks.size(), options.quiet, gInterrupts);
-  pool.start(std::min<unsigned>(jobs, static_cast<unsigned>(tasks.size())));
-  writeResults(config, db, pool, queue, display, jobs, summary, tasks.size());
-  pool.join();
-  display.finish();
-  std::signal(SIGINT, previous);
-  summary.interrupted = gInterrupts.load() > 0;
-  summary.wallSeconds = display.elapsed();
+  if (options.dryRun) return summary;
+  if (!plan.tasks.empty()) {
+    runTasks(config, registries, db, policy, std::move(plan.tasks), jobs, options.quiet, summary);
+  }
+  countCrashes(config, db, plan, summary);
   return summary;
 }
 

@@ -1,13 +1,20 @@
 #include "bench_lib/benchmark_database.h"
 
+#include <unistd.h>
+
 #include <cctype>
-#include <cmath>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <optional>
 
 namespace lesplan::bench {
 namespace {
 
 // The tables exactly as ompl_benchmark_statistics (OMPL 1.5.2) creates them, with this project's
-// columns appended (as the script's ALTER TABLE ADD would) in one statement each.
+// columns appended (as the script's ALTER TABLE ADD would) in one statement each: schema version
+// 0. migrate() brings it to kSchemaVersion (a fresh database takes the same path as an old one).
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS experiments
 (id INTEGER PRIMARY KEY AUTOINCREMENT, name VARCHAR(512),
@@ -33,7 +40,6 @@ seed INTEGER, solution_length REAL, solution_segments INTEGER, solved BOOLEAN, s
 status ENUM, time REAL, trial INTEGER, wall_time REAL,
 FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
 FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
-CREATE INDEX IF NOT EXISTS runsExperimentPlannerTrial ON runs(experimentid, plannerid, trial);
 CREATE TABLE IF NOT EXISTS progress
 (runid INTEGER, time REAL,
 best_cost REAL, collision_checks INTEGER, edges INTEGER, iterations INTEGER,
@@ -94,11 +100,56 @@ std::string counterColumn(const std::string& counter) {
   return c;
 }
 
+namespace {
+
+/// Version 0 -> 1: the retry count of a run, one run per trial, and the claims of running trials.
+constexpr const char* kClaimsTable = R"sql(
+CREATE TABLE IF NOT EXISTS trialClaims
+(experimentid INTEGER NOT NULL, plannerid INTEGER NOT NULL, trial INTEGER NOT NULL,
+owner TEXT NOT NULL, host TEXT NOT NULL, pid INTEGER NOT NULL, heartbeat REAL NOT NULL,
+PRIMARY KEY (experimentid, plannerid, trial),
+FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
+FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
+CREATE INDEX IF NOT EXISTS trialClaimsOwner ON trialClaims(owner);
+)sql";
+
+/// Runs that are not the one kept of their trial: the first that is not a crash, else the first.
+constexpr const char* kDuplicateRuns =
+    "SELECT id FROM runs AS r WHERE id != (SELECT k.id FROM runs AS k WHERE "
+    "k.experimentid IS r.experimentid AND k.plannerid IS r.plannerid AND k.trial IS r.trial "
+    "ORDER BY k.status = 7, k.id LIMIT 1)";
+
+bool hasColumn(SqliteConnection& db, const std::string& table, const std::string& column) {
+  for (const auto& [name, type] : db.columns(table)) {
+    if (name == column) return true;
+  }
+  return false;
+}
+
+std::int64_t schemaVersion(SqliteConnection& db) {
+  SqliteStatement s = db.prepare("PRAGMA user_version");
+  return s.step() ? s.columnInt(0) : 0;
+}
+
+}  // namespace
+
 BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create) : db_(path, create) {
+  const auto notBenchmark = [&path] {
+    return Error("'" + path + "' is not a benchmark database (no runs table)");
+  };
+  if (!create && db_.columns("runs").empty()) throw notBenchmark();
+  const std::int64_t version = schemaVersion(db_);
+  if (version > kSchemaVersion) {
+    throw Error("'" + path + "' has schema version " + std::to_string(version) +
+                "; this lesplan reads version " + std::to_string(kSchemaVersion) +
+                " and older (a newer lesplan made it)");
+  }
+  if (db_.readOnly() || (!create && version == kSchemaVersion)) return;
+  SqliteTransaction transaction(db_);
   if (create) createSchema();
-  for (const auto& [name, type] : db_.columns("runs")) runColumns_.insert(name);
-  if (runColumns_.empty())
-    throw Error("'" + path + "' is not a benchmark database (no runs table)");
+  if (schemaVersion(db_) < kSchemaVersion) migrate();
+  transaction.commit();
+  if (db_.columns("runs").empty()) throw notBenchmark();
 }
 
 void BenchmarkDatabase::createSchema() {
@@ -110,7 +161,26 @@ void BenchmarkDatabase::createSchema() {
   }
 }
 
+void BenchmarkDatabase::migrate() {
+  if (!hasColumn(db_, "runs", "retries"))
+    db_.exec("ALTER TABLE runs ADD retries INTEGER DEFAULT 0");
+  SqliteStatement n = db_.prepare(std::string("SELECT COUNT(*) FROM (") + kDuplicateRuns + ")");
+  const std::int64_t duplicates = n.step() ? n.columnInt(0) : 0;
+  if (duplicates > 0) {
+    db_.exec(std::string("DELETE FROM runs WHERE id IN (") + kDuplicateRuns + ")");
+    warnings_.push_back("'" + db_.path() + "': removed " + std::to_string(duplicates) +
+                        " duplicate run(s) of trials stored more than once (kept the first "
+                        "that is not a crash)");
+  }
+  db_.exec(
+      "DROP INDEX IF EXISTS runsExperimentPlannerTrial;"
+      "CREATE UNIQUE INDEX IF NOT EXISTS runsTrial ON runs(experimentid, plannerid, trial);");
+  db_.exec(kClaimsTable);
+  db_.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
+}
+
 std::int64_t BenchmarkDatabase::findOrCreateExperiment(const ExperimentRecord& r) {
+  SqliteTransaction transaction(db_);
   SqliteStatement find = db_.prepare(
       "SELECT id, runcount FROM experiments WHERE name = ? AND config_hash = ? ORDER BY id DESC");
   find.bind(1, r.name).bind(2, r.configHash);
@@ -122,6 +192,8 @@ std::int64_t BenchmarkDatabase::findOrCreateExperiment(const ExperimentRecord& r
           .bind(2, id)
           .run();
     }
+    find.reset();
+    transaction.commit();
     return id;
   }
   SqliteStatement insert = db_.prepare(
@@ -132,36 +204,74 @@ std::int64_t BenchmarkDatabase::findOrCreateExperiment(const ExperimentRecord& r
   insert.bind(5, r.hostname).bind(6, r.cpuinfo).bind(7, r.date).bind(8, r.seed).bind(9, r.setup);
   insert.bind(10, r.benchName).bind(11, r.environment).bind(12, r.configHash).bind(13, r.config);
   insert.bind(14, r.period).bind(15, r.dimension).run();
-  return db_.lastInsertId();
+  const std::int64_t id = db_.lastInsertId();
+  transaction.commit();
+  return id;
 }
 
 std::int64_t BenchmarkDatabase::findOrCreatePlanner(const std::string& name,
                                                     const std::string& settings) {
-  SqliteStatement find =
-      db_.prepare("SELECT id FROM plannerConfigs WHERE name = ? AND settings = ?");
-  find.bind(1, name).bind(2, settings);
-  if (find.step()) return find.columnInt(0);
-  db_.prepare("INSERT INTO plannerConfigs (name, settings) VALUES (?, ?)")
+  SqliteTransaction transaction(db_);
+  db_.prepare("INSERT OR IGNORE INTO plannerConfigs (name, settings) VALUES (?, ?)")
       .bind(1, name)
       .bind(2, settings)
       .run();
-  return db_.lastInsertId();
+  SqliteStatement find =
+      db_.prepare("SELECT id FROM plannerConfigs WHERE name = ? AND settings = ?");
+  find.bind(1, name).bind(2, settings);
+  if (!find.step()) throw Error("SQLite (" + db_.path() + "): planner configuration not stored");
+  const std::int64_t id = find.columnInt(0);
+  find.reset();
+  transaction.commit();
+  return id;
+}
+
+std::vector<StoredTrial> BenchmarkDatabase::storedTrials(std::int64_t experimentId,
+                                                         std::int64_t plannerId) {
+  SqliteStatement s = db_.prepare(
+      "SELECT trial, status, retries, error FROM runs WHERE experimentid = ? AND plannerid = ? "
+      "ORDER BY trial, id");
+  s.bind(1, experimentId).bind(2, plannerId);
+  std::vector<StoredTrial> out;
+  while (s.step()) {
+    out.push_back({static_cast<int>(s.columnInt(0)), static_cast<RunStatus>(s.columnInt(1)),
+                   static_cast<int>(s.columnInt(2)), s.columnText(3)});
+  }
+  return out;
 }
 
 std::set<int> BenchmarkDatabase::completedTrials(std::int64_t experimentId,
                                                  std::int64_t plannerId) {
-  SqliteStatement s =
-      db_.prepare("SELECT trial FROM runs WHERE experimentid = ? AND plannerid = ?");
-  s.bind(1, experimentId).bind(2, plannerId);
   std::set<int> out;
-  while (s.step()) out.insert(static_cast<int>(s.columnInt(0)));
+  for (const StoredTrial& t : storedTrials(experimentId, plannerId)) out.insert(t.trial);
   return out;
 }
 
-void BenchmarkDatabase::ensureCounterColumns(const CounterList& counters) {
-  for (const auto& [name, value] : counters) {
+namespace {
+
+/// The REAL columns of a refining pipeline's runs row (none without refinement, so that such
+/// databases keep OMPL's columns only).
+std::vector<std::pair<std::string, double>> refinementColumns(const TrialResult& r) {
+  if (!r.refinement) return {};
+  return {{"best_unrefined_cost", r.stats.bestUnrefinedCost},
+          {"refinement_time", r.stats.refinement.seconds},
+          {"refinement_improvement", r.stats.refinement.improvement}};
+}
+
+}  // namespace
+
+/// Adds the runs columns of the result's module counters and refinement values that are missing,
+/// as the schema is now (read inside the caller's write transaction, so that no other writer can
+/// change it in between; ADD is then never repeated).
+void BenchmarkDatabase::ensureRunColumns(const TrialResult& r) {
+  std::set<std::string> have;
+  for (const auto& [name, type] : db_.columns("runs")) have.insert(name);
+  for (const auto& [name, value] : r.counters) {
     const std::string column = counterColumn(name);
-    if (runColumns_.insert(column).second) db_.exec("ALTER TABLE runs ADD " + column + " INTEGER");
+    if (have.insert(column).second) db_.exec("ALTER TABLE runs ADD " + column + " INTEGER");
+  }
+  for (const auto& [column, value] : refinementColumns(r)) {
+    if (have.insert(column).second) db_.exec("ALTER TABLE runs ADD " + column + " REAL");
   }
 }
 
@@ -215,37 +325,39 @@ std::vector<SqlValue> runValues(std::int64_t experimentId, std::int64_t plannerI
           r.wallTime};
 }
 
-}  // namespace
-
-namespace {
-
-/// The REAL columns of a refining pipeline's runs row (none without refinement, so that such
-/// databases keep OMPL's columns only).
-std::vector<std::pair<std::string, double>> refinementColumns(const TrialResult& r) {
-  if (!r.refinement) return {};
-  return {{"best_unrefined_cost", r.stats.bestUnrefinedCost},
-          {"refinement_time", r.stats.refinement.seconds},
-          {"refinement_improvement", r.stats.refinement.improvement}};
+/// The run of `key` stored now, if any: (run id, its status and retries).
+std::optional<std::pair<std::int64_t, StoredTrial>> storedRun(SqliteConnection& db,
+                                                              const TrialKey& key) {
+  SqliteStatement s = db.prepare(
+      "SELECT id, status, retries FROM runs WHERE experimentid = ? AND plannerid = ? AND "
+      "trial = ?");
+  s.bind(1, key.experimentId).bind(2, key.plannerId).bind(3, std::int64_t{key.trial});
+  if (!s.step()) return std::nullopt;
+  StoredTrial t{key.trial, static_cast<RunStatus>(s.columnInt(1)), static_cast<int>(s.columnInt(2)),
+                ""};
+  return std::make_pair(s.columnInt(0), t);
 }
 
-}  // namespace
+void deleteClaims(SqliteConnection& db, const TrialKey& key) {
+  db.prepare("DELETE FROM trialClaims WHERE experimentid = ? AND plannerid = ? AND trial = ?")
+      .bind(1, key.experimentId)
+      .bind(2, key.plannerId)
+      .bind(3, std::int64_t{key.trial})
+      .run();
+}
 
-void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t plannerId,
-                                  const TrialResult& r) {
-  SqliteTransaction transaction(db_);
-  ensureCounterColumns(r.counters);
-  const auto reals = refinementColumns(r);
-  for (const auto& [column, value] : reals) {
-    if (runColumns_.insert(column).second) db_.exec("ALTER TABLE runs ADD " + column + " REAL");
-  }
+/// Inserts the runs row of `r` (with `retries`); returns its id.
+std::int64_t insertRunRow(SqliteConnection& db, const TrialKey& key, const TrialResult& r,
+                          int retries) {
   std::string columns =
       "experimentid, plannerid, approximate_solution, best_cost, collision_checks, edges, error, "
       "first_solution_cost, first_solution_iteration, first_solution_time, graph_motions, "
       "graph_states, iterations, memory, motion_checks, path_cost, planning_time, rewirings, "
       "seed, solution_length, solution_segments, solved, state_checks, status, time, trial, "
-      "wall_time";
+      "wall_time, retries";
   std::string values =
-      "?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?";
+      "?, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, NULL, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?";
+  const auto reals = refinementColumns(r);
   for (const auto& [name, value] : r.counters) {
     columns += ", " + counterColumn(name);
     values += ", ?";
@@ -254,21 +366,38 @@ void BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t planne
     columns += ", " + column;
     values += ", ?";
   }
-  SqliteStatement s = db_.prepare("INSERT INTO runs (" + columns + ") VALUES (" + values + ")");
-  std::vector<SqlValue> v = runValues(experimentId, plannerId, r);
+  SqliteStatement s = db.prepare("INSERT INTO runs (" + columns + ") VALUES (" + values + ")");
+  std::vector<SqlValue> v = runValues(key.experimentId, key.plannerId, r);
+  v.emplace_back(std::int64_t{retries});
   for (const auto& [name, value] : r.counters) v.emplace_back(value);
   for (const auto& [column, value] : reals) v.emplace_back(value);
   for (std::size_t i = 0; i < v.size(); ++i) s.bind(static_cast<int>(i) + 1, v[i]);
   s.run();
-  insertProgress(db_, db_.lastInsertId(), r);
-  transaction.commit();
+  return db.lastInsertId();
 }
 
-void BenchmarkDatabase::addTotalTime(std::int64_t experimentId, double seconds) {
+}  // namespace
+
+bool BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t plannerId,
+                                  const TrialResult& r, double totalTime) {
+  const TrialKey key{experimentId, plannerId, r.trial};
+  SqliteTransaction transaction(db_);
+  const auto stored = storedRun(db_, key);
+  deleteClaims(db_, key);
+  if (stored && stored->second.status != RunStatus::kCrash) {
+    transaction.commit();
+    return false;
+  }
+  if (stored) db_.prepare("DELETE FROM runs WHERE id = ?").bind(1, stored->first).run();
+  ensureRunColumns(r);
+  const int retries = stored ? stored->second.retries + 1 : 0;
+  insertProgress(db_, insertRunRow(db_, key, r, retries), r);
   db_.prepare("UPDATE experiments SET totaltime = totaltime + ? WHERE id = ?")
-      .bind(1, seconds)
+      .bind(1, totalTime)
       .bind(2, experimentId)
       .run();
+  transaction.commit();
+  return true;
 }
 
 std::vector<ExperimentRecord> BenchmarkDatabase::experiments(const std::string& filter) {
@@ -311,6 +440,99 @@ std::vector<PlannerRecord> BenchmarkDatabase::planners(std::int64_t experimentId
   std::vector<PlannerRecord> out;
   while (s.step()) out.push_back({s.columnInt(0), s.columnText(1), s.columnText(2)});
   return out;
+}
+
+double unixNow() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+ClaimOwner ClaimOwner::thisProcess() {
+  char buf[256] = {0};
+  ClaimOwner o;
+  o.host = gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
+  o.pid = static_cast<std::int64_t>(::getpid());
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::system_clock::now().time_since_epoch())
+                      .count();
+  o.token = o.host + ":" + std::to_string(o.pid) + ":" + std::to_string(ns);
+  return o;
+}
+
+namespace {
+
+/// Whether process `pid` of this host still runs (a zombie does not: it is dead but not reaped).
+bool processAlive(std::int64_t pid) {
+  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) return false;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::size_t paren = text.rfind(')');  // the state follows "(command) "
+  if (paren == std::string::npos || paren + 2 >= text.size()) return true;
+  const char state = text[paren + 2];
+  return state != 'Z' && state != 'X';
+}
+
+/// A claim row as claimTrial() judges it.
+struct ClaimRow {
+  std::string owner, host;
+  std::int64_t pid = 0;
+  double heartbeat = 0.0;
+};
+
+bool claimHolds(const ClaimRow& c, const ClaimOwner& claimer, const ClaimPolicy& policy,
+                double now) {
+  if (c.owner == claimer.token) return false;  // ours: renewed
+  if (now - c.heartbeat > policy.staleSeconds) return false;
+  return c.host != claimer.host || processAlive(c.pid);
+}
+
+}  // namespace
+
+ClaimOutcome BenchmarkDatabase::claimTrial(const TrialKey& key, const ClaimOwner& owner,
+                                           const ClaimPolicy& policy, double now) {
+  SqliteTransaction transaction(db_);
+  if (const auto stored = storedRun(db_, key)) {
+    const StoredTrial& t = stored->second;
+    if (t.status != RunStatus::kCrash || t.retries >= policy.maxRetries) {
+      transaction.commit();
+      return ClaimOutcome::kStored;
+    }
+  }
+  SqliteStatement find = db_.prepare(
+      "SELECT owner, host, pid, heartbeat FROM trialClaims WHERE experimentid = ? AND "
+      "plannerid = ? AND trial = ?");
+  find.bind(1, key.experimentId).bind(2, key.plannerId).bind(3, std::int64_t{key.trial});
+  if (find.step()) {
+    const ClaimRow row{find.columnText(0), find.columnText(1), find.columnInt(2),
+                       find.columnDouble(3)};
+    if (claimHolds(row, owner, policy, now)) {
+      find.reset();
+      transaction.commit();
+      return ClaimOutcome::kTaken;
+    }
+  }
+  find.reset();
+  db_.prepare("INSERT OR REPLACE INTO trialClaims VALUES (?, ?, ?, ?, ?, ?, ?)")
+      .bind(1, key.experimentId)
+      .bind(2, key.plannerId)
+      .bind(3, std::int64_t{key.trial})
+      .bind(4, owner.token)
+      .bind(5, owner.host)
+      .bind(6, owner.pid)
+      .bind(7, now)
+      .run();
+  transaction.commit();
+  return ClaimOutcome::kClaimed;
+}
+
+void BenchmarkDatabase::heartbeat(const ClaimOwner& owner, double now) {
+  db_.prepare("UPDATE trialClaims SET heartbeat = ? WHERE owner = ?")
+      .bind(1, now)
+      .bind(2, owner.token)
+      .run();
+}
+
+void BenchmarkDatabase::releaseClaims(const ClaimOwner& owner) {
+  db_.prepare("DELETE FROM trialClaims WHERE owner = ?").bind(1, owner.token).run();
 }
 
 }  // namespace lesplan::bench

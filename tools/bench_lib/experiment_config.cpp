@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -43,13 +44,50 @@ YamlReader contextOf(const std::string& file) {
 }
 
 [[nodiscard]] std::int64_t integer(const YamlReader& ctx, const YAML::Node& node,
-                                   const std::string& key, std::int64_t min) {
+                                   const std::string& key, std::int64_t min,
+                                   std::int64_t max = std::numeric_limits<std::int64_t>::max()) {
   const std::string s = ctx.readScalar(node, key);
   const std::optional<std::int64_t> v = YamlReader::toInteger(node);
-  if (!v || *v < min) {
-    ctx.fail(node, key, "expected an integer >= " + std::to_string(min) + ", got '" + s + "'");
+  if (!v || *v < min || *v > max) {
+    const std::string range = max == std::numeric_limits<std::int64_t>::max()
+                                  ? ">= " + std::to_string(min)
+                                  : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    ctx.fail(node, key, "expected an integer " + range + ", got '" + s + "'");
   }
   return *v;
+}
+
+std::string formatG(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+/// An environment's own time budget at the experiment's period: at most kMaxProgressSamples.
+void checkEnvironmentSamples(const YamlReader& ctx, const YAML::Node& time, double seconds,
+                             double period) {
+  const double samples = seconds / period;
+  if (samples <= kMaxProgressSamples) return;
+  ctx.fail(time, "environments[].time",
+           formatG(seconds) + " s at a period of " + formatG(period) + " s gives " +
+               formatG(samples) + " progress samples (at most " + formatG(kMaxProgressSamples) +
+               ")");
+}
+
+/// The top-level time budget at the period: at most kMaxProgressSamples (reported at `period`
+/// when the file sets it, else at `time`).
+void checkSamples(const YamlReader& ctx, const YAML::Node& root, const ExperimentConfig& c) {
+  const double samples = c.seconds / c.period;
+  if (samples <= kMaxProgressSamples) return;
+  const std::string limit = " progress samples in a " + formatG(c.seconds) + " s trial (at most " +
+                            formatG(kMaxProgressSamples) +
+                            "); use a period >= " + formatG(c.seconds / kMaxProgressSamples);
+  if (root["period"]) {
+    ctx.fail(root["period"], "period", formatG(c.period) + " s gives " + formatG(samples) + limit);
+  }
+  ctx.fail(
+      root["time"], "time",
+      "at the default period of " + formatG(c.period) + " s gives " + formatG(samples) + limit);
 }
 
 Params parseParams(const YamlReader& ctx, const YAML::Node& node, const std::string& key) {
@@ -109,7 +147,8 @@ std::vector<EnvironmentConfig> expandProblemSet(const YamlReader& ctx, const YAM
 }
 
 std::vector<EnvironmentConfig> parseEnvironment(const YamlReader& ctx, const YAML::Node& node,
-                                                double seconds, std::optional<double> eta,
+                                                double seconds, double period,
+                                                std::optional<double> eta,
                                                 const std::filesystem::path& dir) {
   EnvironmentConfig env;
   env.line = node.Mark().line + 1;
@@ -122,7 +161,10 @@ std::vector<EnvironmentConfig> parseEnvironment(const YamlReader& ctx, const YAM
   ctx.checkKeys(node, "environments[]",
                 {"name", "params", "time", "eta", "problem_set", "moveit", "max_problems"});
   env.name = ctx.readScalar(ctx.require(node, "environments[]", "name"), "environments[].name");
-  if (node["time"]) env.seconds = positiveDouble(ctx, node["time"], "environments[].time");
+  if (node["time"]) {
+    env.seconds = positiveDouble(ctx, node["time"], "environments[].time");
+    checkEnvironmentSamples(ctx, node["time"], env.seconds, period);
+  }
   if (node["eta"]) env.eta = positiveDouble(ctx, node["eta"], "environments[].eta");
   if (node["problem_set"]) {
     if (node["params"]) ctx.fail(node["params"], "environments[].params", "not with problem_set");
@@ -306,9 +348,11 @@ void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConf
     ctx.fail(root["name"], "name", "must be non-empty, without spaces, '/', ';' or '|'");
   }
   config.seconds = positiveDouble(ctx, root["time"], "time");
-  if (root["trials"]) config.trials = static_cast<int>(integer(ctx, root["trials"], "trials", 1));
+  if (root["trials"])
+    config.trials = static_cast<int>(integer(ctx, root["trials"], "trials", 1, kMaxTrials));
   if (root["seed"]) config.seed = static_cast<std::uint64_t>(integer(ctx, root["seed"], "seed", 0));
   if (root["period"]) config.period = positiveDouble(ctx, root["period"], "period");
+  checkSamples(ctx, root, config);
 }
 
 }  // namespace
@@ -334,7 +378,7 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
     ctx.fail(envs, "environments", "expected a non-empty list");
   const std::filesystem::path dir = std::filesystem::path(file).parent_path();
   for (const auto& e : envs) {
-    for (EnvironmentConfig& c : parseEnvironment(ctx, e, config.seconds, eta, dir)) {
+    for (EnvironmentConfig& c : parseEnvironment(ctx, e, config.seconds, config.period, eta, dir)) {
       config.environments.push_back(std::move(c));
     }
   }

@@ -9,7 +9,8 @@
 /// seed: 1                      # base seed (default 1)
 /// goal_bias: 0.05              # default 0.05 (pipelines may override)
 /// eta: 1.5                     # optional range override (environments, pipelines may override)
-/// period: 0.05                 # progress period in seconds of planning time (default 0.05)
+/// period: 0.05                 # progress period in seconds of planning time (default 0.05;
+///                              # time / period <= kMaxProgressSamples)
 /// environments:
 ///   - potential-6d             # a registered name, or:
 ///   - {name: potential-2d, params: {width: 1.0}, time: 5, eta: 0.4}
@@ -86,6 +87,13 @@ struct ExperimentConfig {
   std::vector<EnvironmentConfig> environments;
   std::vector<PipelineConfig> pipelines;
 };
+
+/// Bounds of an experiment file's numeric keys (besides finiteness and sign): a trial records
+/// one progress sample per `period` of planning time, so time / period is at most
+/// kMaxProgressSamples for every environment's time budget (about 6 MB of samples per running
+/// trial, and as many progress rows per trial in the database); `trials` is at most kMaxTrials.
+constexpr double kMaxProgressSamples = 100000;
+constexpr std::int64_t kMaxTrials = 1000000;
 
 /// Reads and expands an experiment file; throws Error "FILE:LINE: key 'KEY': problem (valid
 /// keys: ...)" for unknown keys and bad values.

@@ -46,6 +46,10 @@ void ProgressDisplay::trialDone(const ExperimentConfig& c, const BenchTask& task
                static_cast<unsigned long long>(r.stats.iterations), formatDuration(eta).c_str());
 }
 
+void ProgressDisplay::notRun() {
+  if (total_ > done_) --total_;
+}
+
 void ProgressDisplay::tick() {
   if (!quiet_ && tty_) draw();
 }

@@ -20,6 +20,8 @@ class ProgressDisplay final {
 
   /// Counts one finished trial and shows it.
   void trialDone(const ExperimentConfig& c, const BenchTask& task, const TrialResult& r);
+  /// Counts one trial out of the total: another process stored it.
+  void notRun();
   /// Redraws the bar (elapsed time, ETA) on a terminal.
   void tick();
   /// Ends the bar's line on a terminal.

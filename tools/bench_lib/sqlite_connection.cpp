@@ -36,7 +36,9 @@ bool SqliteStatement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  throw Error("SQLite: " + std::string(sqlite3_errmsg(db_)));
+  const char* file = sqlite3_db_filename(db_, "main");
+  throw Error("SQLite (" + std::string(file && *file ? file : ":memory:") +
+              "): " + sqlite3_errmsg(db_));
 }
 
 void SqliteStatement::run() {
@@ -84,7 +86,7 @@ SqliteConnection::SqliteConnection(const std::string& path, bool create) : path_
     sqlite3_close(db_);
     throw Error("cannot open database '" + path + "': " + msg);
   }
-  sqlite3_busy_timeout(db_, 10000);
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   exec("PRAGMA foreign_keys = ON");
 }
 
@@ -98,6 +100,10 @@ void SqliteConnection::exec(const std::string& sql) {
     throw Error("SQLite (" + path_ + "): " + msg);
   }
 }
+
+bool SqliteConnection::readOnly() const { return sqlite3_db_readonly(db_, "main") == 1; }
+
+void SqliteConnection::setBusyTimeout(int milliseconds) { sqlite3_busy_timeout(db_, milliseconds); }
 
 std::int64_t SqliteConnection::lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
 

@@ -57,6 +57,13 @@ class SqliteConnection final {
   /// Names of the columns of `table` (PRAGMA table_info), in order, with their declared types.
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> columns(const std::string& table);
   [[nodiscard]] const std::string& path() const { return path_; }
+  /// True when the file could be opened for reading only (write-protected file or directory).
+  [[nodiscard]] bool readOnly() const;
+  /// How long a statement waits for another connection's lock before it fails with "database is
+  /// locked" (kBusyTimeoutMs from open).
+  void setBusyTimeout(int milliseconds);
+
+  static constexpr int kBusyTimeoutMs = 10000;
 
  private:
   sqlite3* db_ = nullptr;

@@ -1,14 +1,40 @@
 #include "bench_lib/worker_pool.h"
 
 #include <algorithm>
+#include <chrono>
 #include <exception>
 
 #include "bench_lib/ompl_trial.h"
 
 namespace lesplan::bench {
 
+WorkerPool::~WorkerPool() {
+  (void)stop();
+  join();
+}
+
 void WorkerPool::start(unsigned jobs) {
   for (unsigned i = 0; i < jobs; ++i) threads_.emplace_back([this] { work(); });
+}
+
+void WorkerPool::submit(const BenchTask& task) {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(task);
+  }
+  cv_.notify_one();
+}
+
+std::vector<BenchTask> WorkerPool::stop() {
+  std::vector<BenchTask> left;
+  {
+    std::lock_guard lock(mutex_);
+    stopped_ = true;
+    left.assign(queue_.begin(), queue_.end());
+    queue_.clear();
+  }
+  cv_.notify_all();
+  return left;
 }
 
 void WorkerPool::join() {
@@ -16,16 +42,24 @@ void WorkerPool::join() {
   threads_.clear();
 }
 
-std::size_t WorkerPool::dispatched() const { return std::min(next_.load(), tasks_.size()); }
+bool WorkerPool::take(BenchTask& task) {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    // The interrupt counter is raised by a signal handler, which cannot notify: poll it.
+    if (stopped_ || interrupts_.load() > 0) return false;
+    if (!queue_.empty()) break;
+    cv_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+  task = queue_.front();
+  queue_.pop_front();
+  ++running_;
+  return true;
+}
 
 void WorkerPool::work() {
   std::map<std::size_t, std::unique_ptr<Environment>> environments;
-  for (;;) {
-    if (interrupts_.load() > 0) return;
-    const std::size_t i = next_.fetch_add(1);
-    if (i >= tasks_.size()) return;
-    ++running_;
-    const BenchTask& task = tasks_[i];
+  BenchTask task{};
+  while (take(task)) {
     results_.push(task, runTask(task, environments));
     --running_;
   }

@@ -1,5 +1,6 @@
 // `lesplan bench EXPERIMENT.yaml`: runs an experiment file into an OMPL-format SQLite database.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "bench_lib/bench_runner.h"
@@ -44,15 +45,28 @@ void runBench(BenchCommandOptions o) {
   const std::string name = config.name;
   const bench::BenchSummary s = bench::runBenchmark(std::move(config), registries(), o.bench);
   if (o.bench.dryRun) return;
-  std::printf("%s: %zu trial(s) run now, %zu were already stored, %zu of %zu in %s (%.1f s)\n",
-              name.c_str(), s.completed, s.skipped, s.completed + s.skipped, s.planned,
+  std::printf("%s: %zu trial(s) run now, %zu were already stored, ", name.c_str(), s.completed,
+              s.skipped);
+  if (s.elsewhere > 0) std::printf("%zu stored or run by another process, ", s.elsewhere);
+  std::printf("%zu of %zu in %s (%.1f s)\n", s.completed + s.skipped, s.planned,
               o.bench.database.c_str(), s.wallSeconds);
   if (s.interrupted) {
     std::printf("interrupted: re-run the same command to run the %zu missing trial(s)\n",
-                s.planned - s.completed - s.skipped);
+                s.planned - s.completed - s.skipped - s.elsewhere);
     throw Error("interrupted");
   }
   if (!o.out.empty()) plotAndReport(o, name);
+  if (s.crashed > 0) {
+    // Exit status 1: the bench ran, but trials of the experiment crashed (see the help text).
+    std::fprintf(stderr,
+                 "lesplan bench: %zu trial(s) stored as Crash (first: %s); their errors are in "
+                 "runs.error%s\n",
+                 s.crashed, s.firstCrash.c_str(),
+                 o.bench.retryCrashes ? "" : "; re-run without --no-retry to run them again");
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::exit(1);
+  }
 }
 
 }  // namespace
@@ -62,7 +76,12 @@ void addBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench",
                                  "run an experiment file (trials in parallel) into a "
                                  "SQLite database with OMPL's benchmark schema; "
-                                 "re-running resumes an interrupted experiment");
+                                 "re-running resumes an interrupted experiment, and "
+                                 "benches started on one database split its trials. "
+                                 "Exit status: 0 when every trial is stored without a crash, "
+                                 "1 when some trial is stored as Crash (retried once on "
+                                 "resume), 2 for a bad experiment or option or a database "
+                                 "error (trials committed before it are kept)");
   cmd->add_option("experiment", o->experiment, "experiment file (YAML)")->required();
   cmd->add_option("--db", o->bench.database, "results database (default: results/NAME.db)");
   cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)");
@@ -75,6 +94,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--dry-run", o->bench.dryRun, "validate and print what would run");
   cmd->add_flag("--quiet", o->bench.quiet, "no progress output");
+  cmd->add_flag(
+      "--no-retry", [o](std::int64_t) { o->bench.retryCrashes = false; },
+      "do not run again the trials stored as Crash (by default each is run once more)");
   cmd->callback([o] { runBench(*o); });
 }
 
