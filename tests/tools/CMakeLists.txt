@@ -2,13 +2,14 @@
 # `lesplan bench|export|report` commands end to end (the binary's path is compiled in).
 lesplan_add_test(tools_bench_tests
   SOURCES statistics_test.cpp experiment_config_test.cpp benchmark_database_test.cpp
-          bench_cli_test.cpp bench_sharing_test.cpp write_file_atomically_test.cpp
-          list_command_test.cpp
+          benchmark_database_sharing_test.cpp bench_cli_test.cpp bench_sharing_test.cpp
+          write_file_atomically_test.cpp list_command_test.cpp
   LIBS lesplan_benchtools)
 target_compile_definitions(tools_bench_tests PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
   OMPL_BENCHMARK_STATISTICS="/usr/bin/ompl_benchmark_statistics"
-  LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments")
+  LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
+  LESPLAN_SCHEMA_V0_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/benchmark_schema_v0.sql")
 add_dependencies(tools_bench_tests lesplan_cli)
 
 # Every shipped experiment's pipelines under an iteration budget, against recorded fingerprints.

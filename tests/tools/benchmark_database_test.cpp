@@ -4,7 +4,10 @@
 
 #include <map>
 #include <set>
+#include <sstream>
 
+#include "bench_lib/ompl_log_writer.h"
+#include "bench_lib/report_writer.h"
 #include "bench_test_util.h"
 
 namespace lesplan::bench {
@@ -139,6 +142,199 @@ TEST(BenchmarkDatabase, StoresRunsProgressAndCountersAndFindsThemAgain) {
   EXPECT_EQ(p.columnInt(2), 10);
   EXPECT_EQ(parsePlannerSettings("a = 1\n;b = x y\n;"),
             (std::vector<std::pair<std::string, std::string>>{{"a", "1"}, {"b", "x y"}}));
+}
+
+/// The run and progress values of an OMPL log (omplLogText) by property name (spaces back to
+/// '_'), for its first planner: runs[i][name] and progress[i][k][name].
+struct LogValues {
+  std::vector<std::map<std::string, std::string>> runs;
+  std::vector<std::vector<std::map<std::string, std::string>>> progress;
+};
+
+std::vector<std::string> split(const std::string& s, const std::string& sep) {
+  std::vector<std::string> out;
+  std::size_t begin = 0;
+  for (std::size_t at; (at = s.find(sep, begin)) != std::string::npos; begin = at + sep.size())
+    out.push_back(s.substr(begin, at - begin));
+  out.push_back(s.substr(begin));
+  return out;
+}
+
+/// The property names of a "N [progress ]properties for each run" block starting at `in`.
+std::vector<std::string> readProperties(std::istringstream& in, const std::string& heading) {
+  std::string line;
+  while (std::getline(in, line) && line.find(heading) == std::string::npos) {
+  }
+  std::vector<std::string> names(std::stoul(line));
+  for (std::string& n : names) {
+    std::getline(in, line);
+    n = line.substr(0, line.rfind(' '));
+    std::replace(n.begin(), n.end(), ' ', '_');
+  }
+  std::getline(in, line);  // "M runs"
+  return names;
+}
+
+LogValues parseLog(const std::string& text) {
+  std::istringstream in(text);
+  LogValues out;
+  std::string line;
+  const std::vector<std::string> runNames = readProperties(in, " properties for each run");
+  while (std::getline(in, line) && line.find("progress properties") == std::string::npos) {
+    const std::vector<std::string> v = split(line, "; ");
+    std::map<std::string, std::string>& run = out.runs.emplace_back();
+    for (std::size_t i = 0; i < runNames.size(); ++i) run[runNames[i]] = v.at(i);
+  }
+  std::istringstream rest(line + "\n" + std::string(std::istreambuf_iterator<char>(in), {}));
+  const std::vector<std::string> progressNames = readProperties(rest, "progress properties");
+  for (std::size_t r = 0; r < out.runs.size() && std::getline(rest, line); ++r) {
+    auto& samples = out.progress.emplace_back();
+    for (const std::string& sample : split(line, ";")) {
+      if (sample.empty()) continue;
+      const std::vector<std::string> v = split(sample, ",");
+      std::map<std::string, std::string>& m = samples.emplace_back();
+      for (std::size_t i = 0; i < progressNames.size(); ++i) m[progressNames[i]] = v.at(i);
+    }
+  }
+  return out;
+}
+
+// Every stored field of a run, of its progress samples and of its experiment gets a value no
+// other field has; written by the real writer, read back by the readers of `export` (every
+// column) and `report`: a value written to another field's column fails here.
+TEST(BenchmarkDatabase, EveryFieldRoundTripsToItsOwnColumn) {
+  TempDir dir("roundtrip");
+  BenchmarkDatabase db((dir / "b.db").string(), true);
+  ExperimentRecord e;
+  e.name = "bench-a/env-b";
+  e.benchName = "bench-a";
+  e.environment = "env-b";
+  e.configHash = "hash-c";
+  e.config = "{\"config\": \"d\"}";
+  e.timeLimit = 11.5;
+  e.runCount = 13;
+  e.version = "lesplan 9.8.7";
+  e.hostname = "host-e";
+  e.cpuinfo = "cpu-f";
+  e.date = "2001-02-03 04:05:06";
+  e.seed = "1234";
+  e.setup = "setup-g";
+  e.period = 0.0625;
+  e.dimension = 17;
+  const std::int64_t experiment = db.findOrCreateExperiment(e);
+  const std::int64_t planner = db.findOrCreatePlanner("planner-h", "k = v\n;");
+
+  TrialResult r;
+  r.trial = 11;
+  r.seed = 1013;
+  r.status = RunStatus::kExactSolution;
+  PlannerStats& st = r.stats;
+  st.bestCost = 2.125;
+  st.firstSolutionCost = 3.375;
+  st.firstSolutionIteration = 1019;
+  st.firstSolutionTime = 0.4375;
+  st.planningTime = 5.5625;
+  st.iterations = 1021;
+  st.rewirings = 1031;
+  st.vertices = 1033;
+  st.edges = 1039;
+  st.stateChecks = 1049;
+  st.motionChecks = 1051;
+  st.bestUnrefinedCost = 2.875;
+  st.refinement.seconds = 0.8125;
+  st.refinement.improvement = 0.6875;
+  r.solutionLength = 7.25;
+  r.solutionSegments = 1061;
+  r.pathCost = 2.0625;
+  r.counters = {{"alpha", 1063}, {"beta gamma", 1069}};
+  r.wallTime = 9.8125;
+  r.refinement = true;
+  r.progress = {{0.25, 4.5, 2003, 2011, 2017, 2027, 2029, 2039},
+                {0.5, 3.5, 3001, 3011, 3019, 3023, 3037, 3041}};
+  ASSERT_TRUE(db.insertRun(experiment, planner, r, 0.3125));
+  TrialResult crash;
+  crash.trial = 12;
+  crash.seed = 1014;
+  crash.status = RunStatus::kCrash;
+  crash.error = "error-i";
+  ASSERT_TRUE(db.insertRun(experiment, planner, crash));
+
+  // The experiments row, through the reader every command uses.
+  const std::vector<ExperimentRecord> read = db.experiments();
+  ASSERT_EQ(read.size(), 1u);
+  const ExperimentRecord& x = read[0];
+  EXPECT_EQ(x.id, experiment);
+  EXPECT_EQ(std::make_tuple(x.name, x.benchName, x.environment, x.configHash, x.config),
+            std::make_tuple(e.name, e.benchName, e.environment, e.configHash, e.config));
+  EXPECT_EQ(std::make_tuple(x.timeLimit, x.runCount, x.version, x.hostname, x.cpuinfo, x.date),
+            std::make_tuple(e.timeLimit, e.runCount, e.version, e.hostname, e.cpuinfo, e.date));
+  EXPECT_EQ(std::make_tuple(x.seed, x.setup, x.period, x.dimension, x.totalTime),
+            std::make_tuple(e.seed, e.setup, e.period, e.dimension, 0.3125));
+
+  // Every runs and progress column, through `export`'s reader.
+  const LogValues log = parseLog(omplLogText(db, x));
+  ASSERT_EQ(log.runs.size(), 2u);
+  const std::map<std::string, std::string> expected{
+      {"approximate_solution", "0"},
+      {"best_cost", "2.125"},
+      {"collision_checks", "2100"},  // state + motion checks
+      {"edges", "1039"},
+      {"error", ""},
+      {"first_solution_cost", "3.375"},
+      {"first_solution_iteration", "1019"},
+      {"first_solution_time", "0.4375"},
+      {"graph_motions", "1039"},
+      {"graph_states", "1033"},
+      {"iterations", "1021"},
+      {"memory", ""},
+      {"motion_checks", "1051"},
+      {"path_cost", "2.0625"},
+      {"planning_time", "5.5625"},
+      {"rewirings", "1031"},
+      {"seed", "1013"},
+      {"solution_length", "7.25"},
+      {"solution_segments", "1061"},
+      {"solved", "1"},
+      {"state_checks", "1049"},
+      {"status", "6"},
+      {"time", "5.5625"},
+      {"trial", "11"},
+      {"wall_time", "9.8125"},
+      {"retries", "0"},
+      {"alpha", "1063"},
+      {"beta_gamma", "1069"},
+      {"best_unrefined_cost", "2.875"},
+      {"refinement_time", "0.8125"},
+      {"refinement_improvement", "0.6875"}};
+  EXPECT_EQ(log.runs[0], expected);
+  EXPECT_EQ(log.runs[1].at("trial"), "12");
+  EXPECT_EQ(log.runs[1].at("status"), "7");
+  EXPECT_EQ(log.runs[1].at("error"), "error-i");
+  EXPECT_EQ(log.runs[1].at("seed"), "1014");
+  EXPECT_EQ(log.runs[1].at("solved"), "0");
+  EXPECT_EQ(log.runs[1].at("solution_length"), "");  // NULL without a solution
+  ASSERT_EQ(log.progress.size(), 2u);
+  ASSERT_EQ(log.progress[0].size(), 2u);
+  const std::map<std::string, std::string> sample{
+      {"time", "0.25"},      {"best_cost", "4.5"},     {"collision_checks", "4068"},
+      {"edges", "2027"},     {"iterations", "2003"},   {"motion_checks", "2039"},
+      {"rewirings", "2011"}, {"state_checks", "2029"}, {"vertices", "2017"}};
+  EXPECT_EQ(log.progress[0][0], sample);
+  EXPECT_EQ(log.progress[0][1].at("vertices"), "3019");
+  EXPECT_EQ(log.progress[0][1].at("rewirings"), "3011");
+
+  // The fields `report` reads, through its reader.
+  const std::vector<RunRecord> runs = loadRuns(db, experiment, planner);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].trial, 11);
+  EXPECT_TRUE(runs[0].solved);
+  EXPECT_EQ(runs[0].bestCost, 2.125);
+  EXPECT_EQ(runs[0].firstSolutionTime, 0.4375);
+  EXPECT_EQ(runs[0].iterations, 1021.0);
+  EXPECT_EQ(runs[0].time, 5.5625);
+  EXPECT_EQ(runs[0].progress, (std::vector<std::pair<double, double>>{{0.25, 4.5}, {0.5, 3.5}}));
+  EXPECT_EQ(runs[1].trial, 12);
+  EXPECT_FALSE(runs[1].solved);
 }
 
 }  // namespace

@@ -359,8 +359,6 @@ BenchSummary runBenchmark(ExperimentConfig config, const Registries& registries,
   // A dry run leaves no database behind when there is none yet.
   const bool scratch = options.dryRun && !std::filesystem::exists(options.database);
   BenchmarkDatabase db(scratch ? std::string(":memory:") : options.database, true);
-  for (const std::string& w : db.migrationWarnings())
-    std::fprintf(stderr, "lesplan bench: warning: %s\n", w.c_str());
   ClaimPolicy policy;
   policy.maxRetries = options.retryCrashes ? 1 : 0;
   BenchPlan plan = planTasks(config, registries, db, policy, summary);

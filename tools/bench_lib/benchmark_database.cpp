@@ -6,8 +6,10 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
 namespace lesplan::bench {
 namespace {
@@ -106,7 +108,8 @@ namespace {
 constexpr const char* kClaimsTable = R"sql(
 CREATE TABLE IF NOT EXISTS trialClaims
 (experimentid INTEGER NOT NULL, plannerid INTEGER NOT NULL, trial INTEGER NOT NULL,
-owner TEXT NOT NULL, host TEXT NOT NULL, pid INTEGER NOT NULL, heartbeat REAL NOT NULL,
+owner TEXT NOT NULL, host TEXT NOT NULL, pid INTEGER NOT NULL, started INTEGER NOT NULL,
+heartbeat REAL NOT NULL,
 PRIMARY KEY (experimentid, plannerid, trial),
 FOREIGN KEY (experimentid) REFERENCES experiments(id) ON DELETE CASCADE,
 FOREIGN KEY (plannerid) REFERENCES plannerConfigs(id) ON DELETE CASCADE);
@@ -144,12 +147,17 @@ BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create) : db_
                 "; this lesplan reads version " + std::to_string(kSchemaVersion) +
                 " and older (a newer lesplan made it)");
   }
+  if (create && db_.readOnly()) {
+    throw Error("cannot write to database '" + path + "' (read-only file or directory)");
+  }
   if (db_.readOnly() || (!create && version == kSchemaVersion)) return;
   SqliteTransaction transaction(db_);
   if (create) createSchema();
   if (schemaVersion(db_) < kSchemaVersion) migrate();
   transaction.commit();
   if (db_.columns("runs").empty()) throw notBenchmark();
+  // Every command opens the database here: none changes stored runs without saying so.
+  for (const std::string& w : warnings_) std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
 }
 
 void BenchmarkDatabase::createSchema() {
@@ -164,8 +172,11 @@ void BenchmarkDatabase::createSchema() {
 void BenchmarkDatabase::migrate() {
   if (!hasColumn(db_, "runs", "retries"))
     db_.exec("ALTER TABLE runs ADD retries INTEGER DEFAULT 0");
-  SqliteStatement n = db_.prepare(std::string("SELECT COUNT(*) FROM (") + kDuplicateRuns + ")");
-  const std::int64_t duplicates = n.step() ? n.columnInt(0) : 0;
+  std::int64_t duplicates = 0;
+  {
+    SqliteStatement n = db_.prepare(std::string("SELECT COUNT(*) FROM (") + kDuplicateRuns + ")");
+    if (n.step()) duplicates = n.columnInt(0);
+  }  // finalized: DROP INDEX below needs no statement in progress
   if (duplicates > 0) {
     db_.exec(std::string("DELETE FROM runs WHERE id IN (") + kDuplicateRuns + ")");
     warnings_.push_back("'" + db_.path() + "': removed " + std::to_string(duplicates) +
@@ -446,11 +457,44 @@ double unixNow() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
+namespace {
+
+/// State and start time (clock ticks after boot) of process `pid`, from /proc/PID/stat (Linux);
+/// nothing without it.
+std::optional<std::pair<char, std::int64_t>> processStat(std::int64_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const std::size_t paren = text.rfind(')');  // fields 3, 4, ... follow "PID (COMMAND) "
+  if (paren == std::string::npos) return std::nullopt;
+  std::istringstream fields(text.substr(paren + 1));
+  char state = '?';
+  std::string skip;
+  fields >> state;
+  for (int field = 4; field < 22; ++field) fields >> skip;
+  std::int64_t started = 0;
+  fields >> started;
+  return std::make_pair(state, started);
+}
+
+/// Whether process `pid` of this host is the owner's process and runs: not gone, not a zombie
+/// (dead, not reaped), and (when `started` is known) not another process that reuses the pid.
+bool processAlive(std::int64_t pid, std::int64_t started) {
+  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) return false;
+  const auto stat = processStat(pid);
+  if (!stat) return true;
+  if (stat->first == 'Z' || stat->first == 'X') return false;
+  return started == 0 || stat->second == started;
+}
+
+}  // namespace
+
 ClaimOwner ClaimOwner::thisProcess() {
   char buf[256] = {0};
   ClaimOwner o;
   o.host = gethostname(buf, sizeof buf - 1) == 0 ? buf : "unknown";
   o.pid = static_cast<std::int64_t>(::getpid());
+  const auto stat = processStat(o.pid);
+  o.started = stat ? stat->second : 0;
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                       std::chrono::system_clock::now().time_since_epoch())
                       .count();
@@ -460,21 +504,10 @@ ClaimOwner ClaimOwner::thisProcess() {
 
 namespace {
 
-/// Whether process `pid` of this host still runs (a zombie does not: it is dead but not reaped).
-bool processAlive(std::int64_t pid) {
-  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) return false;
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-  const std::size_t paren = text.rfind(')');  // the state follows "(command) "
-  if (paren == std::string::npos || paren + 2 >= text.size()) return true;
-  const char state = text[paren + 2];
-  return state != 'Z' && state != 'X';
-}
-
 /// A claim row as claimTrial() judges it.
 struct ClaimRow {
   std::string owner, host;
-  std::int64_t pid = 0;
+  std::int64_t pid = 0, started = 0;
   double heartbeat = 0.0;
 };
 
@@ -482,7 +515,7 @@ bool claimHolds(const ClaimRow& c, const ClaimOwner& claimer, const ClaimPolicy&
                 double now) {
   if (c.owner == claimer.token) return false;  // ours: renewed
   if (now - c.heartbeat > policy.staleSeconds) return false;
-  return c.host != claimer.host || processAlive(c.pid);
+  return c.host != claimer.host || processAlive(c.pid, c.started);
 }
 
 }  // namespace
@@ -498,12 +531,12 @@ ClaimOutcome BenchmarkDatabase::claimTrial(const TrialKey& key, const ClaimOwner
     }
   }
   SqliteStatement find = db_.prepare(
-      "SELECT owner, host, pid, heartbeat FROM trialClaims WHERE experimentid = ? AND "
+      "SELECT owner, host, pid, started, heartbeat FROM trialClaims WHERE experimentid = ? AND "
       "plannerid = ? AND trial = ?");
   find.bind(1, key.experimentId).bind(2, key.plannerId).bind(3, std::int64_t{key.trial});
   if (find.step()) {
-    const ClaimRow row{find.columnText(0), find.columnText(1), find.columnInt(2),
-                       find.columnDouble(3)};
+    const ClaimRow row{find.columnText(0), find.columnText(1), find.columnInt(2), find.columnInt(3),
+                       find.columnDouble(4)};
     if (claimHolds(row, owner, policy, now)) {
       find.reset();
       transaction.commit();
@@ -511,14 +544,15 @@ ClaimOutcome BenchmarkDatabase::claimTrial(const TrialKey& key, const ClaimOwner
     }
   }
   find.reset();
-  db_.prepare("INSERT OR REPLACE INTO trialClaims VALUES (?, ?, ?, ?, ?, ?, ?)")
+  db_.prepare("INSERT OR REPLACE INTO trialClaims VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
       .bind(1, key.experimentId)
       .bind(2, key.plannerId)
       .bind(3, std::int64_t{key.trial})
       .bind(4, owner.token)
       .bind(5, owner.host)
       .bind(6, owner.pid)
-      .bind(7, now)
+      .bind(7, owner.started)
+      .bind(8, now)
       .run();
   transaction.commit();
   return ClaimOutcome::kClaimed;

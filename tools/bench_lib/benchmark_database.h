@@ -66,11 +66,12 @@ struct StoredTrial {
   std::string error;
 };
 
-/// A process that claims trials: its host and pid (to tell a dead owner on the same host) and a
-/// token unique to this owner (what a claim row stores as its owner).
+/// A process that claims trials: its host, pid and start time (to tell a dead owner on the same
+/// host, also when its pid was reused) and a token unique to this owner (a claim's owner).
 struct ClaimOwner {
   std::string host;
   std::int64_t pid = 0;
+  std::int64_t started = 0;  ///< clock ticks after boot (/proc/PID/stat field 22); 0: unknown
   std::string token;
   /// The calling process: gethostname(), getpid() and a token "host:pid:start time in ns".
   [[nodiscard]] static ClaimOwner thisProcess();
@@ -105,7 +106,8 @@ class BenchmarkDatabase final {
 
   /// Opens the database; with `create`, creates the file and the schema when missing. A writable
   /// database of an older schema version is migrated (duplicate runs of one trial: the first one
-  /// that is not a crash is kept, the others are removed and migrationWarnings() says how many).
+  /// that is not a crash is kept, the others are removed, and a warning saying how many goes to
+  /// stderr and migrationWarnings()).
   /// Throws Error for a file that is not a benchmark database or is of a newer version.
   BenchmarkDatabase(const std::string& path, bool create);
 
@@ -142,7 +144,7 @@ class BenchmarkDatabase final {
   /// Planner configurations with runs in the experiment, ordered by id.
   [[nodiscard]] std::vector<PlannerRecord> planners(std::int64_t experimentId);
 
-  /// What the migration at open did that the user should know (one line each).
+  /// What the migration at open did that the user should know (one line each, also printed).
   [[nodiscard]] const std::vector<std::string>& migrationWarnings() const { return warnings_; }
 
   [[nodiscard]] SqliteConnection& connection() { return db_; }
