@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <map>
 #include <thread>
 
@@ -237,6 +238,74 @@ TEST(BenchSharing, CrashedTrialsAreRetriedOnceOnResume) {
   EXPECT_EQ(testing::runBench(kCli, dir / "s.yaml", db, log, two), 1) << testing::readFile(log);
   SqliteConnection c(db, false);
   EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs WHERE trial = 1 AND status = 7"), 1);
+}
+
+// A dry run used to create the experiment and planner rows (and raise runcount) in an existing
+// database; it now plans on a copy in memory and leaves the file as it was.
+TEST(BenchSharing, ADryRunChangesNoExistingDatabase) {
+  TempDir dir("dry");
+  testing::writeFile(dir / "s.yaml", kShared);
+  const std::string db = (dir / "s.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::runBench(kCli, dir / "s.yaml", db, log, {"--trials", "2", "--quiet"}), 0)
+      << testing::readFile(log);
+  const std::string before = testing::readFile(db);
+  testing::writeFile(dir / "more.yaml", std::string(kShared) + "  - {name: u, sampler: uniform}\n");
+  std::filesystem::remove(log);
+  ASSERT_EQ(testing::runBench(kCli, dir / "more.yaml", db, log, {"--trials", "4", "--dry-run"}), 0)
+      << testing::readFile(log);
+  EXPECT_NE(testing::readFile(log).find("2 already in the database, 6 to run"), std::string::npos)
+      << testing::readFile(log);
+  EXPECT_TRUE(testing::readFile(db) == before) << "the dry run changed the database";
+}
+
+// Ctrl-C: the running trials finish and are committed, the process's claims are released, the
+// exit status says it was interrupted; re-running completes the experiment, each trial once.
+TEST(BenchSharing, AnInterruptedBenchReleasesItsClaimsAndResumes) {
+  TempDir dir("sigint");
+  testing::writeFile(dir / "s.yaml", kShared);
+  const std::string db = (dir / "s.db").string();
+  const std::string log = (dir / "log.txt").string();
+  const std::vector<std::string> cmd{kCli, "bench",  (dir / "s.yaml").string(), "--db", db, "-j",
+                                     "2",  "--quiet"};
+  const pid_t pid = testing::spawn(cmd, log);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(waitForRuns(db, 2));
+  ::kill(pid, SIGINT);
+  const int status = waitFor(pid, 60);
+  EXPECT_TRUE(status == 2 || status == 130) << status << testing::readFile(log);
+  {
+    SqliteConnection c(db, false);
+    EXPECT_EQ(count(c, "SELECT COUNT(*) FROM trialClaims"), 0);
+    EXPECT_LT(count(c, "SELECT COUNT(*) FROM runs"), 8) << "finished before the interrupt";
+  }
+  ASSERT_EQ(testing::run(cmd, log), 0) << testing::readFile(log);
+  SqliteConnection c(db, false);
+  expectEachTrialOnce(c, 8);
+}
+
+// A database that cannot be written is refused before any trial runs (it used to fail at the
+// first commit, after the first trial, with SIGABRT). The file is made immutable with chattr,
+// which also holds for root; the test is skipped where chattr is not available.
+TEST(BenchSharing, AReadOnlyDatabaseIsRefusedBeforeRunning) {
+  TempDir dir("readonly");
+  testing::writeFile(dir / "s.yaml", kShared);
+  const std::string db = (dir / "s.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::runBench(kCli, dir / "s.yaml", db, log, {"--trials", "1", "--quiet"}), 0)
+      << testing::readFile(log);
+  const std::string quoted = "'" + db + "'";
+  if (std::system(("chattr +i " + quoted + " 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "chattr +i is not available here";
+  }
+  std::filesystem::remove(log);
+  const int status = testing::runBench(kCli, dir / "s.yaml", db, log, {"--trials", "3"});
+  (void)std::system(("chattr -i " + quoted).c_str());
+  const std::string out = testing::readFile(log);
+  EXPECT_EQ(status, 2) << out;
+  EXPECT_NE(out.find("lesplan: error: cannot write to database '" + db + "'"), std::string::npos)
+      << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
 }
 
 }  // namespace

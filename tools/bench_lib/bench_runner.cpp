@@ -194,6 +194,7 @@ class ResultWriter final {
       if (gInterrupts.load() > 0) onInterrupt();
     }
     summary_.elsewhere += taken_.size();
+    for (std::size_t i = 0; i < taken_.size(); ++i) display_.notRun();
   }
 
  private:
@@ -281,14 +282,15 @@ class SigintGuard final {
   void (*previous_)(int);
 };
 
-/// Removes this process's claims without waiting long for a lock (after a database error the
-/// claims of a process that is gone are abandoned by the next claimer anyway).
+/// Removes this process's claims without waiting long for a lock (should it fail, the claims of
+/// a process that is gone are abandoned by the next claimer anyway).
 void releaseClaimsQuietly(BenchmarkDatabase& db, const ClaimOwner& owner) {
+  db.connection().setBusyTimeout(500);
   try {
-    db.connection().setBusyTimeout(500);
     db.releaseClaims(owner);
   } catch (const Error&) {
   }
+  db.connection().setBusyTimeout(SqliteConnection::kBusyTimeoutMs);
 }
 
 /// Runs the tasks on `jobs` workers; on a database error, stops the workers, waits for the
@@ -319,7 +321,7 @@ void runTasks(const ExperimentConfig& config, const Registries& registries, Benc
   display.finish();
   summary.interrupted = gInterrupts.load() > 0;
   summary.wallSeconds = display.elapsed();
-  db.releaseClaims(owner);
+  releaseClaimsQuietly(db, owner);  // what is left: trials claimed, not started (interrupt)
 }
 
 }  // namespace
@@ -356,9 +358,10 @@ BenchSummary runBenchmark(ExperimentConfig config, const Registries& registries,
   const unsigned jobs =
       options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   BenchSummary summary;
-  // A dry run leaves no database behind when there is none yet.
-  const bool scratch = options.dryRun && !std::filesystem::exists(options.database);
-  BenchmarkDatabase db(scratch ? std::string(":memory:") : options.database, true);
+  // A dry run plans on a copy in memory: it creates no file and changes no existing one.
+  const bool copy = options.dryRun && std::filesystem::exists(options.database);
+  BenchmarkDatabase db(options.dryRun ? std::string(":memory:") : options.database, true,
+                       copy ? options.database : std::string());
   ClaimPolicy policy;
   policy.maxRetries = options.retryCrashes ? 1 : 0;
   BenchPlan plan = planTasks(config, registries, db, policy, summary);

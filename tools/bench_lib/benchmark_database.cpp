@@ -136,7 +136,11 @@ std::int64_t schemaVersion(SqliteConnection& db) {
 
 }  // namespace
 
-BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create) : db_(path, create) {
+BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create,
+                                     const std::string& copyOf)
+    : db_(path, create),
+      label_(copyOf.empty() ? "'" + path + "'" : "'" + copyOf + "' (the copy a dry run plans on)") {
+  if (!copyOf.empty()) db_.copyFrom(copyOf);
   const auto notBenchmark = [&path] {
     return Error("'" + path + "' is not a benchmark database (no runs table)");
   };
@@ -179,7 +183,7 @@ void BenchmarkDatabase::migrate() {
   }  // finalized: DROP INDEX below needs no statement in progress
   if (duplicates > 0) {
     db_.exec(std::string("DELETE FROM runs WHERE id IN (") + kDuplicateRuns + ")");
-    warnings_.push_back("'" + db_.path() + "': removed " + std::to_string(duplicates) +
+    warnings_.push_back(label_ + ": removed " + std::to_string(duplicates) +
                         " duplicate run(s) of trials stored more than once (kept the first "
                         "that is not a crash)");
   }

@@ -109,7 +109,9 @@ class BenchmarkDatabase final {
   /// that is not a crash is kept, the others are removed, and a warning saying how many goes to
   /// stderr and migrationWarnings()).
   /// Throws Error for a file that is not a benchmark database or is of a newer version.
-  BenchmarkDatabase(const std::string& path, bool create);
+  /// With `copyOf` (and `path` ":memory:"), the database starts as a copy of that file, which is
+  /// not changed (a dry run plans on it).
+  BenchmarkDatabase(const std::string& path, bool create, const std::string& copyOf = "");
 
   /// The experiment named `record.name` with `record.configHash`, created when missing (its id
   /// is returned; runcount is raised to record.runCount). Atomic: concurrent callers get one row.
@@ -155,6 +157,7 @@ class BenchmarkDatabase final {
   void ensureRunColumns(const TrialResult& result);
 
   SqliteConnection db_;
+  std::string label_;  // the file named in warnings
   std::vector<std::string> warnings_;
 };
 

@@ -5,7 +5,7 @@
 /// ```yaml
 /// name: quick                  # required: identifies the experiment in the database
 /// time: 10.0                   # required: seconds per trial (environments may override)
-/// trials: 100                  # default 100; seed of trial i = seed + i, for every pipeline
+/// trials: 100                  # default 100 (at most kMaxTrials); seed of trial i = seed + i
 /// seed: 1                      # base seed (default 1)
 /// goal_bias: 0.05              # default 0.05 (pipelines may override)
 /// eta: 1.5                     # optional range override (environments, pipelines may override)

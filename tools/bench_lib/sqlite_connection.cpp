@@ -105,6 +105,22 @@ bool SqliteConnection::readOnly() const { return sqlite3_db_readonly(db_, "main"
 
 void SqliteConnection::setBusyTimeout(int milliseconds) { sqlite3_busy_timeout(db_, milliseconds); }
 
+void SqliteConnection::copyFrom(const std::string& path) {
+  sqlite3* source = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &source, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string msg = source ? sqlite3_errmsg(source) : "out of memory";
+    sqlite3_close(source);
+    throw Error("cannot open database '" + path + "': " + msg);
+  }
+  sqlite3_busy_timeout(source, kBusyTimeoutMs);
+  sqlite3_backup* backup = sqlite3_backup_init(db_, "main", source, "main");
+  const int rc = backup ? sqlite3_backup_step(backup, -1) : sqlite3_errcode(db_);
+  sqlite3_backup_finish(backup);
+  const std::string msg = rc == SQLITE_DONE ? "" : sqlite3_errstr(rc);
+  sqlite3_close(source);
+  if (!msg.empty()) throw Error("SQLite: cannot copy '" + path + "': " + msg);
+}
+
 std::int64_t SqliteConnection::lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
 
 std::vector<std::pair<std::string, std::string>> SqliteConnection::columns(

@@ -52,6 +52,9 @@ class SqliteConnection final {
   SqliteConnection& operator=(const SqliteConnection&) = delete;
 
   void exec(const std::string& sql);
+  /// Replaces this database's content by a copy of the database file `path` (SQLite's backup
+  /// API; the file is opened read-only and left as it is).
+  void copyFrom(const std::string& path);
   [[nodiscard]] SqliteStatement prepare(const std::string& sql) { return {db_, sql}; }
   [[nodiscard]] std::int64_t lastInsertId() const;
   /// Names of the columns of `table` (PRAGMA table_info), in order, with their declared types.
