@@ -36,7 +36,9 @@ bool SqliteStatement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  throw Error("SQLite: " + std::string(sqlite3_errmsg(db_)));
+  const char* file = sqlite3_db_filename(db_, "main");
+  throw Error("SQLite (" + std::string(file && *file ? file : ":memory:") +
+              "): " + sqlite3_errmsg(db_));
 }
 
 void SqliteStatement::run() {
@@ -84,7 +86,7 @@ SqliteConnection::SqliteConnection(const std::string& path, bool create) : path_
     sqlite3_close(db_);
     throw Error("cannot open database '" + path + "': " + msg);
   }
-  sqlite3_busy_timeout(db_, 10000);
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   exec("PRAGMA foreign_keys = ON");
 }
 
@@ -97,6 +99,26 @@ void SqliteConnection::exec(const std::string& sql) {
     sqlite3_free(err);
     throw Error("SQLite (" + path_ + "): " + msg);
   }
+}
+
+bool SqliteConnection::readOnly() const { return sqlite3_db_readonly(db_, "main") == 1; }
+
+void SqliteConnection::setBusyTimeout(int milliseconds) { sqlite3_busy_timeout(db_, milliseconds); }
+
+void SqliteConnection::copyFrom(const std::string& path) {
+  sqlite3* source = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &source, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string msg = source ? sqlite3_errmsg(source) : "out of memory";
+    sqlite3_close(source);
+    throw Error("cannot open database '" + path + "': " + msg);
+  }
+  sqlite3_busy_timeout(source, kBusyTimeoutMs);
+  sqlite3_backup* backup = sqlite3_backup_init(db_, "main", source, "main");
+  const int rc = backup ? sqlite3_backup_step(backup, -1) : sqlite3_errcode(db_);
+  sqlite3_backup_finish(backup);
+  const std::string msg = rc == SQLITE_DONE ? "" : sqlite3_errstr(rc);
+  sqlite3_close(source);
+  if (!msg.empty()) throw Error("SQLite: cannot copy '" + path + "': " + msg);
 }
 
 std::int64_t SqliteConnection::lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
