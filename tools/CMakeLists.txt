@@ -24,11 +24,13 @@ add_executable(lesplan_cli
   cli/report_command.cpp
   cli/spherize_command.cpp
   cli/generate_problems_command.cpp
+  cli/view_command.cpp
 )
 set_target_properties(lesplan_cli PROPERTIES OUTPUT_NAME lesplan)
 target_link_libraries(lesplan_cli PRIVATE lesplan::lesplan CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_subdirectory(bench_lib)
-target_link_libraries(lesplan_cli PRIVATE lesplan_benchtools)
+add_subdirectory(view)
+target_link_libraries(lesplan_cli PRIVATE lesplan_benchtools lesplan_view)
 lesplan_warnings(lesplan_cli)
 install(TARGETS lesplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

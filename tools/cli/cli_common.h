@@ -31,5 +31,6 @@ void addPlotCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addSpherizeCommand(CLI::App& app);
 void addGenerateProblemsCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

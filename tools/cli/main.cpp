@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   lesplan::cli::addReportCommand(app);
   lesplan::cli::addSpherizeCommand(app);
   lesplan::cli::addGenerateProblemsCommand(app);
+  lesplan::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
 #include "lesplan/robot/moveit_environment.h"
+#include "view/view_data.h"
 
 namespace lesplan::cli {
 namespace {
@@ -236,6 +237,8 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
   if (hasJointNames(env))
     writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(planner, names));
   if (env.problem.space.dimension() == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
+  // What `lesplan view` draws: scene.json, and robot.json for robots.
+  view::writeViewData(dir, env, planner, registries(), spec.collision);
 }
 
 void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner) {
@@ -299,9 +302,10 @@ void runPlan(const PlanOptions& o) {
   if (!o.out.empty()) {
     writeOutputs(o.out, o, *env, *planner, spec);
     if (!o.quiet)
-      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s}\n", o.out.c_str(),
+      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s,scene.json%s}\n", o.out.c_str(),
                   hasJointNames(*env) ? ",trajectory.yaml" : "",
-                  env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
+                  env->problem.space.dimension() == 2 ? ",costmap.csv" : "",
+                  dynamic_cast<const RobotWorld*>(env->geometry.get()) ? ",robot.json" : "");
   }
 }
 
@@ -346,7 +350,8 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)");
   cmd->add_option("--target-cost", o->targetCost, "stop once the best cost is <= this");
   cmd->add_option("--seed", o->seed, "random seed")->capture_default_str();
-  cmd->add_option("--out", o->out, "directory for summary.json, path.csv, tree.csv");
+  cmd->add_option("--out", o->out,
+                  "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing");
   cmd->callback([o] { runPlan(*o); });
