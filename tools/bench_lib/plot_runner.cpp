@@ -26,56 +26,18 @@ std::string shellQuote(const std::string& s) {
   return q;
 }
 
-void runCommand(const std::vector<std::string>& argv, const std::string& what) {
-  std::string cmd;
-  for (const std::string& a : argv) {
-    if (!cmd.empty()) cmd.push_back(' ');
-    cmd.append(shellQuote(a));
-  }
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    throw Error(what + " failed (exit status " +
-                std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) + "): " + cmd);
-  }
-}
-
-/// `lesplan plan` arguments reproducing a pipeline from its stored settings.
-std::vector<std::string> planArguments(const PlannerRecord& planner) {
-  std::vector<std::string> args;
-  for (const auto& [key, value] : parsePlannerSettings(planner.settings)) {
-    const auto dot = key.find('.');
-    if (dot == std::string::npos) {
-      if (key == "collision" && value == "default") continue;
-      std::string option = "--";
-      option.append(key == "goal_bias" ? "goal-bias" : key == "range" ? "eta" : key.c_str());
-      args.push_back(option);
-      args.push_back(value);
-    } else {
-      std::string option = "--";
-      option.append(key, 0, dot).append("-param");
-      args.push_back(option);
-      args.push_back(key.substr(dot + 1) + "=" + value);
-    }
-  }
-  return args;
-}
-
 /// Runs the representative trial (seed = the experiment's base seed) of each pipeline of a 2-D
 /// experiment and draws it; returns the tree pictures.
 std::vector<std::string> plotTrees(BenchmarkDatabase& db, const ExperimentRecord& e,
                                    const PlotOptions& o, const std::string& scriptDir) {
   std::vector<std::string> out;
-  const nlohmann::json config = nlohmann::json::parse(e.config);
   std::string dirName = e.name;
   std::replace(dirName.begin(), dirName.end(), '/', '_');
   const std::filesystem::path base = std::filesystem::path(o.directory) / "trees" / dirName;
   for (const PlannerRecord& p : db.planners(e.id)) {
     const std::filesystem::path runDir = base / p.name;
-    std::vector<std::string> argv{o.lesplan, "plan", "--quiet", "--env", e.environment};
-    for (const auto& [k, v] : config["environment_params"].items()) {
-      argv.push_back("--env-param");
-      argv.push_back(k + "=" + v.get<std::string>());
-    }
+    std::vector<std::string> argv{o.lesplan, "plan", "--quiet"};
+    for (const std::string& a : environmentArguments(e)) argv.push_back(a);
     for (const std::string& a : planArguments(p)) argv.push_back(a);
     const double seconds = o.treeSeconds > 0 ? o.treeSeconds : e.timeLimit;
     for (const std::string& a : {std::string("--seed"), e.seed, std::string("--time"),
@@ -92,6 +54,50 @@ std::vector<std::string> plotTrees(BenchmarkDatabase& db, const ExperimentRecord
 }
 
 }  // namespace
+
+void runCommand(const std::vector<std::string>& argv, const std::string& what) {
+  std::string cmd;
+  for (const std::string& a : argv) {
+    if (!cmd.empty()) cmd.push_back(' ');
+    cmd.append(shellQuote(a));
+  }
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    throw Error(what + " failed (exit status " +
+                std::to_string(WIFEXITED(rc) ? WEXITSTATUS(rc) : rc) + "): " + cmd);
+  }
+}
+
+std::vector<std::string> planArguments(const PlannerRecord& planner) {
+  std::vector<std::string> args;
+  for (const auto& [key, value] : parsePlannerSettings(planner.settings)) {
+    const auto dot = key.find('.');
+    if (dot == std::string::npos) {
+      if (key == "collision" && value == "default") continue;
+      // Settings are snake_case, options kebab-case (goal_bias: --goal-bias); range is --eta.
+      std::string option = "--" + (key == "range" ? std::string("eta") : key);
+      std::replace(option.begin(), option.end(), '_', '-');
+      args.push_back(option);
+      args.push_back(value);
+    } else {
+      std::string option = "--";
+      option.append(key, 0, dot).append("-param");
+      args.push_back(option);
+      args.push_back(key.substr(dot + 1) + "=" + value);
+    }
+  }
+  return args;
+}
+
+std::vector<std::string> environmentArguments(const ExperimentRecord& e) {
+  std::vector<std::string> argv{"--env", e.environment};
+  const nlohmann::json config = nlohmann::json::parse(e.config);
+  for (const auto& [k, v] : config["environment_params"].items()) {
+    argv.push_back("--env-param");
+    argv.push_back(k + "=" + v.get<std::string>());
+  }
+  return argv;
+}
 
 std::string defaultScriptDir() {
   if (const char* env = std::getenv("LESPLAN_TOOLS_DIR")) return env;

@@ -28,4 +28,13 @@ struct PlotOptions {
 /// Makes the figures; returns the files written. Throws Error when a script fails.
 std::vector<std::string> makePlots(const PlotOptions& options);
 
+struct PlannerRecord;
+struct ExperimentRecord;
+/// `lesplan plan` arguments reproducing a pipeline from its stored settings.
+[[nodiscard]] std::vector<std::string> planArguments(const PlannerRecord& planner);
+/// `lesplan plan` arguments selecting the experiment's environment (--env, --env-param ...).
+[[nodiscard]] std::vector<std::string> environmentArguments(const ExperimentRecord& experiment);
+/// Runs `argv` (shell-quoted); throws Error naming `what` and the command when it fails.
+void runCommand(const std::vector<std::string>& argv, const std::string& what);
+
 }  // namespace lesplan::bench

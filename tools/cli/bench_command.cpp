@@ -7,6 +7,8 @@
 #include "bench_lib/plot_runner.h"
 #include "bench_lib/report_writer.h"
 #include "cli_common.h"
+#include "view/bench_views.h"
+#include "view/view_page.h"
 
 namespace lesplan::cli {
 namespace {
@@ -16,6 +18,7 @@ struct BenchCommandOptions {
   bench::BenchOptions bench;
   std::string out;
   std::vector<std::string> plugins;
+  bool views = true;
 };
 
 /// After the run: figures and the report in `out`.
@@ -33,6 +36,20 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
   std::printf("figures:\n");
   for (const std::string& f : files) std::printf("  %s\n", f.c_str());
   std::printf("report: %s/report.md (tables: summary.csv, mann_whitney.csv)\n", o.out.c_str());
+  if (!o.views) return;
+  const std::filesystem::path three = std::filesystem::path(view::defaultThreeDir()) / "three.min.js";
+  if (!std::filesystem::is_regular_file(three)) {
+    std::printf("views skipped: three.js not found at %s (install libjs-three)\n",
+                three.string().c_str());
+    return;
+  }
+  view::BenchViewOptions views;
+  views.database = o.bench.database;
+  views.directory = o.out;
+  views.experiment = experimentName;
+  views.lesplan = plot.lesplan;
+  std::printf("views (the best trial of each pipeline, re-run):\n");
+  for (const std::string& f : view::writeBenchViews(views)) std::printf("  %s\n", f.c_str());
 }
 
 void runBench(BenchCommandOptions o) {
@@ -73,6 +90,8 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--environment", o->bench.environments, "run only this environment (repeatable)");
   cmd->add_option("-o,--out", o->out, "afterwards, write the figures and the report here");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
+  cmd->add_flag("!--no-views", o->views,
+                "with -o: skip the 3-D views (they re-run the best trial of each pipeline)");
   cmd->add_flag("--dry-run", o->bench.dryRun, "validate and print what would run");
   cmd->add_flag("--quiet", o->bench.quiet, "no progress output");
   cmd->callback([o] { runBench(*o); });

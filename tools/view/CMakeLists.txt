@@ -10,7 +10,7 @@ add_custom_command(OUTPUT ${assets_cpp}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   DEPENDS viewer.html viewer.js embed_assets.cmake
   COMMENT "Embedding the viewer's page and script")
-add_library(lesplan_view STATIC view_data.cpp view_page.cpp ${assets_cpp})
+add_library(lesplan_view STATIC view_data.cpp view_page.cpp bench_views.cpp ${assets_cpp})
 target_include_directories(lesplan_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
   PRIVATE ${PROJECT_SOURCE_DIR}/environments/robot/src)
 target_link_libraries(lesplan_view PUBLIC lesplan::lesplan lesplan_benchtools
