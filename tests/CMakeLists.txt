@@ -13,7 +13,7 @@ function(lesplan_add_test name)
 endfunction()
 
 set(LESPLAN_SKIP_TEST_DIRS "" CACHE STRING "Test folders not to build (a ;-list), for partial builds")
-foreach(dir core samplers processing collision robot environments tools install readme ompl format moveit)
+foreach(dir core samplers processing collision robot environments tools view install readme ompl format moveit)
   if(dir IN_LIST LESPLAN_SKIP_TEST_DIRS)
     continue()
   endif()

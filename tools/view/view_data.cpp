@@ -34,9 +34,21 @@ json meshJson(const std::vector<Eigen::Vector3d>& all, const ViewDataLimits& lim
   json vertices = json::array();
   json triangles = json::array();
   try {
+    // The hull's triangles over the vertices they use (points inside the hull are dropped).
     const ConvexHull hull = convexHull(kept);
-    for (const Eigen::Vector3d& p : hull.points) vertices.insert(vertices.end(), {p.x(), p.y(), p.z()});
-    for (const auto& t : hull.triangles) triangles.insert(triangles.end(), {t[0], t[1], t[2]});
+    std::vector<int> index(hull.points.size(), -1);
+    int used = 0;
+    for (const auto& t : hull.triangles) {
+      for (int k : t) {
+        int& slot = index[static_cast<std::size_t>(k)];
+        if (slot < 0) {
+          slot = used++;
+          const Eigen::Vector3d& p = hull.points[static_cast<std::size_t>(k)];
+          vertices.insert(vertices.end(), {p.x(), p.y(), p.z()});
+        }
+        triangles.push_back(slot);
+      }
+    }
   } catch (const Error&) {
     // A flat mesh has no solid hull: its vertices are drawn as points.
     for (const Eigen::Vector3d& p : kept) vertices.insert(vertices.end(), {p.x(), p.y(), p.z()});
