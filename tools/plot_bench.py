@@ -1,19 +1,27 @@
 #!/usr/bin/python3
 """Figures of a `lesplan bench` database, like Figure 4 of the LES paper.
 
-usage: plot_bench.py DB --output DIR [--experiment NAME] [--list FILE]
+usage: plot_bench.py DB --output DIR [--experiment NAME] [--list FILE] [--stat median|mean]
+                     [--log-time cost|all|none]
 
 For each experiment (one environment of an experiment file; the latest database row of each name)
-writes DIR/<name>.{png,svg} with four panels sharing the time axis, one colour per pipeline:
+writes DIR/<name>.{png,svg} with four panels, one colour per pipeline:
   best solution cost vs planning time, rewirings vs time, iterations vs time, and the fraction of
   trials that have a solution vs time.
 Values are taken on the checkpoint grid k * period (period = the experiment's progress period):
 each run contributes its last progress sample at or before the checkpoint (samples are taken just
-after each multiple of the period). Curves show the mean over trials, error bars one standard
-deviation (drawn at about 12 checkpoints to keep the figure readable).
-Runs without a solution yet: the cost curve is solid (with error bars) only where every trial of
-the pipeline has a solution; where only some have one, it is dashed and is the mean over the
-solved trials; the bottom panel shows the solved fraction. Costs are in the objective's units.
+after each multiple of the period).
+--stat median (the default, as report.md's tables): curves show the median over trials, bands the
+interquartile range (quartiles interpolated linearly between order statistics, as report.md's);
+a run without a solution yet counts as +inf cost, as in report.md, so the median is drawn once
+more than half of the trials have a solution and the band reaches the top of the panel while the
+third quartile is still +inf.
+--stat mean: curves show the mean over trials, error bars one standard deviation (drawn at about
+12 checkpoints); the cost curve is solid (with error bars) only where every trial of the pipeline
+has a solution; where only some have one, it is dashed and is the mean over the solved trials.
+--log-time: which panels have a logarithmic time axis (default: the cost panel, where most of the
+progress happens in the first checkpoints; the counters grow about linearly in time).
+The bottom panel shows the solved fraction. Costs are in the objective's units.
 """
 import argparse
 import math
@@ -81,6 +89,67 @@ def mean_std(xs):
     return m, math.sqrt(v)
 
 
+def quantile(values, q):
+    """The q-quantile, linear between order statistics (as report.md's); +inf when it would
+    interpolate towards +inf; NaN for no values."""
+    v = sorted(values)
+    if not v:
+        return math.nan
+    h = (len(v) - 1) * min(1.0, max(0.0, q))
+    lo = int(math.floor(h))
+    hi = min(lo + 1, len(v) - 1)
+    frac = h - lo
+    if frac == 0.0 or v[lo] == v[hi]:
+        return v[lo]
+    if math.isinf(v[hi]):
+        return v[hi]
+    return v[lo] + frac * (v[hi] - v[lo])
+
+
+def quartiles(xs):
+    """(Q1, median, Q3) of the values that are not NaN."""
+    xs = [x for x in xs if not math.isnan(x)]
+    return quantile(xs, 0.25), quantile(xs, 0.5), quantile(xs, 0.75)
+
+
+def median_series(runs, grid, period):
+    """Per checkpoint: the quartiles of cost (unsolved = +inf), rewirings and iterations."""
+    gridded = [on_grid(r, grid, period) for r in runs]
+    out = {"solved": []}
+    for key in ("cost", "rew", "it"):
+        for part in ("q1", "med", "q3"):
+            out[f"{key}_{part}"] = []
+    for i in range(len(grid)):
+        costs = [g[i][0] for g in gridded]
+        out["solved"].append(sum(1 for c in costs if math.isfinite(c)) / len(gridded)
+                             if gridded else 0.0)
+        for key, j in (("cost", 0), ("rew", 1), ("it", 2)):
+            q1, med, q3 = quartiles([g[i][j] for g in gridded])
+            out[f"{key}_q1"].append(q1)
+            out[f"{key}_med"].append(med)
+            out[f"{key}_q3"].append(q3)
+    return out
+
+
+def draw_median(ax, grid, s, key, colour, label, bands):
+    """The median where it is finite; the interquartile band is drawn by fill_bands."""
+    med = [m if math.isfinite(m) else math.nan for m in s[f"{key}_med"]]
+    ax.plot(grid, med, color=colour, label=label, linewidth=1.5)
+    bands.append((ax, grid, s[f"{key}_q1"], s[f"{key}_q3"], colour))
+
+
+def fill_bands(bands):
+    """Draws the bands once the panels' limits are known (an infinite Q3 reaches the top)."""
+    tops = {}
+    for ax, grid, q1, q3, colour in bands:
+        top = tops.setdefault(ax, ax.get_ylim()[1])
+        lo = [a if math.isfinite(a) else math.nan for a in q1]
+        hi = [min(b, top) if not math.isnan(b) else math.nan for b in q3]
+        ax.fill_between(grid, lo, hi, color=colour, alpha=0.18, linewidth=0)
+    for ax, top in tops.items():
+        ax.set_ylim(top=top)
+
+
 def series(runs, grid, period):
     gridded = [on_grid(r, grid, period) for r in runs]
     out = {"cost": [], "cost_sd": [], "all_solved": [], "solved": [], "rew": [], "rew_sd": [],
@@ -113,33 +182,53 @@ def draw(ax, grid, mean, sd, colour, label, mask=None, dashed_mask=None):
                 linewidth=0.8)
 
 
-def plot_experiment(conn, exp, output):
+def plot_experiment(conn, exp, output, stat="median", log_time="cost"):
     eid, name, env, limit, period = exp
     data = planner_runs(conn, eid)
     n = max(1, int(round(limit / period)))
     grid = [period * (k + 1) for k in range(n)]
-    fig, axes = plt.subplots(4, 1, figsize=(7, 10), sharex=True,
-                             gridspec_kw={"height_ratios": [3, 2, 2, 1]})
+    fig, axes = plt.subplots(4, 1, figsize=(7, 10), gridspec_kw={"height_ratios": [3, 2, 2, 1]})
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    bands = []
     for idx, (pname, runs) in enumerate(data):
         c = colours[idx % len(colours)]
-        s = series(runs, grid, period)
-        some = [0 < f < 1 for f in s["solved"]]
-        draw(axes[0], grid, s["cost"], s["cost_sd"], c, f"{pname} ({len(runs)} trials)",
-             mask=s["all_solved"], dashed_mask=some)
-        draw(axes[1], grid, s["rew"], s["rew_sd"], c, pname)
-        draw(axes[2], grid, s["it"], s["it_sd"], c, pname)
+        label = f"{pname} ({len(runs)} trials)"
+        if stat == "median":
+            s = median_series(runs, grid, period)
+            draw_median(axes[0], grid, s, "cost", c, label, bands)
+            draw_median(axes[1], grid, s, "rew", c, pname, bands)
+            draw_median(axes[2], grid, s, "it", c, pname, bands)
+        else:
+            s = series(runs, grid, period)
+            some = [0 < f < 1 for f in s["solved"]]
+            draw(axes[0], grid, s["cost"], s["cost_sd"], c, label, mask=s["all_solved"],
+                 dashed_mask=some)
+            draw(axes[1], grid, s["rew"], s["rew_sd"], c, pname)
+            draw(axes[2], grid, s["it"], s["it_sd"], c, pname)
         axes[3].plot(grid, s["solved"], color=c, label=pname)
+    for i, ax in enumerate(axes):
+        if log_time == "all" or (log_time == "cost" and i == 0):
+            ax.set_xscale("log")
+            ax.set_xlim(grid[0], grid[-1])
+        else:
+            ax.set_xlim(0, grid[-1])
+    fill_bands(bands)
     axes[0].set_ylabel("best solution cost")
-    axes[0].set_title(f"{name}: mean $\\pm$ 1 std over trials\n"
-                      "(dashed: mean over solved trials while some are unsolved)", fontsize=10)
+    if stat == "median":
+        title = (f"{name}: median and interquartile range over trials\n"
+                 "(unsolved runs count as +inf cost, as in report.md)")
+    else:
+        title = (f"{name}: mean $\\pm$ 1 std over trials\n"
+                 "(dashed: mean over solved trials while some are unsolved)")
+    axes[0].set_title(title, fontsize=10)
     axes[1].set_ylabel("rewirings")
     axes[2].set_ylabel("iterations")
     axes[3].set_ylabel("solved fraction")
     axes[3].set_ylim(-0.05, 1.05)
-    axes[3].set_xlabel("planning time [s]")
     for ax in axes:
-        ax.grid(True, alpha=0.3)
+        log = ax.get_xscale() == "log"
+        ax.set_xlabel("planning time [s]" + (", log scale" if log else ""), fontsize=8)
+        ax.grid(True, alpha=0.3, which="both" if log else "major")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
     base = os.path.join(output, name.replace("/", "_"))
@@ -157,6 +246,10 @@ def main():
     parser.add_argument("--output", required=True)
     parser.add_argument("--experiment", default="")
     parser.add_argument("--list", default="", help="write the paths of the figures here")
+    parser.add_argument("--stat", choices=("median", "mean"), default="median",
+                        help="median with interquartile bands (as report.md) or mean +- 1 std")
+    parser.add_argument("--log-time", choices=("cost", "all", "none"), default="cost",
+                        help="panels with a logarithmic time axis")
     args = parser.parse_args()
     conn = sqlite3.connect(f"file:{args.database}?mode=ro", uri=True)
     exps = latest_experiments(conn, args.experiment)
@@ -165,7 +258,7 @@ def main():
     os.makedirs(args.output, exist_ok=True)
     files = []
     for exp in exps:
-        files += plot_experiment(conn, exp, args.output)
+        files += plot_experiment(conn, exp, args.output, args.stat, args.log_time)
     if args.list:
         with open(args.list, "w") as f:
             f.write("".join(p + "\n" for p in files))

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Figures of `lesplan plan --out DIR` runs.
 
-usage: plot_plan.py RUN_DIR [RUN_DIR ...] --output DIR
+usage: plot_plan.py RUN_DIR [RUN_DIR ...] --output DIR [--linear-time]
 
-Writes DIR/cost_vs_time.{png,svg} (best cost over planning time, one line per run) and, for each
+Writes DIR/cost_vs_time.{png,svg} (best cost over planning time, one line per run, on a
+logarithmic time axis unless --linear-time: most of the progress happens early) and, for each
 2-D run, RUN_DIR/tree.{png,svg}: the state-cost map, the tree (grey) and the best path (red), like
 Fig. 2 of the LES paper.
 """
@@ -26,7 +27,7 @@ def read_csv(path):
         return list(csv.DictReader(f))
 
 
-def plot_costs(runs, output):
+def plot_costs(runs, output, log_time=True):
     fig, ax = plt.subplots(figsize=(6, 4))
     for run_dir, summary in runs:
         trace = summary["trace"]
@@ -36,10 +37,14 @@ def plot_costs(runs, output):
         c = [p["cost"] for p in trace] + [trace[-1]["cost"]]
         label = f'{summary["sampler"]} + {summary["processing"]} (seed {summary["seed"]})'
         ax.step(t, c, where="post", label=label)
-    ax.set_xlabel("planning time [s]")
+    if log_time and any(p["time"] > 0 for _, summary in runs for p in summary["trace"]):
+        ax.set_xscale("log")
+        ax.set_xlabel("planning time [s], log scale")
+    else:
+        ax.set_xlabel("planning time [s]")
     ax.set_ylabel("best solution cost")
     ax.set_title(runs[0][1]["env"])
-    ax.grid(True, alpha=0.3)
+    ax.grid(True, alpha=0.3, which="both")
     ax.legend(fontsize=8)
     fig.tight_layout()
     for ext in ("png", "svg"):
@@ -86,6 +91,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("runs", nargs="+", help="directories written by lesplan plan --out")
     parser.add_argument("--output", required=True, help="directory for cost_vs_time.*")
+    parser.add_argument("--linear-time", action="store_true",
+                        help="a linear time axis for cost_vs_time (default: logarithmic)")
     args = parser.parse_args()
     runs = []
     for run_dir in args.runs:
@@ -96,7 +103,7 @@ def main():
         except (OSError, ValueError) as e:
             sys.exit(f"plot_plan: error: cannot read {path}: {e}")
     os.makedirs(args.output, exist_ok=True)
-    plot_costs(runs, args.output)
+    plot_costs(runs, args.output, not args.linear_time)
     for run_dir, summary in runs:
         if summary["dimension"] == 2:
             plot_tree(run_dir, summary)

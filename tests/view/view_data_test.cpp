@@ -1,6 +1,8 @@
 // The viewer's data: link poses against RobotModel's forward kinematics, the scene round trip
 // (every primitive kind, meshes as their convex hulls, point clouds), path frames in closed form,
 // and `lesplan plan --out` / `lesplan view` / `lesplan bench -o` end to end.
+#include "view/view_data.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "lesplan/robot/robot_world.h"
 #include "lesplan/robot/scene.h"
 #include "test_util.h"
-#include "view/view_data.h"
 #include "view/view_page.h"
 
 namespace lesplan::view {
@@ -203,22 +204,24 @@ void writeCubeStl(const std::filesystem::path& file) {
     }
     stl += "endloop\nendfacet\n";
   }
-  stl += "facet normal 0 0 1\nouter loop\nvertex 0.5 0.5 0.5\nvertex 0.6 0.5 0.5\n"
-         "vertex 0.5 0.6 0.5\nendloop\nendfacet\nendsolid cube\n";
+  stl +=
+      "facet normal 0 0 1\nouter loop\nvertex 0.5 0.5 0.5\nvertex 0.6 0.5 0.5\n"
+      "vertex 0.5 0.6 0.5\nendloop\nendfacet\nendsolid cube\n";
   writeFile(file, stl);
 }
 
 TEST(ViewData, SceneRoundTripOfEveryKind) {
   TempDir dir("view_scene");
   writeCubeStl(dir / "cube.stl");
-  writeFile(dir / "scene.yaml",
-            "obstacles:\n"
-            "  - {name: b, type: box, size: [0.1, 0.2, 0.3], centre: [1, 2, 3], rpy: [0.1, 0.2, 0.3]}\n"
-            "  - {name: s, type: sphere, radius: 0.25, centre: [0, 1, 0]}\n"
-            "  - {name: c, type: cylinder, radius: 0.1, length: 0.5, centre: [0, 0, 1], rpy: [1, 0, 0]}\n"
-            "  - {name: k, type: capsule, radius: 0.05, length: 0.4, centre: [1, 0, 0]}\n"
-            "  - {name: m, type: mesh, file: cube.stl, scale: [2, 2, 2], centre: [0, 0, 2]}\n"
-            "  - {name: p, type: points, radius: 0.02, points: [[0, 0, 0], [1, 1, 1, 0.5]]}\n");
+  writeFile(
+      dir / "scene.yaml",
+      "obstacles:\n"
+      "  - {name: b, type: box, size: [0.1, 0.2, 0.3], centre: [1, 2, 3], rpy: [0.1, 0.2, 0.3]}\n"
+      "  - {name: s, type: sphere, radius: 0.25, centre: [0, 1, 0]}\n"
+      "  - {name: c, type: cylinder, radius: 0.1, length: 0.5, centre: [0, 0, 1], rpy: [1, 0, 0]}\n"
+      "  - {name: k, type: capsule, radius: 0.05, length: 0.4, centre: [1, 0, 0]}\n"
+      "  - {name: m, type: mesh, file: cube.stl, scale: [2, 2, 2], centre: [0, 0, 2]}\n"
+      "  - {name: p, type: points, radius: 0.02, points: [[0, 0, 0], [1, 1, 1, 0.5]]}\n");
   Scene scene = Scene::fromYamlFile((dir / "scene.yaml").string());
   // A cone, which MoveIt scenes have (the YAML scene format has none).
   Obstacle cone{"cone", {}};
@@ -234,9 +237,12 @@ TEST(ViewData, SceneRoundTripOfEveryKind) {
   EXPECT_EQ(j["padding"], 0.01);
   ASSERT_EQ(j["obstacles"].size(), scene.obstacles.size());
   const std::map<CollisionPrimitive::Type, std::string> names{
-      {CollisionPrimitive::Type::kBox, "box"},         {CollisionPrimitive::Type::kSphere, "sphere"},
-      {CollisionPrimitive::Type::kCylinder, "cylinder"}, {CollisionPrimitive::Type::kCapsule, "capsule"},
-      {CollisionPrimitive::Type::kCone, "cone"},       {CollisionPrimitive::Type::kConvexMesh, "mesh"}};
+      {CollisionPrimitive::Type::kBox, "box"},
+      {CollisionPrimitive::Type::kSphere, "sphere"},
+      {CollisionPrimitive::Type::kCylinder, "cylinder"},
+      {CollisionPrimitive::Type::kCapsule, "capsule"},
+      {CollisionPrimitive::Type::kCone, "cone"},
+      {CollisionPrimitive::Type::kConvexMesh, "mesh"}};
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
     const Obstacle& o = scene.obstacles[i];
     const json& s = j["obstacles"][i]["shape"];
@@ -267,7 +273,8 @@ TEST(ViewData, SceneRoundTripOfEveryKind) {
         EXPECT_EQ(s["vertices_total"], o.shape.vertices.size());
         ASSERT_EQ(t.size(), 36u);
         auto at = [&v](int k) {
-          return Eigen::Vector3d(v[3 * static_cast<std::size_t>(k)], v[3 * static_cast<std::size_t>(k) + 1],
+          return Eigen::Vector3d(v[3 * static_cast<std::size_t>(k)],
+                                 v[3 * static_cast<std::size_t>(k) + 1],
                                  v[3 * static_cast<std::size_t>(k) + 2]);
         };
         ASSERT_EQ(v.size(), 24u);  // the 8 corners of the cube scaled by 2
@@ -311,17 +318,25 @@ TEST(ViewData, PointWorldScene) {
 TEST(ViewPage, ErrorsNameTheProblem) {
   TempDir dir("view_page_errors");
   EXPECT_NE(errorOf([&] { (void)viewPage({}); }).find("no run"), std::string::npos);
-  EXPECT_NE(errorOf([&] { (void)runJson({dir / "missing", "", ""}); }).find("not a directory"),
+  EXPECT_NE(errorOf([&] {
+              (void)runJson({dir / "missing", "", ""});
+            }).find("not a directory"),
             std::string::npos);
   std::filesystem::create_directories(dir / "empty");
-  EXPECT_NE(errorOf([&] { (void)runJson({dir / "empty", "", ""}); }).find("no summary.json"),
+  EXPECT_NE(errorOf([&] {
+              (void)runJson({dir / "empty", "", ""});
+            }).find("no summary.json"),
             std::string::npos);
   writeFile(dir / "old" / "summary.json", "{}");
-  EXPECT_NE(errorOf([&] { (void)runJson({dir / "old", "", ""}); }).find("no scene.json"),
+  EXPECT_NE(errorOf([&] {
+              (void)runJson({dir / "old", "", ""});
+            }).find("no scene.json"),
             std::string::npos);
   ViewPageOptions o;
   o.threeDir = (dir / "no-three").string();
-  EXPECT_NE(errorOf([&] { (void)viewPage({{dir / "old", "", ""}}, o); }).find("libjs-three"),
+  EXPECT_NE(errorOf([&] {
+              (void)viewPage({{dir / "old", "", ""}}, o);
+            }).find("libjs-three"),
             std::string::npos);
 }
 
@@ -337,7 +352,8 @@ json pageData(const std::string& html) {
 }
 
 bool haveThree() {
-  return std::filesystem::is_regular_file(std::filesystem::path(defaultThreeDir()) / "three.min.js");
+  return std::filesystem::is_regular_file(std::filesystem::path(defaultThreeDir()) /
+                                          "three.min.js");
 }
 
 TEST(ViewCli, PlanOutThenViewWritesOnePageWithTheData) {
@@ -386,7 +402,8 @@ TEST(ViewCli, BenchOutWritesAViewOfTheBestTrialOfEachPipeline) {
   for (const json& run : data["runs"]) {
     // The re-run under the trial's iteration count repeats it (lesplan is deterministic under
     // an iteration budget).
-    EXPECT_NE(run["note"].get<std::string>().find("same best cost"), std::string::npos) << run["note"];
+    EXPECT_NE(run["note"].get<std::string>().find("same best cost"), std::string::npos)
+        << run["note"];
   }
 }
 

@@ -37,7 +37,8 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
   for (const std::string& f : files) std::printf("  %s\n", f.c_str());
   std::printf("report: %s/report.md (tables: summary.csv, mann_whitney.csv)\n", o.out.c_str());
   if (!o.views) return;
-  const std::filesystem::path three = std::filesystem::path(view::defaultThreeDir()) / "three.min.js";
+  const std::filesystem::path three =
+      std::filesystem::path(view::defaultThreeDir()) / "three.min.js";
   if (!std::filesystem::is_regular_file(three)) {
     std::printf("views skipped: three.js not found at %s (install libjs-three)\n",
                 three.string().c_str());

@@ -24,8 +24,9 @@ void runView(const ViewOptions& o) {
   page.threeDir = o.threeDir;
   page.title = o.title;
   const std::string html = view::viewPage(runs, page);
-  const std::filesystem::path out =
-      o.out.empty() ? std::filesystem::path(o.runs.front()) / "view.html" : std::filesystem::path(o.out);
+  const std::filesystem::path out = o.out.empty()
+                                        ? std::filesystem::path(o.runs.front()) / "view.html"
+                                        : std::filesystem::path(o.out);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   bench::writeFileAtomically(out, html);
   std::printf("wrote %s\n", out.string().c_str());

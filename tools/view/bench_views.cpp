@@ -53,17 +53,18 @@ std::string number(double v) {
 
 /// The note of a re-run: what was run and whether it repeated the stored trial.
 std::string rerunNote(const BestTrial& b, const fs::path& runDir) {
-  std::string note = "trial " + std::to_string(b.trial) + " (seed " + std::to_string(b.seed) +
-                     (b.solved ? "), the best of the pipeline's trials, stored best cost " +
-                                     number(b.bestCost)
-                               : "): no trial solved; the first trial is shown");
+  std::string note =
+      "trial " + std::to_string(b.trial) + " (seed " + std::to_string(b.seed) +
+      (b.solved ? "), the best of the pipeline's trials, stored best cost " + number(b.bestCost)
+                : "): no trial solved; the first trial is shown");
   std::ifstream in(runDir / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
   if (summary.is_discarded()) return note;
-  const double rerun = summary["best_cost"].is_number() ? summary["best_cost"].get<double>() : kInfinity;
-  note += "; re-run " + std::string(b.iterations ? "for its " + std::to_string(*b.iterations) +
-                                                       " iterations"
-                                                 : "for the time budget");
+  const double rerun =
+      summary["best_cost"].is_number() ? summary["best_cost"].get<double>() : kInfinity;
+  note += "; re-run " + std::string(b.iterations
+                                        ? "for its " + std::to_string(*b.iterations) + " iterations"
+                                        : "for the time budget");
   if (rerun == b.bestCost || (!std::isfinite(rerun) && !b.solved)) {
     note += ": same best cost (the trial repeated)";
   } else {

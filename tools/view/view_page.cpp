@@ -21,7 +21,8 @@ using nlohmann::json;
 
 std::string readText(const fs::path& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
-  if (!fs::is_regular_file(path) || !in) throw Error("cannot read " + what + " '" + path.string() + "'");
+  if (!fs::is_regular_file(path) || !in)
+    throw Error("cannot read " + what + " '" + path.string() + "'");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -49,7 +50,8 @@ std::vector<std::vector<double>> readCsv(const fs::path& path) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);
       if (end == cell.c_str()) {
-        throw Error(path.string() + ":" + std::to_string(number) + ": not a number: '" + cell + "'");
+        throw Error(path.string() + ":" + std::to_string(number) + ": not a number: '" + cell +
+                    "'");
       }
       row.push_back(v);
     }
@@ -77,17 +79,20 @@ json treeJson(const fs::path& path, int dimension, std::size_t maxEdges) {
   const std::size_t columns = 4 + static_cast<std::size_t>(dimension);
   std::size_t edges = 0;
   for (const auto& r : rows) {
-    if (r.size() != columns) throw Error(path.string() + ": expected " + std::to_string(columns) + " columns");
+    if (r.size() != columns)
+      throw Error(path.string() + ": expected " + std::to_string(columns) + " columns");
     if (r[1] >= 0) ++edges;
   }
-  const std::size_t stride = maxEdges == 0 || edges <= maxEdges ? 1 : (edges + maxEdges - 1) / maxEdges;
+  const std::size_t stride =
+      maxEdges == 0 || edges <= maxEdges ? 1 : (edges + maxEdges - 1) / maxEdges;
   json flat = json::array();
   std::size_t seen = 0, kept = 0;
   for (const auto& r : rows) {
     if (r[1] < 0) continue;
     if (seen++ % stride != 0) continue;
     const auto parent = static_cast<std::size_t>(r[1]);
-    if (parent >= rows.size()) throw Error(path.string() + ": parent " + std::to_string(parent) + " out of range");
+    if (parent >= rows.size())
+      throw Error(path.string() + ": parent " + std::to_string(parent) + " out of range");
     appendPoint(flat, rows[parent], 4);
     appendPoint(flat, r, 4);
     ++kept;
@@ -97,7 +102,8 @@ json treeJson(const fs::path& path, int dimension, std::size_t maxEdges) {
 
 json costmapJson(const fs::path& path) {
   const std::vector<std::vector<double>> rows = readCsv(path);
-  const auto n = static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(rows.size()))));
+  const auto n =
+      static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(rows.size()))));
   if (n == 0 || n * n != rows.size()) throw Error(path.string() + ": expected an n x n grid");
   json values = json::array();
   double lo = kInfinity, hi = -kInfinity;
@@ -125,7 +131,8 @@ std::string threeFile(const std::string& dir, const std::string& file) {
   }
   std::string text = readText(path, "three.js file");
   std::string lower = text;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (lower.find("</script") != std::string::npos) {
     throw Error("'" + path.string() + "' contains '</script' and cannot be inlined");
   }
@@ -152,11 +159,20 @@ std::string htmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -199,8 +215,9 @@ json runJson(const ViewRun& run, const ViewPageOptions& options) {
     throw Error("'" + dir.string() + "' is not a `lesplan plan --out` directory (no summary.json)");
   }
   if (!fs::is_regular_file(dir / "scene.json")) {
-    throw Error("'" + dir.string() +
-                "' has no scene.json (written by an older lesplan): run `lesplan plan --out` again");
+    throw Error(
+        "'" + dir.string() +
+        "' has no scene.json (written by an older lesplan): run `lesplan plan --out` again");
   }
   json j;
   j["summary"] = readJson(dir / "summary.json");
@@ -248,9 +265,9 @@ std::string viewPage(const std::vector<ViewRun>& runs, const ViewPageOptions& op
     r.erase("scene");
     data["runs"].push_back(std::move(r));
   }
-  const std::string title =
-      options.title.empty() ? "lesplan view: " + data["scene"].value("env", std::string("?"))
-                            : options.title;
+  const std::string title = options.title.empty()
+                                ? "lesplan view: " + data["scene"].value("env", std::string("?"))
+                                : options.title;
   data["title"] = title;
   return fillTemplate(viewerPageTemplate(), {{"@LESPLAN_TITLE@", htmlEscape(title)},
                                              {"@LESPLAN_DATA@", scriptSafeJson(data)},
