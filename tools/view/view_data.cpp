@@ -311,7 +311,12 @@ std::vector<std::string> writeViewData(const std::filesystem::path& dir, const E
     if (backend == "spheres") {
       choice.spheres = SphereCheckerOptions::paramSet().read(params).spheres;
     }
-    const json j = robotJson(*robot, choice, planner.solutionPath(), planner.graph());
+    // Without a solution the robot is drawn at its start state.
+    std::vector<State> path = planner.solutionPath();
+    const bool solved = !path.empty();
+    if (!solved) path.push_back(env.problem.start);
+    json j = robotJson(*robot, choice, path, planner.graph());
+    j["solved"] = solved;
     bench::writeFileAtomically(dir / "robot.json", j.dump() + "\n");
     written.push_back("robot.json");
   }

@@ -94,7 +94,8 @@ struct PathFrames {
 /// Writes `dir`/scene.json and, for robot worlds, `dir`/robot.json for the planner's solution and
 /// tree. `collision` is the backend the run used (its name and the user's parameters, which are
 /// resolved against `registries`): `spheres` draws the robot as its spheres and point robots get
-/// the backend's point_radius. Returns the names of the files written.
+/// the backend's point_radius. Without a solution, robot.json has the start state as its one
+/// frame and "solved": false. Returns the names of the files written.
 std::vector<std::string> writeViewData(const std::filesystem::path& dir, const Environment& env,
                                        const Planner& planner, const Registries& registries,
                                        const ModuleSpec& collision);

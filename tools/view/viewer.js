@@ -250,6 +250,7 @@
     lines.push(run.label + (run.note ? '\n' + run.note : ''));
     lines.push('environment ' + s.env + ', ' + s.sampler + ' + ' + s.growth + ' + ' + s.processing +
                ', collision ' + s.collision + ', seed ' + s.seed);
+    if (run.robot && run.robot.solved === false) lines.push('no solution: the robot at its start state');
     lines.push('best cost ' + (s.best_cost === null ? 'none (no solution)' : (+s.best_cost).toPrecision(7)) + ', ' + s.iterations +
                ' iterations, ' + s.vertices + ' vertices, ' + (+s.planning_time).toFixed(3) + ' s');
     if (run.robot) {
