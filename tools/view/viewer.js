@@ -287,7 +287,7 @@
     var box = new THREE.Box3().setFromObject(world);
     if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
     var centre = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3()).length() || 1;
-    var dist = 0.42 * size / Math.tan(camera.fov * Math.PI / 360);
+    var dist = 0.48 * size / Math.tan(camera.fov * Math.PI / 360);
     if (twoD) {
       camera.up.set(0, 1, 0);
       camera.position.set(centre.x, centre.y, centre.z + dist);
