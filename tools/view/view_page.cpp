@@ -1,6 +1,7 @@
 #include "view/view_page.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
