@@ -17,6 +17,7 @@ option(LESPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LESPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LESPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LESPLAN_WITH_OMPL "Build the OMPL comparison backend" OFF)
+option(LESPLAN_WITH_PYTHON "Build the lesplan Python module (pybind11; python/)" OFF)
 
 if(LESPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -92,6 +93,10 @@ endif()
 if(LESPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After tests/: the Python tests use its lesplan_add_test() and the README plugin's target.
+if(LESPLAN_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- install / export: find_package(lesplan) + lesplan::lesplan ----

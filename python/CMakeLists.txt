@@ -1,0 +1,48 @@
+# The `lesplan` Python module (pybind11): lesplan/_lesplan*.so plus the package's Python files,
+# assembled in ${CMAKE_CURRENT_BINARY_DIR}/lesplan so that the build tree is importable with
+# PYTHONPATH=build/release/python. Built for /usr/bin/python3 (the interpreter Debian's python3-*
+# packages serve) when it exists; -DPython_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python module is for")
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+pybind11_add_module(lesplan_python MODULE NO_EXTRAS
+  src/module.cpp
+  src/graph_bindings.cpp
+  src/sampler_bindings.cpp
+  src/python_sampler.cpp
+  src/environment_bindings.cpp
+  src/planner_bindings.cpp
+  src/bench_bindings.cpp
+)
+set_target_properties(lesplan_python PROPERTIES OUTPUT_NAME _lesplan
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lesplan)
+target_link_libraries(lesplan_python PRIVATE lesplan::lesplan lesplan_benchtools)
+lesplan_warnings(lesplan_python)
+set(LESPLAN_PYTHON_FILES lesplan/__init__.py lesplan/bench.py)
+foreach(f ${LESPLAN_PYTHON_FILES})
+  configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
+endforeach()
+
+# Installed under the prefix, in the interpreter's layout: lib/pythonX.Y/dist-packages on Debian
+# (on sys.path of /usr/bin/python3 for the prefixes /usr/local and /usr), else site-packages.
+execute_process(COMMAND ${Python_EXECUTABLE} -c
+  "import sys; v = 'python%d.%d' % sys.version_info[:2]; d = 'dist-packages' if any(p.endswith('dist-packages') for p in sys.path) else 'site-packages'; print('lib/' + v + '/' + d)"
+  OUTPUT_VARIABLE default_python_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(LESPLAN_PYTHON_INSTALL_DIR "${default_python_dir}" CACHE STRING
+  "Where `cmake --install` puts the lesplan Python package (relative: under the prefix)")
+if(IS_ABSOLUTE "${LESPLAN_PYTHON_INSTALL_DIR}")
+  set_target_properties(lesplan_python PROPERTIES INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+else()
+  file(RELATIVE_PATH to_libdir /prefix/${LESPLAN_PYTHON_INSTALL_DIR}/lesplan
+    /prefix/${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(lesplan_python PROPERTIES INSTALL_RPATH "$ORIGIN/${to_libdir}")
+endif()
+install(TARGETS lesplan_python LIBRARY DESTINATION ${LESPLAN_PYTHON_INSTALL_DIR}/lesplan)
+install(FILES ${LESPLAN_PYTHON_FILES} DESTINATION ${LESPLAN_PYTHON_INSTALL_DIR}/lesplan)
+
+if(LESPLAN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

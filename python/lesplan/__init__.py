@@ -1,0 +1,164 @@
+"""lesplan from Python: environments, planners, samplers written in Python, benchmarks.
+
+>>> import lesplan
+>>> env = lesplan.Environment("potential-2d")
+>>> planner = lesplan.Planner(env, sampler="les", processing="rrt-sharp", seed=1)
+>>> stats = planner.run(iterations=2000)
+>>> planner.path().shape[1]
+2
+
+Errors of the C++ core (unknown modules or keys, bad values, a wrong dimension, NaN, a missing
+file, ...) raise lesplan.Error with the core's one-line message.
+"""
+
+import dataclasses
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from ._lesplan import (  # noqa: F401  (re-exported)
+    Changes,
+    Environment,
+    Error,
+    Graph,
+    GrowthModule,
+    ProcessingModule,
+    RefinementModule,
+    Rng,
+    SamplerModule,
+    View,
+    growth,
+    load_plugin,
+    modules,
+    processing,
+    refinement,
+    sampler,
+)
+from . import _lesplan
+from . import bench  # noqa: F401
+
+__all__ = [
+    "Changes", "Environment", "Error", "Graph", "Planner", "Rng", "Sampler", "SamplerModule",
+    "Stats", "Tree", "View", "bench", "growth", "load_plugin", "modules", "processing",
+    "refinement", "sampler",
+]
+
+
+def _default(method):
+    method._lesplan_default = True  # the planner then skips the call
+    return method
+
+
+class Sampler:
+    """Base class of samplers written in Python.
+
+    A subclass implements ``sample(view, rng)``, returning the next sample as ``view.dimension``
+    finite floats inside ``[view.lower, view.upper]``, and may implement ``setup(view)`` (once,
+    before planning), ``update(changes)`` (once per iteration, with that iteration's graph
+    changes; ``changes.view`` is the planner view) and ``counters()`` (a dict of name -> int).
+    ``view`` and ``rng`` are valid only during the call. Every random choice must draw from
+    ``rng`` (the planner's seeded generator), so that a seed gives the same run.
+    """
+
+    @_default
+    def setup(self, view):
+        pass
+
+    def sample(self, view, rng):
+        raise NotImplementedError(type(self).__name__ + ".sample(view, rng)")
+
+    @_default
+    def update(self, changes):
+        pass
+
+    def counters(self):
+        return {}
+
+
+@dataclasses.dataclass(frozen=True)
+class Stats:
+    """A planner's counters, cumulative since construction (times in seconds of planning)."""
+
+    iterations: int
+    vertices: int
+    edges: int
+    rewirings: int
+    state_checks: int
+    motion_checks: int
+    planning_time: float
+    first_solution_time: float
+    first_solution_iteration: int
+    first_solution_cost: float
+    best_cost: float
+    best_unrefined_cost: float
+    path_cost: float
+    counters: dict
+    refinement: dict
+
+    @property
+    def solved(self):
+        return math.isfinite(self.best_cost)
+
+
+class Tree(NamedTuple):
+    """The planner's graph as its tree: vertex ids, parents (-1: none), cost-to-come g, lmc and
+    the (n, d) states."""
+
+    ids: np.ndarray
+    parents: np.ndarray
+    g: np.ndarray
+    lmc: np.ndarray
+    states: np.ndarray
+
+
+class Planner(_lesplan._Planner):
+    """A planner: sampler -> growth -> processing on an Environment.
+
+    Modules are given by registered name (with ``*_params`` dicts) or as objects:
+    ``lesplan.sampler("les", p_les=0.5)``, a ``lesplan.Sampler`` subclass instance,
+    ``lesplan.growth(...)``, ``lesplan.processing(...)``, ``lesplan.refinement(...)``. As with
+    ``lesplan plan``, the sampler is wrapped in a goal bias (``goal_bias``, 0.05; 0: none) and eta
+    defaults to the environment's. The same environment, modules, seed and iteration budget give
+    the same graph bit for bit.
+    """
+
+    def __init__(self, env, sampler="informed", growth="extend", processing="rrt-sharp",
+                 collision=None, refinement="none", *, sampler_params=None, growth_params=None,
+                 processing_params=None, collision_params=None, refinement_params=None,
+                 refine_share=0.1, goal_bias=0.05, eta=None, seed=1):
+        if not isinstance(sampler, (str, Sampler, SamplerModule)):
+            raise TypeError("sampler must be a registered name, lesplan.sampler(...) or a "
+                            "lesplan.Sampler instance, got " + type(sampler).__name__)
+        super().__init__(env, sampler=sampler, growth=growth, processing=processing,
+                         collision=collision, refinement=refinement,
+                         sampler_params=sampler_params, growth_params=growth_params,
+                         processing_params=processing_params, collision_params=collision_params,
+                         refinement_params=refinement_params, refine_share=refine_share,
+                         goal_bias=goal_bias, eta=eta, seed=seed)
+
+    def run(self, seconds=None, iterations=None, target_cost=None):
+        """Plans until the first budget is reached (seconds of planning, iterations) or the best
+        cost is <= target_cost, with the GIL released; returns the stats."""
+        self._run(seconds=seconds, iterations=iterations, target_cost=target_cost)
+        return self.stats
+
+    @property
+    def stats(self):
+        return Stats(**self._stats())
+
+    @property
+    def trace(self):
+        """The (time, cost) pairs of every improvement of the best cost, as a (k, 2) array."""
+        return self._trace()[:, :2]
+
+    @property
+    def trace_iterations(self):
+        """The iteration of each improvement of the best cost."""
+        return self._trace()[:, 2].astype(np.int64)
+
+    def tree(self, copy=False):
+        """The graph as a Tree of arrays. ``states`` is a read-only view of the planner's memory
+        unless ``copy`` (run() refuses to plan while such a view is alive: it would move that
+        memory); the other arrays are copies."""
+        return Tree(*self._tree(copy))

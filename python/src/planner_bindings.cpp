@@ -1,0 +1,303 @@
+// lesplan.Planner: a planner built from modules given by name or as objects (Python samplers
+// included), run with the GIL released, read as NumPy arrays.
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+
+#include "graph_handle.h"
+#include "python_sampler.h"
+
+namespace lesplan::python {
+namespace {
+
+/// The planner with what it refers to, and the state that keeps Python's use of it safe: one
+/// run() at a time, no reads while it plans, no run() while zero-copy arrays of it are alive, no
+/// run() after a run() that an error stopped midway (the graph may be inconsistent then).
+struct PyPlanner {
+  std::shared_ptr<Environment> environment;
+  std::unique_ptr<Planner> planner;
+  bool busy = false;
+  std::string failure;
+  int liveArrays = 0;
+
+  [[nodiscard]] const Planner& readable() const {
+    if (busy) throw Error("the planner is running: read it after run() returns");
+    return *planner;
+  }
+};
+
+/// Keeps the planner alive and counts the zero-copy arrays that refer to its memory.
+struct ArrayGuard {
+  explicit ArrayGuard(py::object owner) : owner_(std::move(owner)) {
+    ++owner_.cast<PyPlanner&>().liveArrays;
+  }
+  ~ArrayGuard() { --owner_.cast<PyPlanner&>().liveArrays; }
+  ArrayGuard(const ArrayGuard&) = delete;
+  ArrayGuard& operator=(const ArrayGuard&) = delete;
+
+ private:
+  py::object owner_;
+};
+
+std::unique_ptr<Sampler> makeSampler(const py::object& sampler, const py::object& params) {
+  if (py::isinstance<py::str>(sampler)) {
+    const std::string name = sampler.cast<std::string>();
+    return registries().samplers.create(name, toParams(params, "sampler '" + name + "'"));
+  }
+  if (!params.is_none()) throw Error("sampler_params apply to a sampler given by name");
+  if (py::isinstance<SamplerModule>(sampler)) return sampler.cast<SamplerModule&>().take();
+  if (!py::hasattr(sampler, "sample")) {
+    throw Error("sampler must be a registered name, lesplan.sampler(...) or a lesplan.Sampler");
+  }
+  return std::make_unique<PythonSampler>(sampler);
+}
+
+template <class T, class R>
+std::unique_ptr<T> makeModule(const py::object& module, const py::object& params,
+                              const R& registry) {
+  if (py::isinstance<py::str>(module)) {
+    const std::string name = module.cast<std::string>();
+    return registry.create(name, toParams(params, registry.kind() + " '" + name + "'"));
+  }
+  if (!params.is_none())
+    throw Error(registry.kind() + "_params apply to a " + registry.kind() + " given by name");
+  if (!py::isinstance<OwnedModule<T>>(module))
+    throw Error(registry.kind() + " must be a registered name or lesplan." + registry.kind() +
+                "(...)");
+  return module.cast<OwnedModule<T>&>().take();
+}
+
+std::unique_ptr<Refinement> makeRefinementModule(const py::object& module,
+                                                 const py::object& params) {
+  if (py::isinstance<py::str>(module)) {
+    const std::string name = module.cast<std::string>();
+    return makeRefinement(registries(), {name, toParams(params, "refinement '" + name + "'")});
+  }
+  if (!params.is_none()) throw Error("refinement_params apply to a refinement given by name");
+  if (!py::isinstance<RefinementModule>(module))
+    throw Error("refinement must be a name or lesplan.refinement(...)");
+  return module.cast<RefinementModule&>().take();
+}
+
+struct PlannerArgs {
+  py::object sampler, growth, processing, refinement;
+  std::optional<std::string> collision;
+  py::object samplerParams, growthParams, processingParams, collisionParams, refinementParams;
+  double refineShare, goalBias;
+  std::optional<double> eta;
+  std::uint64_t seed;
+};
+
+/// What buildPlanner() does for a PipelineSpec, with modules by name or as objects.
+std::unique_ptr<Planner> build(const Environment& env, const PlannerArgs& a) {
+  PlannerModules modules;
+  modules.sampler = makeSampler(a.sampler, a.samplerParams);
+  if (a.goalBias != 0.0) {
+    modules.sampler = std::make_unique<GoalBiasSampler>(std::move(modules.sampler), a.goalBias);
+  }
+  modules.growth = makeModule<Growth>(a.growth, a.growthParams, registries().growth);
+  modules.processing =
+      makeModule<Processing>(a.processing, a.processingParams, registries().processing);
+  const std::string collision = a.collision.value_or(env.defaultCollision);
+  modules.collision = registries().collision.create(
+      collision, toParams(a.collisionParams, "collision '" + collision + "'"), env);
+  PlannerOptions options;
+  options.eta = a.eta.value_or(env.defaultEta);
+  options.seed = a.seed;
+  const bool named = py::isinstance<py::str>(a.refinement);
+  if (!named || a.refinement.cast<std::string>() != "none" || !a.refinementParams.is_none()) {
+    modules.refinement = makeRefinementModule(a.refinement, a.refinementParams);
+    options.refineShare = a.refineShare;
+  }
+  return std::make_unique<Planner>(env.problem, std::move(modules), options);
+}
+
+PyPlanner makePlanner(std::shared_ptr<Environment> env, PlannerArgs args) {
+  if (!env) throw Error("Planner needs an Environment");
+  PyPlanner p;
+  p.planner = build(*env, args);
+  p.environment = std::move(env);
+  return p;
+}
+
+/// Planner.run(): plans with the GIL released; every 50 ms of planning time it takes the GIL to
+/// let Python handle signals (Ctrl-C raises KeyboardInterrupt between iterations, the planner
+/// intact).
+void run(PyPlanner& p, std::optional<double> seconds, std::optional<std::int64_t> iterations,
+         std::optional<double> targetCost) {
+  if (p.busy) throw Error("run(): the planner is already running");
+  if (!p.failure.empty())
+    throw Error("run(): an earlier run() stopped on an error (" + p.failure + ")");
+  if (p.liveArrays > 0)
+    throw Error("run(): arrays from tree() still refer to the planner's memory; delete them or "
+                "use tree(copy=True)");
+  if (!seconds && !iterations) throw Error("run() needs a budget: seconds=... or iterations=...");
+  Termination t;
+  if (seconds) {
+    if (!(*seconds > 0.0)) throw Error("run(): seconds must be positive, got " +
+                                       std::to_string(*seconds));
+    t.seconds = *seconds;
+  }
+  if (iterations) {
+    if (*iterations < 1) throw Error("run(): iterations must be >= 1, got " +
+                                     std::to_string(*iterations));
+    t.iterations = static_cast<std::uint64_t>(*iterations);
+  }
+  if (targetCost) {
+    if (std::isnan(*targetCost)) throw Error("run(): target_cost is NaN");
+    t.targetCost = *targetCost;
+  }
+  bool interrupted = false;
+  const auto checkSignals = [&interrupted](const PlannerStats&) {
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) {
+      interrupted = true;
+      throw py::error_already_set();
+    }
+  };
+  p.busy = true;
+  try {
+    py::gil_scoped_release release;
+    p.planner->run(t, checkSignals);
+  } catch (const std::exception& e) {
+    p.busy = false;
+    if (!interrupted) p.failure = e.what();
+    throw;
+  }
+  p.busy = false;
+}
+
+py::dict statsDict(const PyPlanner& p) {
+  const Planner& planner = p.readable();
+  const PlannerStats& s = planner.stats();
+  py::dict d;
+  d["iterations"] = s.iterations;
+  d["vertices"] = s.vertices;
+  d["edges"] = s.edges;
+  d["rewirings"] = s.rewirings;
+  d["state_checks"] = s.stateChecks;
+  d["motion_checks"] = s.motionChecks;
+  d["planning_time"] = s.planningTime;
+  d["first_solution_time"] = s.firstSolutionTime;
+  d["first_solution_iteration"] = s.firstSolutionIteration;
+  d["first_solution_cost"] = s.firstSolutionCost;
+  d["best_cost"] = s.bestCost;
+  d["best_unrefined_cost"] = s.bestUnrefinedCost;
+  d["path_cost"] = planner.solutionPathCost();
+  py::dict counters;
+  for (const auto& [name, value] : planner.moduleCounters()) counters[py::str(name)] = value;
+  d["counters"] = counters;
+  const RefinementStats& r = s.refinement;
+  py::dict refinement;
+  refinement["calls"] = r.calls;
+  refinement["improvements"] = r.improvements;
+  refinement["skipped"] = r.skipped;
+  refinement["deadline_hits"] = r.deadlineHits;
+  refinement["rejected"] = r.rejected;
+  refinement["inserted_vertices"] = r.insertedVertices;
+  refinement["seconds"] = r.seconds;
+  refinement["improvement"] = r.improvement;
+  d["refinement"] = refinement;
+  return d;
+}
+
+py::array_t<double> path(const PyPlanner& p) {
+  const Planner& planner = p.readable();
+  const std::vector<State> states = planner.solutionPath();
+  const auto d = static_cast<py::ssize_t>(planner.problem().space.dimension());
+  py::array_t<double> out({static_cast<py::ssize_t>(states.size()), d});
+  auto r = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < states.size(); ++i)
+    for (py::ssize_t j = 0; j < d; ++j) r(static_cast<py::ssize_t>(i), j) = states[i][j];
+  return out;
+}
+
+/// (k, 3) rows of (time, cost, iteration) per improvement of the best cost.
+py::array_t<double> trace(const PyPlanner& p) {
+  const std::vector<TracePoint>& points = p.readable().stats().trace;
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto r = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto k = static_cast<py::ssize_t>(i);
+    r(k, 0) = points[i].time;
+    r(k, 1) = points[i].cost;
+    r(k, 2) = static_cast<double>(points[i].iteration);
+  }
+  return out;
+}
+
+/// ids, parents (-1: none), g, lmc (copies) and states: a read-only view of the graph's own
+/// storage unless `copy`.
+py::tuple tree(py::object self, bool copy) {
+  const PyPlanner& p = self.cast<const PyPlanner&>();
+  const ConnectivityGraph& g = p.readable().graph();
+  const auto n = static_cast<py::ssize_t>(g.numVertices());
+  const auto d = static_cast<py::ssize_t>(g.dimension());
+  py::array_t<std::int64_t> ids(n), parents(n);
+  py::array_t<double> gs(n), lmcs(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const VertexId v(static_cast<std::uint32_t>(i));
+    ids.mutable_data()[i] = i;
+    parents.mutable_data()[i] = g.parent(v).valid() ? g.parent(v).value() : -1;
+    gs.mutable_data()[i] = g.g(v);
+    lmcs.mutable_data()[i] = g.lmc(v);
+  }
+  py::array_t<double> states;
+  if (copy) {
+    states = py::array_t<double>({n, d});
+    std::copy(g.stateData(), g.stateData() + n * d, states.mutable_data());
+  } else {
+    py::object guard = py::cast(std::make_unique<ArrayGuard>(self));
+    states = py::array_t<double>({n, d}, g.stateData(), guard);
+    states.attr("flags").attr("writeable") = false;
+  }
+  return py::make_tuple(ids, parents, gs, lmcs, states);
+}
+
+}  // namespace
+
+void bindPlanner(py::module_& m) {
+  py::class_<ArrayGuard>(m, "_ArrayGuard");
+  py::class_<PyPlanner>(m, "_Planner")
+      .def(py::init([](std::shared_ptr<Environment> env, py::object sampler, py::object growth,
+                       py::object processing, std::optional<std::string> collision,
+                       py::object refinement, py::object samplerParams, py::object growthParams,
+                       py::object processingParams, py::object collisionParams,
+                       py::object refinementParams, double refineShare, double goalBias,
+                       std::optional<double> eta, std::uint64_t seed) {
+             return makePlanner(
+                 std::move(env),
+                 {sampler, growth, processing, refinement, collision, samplerParams, growthParams,
+                  processingParams, collisionParams, refinementParams, refineShare, goalBias, eta,
+                  seed});
+           }),
+           py::arg("env"), py::kw_only(), py::arg("sampler") = "informed",
+           py::arg("growth") = "extend", py::arg("processing") = "rrt-sharp",
+           py::arg("collision") = py::none(), py::arg("refinement") = "none",
+           py::arg("sampler_params") = py::none(), py::arg("growth_params") = py::none(),
+           py::arg("processing_params") = py::none(), py::arg("collision_params") = py::none(),
+           py::arg("refinement_params") = py::none(),
+           py::arg("refine_share") = RefinementSchedule{}.share, py::arg("goal_bias") = 0.05,
+           py::arg("eta") = py::none(), py::arg("seed") = 1)
+      .def("_run", &run, py::arg("seconds") = py::none(), py::arg("iterations") = py::none(),
+           py::arg("target_cost") = py::none())
+      .def("_stats", &statsDict)
+      .def("path", &path, "the best path, start to goal, as an (n, d) array ((0, d): none)")
+      .def("_trace", &trace)
+      .def("_tree", &tree, py::arg("copy") = false)
+      .def_property_readonly("graph",
+                             [](py::object self) {
+                               const auto* p = self.cast<const PyPlanner*>();
+                               return GraphHandle{self,
+                                                  [p]() -> const ConnectivityGraph& {
+                                                    return p->readable().graph();
+                                                  }};
+                             })
+      .def_property_readonly("environment", [](const PyPlanner& p) { return p.environment; })
+      .def_property_readonly("eta", [](const PyPlanner& p) { return p.readable().options().eta; })
+      .def_property_readonly("seed",
+                             [](const PyPlanner& p) { return p.readable().options().seed; });
+}
+
+}  // namespace lesplan::python

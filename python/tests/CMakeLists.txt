@@ -1,0 +1,27 @@
+# The Python module's tests: each pytest file is a ctest test (run with /usr/bin/python3 against
+# the build tree), and the Python sampler runs through the C++ sampler conformance suite in an
+# executable that embeds the interpreter.
+file(GLOB pytest_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+set(plugin "")
+if(TARGET path_bias)
+  set(plugin "LESPLAN_PATH_BIAS_PLUGIN=$<TARGET_FILE:path_bias>")
+endif()
+foreach(file ${pytest_files})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME python.${name}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/..:${CMAKE_SOURCE_DIR}/python/tests;LESPLAN_CLI=$<TARGET_FILE:lesplan_cli>;LESPLAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};LESPLAN_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;${plugin}")
+endforeach()
+
+lesplan_add_test(python_sampler_conformance SOURCES python_sampler_conformance_test.cpp
+  LIBS lesplan::lesplan lesplan::testing pybind11::embed)
+target_compile_definitions(python_sampler_conformance PRIVATE
+  LESPLAN_PYTHON_PATH="${CMAKE_CURRENT_BINARY_DIR}/..:${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(python_sampler_conformance lesplan_python)
+
+add_test(NAME readme.PythonExamplesMatchTheReadme
+  COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/readme/check_readme_sync.py --fence python
+          ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/path_bias.py
+          ${CMAKE_SOURCE_DIR}/examples/python/plan_and_compare.py)
