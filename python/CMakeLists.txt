@@ -46,3 +46,8 @@ install(FILES ${LESPLAN_PYTHON_FILES} DESTINATION ${LESPLAN_PYTHON_INSTALL_DIR}/
 if(LESPLAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# The module links the bench tools, and through them the OMPL backend when it is built: its
+# library is then installed too (not exported: find_package(lesplan) consumers never need OMPL).
+if(TARGET lesplan_ompl)
+  install(TARGETS lesplan_ompl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()

@@ -17,8 +17,8 @@ py::dict runExperiment(const std::string& experiment, const std::string& databas
   bench::BenchOptions options;
   options.database = database.empty() ? "results/" + config.name + ".db" : database;
   if (trials) {
-    if (*trials < 1) throw Error("bench.run(): trials must be >= 1, got " +
-                                 std::to_string(*trials));
+    if (*trials < 1)
+      throw Error("bench.run(): trials must be >= 1, got " + std::to_string(*trials));
     options.trials = *trials;
   }
   options.jobs = jobs;

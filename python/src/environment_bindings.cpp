@@ -10,8 +10,7 @@ namespace lesplan::python {
 namespace {
 
 std::shared_ptr<Environment> registered(const std::string& name, const py::kwargs& params) {
-  return registries().environments.create(name,
-                                          toParams(params, "environment '" + name + "'"));
+  return registries().environments.create(name, toParams(params, "environment '" + name + "'"));
 }
 
 std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& srdf,
@@ -52,9 +51,8 @@ void bindEnvironment(py::module_& m) {
       "environment file, Environment.from_moveit(urdf=..., srdf=..., ...) for a MoveIt problem.")
       .def(py::init(&registered), py::arg("name"))
       .def_static(
-          "from_file", [](const std::string& path) -> std::shared_ptr<E> {
-            return loadEnvironmentFile(path);
-          },
+          "from_file",
+          [](const std::string& path) -> std::shared_ptr<E> { return loadEnvironmentFile(path); },
           py::arg("path"))
       .def_static("from_moveit", &moveit, py::kw_only(), py::arg("urdf"), py::arg("srdf"),
                   py::arg("group") = "", py::arg("scene") = "", py::arg("request") = "",
@@ -85,8 +83,8 @@ void bindEnvironment(py::module_& m) {
           },
           py::arg("x"))
       .def("__repr__", [](const E& e) {
-        return "<lesplan.Environment '" + e.name + "' d=" +
-               std::to_string(e.problem.space.dimension()) + ">";
+        return "<lesplan.Environment '" + e.name +
+               "' d=" + std::to_string(e.problem.space.dimension()) + ">";
       });
 }
 

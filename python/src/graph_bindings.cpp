@@ -15,8 +15,6 @@ VertexId checkedVertex(const ConnectivityGraph& graph, std::int64_t id) {
 
 namespace {
 
-std::int64_t idOf(VertexId v) { return v.valid() ? static_cast<std::int64_t>(v.value()) : -1; }
-
 py::list children(const ConnectivityGraph& graph, std::int64_t id) {
   py::list out;
   graph.forEachChild(checkedVertex(graph, id), [&](VertexId c) { out.append(idOf(c)); });
@@ -67,7 +65,9 @@ void bindGraph(py::module_& m) {
       .def_property_readonly("rewirings", [](const G& h) { return h.get().rewirings(); })
       .def(
           "state",
-          [](const G& h, std::int64_t v) { return toArray(h.get().state(checkedVertex(h.get(), v))); },
+          [](const G& h, std::int64_t v) {
+            return toArray(h.get().state(checkedVertex(h.get(), v)));
+          },
           py::arg("v"))
       .def(
           "g", [](const G& h, std::int64_t v) { return h.get().g(checkedVertex(h.get(), v)); },
@@ -77,11 +77,12 @@ void bindGraph(py::module_& m) {
           py::arg("v"))
       .def(
           "parent",
-          [](const G& h, std::int64_t v) { return idOf(h.get().parent(checkedVertex(h.get(), v))); },
+          [](const G& h, std::int64_t v) {
+            return idOf(h.get().parent(checkedVertex(h.get(), v)));
+          },
           py::arg("v"))
       .def(
-          "children", [](const G& h, std::int64_t v) { return children(h.get(), v); },
-          py::arg("v"))
+          "children", [](const G& h, std::int64_t v) { return children(h.get(), v); }, py::arg("v"))
       .def(
           "neighbors", [](const G& h, std::int64_t v) { return neighbors(h.get(), v); },
           py::arg("v"), "(neighbour, edge cost) pairs in insertion order")

@@ -9,6 +9,11 @@
 
 namespace lesplan::python {
 
+/// A vertex id for Python: its value, -1 for kNoVertex.
+inline std::int64_t idOf(VertexId v) {
+  return v.valid() ? static_cast<std::int64_t>(v.value()) : -1;
+}
+
 /// The vertex `id` of `graph`; throws Error when there is no such vertex.
 VertexId checkedVertex(const ConnectivityGraph& graph, std::int64_t id);
 

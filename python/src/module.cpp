@@ -35,7 +35,7 @@ Params toParams(const py::handle& mapping, const std::string& what) {
       params.set(name, value.cast<std::string>());
     } else {
       try {  // NumPy floating scalars and other objects with __float__
-        params.set(name, py::cast<double>(py::float_(value)));
+        params.set(name, py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
       } catch (const py::error_already_set&) {
         throw Error(what + ": parameter '" + name + "' must be a bool, int, float or str, got " +
                     std::string(py::str(py::type::of(value).attr("__name__"))));
@@ -46,8 +46,7 @@ Params toParams(const py::handle& mapping, const std::string& what) {
 }
 
 State toState(const py::handle& value, Eigen::Index dimension, const std::string& what) {
-  const auto array =
-      py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
   if (!array) {
     PyErr_Clear();
     throw Error(what + ": expected " + std::to_string(dimension) + " numbers, got " +

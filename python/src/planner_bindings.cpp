@@ -130,18 +130,19 @@ void run(PyPlanner& p, std::optional<double> seconds, std::optional<std::int64_t
   if (!p.failure.empty())
     throw Error("run(): an earlier run() stopped on an error (" + p.failure + ")");
   if (p.liveArrays > 0)
-    throw Error("run(): arrays from tree() still refer to the planner's memory; delete them or "
-                "use tree(copy=True)");
+    throw Error(
+        "run(): arrays from tree() still refer to the planner's memory; delete them or "
+        "use tree(copy=True)");
   if (!seconds && !iterations) throw Error("run() needs a budget: seconds=... or iterations=...");
   Termination t;
   if (seconds) {
-    if (!(*seconds > 0.0)) throw Error("run(): seconds must be positive, got " +
-                                       std::to_string(*seconds));
+    if (!(*seconds > 0.0))
+      throw Error("run(): seconds must be positive, got " + std::to_string(*seconds));
     t.seconds = *seconds;
   }
   if (iterations) {
-    if (*iterations < 1) throw Error("run(): iterations must be >= 1, got " +
-                                     std::to_string(*iterations));
+    if (*iterations < 1)
+      throw Error("run(): iterations must be >= 1, got " + std::to_string(*iterations));
     t.iterations = static_cast<std::uint64_t>(*iterations);
   }
   if (targetCost) {
@@ -239,7 +240,7 @@ py::tuple tree(py::object self, bool copy) {
   for (py::ssize_t i = 0; i < n; ++i) {
     const VertexId v(static_cast<std::uint32_t>(i));
     ids.mutable_data()[i] = i;
-    parents.mutable_data()[i] = g.parent(v).valid() ? g.parent(v).value() : -1;
+    parents.mutable_data()[i] = idOf(g.parent(v));
     gs.mutable_data()[i] = g.g(v);
     lmcs.mutable_data()[i] = g.lmc(v);
   }
@@ -266,11 +267,10 @@ void bindPlanner(py::module_& m) {
                        py::object processingParams, py::object collisionParams,
                        py::object refinementParams, double refineShare, double goalBias,
                        std::optional<double> eta, std::uint64_t seed) {
-             return makePlanner(
-                 std::move(env),
-                 {sampler, growth, processing, refinement, collision, samplerParams, growthParams,
-                  processingParams, collisionParams, refinementParams, refineShare, goalBias, eta,
-                  seed});
+             return makePlanner(std::move(env),
+                                {sampler, growth, processing, refinement, collision, samplerParams,
+                                 growthParams, processingParams, collisionParams, refinementParams,
+                                 refineShare, goalBias, eta, seed});
            }),
            py::arg("env"), py::kw_only(), py::arg("sampler") = "informed",
            py::arg("growth") = "extend", py::arg("processing") = "rrt-sharp",
@@ -289,8 +289,7 @@ void bindPlanner(py::module_& m) {
       .def_property_readonly("graph",
                              [](py::object self) {
                                const auto* p = self.cast<const PyPlanner*>();
-                               return GraphHandle{self,
-                                                  [p]() -> const ConnectivityGraph& {
+                               return GraphHandle{self, [p]() -> const ConnectivityGraph& {
                                                     return p->readable().graph();
                                                   }};
                              })

@@ -32,9 +32,7 @@ class CallScope {
 };
 
 /// True when `method` is lesplan.Sampler's own (no-op) method, not an override.
-bool isDefaultMethod(const py::object& method) {
-  return py::hasattr(method, "_lesplan_default");
-}
+bool isDefaultMethod(const py::object& method) { return py::hasattr(method, "_lesplan_default"); }
 
 std::string formatState(const double* x, py::ssize_t n) {
   std::string s = "[";
@@ -96,8 +94,11 @@ void PythonSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
     CallScope scope(viewHandle_, &view, rngHandle_, &rng);
     result = sample_(view_, rng_);
   }
-  const auto array =
-      py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
+  if (result.is_none()) {
+    throw Error("Python sampler " + name_ + ": sample() returned None, expected an array of " +
+                std::to_string(out.size()) + " floats");
+  }
+  const auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
   if (!array) {
     PyErr_Clear();
     throw Error("Python sampler " + name_ + ": sample() must return an array of " +
@@ -105,8 +106,8 @@ void PythonSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
                 std::string(py::str(py::type::of(result).attr("__name__"))));
   }
   if (array.ndim() != 1 || array.size() != out.size()) {
-    throw Error("Python sampler " + name_ + ": sample() returned " +
-                std::to_string(array.size()) + " values in " + std::to_string(array.ndim()) +
+    throw Error("Python sampler " + name_ + ": sample() returned " + std::to_string(array.size()) +
+                " values in " + std::to_string(array.ndim()) +
                 " dimension(s), expected a 1-D array of " + std::to_string(out.size()));
   }
   const double* x = array.data();

@@ -11,20 +11,18 @@ namespace {
 py::array_t<std::int64_t> ids(const std::vector<VertexId>& vertices) {
   py::array_t<std::int64_t> out(static_cast<py::ssize_t>(vertices.size()));
   std::int64_t* p = out.mutable_data();
-  for (std::size_t i = 0; i < vertices.size(); ++i)
-    p[i] = vertices[i].valid() ? vertices[i].value() : -1;
+  for (std::size_t i = 0; i < vertices.size(); ++i) p[i] = idOf(vertices[i]);
   return out;
 }
 
 py::array_t<std::int64_t> reparented(const std::vector<ParentChange>& changes) {
   py::array_t<std::int64_t> out({static_cast<py::ssize_t>(changes.size()), py::ssize_t{3}});
   auto r = out.mutable_unchecked<2>();
-  const auto id = [](VertexId v) -> std::int64_t { return v.valid() ? v.value() : -1; };
   for (std::size_t i = 0; i < changes.size(); ++i) {
     const auto k = static_cast<py::ssize_t>(i);
-    r(k, 0) = id(changes[i].vertex);
-    r(k, 1) = id(changes[i].oldParent);
-    r(k, 2) = id(changes[i].newParent);
+    r(k, 0) = idOf(changes[i].vertex);
+    r(k, 1) = idOf(changes[i].oldParent);
+    r(k, 2) = idOf(changes[i].newParent);
   }
   return out;
 }
@@ -54,11 +52,7 @@ void bindView(py::module_& m) {
       .def_property_readonly("has_solution", [](const V& h) { return h.get().hasSolution(); })
       .def_property_readonly("eta", [](const V& h) { return h.get().eta; })
       .def_property_readonly("start", [](const V& h) { return h.get().start.value(); })
-      .def_property_readonly("best_goal",
-                             [](const V& h) -> std::int64_t {
-                               const VertexId v = h.get().bestGoal;
-                               return v.valid() ? v.value() : -1;
-                             })
+      .def_property_readonly("best_goal", [](const V& h) { return idOf(h.get().bestGoal); })
       .def_property_readonly("goal_vertices", [](const V& h) { return ids(h.get().goalVertices); })
       .def_property_readonly("start_state", [](const V& h) { return toArray(h.get().startState); })
       .def_property_readonly("goal_state",
@@ -68,19 +62,18 @@ void bindView(py::module_& m) {
       .def("heuristic", &heuristic, py::arg("x"),
            "admissible cost-to-go C_min * distance(x, X_goal) of a state or a vertex id")
       .def(
-          "state", [](const V& h, std::int64_t v) { return toArray(h.get().graph.state(h.vertex(v))); },
+          "state",
+          [](const V& h, std::int64_t v) { return toArray(h.get().graph.state(h.vertex(v))); },
           py::arg("v"))
       .def(
-          "g", [](const V& h, std::int64_t v) { return h.get().graph.g(h.vertex(v)); }, py::arg("v"))
+          "g", [](const V& h, std::int64_t v) { return h.get().graph.g(h.vertex(v)); },
+          py::arg("v"))
       .def(
           "lmc", [](const V& h, std::int64_t v) { return h.get().graph.lmc(h.vertex(v)); },
           py::arg("v"))
       .def(
           "parent",
-          [](const V& h, std::int64_t v) -> std::int64_t {
-            const VertexId p = h.get().graph.parent(h.vertex(v));
-            return p.valid() ? p.value() : -1;
-          },
+          [](const V& h, std::int64_t v) { return idOf(h.get().graph.parent(h.vertex(v))); },
           py::arg("v"))
       .def(
           "children",
@@ -146,7 +139,8 @@ void bindChanges(py::module_& m) {
                 "One iteration's graph changes, valid during update(): added vertices, parent "
                 "changes (vertex, old parent, new parent; -1: none), vertices whose g changed.")
       .def_property_readonly("added", [](const C& c) { return ids(c.get().added); })
-      .def_property_readonly("reparented", [](const C& c) { return reparented(c.get().reparented); })
+      .def_property_readonly("reparented",
+                             [](const C& c) { return reparented(c.get().reparented); })
       .def_property_readonly("cost_changed", [](const C& c) { return ids(c.get().costChanged); })
       .def_property_readonly("view", [](const C& c) {
         c.get();
@@ -213,9 +207,9 @@ void bindSamplers(py::module_& m) {
   m.def(
       "sampler",
       [](const std::string& name, const py::kwargs& params) {
-        return SamplerModule("sampler", name,
-                             registries().samplers.create(
-                                 name, toParams(params, "sampler '" + name + "'")));
+        return SamplerModule(
+            "sampler", name,
+            registries().samplers.create(name, toParams(params, "sampler '" + name + "'")));
       },
       py::arg("name"), "a registered sampler with its parameters");
   // For C++ hosts that embed the interpreter (the conformance test): a Python sampler as a C++

@@ -45,10 +45,11 @@ const lesplan::Registries& pythonRegistries() {
   static const lesplan::Registries registries = [] {
     lesplan::Registries r;
     lesplan::registerBuiltins(r);
-    r.samplers.add({"py-path-bias",
-                    "the Python twin of the README's path-bias plugin",
-                    {{"sigma", lesplan::ParamType::kDouble, 0.1, "standard deviation"}},
-                    [](const lesplan::Params& p) { return makePythonPathBias(p.getDouble("sigma")); }});
+    r.samplers.add(
+        {"py-path-bias",
+         "the Python twin of the README's path-bias plugin",
+         {{"sigma", lesplan::ParamType::kDouble, 0.1, "standard deviation"}},
+         [](const lesplan::Params& p) { return makePythonPathBias(p.getDouble("sigma")); }});
     return r;
   }();
   return registries;

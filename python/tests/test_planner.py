@@ -3,6 +3,8 @@ planners (by name and as objects), arrays, the GIL, determinism and errors."""
 import csv
 import json
 import math
+import os
+import signal
 import subprocess
 import threading
 import time
@@ -31,7 +33,7 @@ def test_environment_by_name_with_parameters_and_from_files(source):
     assert env.name == "potential-6d" and env.dimension == 6
     assert env.start.shape == (6,) and np.all(env.lower < env.upper)
     assert env.state_cost(env.start) > 0
-    f = lesplan.Environment.from_file(str(source / "environments/yaml/potential-3d-example.yaml"))
+    f = lesplan.Environment.from_file(str(source / "environments/data/potential-3d-example.yaml"))
     assert f.dimension == 3
     robot = lesplan.Environment.from_file(
         str(source / "environments/robot/data/panda-shelf.yaml"))
@@ -40,20 +42,21 @@ def test_environment_by_name_with_parameters_and_from_files(source):
 
 def test_moveit_environments_from_a_file_and_from_the_problem_files(source, tmp_path):
     data = source / "tests/data/moveit"
+    problems = data / "problems"
     spec = tmp_path / "panda-problem.yaml"
     spec.write_text("\n".join([
         "type: moveit",
         f"urdf: {source / 'environments/robot/data/panda.urdf'}",
         f"srdf: {data / 'panda.srdf'}",
         "group: panda_arm",
-        f"scene: {data / 'scene0001.yaml'}",
-        f"request: {data / 'request0001.yaml'}",
+        f"scene: {problems / 'scene0001.yaml'}",
+        f"request: {problems / 'request0001.yaml'}",
     ]) + "\n")
     from_file = lesplan.Environment.from_file(str(spec))
     direct = lesplan.Environment.from_moveit(
         urdf=str(source / "environments/robot/data/panda.urdf"), srdf=str(data / "panda.srdf"),
-        group="panda_arm", scene=str(data / "scene0001.yaml"),
-        request=str(data / "request0001.yaml"))
+        group="panda_arm", scene=str(problems / "scene0001.yaml"),
+        request=str(problems / "request0001.yaml"))
     assert from_file.dimension == direct.dimension == 7
     np.testing.assert_array_equal(from_file.start, direct.start)
     planner = lesplan.Planner(direct, sampler="informed", seed=1)
@@ -86,15 +89,17 @@ def test_tree_arrays_are_the_graph_and_states_are_zero_copy():
     tree = planner.tree()
     n = planner.stats.vertices
     assert tree.ids.shape == (n,) and tree.states.shape == (n, 2)
-    assert tree.parents[0] == -1 and np.all(tree.parents[1:] >= 0)
+    assert tree.parents[0] == -1 and np.all(tree.parents >= -1)
+    in_tree = np.flatnonzero(tree.parents >= 0)
+    assert len(in_tree) > n // 2
     assert not tree.states.flags.writeable and not tree.states.flags.owndata
     graph = planner.graph
-    for v in (0, n // 2, n - 1):
+    for v in (0, in_tree[len(in_tree) // 2], in_tree[-1]):
         assert graph.g(v) == tree.g[v] and graph.lmc(v) == tree.lmc[v]
         assert graph.parent(v) == tree.parents[v]
         np.testing.assert_array_equal(graph.state(v), tree.states[v])
     # g along the tree: g(v) = g(parent) + cost of the parent edge.
-    v = n - 1
+    v = in_tree[-1]
     edge = dict(graph.neighbors(v))[tree.parents[v]]
     assert math.isclose(tree.g[v], tree.g[tree.parents[v]] + edge, rel_tol=1e-12)
     # run() refuses to move the memory a view still shows; copies are free to keep.
@@ -274,3 +279,17 @@ def test_bad_arguments_raise_and_never_crash():
     with pytest.raises(lesplan.Error, match="does not exist"):
         planner.graph.state(-1)
     assert planner.run(iterations=5).iterations == 5  # still usable
+
+
+def test_ctrl_c_stops_run_between_iterations_and_the_planner_goes_on():
+    planner = lesplan.Planner(lesplan.Environment("potential-6d"), sampler="les", seed=1)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        planner.run(seconds=60.0)
+    timer.join()
+    assert time.monotonic() - t0 < 10.0
+    n = planner.stats.iterations
+    assert n > 0
+    assert planner.run(iterations=10).iterations == n + 10

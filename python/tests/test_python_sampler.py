@@ -124,7 +124,7 @@ class Broken(lesplan.Sampler):
     (lambda v: np.array([np.nan, 1.0]), "not finite"),
     (lambda v: v.upper + 1.0, "outside the bounds"),
     ("text", "must return an array of 2 floats"),
-    (None, "must return an array of 2 floats"),
+    (None, "returned None"),
 ])
 def test_a_bad_sample_raises_a_one_line_error(result, message):
     planner = lesplan.Planner(lesplan.Environment("potential-2d"), sampler=Broken(result),

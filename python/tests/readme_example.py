@@ -1,0 +1,22 @@
+# The README's Python example, line for line (readme.PythonExamplesMatchTheReadme); it runs in
+# test_readme_example.py from a directory with experiments/ in it.
+import lesplan
+from path_bias import PathBiasSampler
+
+print(sorted(lesplan.modules()["samplers"]))  # every module kind, with parameters
+env = lesplan.Environment("potential-6d", width=3.0)
+planner = lesplan.Planner(env, sampler="les", processing="rrt-sharp", growth="extend",
+                          sampler_params={"p_les": 0.5}, seed=1)
+stats = planner.run(seconds=2.0)  # or iterations=...; other threads run meanwhile
+print(stats.best_cost, stats.iterations, stats.rewirings)
+path = planner.path()  # (n, d) array, start to goal
+tree = planner.tree()  # ids, parents, g, lmc, states (a view of the planner's memory)
+times, costs = planner.trace.T  # each improvement of the best cost
+del tree  # before planning on: run() refuses while a view of its memory is alive
+
+planner = lesplan.Planner(env, sampler=PathBiasSampler(sigma=0.2), seed=1)
+planner.run(iterations=5000)
+
+summary = lesplan.bench.run("experiments/quick.yaml", trials=2, db="results/quick.db")
+runs, progress = lesplan.bench.load(summary.database)  # pandas DataFrames
+print(runs.groupby("planner").best_cost.median())
