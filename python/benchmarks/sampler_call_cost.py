@@ -42,7 +42,8 @@ def repetition(env, seed, grow, iterations, chunk):
     for a, b in zip(cpp.tree(copy=True), py.tree(copy=True)):
         assert np.array_equal(a, b), "the two planners diverged"
     n = (iterations // chunk) * chunk
-    return t["cpp"] / n, t["py"] / n, cpp.stats.vertices
+    s = cpp.stats
+    return t["cpp"] / n, t["py"] / n, s.vertices, s.first_solution_iteration if s.solved else None
 
 
 def main():
@@ -55,21 +56,21 @@ def main():
     parser.add_argument("--chunk", type=int, default=250)
     args = parser.parse_args()
     lesplan.load_plugin(args.plugin)
-    print("| environment | seed | vertices | C++ per iteration | Python per iteration | "
-          "Python / C++ | Python - C++ per call |")
-    print("|---|---|---|---|---|---|---|")
+    print("| environment | seed | vertices | first solution (iteration) | C++ per iteration | "
+          "Python per iteration | Python / C++ | Python - C++ per call |")
+    print("|---|---|---|---|---|---|---|---|")
     for name in args.env or ["potential-2d", "potential-6d"]:
         env = lesplan.Environment(name)
         rows = [repetition(env, s, args.grow, args.iterations, args.chunk)
                 for s in range(1, args.seeds + 1)]
-        for seed, (c, p, n) in enumerate(rows, 1):
-            print(f"| {name} | {seed} | {n} | {c * 1e6:.2f} us | {p * 1e6:.2f} us | "
+        for seed, (c, p, n, first) in enumerate(rows, 1):
+            print(f"| {name} | {seed} | {n} | {first} | {c * 1e6:.2f} us | {p * 1e6:.2f} us | "
                   f"{p / c:.2f} | {(p - c) * 1e6:.2f} us |")
         c = statistics.median(r[0] for r in rows)
         p = statistics.median(r[1] for r in rows)
         ratio = statistics.median(r[1] / r[0] for r in rows)
         diff = statistics.median(r[1] - r[0] for r in rows)
-        print(f"| {name} | median | | {c * 1e6:.2f} us | {p * 1e6:.2f} us | **{ratio:.2f}** | "
+        print(f"| {name} | median | | | {c * 1e6:.2f} us | {p * 1e6:.2f} us | **{ratio:.2f}** | "
               f"**{diff * 1e6:.2f} us** |")
 
 

@@ -5,6 +5,7 @@ DataFrames.
 >>> runs, progress = lesplan.bench.load(result.database)
 """
 
+import contextlib
 import os
 import sqlite3
 from typing import NamedTuple
@@ -69,7 +70,7 @@ def load(db):
         raise _lesplan.Error("bench.load: no database at " + path)
     uri = "file:" + os.path.abspath(path) + "?mode=ro"
     try:
-        with sqlite3.connect(uri, uri=True) as connection:
+        with contextlib.closing(sqlite3.connect(uri, uri=True)) as connection:
             runs = pandas.read_sql_query(_RUNS, connection)
             progress = pandas.read_sql_query(_PROGRESS, connection)
     except (sqlite3.DatabaseError, pandas.errors.DatabaseError) as e:
