@@ -21,6 +21,7 @@ class PathBiasSampler(lesplan.Sampler):
 
     def setup(self, view):
         self.informed.setup(view)
+        self.lower, self.upper = view.lower, view.upper  # copies: they outlive the call
 
     def sample(self, view, rng):
         if not view.has_solution or rng.uniform01() < 0.5:
@@ -28,8 +29,9 @@ class PathBiasSampler(lesplan.Sampler):
         # A random vertex of the best path, walked up from the goal, plus Gaussian noise.
         v = view.best_goal
         for _ in range(rng.uniform_index(32)):
-            if view.parent(v) < 0:
+            parent = view.parent(v)
+            if parent < 0:
                 break
-            v = view.parent(v)
-        x = view.state(v) + self.sigma * rng.normal(view.dimension)
-        return np.clip(x, view.lower, view.upper)
+            v = parent
+        x = view.state(v) + self.sigma * rng.normal(len(self.lower))
+        return np.minimum(np.maximum(x, self.lower), self.upper)
