@@ -14,8 +14,9 @@ foreach(file ${pytest_files})
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/..:${CMAKE_SOURCE_DIR}/python/tests;LESPLAN_CLI=$<TARGET_FILE:lesplan_cli>;LESPLAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};LESPLAN_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;${plugin}")
 endforeach()
-# These two run experiments on two threads: ctest -j2 runs them alone.
-set_tests_properties(python.test_bench python.test_readme_example PROPERTIES PROCESSORS 2)
+# These run experiments or planners on two threads: ctest -j2 runs them alone.
+set_tests_properties(python.test_bench python.test_readme_example python.test_planner PROPERTIES
+  PROCESSORS 2)
 
 lesplan_add_test(python_sampler_conformance SOURCES python_sampler_conformance_test.cpp
   LIBS lesplan::lesplan lesplan::testing pybind11::embed)
