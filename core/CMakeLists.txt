@@ -19,6 +19,7 @@ lesplan_add_library(lesplan_core core
   src/goal_bias_sampler.cpp
   src/refinement.cpp
   src/shortcut_refinement.cpp
+  src/partial_shortcut_refinement.cpp
   src/reduce_refinement.cpp
   src/relax_refinement.cpp
   src/chain_refinement.cpp

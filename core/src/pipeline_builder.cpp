@@ -6,6 +6,7 @@
 #include "lesplan/core/connect_growth.h"
 #include "lesplan/core/extend_growth.h"
 #include "lesplan/core/goal_bias_sampler.h"
+#include "lesplan/core/partial_shortcut_refinement.h"
 #include "lesplan/core/reduce_refinement.h"
 #include "lesplan/core/relax_refinement.h"
 #include "lesplan/core/shortcut_refinement.h"
@@ -107,6 +108,10 @@ void registerRefinement(Registries& registries) {
   registries.refinement.addModule<NoRefinement>("none", "no refinement: the path is kept");
   registries.refinement.addModule<ShortcutRefinement>(
       "shortcut", "random shortcuts between waypoint pairs (Geraerts & Overmars 2007)");
+  registries.refinement.addModule<PartialShortcutRefinement>(
+      "partial-shortcut",
+      "random shortcuts in a few coordinates between points anywhere on the path (Geraerts & "
+      "Overmars 2007's partial shortcut)");
   registries.refinement.addModule<ReduceRefinement>(
       "reduce", "greedy vertex reduction: drop a waypoint when skipping it is valid and cheaper");
   registries.refinement.addModule<RelaxRefinement>(

@@ -4,9 +4,12 @@
 // iteration budget.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "lesplan/core/partial_shortcut_refinement.h"
 #include "lesplan/core/reduce_refinement.h"
 #include "lesplan/core/relax_refinement.h"
 #include "lesplan/core/shortcut_refinement.h"
@@ -17,6 +20,7 @@ namespace lesplan {
 namespace {
 
 using testing::state2;
+using testing::state3;
 
 const Registries& builtins() { return builtinRegistries(); }
 
@@ -49,6 +53,67 @@ TEST(RefinementOracle, ShortcutAndReduceStraightenAZigZagInFreeSpace) {
   const RefinedPath c = relax.refine(path, context, rng, Deadline::never());
   EXPECT_LT(c.cost, a.cost + 1e-4);
   EXPECT_LT(c.cost, c.inputCost);
+}
+
+/// A motion along x through the free unit cube from (0.1, 0.5, 0.5) to (0.9, 0.5, 0.5) with a
+/// detour in z only (z = 0.5 + 0.3 sin(pi t), 9 waypoints): the optimum is the straight segment.
+std::vector<State> detourInZ() {
+  std::vector<State> path;
+  for (int i = 0; i <= 8; ++i) {
+    const double t = i / 8.0;
+    path.push_back(state3(0.1 + 0.8 * t, 0.5, 0.5 + 0.3 * std::sin(std::numbers::pi * t)));
+  }
+  return path;
+}
+
+TEST(RefinementOracle, PartialShortcutFlattensADetourInOneCoordinate) {
+  const Problem problem = testing::unitSquareProblem(3);
+  NoCollisionChecker free;
+  const RefinementContext context{problem.space, *problem.objective, free};
+  const std::vector<State> path = detourInZ();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Rng rng(seed);
+    PartialShortcutRefinement partial(PartialShortcutOptions{.attempts = 2000, .joints = 1});
+    const RefinedPath out = partial.refine(path, context, rng, Deadline::never());
+    EXPECT_NEAR(out.cost, 0.8, 1e-3) << "seed " << seed;
+    double maxDeviation = 0.0;  // from the straight segment, in y and z
+    for (const State& x : out.states) {
+      maxDeviation = std::max({maxDeviation, std::abs(x[1] - 0.5), std::abs(x[2] - 0.5)});
+    }
+    EXPECT_LT(maxDeviation, 0.02) << "seed " << seed;
+  }
+}
+
+/// boxWorld(3) (boxes extruded along z): a valid path with a needless detour in every coordinate.
+/// Under path length the optimum goes round the wall's corner (0.45, 0.7) in (x, y), with z
+/// linear in the (x, y) arc length: sqrt(L^2 + 0.8^2), L = |(0.35, 0.6)| + |(0.45, 0.2)|.
+TEST(RefinementOracle, PartialShortcutApproachesTheOptimumRoundAWall) {
+  const auto env = testing::boxWorld(3);
+  const Problem& p = env->problem;
+  const auto checker = builtins().collision.create(env->defaultCollision, {}, *env);
+  const RefinementContext context{p.space, *p.objective, *checker};
+  const std::vector<State> path{state3(0.1, 0.1, 0.1), state3(0.35, 0.6, 0.8),
+                                state3(0.4, 0.95, 0.3), state3(0.6, 0.95, 0.7),
+                                state3(0.9, 0.9, 0.9)};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    ASSERT_TRUE(testing::segmentMissesEveryBox(*env, path[i - 1], path[i])) << i;
+  }
+  const double planar = std::hypot(0.35, 0.6) + std::hypot(0.45, 0.2);
+  const double optimum = std::hypot(planar, 0.8);
+  Rng rng(1);
+  ShortcutRefinement shortcut(ShortcutOptions{1000});
+  const double byShortcut = shortcut.refine(path, context, rng, Deadline::never()).cost;
+  EXPECT_GT(byShortcut, 1.15 * optimum);  // waypoint shortcuts keep the detour's corners
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Rng r(seed);
+    PartialShortcutRefinement partial(PartialShortcutOptions{.attempts = 3000, .joints = 0});
+    const RefinedPath out = partial.refine(path, context, r, Deadline::never());
+    EXPECT_LT(out.cost, 1.01 * optimum) << "seed " << seed;
+    EXPECT_GE(out.cost, optimum * (1.0 - 1e-9)) << "seed " << seed;
+    for (std::size_t i = 1; i < out.states.size(); ++i) {
+      EXPECT_TRUE(testing::segmentMissesEveryBox(*env, out.states[i - 1], out.states[i])) << i;
+    }
+  }
 }
 
 std::vector<State> plannerPath(const Environment& env, std::uint64_t iterations) {
@@ -108,12 +173,13 @@ TEST(RefinementOracle, RelaxIsANoOpWithoutAnAnalyticGradient) {
 TEST(RefinementRegistry, NamesChainsAndParametersAreChecked) {
   const Registries& r = builtins();
   EXPECT_EQ(r.refinement.names(),
-            (std::vector<std::string>{"none", "reduce", "relax", "shortcut"}));
+            (std::vector<std::string>{"none", "partial-shortcut", "reduce", "relax", "shortcut"}));
   try {
     (void)makeRefinement(r, {"smooth", {}});
     ADD_FAILURE() << "unknown name accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("known: none, reduce, relax, shortcut"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("known: none, partial-shortcut, reduce, relax, shortcut"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_THROW((void)makeRefinement(r, {"shortcut+", {}}), Error);
@@ -172,11 +238,13 @@ void expectRefinedPathsInTheGraph(const std::string& envName, const std::string&
 TEST(RefinementPlanner, TheRefinedPathIsInTheGraphUnderRrtSharp) {
   expectRefinedPathsInTheGraph("potential-2d", "rrt-sharp", "shortcut+relax");
   expectRefinedPathsInTheGraph("boxes-2d", "rrt-sharp", "shortcut");
+  expectRefinedPathsInTheGraph("boxes-2d", "rrt-sharp", "reduce+partial-shortcut");
 }
 
 TEST(RefinementPlanner, TheRefinedPathIsInTheGraphUnderRrtStar) {
   expectRefinedPathsInTheGraph("potential-2d", "rrt-star", "relax");
   expectRefinedPathsInTheGraph("boxes-2d", "rrt-star", "reduce+shortcut");
+  expectRefinedPathsInTheGraph("potential-2d", "rrt-star", "partial-shortcut");
 }
 
 double plannedCost(const std::string& envName, const std::string& refinement, std::uint64_t seed,

@@ -48,7 +48,7 @@ struct PipelineSpec {
 /// Registers the growth modules of core ("extend").
 void registerGrowth(Registries& registries);
 
-/// Registers the refinement modules of core: none, shortcut, reduce, relax.
+/// Registers the refinement modules of core: none, shortcut, partial-shortcut, reduce, relax.
 void registerRefinement(Registries& registries);
 
 /// The refinement a spec names. A registered name creates that module with spec.params. Names
