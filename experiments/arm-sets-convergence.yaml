@@ -1,11 +1,13 @@
 # How close the first second gets to a minute on the generated arm problem sets (README,
 # "Generated arm problem sets"; problems/ at the top of the source tree): RRT# with Connect and
-# the `spheres` backend, Informed and LES, 60 s, one trial on each of the first 2 problems of each
-# scenario; the progress table holds each run's cost at 1 s.
+# the `spheres` backend, Informed and LES, each without refinement and with the arm refinement
+# `reduce+partial-shortcut` (partial-shortcut: 1000 attempts, a random number of joints per
+# attempt; refine_share 0.3), 60 s, one trial on each of the first 2 problems of each scenario;
+# the progress table holds each run's cost at 1 s.
 #
 #   lesplan bench experiments/arm-sets-convergence.yaml -o results/arm-sets-convergence
 #
-# 2 pipelines x 10 problems x 60 s = 1200 s, about 10 min on two cores.
+# 4 pipelines x 10 problems x 60 s = 2400 s, about 20 min on two cores.
 name: arm-sets-convergence
 time: 60.0
 trials: 1
@@ -31,3 +33,21 @@ pipelines:
     growth: connect
     processing: rrt-sharp
     collision: spheres
+  - name: informed-connect-refined
+    sampler: informed
+    growth: connect
+    processing: rrt-sharp
+    collision: spheres
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
+  - name: les-connect-refined
+    sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
+    growth: connect
+    processing: rrt-sharp
+    collision: spheres
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
