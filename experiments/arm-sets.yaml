@@ -12,7 +12,8 @@
 # p_rel = 0.5, epsilon = 1.5 eta; p_LES = 0.5, delta = 1e-4, as les-paper.yaml), each with the
 # graph growth `extend` (one step of at most eta towards the sample) and `connect` (steps repeated
 # towards the sample until it is reached or blocked, RRT-Connect's CONNECT: Kuffner & LaValle,
-# ICRA 2000), each without and with the path refinement `shortcut` applied to the solutions.
+# ICRA 2000), each without and with the arm refinement `reduce+partial-shortcut` (1000 partial
+# shortcuts of a random number of joints each, refine_share 0.3) applied to the solutions.
 # Reported per set: solved within the budget, time to the first solution (median, 95th
 # percentile, unsolved runs counted at the budget), median initial and final cost.
 # Total planning time: 5 sets x 100 problems x 12 pipelines x 10 s = 60 000 s, about 8.3 h on
@@ -33,10 +34,22 @@ environments:
 pipelines:
   - {name: informed-extend, sampler: informed, growth: extend, processing: rrt-sharp}
   - {name: informed-connect, sampler: informed, growth: connect, processing: rrt-sharp}
-  - {name: informed-extend-shortcut, sampler: informed, growth: extend, processing: rrt-sharp,
-     refinement: shortcut}
-  - {name: informed-connect-shortcut, sampler: informed, growth: connect, processing: rrt-sharp,
-     refinement: shortcut}
+  - name: informed-extend-refined
+    sampler: informed
+    growth: extend
+    processing: rrt-sharp
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
+  - name: informed-connect-refined
+    sampler: informed
+    growth: connect
+    processing: rrt-sharp
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
   - name: relevant-region-extend
     sampler: {name: relevant-region, params: {p_rel: 0.5, epsilon_factor: 1.5}}
     growth: extend
@@ -45,16 +58,22 @@ pipelines:
     sampler: {name: relevant-region, params: {p_rel: 0.5, epsilon_factor: 1.5}}
     growth: connect
     processing: rrt-sharp
-  - name: relevant-region-extend-shortcut
+  - name: relevant-region-extend-refined
     sampler: {name: relevant-region, params: {p_rel: 0.5, epsilon_factor: 1.5}}
     growth: extend
     processing: rrt-sharp
-    refinement: shortcut
-  - name: relevant-region-connect-shortcut
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
+  - name: relevant-region-connect-refined
     sampler: {name: relevant-region, params: {p_rel: 0.5, epsilon_factor: 1.5}}
     growth: connect
     processing: rrt-sharp
-    refinement: shortcut
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
   - name: les-extend
     sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
     growth: extend
@@ -63,13 +82,19 @@ pipelines:
     sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
     growth: connect
     processing: rrt-sharp
-  - name: les-extend-shortcut
+  - name: les-extend-refined
     sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
     growth: extend
     processing: rrt-sharp
-    refinement: shortcut
-  - name: les-connect-shortcut
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
+  - name: les-connect-refined
     sampler: {name: les, params: {p_les: 0.5, delta: 1.0e-4}}
     growth: connect
     processing: rrt-sharp
-    refinement: shortcut
+    refinement:
+      name: reduce+partial-shortcut
+      params: {partial-shortcut.attempts: 1000, partial-shortcut.joints: 0}
+    refine_share: 0.3
