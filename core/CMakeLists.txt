@@ -21,6 +21,7 @@ lesplan_add_library(lesplan_core core
   src/deadline.cpp
   src/refinement.cpp
   src/shortcut_refinement.cpp
+  src/partial_shortcut_refinement.cpp
   src/reduce_refinement.cpp
   src/relax_refinement.cpp
   src/chain_refinement.cpp

@@ -59,9 +59,11 @@ std::array<int, 3> signedPermutation(const Eigen::Matrix3d& r, Eigen::Matrix3d& 
 struct RobotData {
   std::vector<int> bodyParent, bodyVariable, bodyPrismatic, bodyPerm;
   std::vector<float> bodyOrigin;
-  std::vector<int> linkBody, linkBegin{0};
-  std::vector<float> bound, sphere;
+  std::vector<int> linkBody, linkBegin{0}, linkBlock{0};
+  std::vector<float> bound, sphere, sphereBlocks;
   std::vector<int> envLinks, pairs;
+  std::vector<int> pairBoundIndex;  ///< built from pairs by view()
+  std::vector<float> pairReach;
   std::vector<int> robotLink;  ///< view link -> link of the robot model (-1: point robot)
 
   int addBody(int parent, int variable, bool prismatic, const Eigen::Isometry3d& origin) {
@@ -81,10 +83,37 @@ struct RobotData {
     linkBody.push_back(body);
     for (const Sphere& s : spheres) putSphere(s.centre, s.radius, sphere);
     linkBegin.push_back(linkBegin.back() + static_cast<int>(spheres.size()));
+    const int blocks = (static_cast<int>(spheres.size()) + kLanes - 1) / kLanes;
+    for (int b = 0; b < blocks; ++b) {
+      float block[4][kLanes] = {};
+      for (int k = 0; k < kLanes; ++k) {
+        const std::size_t i = static_cast<std::size_t>(b * kLanes + k);
+        const bool real = i < spheres.size();
+        block[0][k] = real ? static_cast<float>(spheres[i].centre.x()) : 1e18f;
+        block[1][k] = real ? static_cast<float>(spheres[i].centre.y()) : 0.0f;
+        block[2][k] = real ? static_cast<float>(spheres[i].centre.z()) : 0.0f;
+        block[3][k] = real ? static_cast<float>(spheres[i].radius) : 0.0f;
+      }
+      for (const auto& row : block) sphereBlocks.insert(sphereBlocks.end(), row, row + kLanes);
+    }
+    linkBlock.push_back(linkBlock.back() + blocks);
     putSphere(b.centre, b.radius, bound);
     robotLink.push_back(modelLink);
   }
-  [[nodiscard]] spheres::RobotView view() const {
+  /// The view of the arrays (the pairs' blocks rebuilt from `pairs`).
+  [[nodiscard]] spheres::RobotView view() {
+    const std::size_t numPairs = pairs.size() / 2;
+    const std::size_t blocks = (numPairs + kLanes - 1) / kLanes;
+    pairBoundIndex.assign(2 * kLanes * blocks, 0);
+    pairReach.assign(kLanes * blocks, 0.0f);
+    for (std::size_t p = 0; p < numPairs; ++p) {
+      const std::size_t blk = p / kLanes, slot = p % kLanes;
+      const int a = pairs[2 * p], b = pairs[2 * p + 1];
+      pairBoundIndex[2 * kLanes * blk + slot] = 4 * a;
+      pairBoundIndex[2 * kLanes * blk + kLanes + slot] = 4 * b;
+      pairReach[kLanes * blk + slot] =
+          bound[4 * static_cast<std::size_t>(a) + 3] + bound[4 * static_cast<std::size_t>(b) + 3];
+    }
     spheres::RobotView v;
     v.numBodies = static_cast<int>(bodyParent.size());
     v.bodyParent = bodyParent.data();
@@ -97,10 +126,14 @@ struct RobotData {
     v.linkBegin = linkBegin.data();
     v.bound = bound.data();
     v.sphere = sphere.data();
+    v.linkBlock = linkBlock.data();
+    v.sphereBlocks = sphereBlocks.data();
     v.numEnvLinks = static_cast<int>(envLinks.size());
     v.envLinks = envLinks.data();
     v.numPairs = static_cast<int>(pairs.size() / 2);
     v.pairs = pairs.data();
+    v.pairBoundIndex = pairBoundIndex.data();
+    v.pairReach = pairReach.data();
     return v;
   }
 };
@@ -137,6 +170,8 @@ struct WorldData {
     return out;
   }
   std::vector<float> aabbs;
+  /// An empty AABB slot: min above max, so nothing overlaps it.
+  static constexpr float kFarBox = 1e30f;
 
   /// The boxes of every record, in the order of WorldView::aabbs, grown by 1e-4 relative to
   /// their size and 1e-6 absolute against float rounding.
@@ -176,8 +211,11 @@ struct WorldData {
     }
   }
 
+  std::vector<float> aabbBlocks;
+
   void buildBlocks() {
     buildAabbs();
+    aabbBlocks = blocksOf(aabbs, 6, {kFarBox, kFarBox, kFarBox, -kFarBox, -kFarBox, -kFarBox});
     constexpr float kFar = 1e18f;
     axisBoxBlocks = blocksOf(axisBoxes, 6, {kFar, kFar, kFar, 0, 0, 0});
     boxBlocks = blocksOf(boxes, 15, {kFar, kFar, kFar, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
@@ -198,6 +236,8 @@ struct WorldData {
     v.numCapsules = static_cast<int>(capsules.size() / 8);
     v.capsules = capsules.data();
     v.aabbs = aabbs.data();
+    v.numAabbBlocks = static_cast<int>(aabbBlocks.size() / (6 * kLanes));
+    v.aabbBlocks = aabbBlocks.data();
     v.numAxisBoxes = static_cast<int>(axisBoxes.size() / 6);
     v.axisBoxes = axisBoxes.data();
     v.numBoxes = static_cast<int>(boxes.size() / 15);
@@ -578,7 +618,8 @@ class SphereCollisionChecker::Impl {
 
   bool validState(ConstStateRef x) {
     if (alwaysCollides_) return false;
-    for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
+    for (int v = 0; v < dof_; ++v)
+      q_[v].f[0] = static_cast<float>(x[v]);  // collidesOne reads lane 0
     return !kernel_->collidesOne(robotView_, worldView_, q_.front().f, scratch());
   }
 
@@ -594,12 +635,11 @@ class SphereCollisionChecker::Impl {
     long idx[kLanes];
     checked = 0;
     for (int lanes; (lanes = order.next(idx)) > 0;) {
+      double t[kLanes];  // lanes beyond `lanes` repeat the first
+      for (int k = 0; k < kLanes; ++k) t[k] = static_cast<double>(idx[k < lanes ? k : 0]);
       for (int v = 0; v < dof_; ++v) {
         const double from = a[v], step = (b[v] - a[v]) / static_cast<double>(n);
-        for (int k = 0; k < kLanes; ++k) {
-          q_[v].f[k] =
-              static_cast<float>(from + step * static_cast<double>(idx[k < lanes ? k : 0]));
-        }
+        for (int k = 0; k < kLanes; ++k) q_[v].f[k] = static_cast<float>(from + step * t[k]);
       }
       checked += static_cast<std::uint64_t>(lanes);
       if (kernel_->collides(robotView_, worldView_, q_.front().f, lanes, scratch())) return false;

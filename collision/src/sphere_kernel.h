@@ -35,10 +35,21 @@ struct RobotView {
   const int* linkBegin = nullptr;  ///< numLinks + 1 entries
   const float* bound = nullptr;    ///< 4 per link: x y z r
   const float* sphere = nullptr;   ///< 4 per sphere: x y z r
+  /// The spheres again in blocks of kLanes per link, parameter-major (x of the kLanes slots,
+  /// then y, z, r: 4 * kLanes floats a block); link l owns blocks [linkBlock[l],
+  /// linkBlock[l + 1]), its spheres in order from slot 0, the slots after them far away
+  /// (centre 1e18 along x, radius 0).
+  const int* linkBlock = nullptr;  ///< numLinks + 1 entries
+  const float* sphereBlocks = nullptr;
   int numEnvLinks = 0;
   const int* envLinks = nullptr;
   int numPairs = 0;
   const int* pairs = nullptr;  ///< 2 per pair
+  /// The pairs again in blocks of kLanes, for their bounding-sphere tests: per block, 4 a of
+  /// each slot's pair (a, b), then 4 b (2 * kLanes ints), and ra + rb (kLanes floats); slots
+  /// past numPairs hold link 0 twice and are never read.
+  const int* pairBoundIndex = nullptr;
+  const float* pairReach = nullptr;
   /// Whether self pairs are checked before the world (the order only changes how soon a
   /// collision is found, never the answer).
   bool pairsFirst = false;
@@ -97,6 +108,10 @@ struct WorldView {
   /// the order axis boxes, boxes, spheres, capsules, cylinders: a batch skips an obstacle its
   /// lanes' link bounds cannot reach.
   const float* aabbs = nullptr;
+  /// The same boxes in blocks of kLanes obstacles, parameter-major (min x of the kLanes slots,
+  /// then min y, ..., max z: 6 * kLanes floats a block); empty slots never overlap anything.
+  int numAabbBlocks = 0;
+  const float* aabbBlocks = nullptr;
   WorldBlocks blocks;
 };
 
@@ -109,8 +124,9 @@ struct Kernel {
   /// floats, 32-byte aligned.
   bool (*collides)(const RobotView& robot, const WorldView& world, const float* q, int lanes,
                    float* scratch);
-  /// Whether the single configuration q[v * kLanes] (copied into every lane) collides: the same
-  /// answer as collides(..., lanes = 1), with obstacles rather than configurations in the lanes.
+  /// Whether the single configuration q[v * kLanes] collides: the same answer as
+  /// collides(..., lanes = 1) up to float rounding, with spheres rather than configurations in
+  /// the lanes (sphere_kernel_one.h).
   bool (*collidesOne)(const RobotView& robot, const WorldView& world, const float* q,
                       float* scratch);
   /// The bodies' poses of configuration `lane` (12 floats per body, as bodyOrigin), for tests.

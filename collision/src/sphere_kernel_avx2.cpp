@@ -25,6 +25,11 @@ inline V roundNearest(V a) {
 }
 inline I quadrant(V j) { return (I)_mm256_cvtps_epi32((__m256)j); }
 inline bool anyLane(I mask) { return _mm256_movemask_ps((__m256)mask) != 0; }
+inline V gatherLanes(const float* base, const int* indices) {
+  return (V)_mm256_i32gather_ps(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices)),
+                                4);
+}
+inline unsigned laneBits(I mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
 inline float laneMin(V a) {
   const __m128 m =
       _mm_min_ps(_mm256_castps256_ps128((__m256)a), _mm256_extractf128_ps((__m256)a, 1));
@@ -46,7 +51,7 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
 }
 
 bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
-  return collidesOneLane(robot, world, q, scratch);
+  return collidesOneConfiguration(robot, world, q, scratch);
 }
 
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {

@@ -21,6 +21,8 @@ inline V vsqrt(V a) { return std::sqrt(a); }
 inline V roundNearest(V a) { return std::nearbyint(a); }
 inline int quadrant(V j) { return static_cast<int>(j); }
 inline bool anyLane(bool mask) { return mask; }
+inline unsigned laneBits(bool mask) { return mask ? 1u : 0u; }
+inline V gatherLanes(const float* base, const int* indices) { return base[indices[0]]; }
 inline float laneMin(V a) { return a; }
 inline float laneMax(V a) { return a; }
 
@@ -35,7 +37,7 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
 }
 
 bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
-  return collidesOneLane(robot, world, q, scratch);
+  return collidesOneConfiguration(robot, world, q, scratch);
 }
 
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
@@ -55,11 +57,17 @@ bool hasAvx2Fma() {
 }
 
 std::int64_t scratchFloats(const RobotView& robot) {
-  // Pose: 12 lanes-vectors; centres and bounds: 3 each; ready flags: one float per link. Sized
-  // for the widest kernel (kLanes floats per vector).
+  // Batch layout: pose 12 lane-vectors per body; centres and bounds: 3 each; ready flags: one
+  // float per link. Sized for the widest kernel (kLanes floats per vector).
   const std::int64_t vectors =
       12LL * robot.numBodies + 3LL * robot.linkBegin[robot.numLinks] + 3LL * robot.numLinks;
-  return vectors * kLanes + robot.numLinks + kLanes;
+  const std::int64_t lanes = vectors * kLanes + robot.numLinks + kLanes;
+  // One-configuration layout: 3 * kLanes centres per block, 12 per body, 4 per link, sines,
+  // cosines and angles of the padded bodies, ready flags.
+  const std::int64_t padded = (robot.numBodies + kLanes - 1) / kLanes * kLanes;
+  const std::int64_t one = 3LL * kLanes * robot.linkBlock[robot.numLinks] + 12LL * robot.numBodies +
+                           5LL * robot.numLinks + 3 * padded + kLanes;
+  return lanes > one ? lanes : one;
 }
 
 }  // namespace lesplan::spheres

@@ -52,11 +52,21 @@ class SqliteConnection final {
   SqliteConnection& operator=(const SqliteConnection&) = delete;
 
   void exec(const std::string& sql);
+  /// Replaces this database's content by a copy of the database file `path` (SQLite's backup
+  /// API; the file is opened read-only and left as it is).
+  void copyFrom(const std::string& path);
   [[nodiscard]] SqliteStatement prepare(const std::string& sql) { return {db_, sql}; }
   [[nodiscard]] std::int64_t lastInsertId() const;
   /// Names of the columns of `table` (PRAGMA table_info), in order, with their declared types.
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> columns(const std::string& table);
   [[nodiscard]] const std::string& path() const { return path_; }
+  /// True when the file could be opened for reading only (write-protected file or directory).
+  [[nodiscard]] bool readOnly() const;
+  /// How long a statement waits for another connection's lock before it fails with "database is
+  /// locked" (kBusyTimeoutMs from open).
+  void setBusyTimeout(int milliseconds);
+
+  static constexpr int kBusyTimeoutMs = 10000;
 
  private:
   sqlite3* db_ = nullptr;

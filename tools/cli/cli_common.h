@@ -58,5 +58,6 @@ void addPlotCommand(CLI::App& app);
 void addReportCommand(CLI::App& app);
 void addSpherizeCommand(CLI::App& app);
 void addGenerateProblemsCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   lesplan::cli::addReportCommand(app);
   lesplan::cli::addSpherizeCommand(app);
   lesplan::cli::addGenerateProblemsCommand(app);
+  lesplan::cli::addViewCommand(app);
   try {
     requireKnownCommand(app, argc, argv);
     app.parse(argc, argv);

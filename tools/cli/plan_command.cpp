@@ -9,6 +9,7 @@
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
 #include "lesplan/robot/moveit_environment.h"
+#include "view/view_data.h"
 
 namespace lesplan::cli {
 namespace {
@@ -234,8 +235,9 @@ std::string trajectoryYaml(const Planner& planner, const std::vector<std::string
 }
 
 /// The files `plan --out` may write (a run writes some of them).
-const std::vector<std::string> kOutputFiles = {"summary.json", "path.csv", "tree.csv",
-                                               "trajectory.yaml", "costmap.csv"};
+const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",    "tree.csv",
+                                               "trajectory.yaml", "costmap.csv", "scene.json",
+                                               "robot.json"};
 
 /// Writes summary.json, path.csv, tree.csv, and trajectory.yaml for robots (coordinates with
 /// names) or costmap.csv in 2-D, into `dir`; removes the other files of kOutputFiles an earlier
@@ -246,6 +248,7 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
   for (const std::string& f : kOutputFiles) {
     if (f == "trajectory.yaml" && hasJointNames(env)) continue;
     if (f == "costmap.csv" && env.problem.space.dimension() == 2) continue;
+    if (f == "robot.json" && dynamic_cast<const RobotWorld*>(env.geometry.get())) continue;
     std::filesystem::remove(dir / f);
   }
   const std::vector<std::string> names = coordinateNames(env);
@@ -255,6 +258,8 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
   if (hasJointNames(env))
     writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(planner, names));
   if (env.problem.space.dimension() == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
+  // What `lesplan view` draws: scene.json, and robot.json for robots.
+  view::writeViewData(dir, env, planner, registries(), spec.collision);
 }
 
 void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner) {
@@ -319,9 +324,10 @@ void runPlan(const PlanOptions& o) {
   if (!o.out.empty()) {
     writeOutputs(o.out, o, *env, *planner, spec);
     if (!o.quiet)
-      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s}\n", o.out.c_str(),
+      std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s,scene.json%s}\n", o.out.c_str(),
                   hasJointNames(*env) ? ",trajectory.yaml" : "",
-                  env->problem.space.dimension() == 2 ? ",costmap.csv" : "");
+                  env->problem.space.dimension() == 2 ? ",costmap.csv" : "",
+                  dynamic_cast<const RobotWorld*>(env->geometry.get()) ? ",robot.json" : "");
   }
   if (!std::isfinite(planner->stats().bestCost)) throw ExitStatus{1};  // no solution
 }
@@ -379,7 +385,8 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "random seed")
       ->capture_default_str()
       ->check(unsignedAtLeast(0));
-  cmd->add_option("--out", o->out, "directory for summary.json, path.csv, tree.csv");
+  cmd->add_option("--out", o->out,
+                  "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing");
   cmd->callback([o] { runPlan(*o); });
