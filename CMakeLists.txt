@@ -17,10 +17,21 @@ option(LESPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LESPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(LESPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LESPLAN_WITH_OMPL "Build the OMPL comparison backend" OFF)
+option(LESPLAN_FUZZ "Build the libFuzzer targets of the file readers (needs clang; ctest label fuzz)" OFF)
+option(LESPLAN_SLOW_TESTS "Build the test programs labelled slow (a sanitizer pass skips them)" ON)
 
+# Sanitizer builds stop at the first report: ASan halts by default, and UBSan's checks do not
+# recover (the test fails instead of printing a warning). LESPLAN_SANITIZED tells the tests to
+# run their small-budget mode (tests/test_util.h: testBudget).
 if(LESPLAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(LESPLAN_SANITIZED)
+endif()
+# libFuzzer's coverage instrumentation for every library (the fuzz targets link the driver).
+if(LESPLAN_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)

@@ -1,5 +1,7 @@
 #include "lesplan/processing/rrt_sharp_processing.h"
 
+#include <string>
+
 namespace lesplan {
 
 void RrtSharpProcessing::doSetup(GraphContext& context) {
@@ -62,6 +64,38 @@ void RrtSharpProcessing::doProcess(std::span<const NewVertex> added, GraphContex
 void RrtSharpProcessing::doCounters(CounterList& out) const {
   out.emplace_back("rrt_sharp_expansions", expansions_);
   out.emplace_back("rrt_sharp_queue_size", static_cast<std::int64_t>(queue_.size()));
+}
+
+void RrtSharpProcessing::doCheckInvariants(const PlannerView& view,
+                                           std::vector<std::string>& out) const {
+  const ConnectivityGraph& graph = view.graph;
+  const double bestCost = view.currentBestGoal().cost;
+  const auto fail = [&](std::uint32_t i, const std::string& what) {
+    out.push_back("rrt-sharp: vertex " + std::to_string(i) + ": " + what);
+  };
+  for (std::uint32_t i = 0; i < graph.numVertices(); ++i) {
+    const VertexId v(i);
+    const double lmc = graph.lmc(v);
+    const double f = lmc + (i < h_.size() ? h_[i] : 0.0);
+    if (queue_.contains(v)) {
+      if (graph.g(v) == lmc) fail(i, "queued but consistent");
+      const Key key = queue_.key(v);
+      if (key.f != f || key.lmc != lmc) fail(i, "queue key differs from (lmc + h, lmc)");
+    } else if (graph.g(v) != lmc && f < bestCost) {
+      fail(i, "inconsistent and promising but not queued (g " + std::to_string(graph.g(v)) +
+                  ", lmc " + std::to_string(lmc) + ", c_best " + std::to_string(bestCost) + ")");
+    }
+    if (v == view.start) continue;
+    graph.forEachNeighbor(v, [&](VertexId u, double cost) {
+      if (graph.g(u) + cost < lmc) {
+        fail(i, "lmc " + std::to_string(lmc) + " above g + c through neighbour " +
+                    std::to_string(u.value()));
+      }
+    });
+  }
+  if (!queue_.empty() && queue_.topKey() < Key{bestCost, bestCost}) {
+    out.push_back("rrt-sharp: replan stopped with a queue key below (c_best, c_best)");
+  }
 }
 
 }  // namespace lesplan

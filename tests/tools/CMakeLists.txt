@@ -11,9 +11,11 @@ target_compile_definitions(tools_bench_tests PRIVATE
 add_dependencies(tools_bench_tests lesplan_cli)
 
 # Every shipped experiment's pipelines under an iteration budget, against recorded fingerprints.
-lesplan_add_test(shipped_fingerprint_test
+lesplan_add_test(shipped_fingerprint_test SLOW
   SOURCES shipped_experiments_fingerprint_test.cpp
   LIBS lesplan_benchtools)
-target_compile_definitions(shipped_fingerprint_test PRIVATE
-  LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
-  LESPLAN_FINGERPRINTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/shipped_experiment_fingerprints.txt")
+if(TARGET shipped_fingerprint_test)
+  target_compile_definitions(shipped_fingerprint_test PRIVATE
+    LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
+    LESPLAN_FINGERPRINTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/shipped_experiment_fingerprints.txt")
+endif()

@@ -478,7 +478,9 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
   }
   // Each unordered pair once (a default entry may repeat a matrix entry).
   std::vector<std::pair<std::string, std::string>> unique;
-  for (const auto& [a, b] : pairs) {
+  for (const auto& pair : pairs) {
+    const std::string& a = pair.first;
+    const std::string& b = pair.second;
     if (std::none_of(unique.begin(), unique.end(), [&](const auto& p) {
           return (p.first == a && p.second == b) || (p.first == b && p.second == a);
         })) {

@@ -33,6 +33,10 @@ class RrtSharpProcessing final : public Processing {
   void doSetup(GraphContext& context) override;
   void doProcess(std::span<const NewVertex> added, GraphContext& context) override;
   void doCounters(CounterList& out) const override;
+  /// Every vertex outside the queue is consistent (g = lmc) or not promising (lmc + h >= c_best);
+  /// every queued one is inconsistent with the key (lmc + h, lmc); lmc(v) <= g(u) + c(u, v) for
+  /// every edge; after replan the queue's minimum is not below (c_best, c_best).
+  void doCheckInvariants(const PlannerView& view, std::vector<std::string>& out) const override;
 
  private:
   void updateLmcFromNearSet(const NewVertex& nv, ConnectivityGraph& graph);

@@ -1,0 +1,81 @@
+# libFuzzer targets of the file readers (LESPLAN_FUZZ=ON, clang; the `sanitize` preset). Each
+# runs for LESPLAN_FUZZ_SECONDS in the ctest label `fuzz`, from a seed corpus of the shipped files
+# copied into the build tree (new inputs are added there, never to the sources). Any crash,
+# sanitizer report, input slower than LESPLAN_FUZZ_TIMEOUT seconds or memory above 2 GiB fails
+# the test; libFuzzer leaves the input in the build tree as crash-*, timeout-* or oom-*, and it
+# becomes a regression test of the normal suite (tests/robot/reader_regression_test.cpp).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(STATUS "lesplan: the fuzz targets need clang (tools/install-deps installs clang-14); "
+                 "the fuzz tests are skipped")
+  add_test(NAME fuzz.NeedsClang COMMAND ${CMAKE_COMMAND} -E echo
+           "fuzz: skipped, the fuzz targets need clang (configure with the sanitize preset)")
+  set_tests_properties(fuzz.NeedsClang PROPERTIES LABELS fuzz SKIP_REGULAR_EXPRESSION "skipped")
+  return()
+endif()
+
+set(LESPLAN_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz test runs")
+set(LESPLAN_FUZZ_TIMEOUT 10 CACHE STRING "Seconds one input may take before it counts as a hang")
+set(robot_data ${CMAKE_SOURCE_DIR}/environments/robot/data)
+set(test_data ${CMAKE_SOURCE_DIR}/tests/data)
+
+# lesplan_add_fuzzer(NAME SOURCE file LIBS libs... SEEDS globs...)
+function(lesplan_add_fuzzer name)
+  cmake_parse_arguments(F "" "SOURCE;BASE_DIR" "LIBS;SEEDS" ${ARGN})
+  add_executable(${name}_fuzzer ${F_SOURCE})
+  target_link_libraries(${name}_fuzzer PRIVATE ${F_LIBS})
+  target_include_directories(${name}_fuzzer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name}_fuzzer PRIVATE
+    LESPLAN_FUZZ_BASE_DIR="${F_BASE_DIR}"
+    LESPLAN_FUZZ_ROBOT_URDF="${robot_data}/panda.urdf")
+  lesplan_warnings(${name}_fuzzer)
+  set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds/${name})
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
+  set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
+  file(REMOVE_RECURSE ${seeds})
+  file(MAKE_DIRECTORY ${seeds} ${corpus} ${artifacts})
+  file(GLOB seed_files LIST_DIRECTORIES false ${F_SEEDS})
+  if(NOT seed_files)
+    message(FATAL_ERROR "fuzz target ${name}: no seed files match ${F_SEEDS}")
+  endif()
+  foreach(f ${seed_files})
+    string(MD5 h "${f}")
+    get_filename_component(base ${f} NAME)
+    configure_file(${f} ${seeds}/${h}-${base} COPYONLY)
+  endforeach()
+  add_test(NAME fuzz.${name}
+    COMMAND ${name}_fuzzer -max_total_time=${LESPLAN_FUZZ_SECONDS}
+            -timeout=${LESPLAN_FUZZ_TIMEOUT} -rss_limit_mb=2048 -print_final_stats=1
+            -artifact_prefix=${artifacts}/ ${corpus} ${seeds})
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
+    TIMEOUT 600)
+endfunction()
+
+lesplan_add_fuzzer(environment_yaml SOURCE environment_yaml_fuzzer.cpp BASE_DIR ${robot_data}
+  LIBS lesplan::environments
+  SEEDS ${CMAKE_SOURCE_DIR}/environments/data/*.yaml ${robot_data}/*.yaml
+        ${test_data}/*.yaml ${test_data}/moveit/panda.yaml)
+lesplan_add_fuzzer(robot_environment SOURCE robot_environment_fuzzer.cpp BASE_DIR ${robot_data}
+  LIBS lesplan::robot
+  SEEDS ${robot_data}/*-shelf.yaml ${robot_data}/*-pillar.yaml ${robot_data}/boxes-2d.yaml
+        ${robot_data}/*-spheres.yaml ${test_data}/*.yaml)
+lesplan_add_fuzzer(scene SOURCE scene_fuzzer.cpp BASE_DIR ${robot_data}
+  LIBS lesplan::robot
+  SEEDS ${robot_data}/shelf.yaml ${robot_data}/pillar.yaml
+        ${test_data}/moveit/equivalence/scene_lesplan.yaml)
+lesplan_add_fuzzer(urdf SOURCE urdf_fuzzer.cpp BASE_DIR ${robot_data}
+  LIBS lesplan::robot
+  SEEDS ${robot_data}/*.urdf ${test_data}/lesplan_test_description/urdf/*.urdf)
+lesplan_add_fuzzer(experiment SOURCE experiment_fuzzer.cpp BASE_DIR ${CMAKE_SOURCE_DIR}/experiments
+  LIBS lesplan_benchtools
+  SEEDS ${CMAKE_SOURCE_DIR}/experiments/*.yaml)
+lesplan_add_fuzzer(moveit_scene SOURCE moveit_scene_fuzzer.cpp BASE_DIR ${test_data}/moveit
+  LIBS lesplan::robot
+  SEEDS ${test_data}/moveit/scene*.yaml ${test_data}/moveit/problems/*scene*.yaml)
+lesplan_add_fuzzer(moveit_request SOURCE moveit_request_fuzzer.cpp BASE_DIR ${test_data}/moveit
+  LIBS lesplan::robot
+  SEEDS ${test_data}/moveit/request*.yaml ${test_data}/moveit/problems/*request*.yaml)
+lesplan_add_fuzzer(srdf SOURCE srdf_fuzzer.cpp BASE_DIR ${test_data}/moveit
+  LIBS lesplan::robot
+  SEEDS ${test_data}/moveit/*.srdf ${test_data}/lesplan_test_description/srdf/*.srdf)
