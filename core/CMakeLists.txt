@@ -24,7 +24,6 @@ lesplan_add_library(lesplan_core core
   src/chain_refinement.cpp
   src/path_insertion.cpp
   src/planner.cpp
-  src/planner_invariants.cpp
   src/pipeline_builder.cpp
 )
 target_link_libraries(lesplan_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE nanoflann::nanoflann ${CMAKE_DL_LIBS})

@@ -22,6 +22,11 @@ function(lesplan_add_test name)
     PROPERTIES TIMEOUT 900 LABELS ${label})
 endfunction()
 
+# The directories the fuzzed readers (tests/fuzz/readers.h) resolve relative paths against.
+set(LESPLAN_FUZZ_READER_DIRS
+  LESPLAN_FUZZ_ROBOT_DATA="${CMAKE_SOURCE_DIR}/environments/robot/data"
+  LESPLAN_FUZZ_EXPERIMENTS="${CMAKE_SOURCE_DIR}/experiments")
+
 set(LESPLAN_SKIP_TEST_DIRS "" CACHE STRING "Test folders not to build (a ;-list), for partial builds")
 foreach(dir core samplers processing collision robot environments tools install readme ompl format moveit
     fuzz)

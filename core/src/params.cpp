@@ -251,7 +251,7 @@ Params resolveParams(const std::vector<ParamSpec>& specs, const Params& given,
   for (const ParamSpec& spec : specs) out.set(spec.name, spec.defaultValue);
   for (const auto& [key, value] : given.values()) {
     const auto spec = std::find_if(specs.begin(), specs.end(),
-                                   [&key](const ParamSpec& s) { return s.name == key; });
+                                   [&k = key](const ParamSpec& s) { return s.name == k; });
     if (spec == specs.end()) {
       std::string valid;
       for (const ParamSpec& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;

@@ -66,8 +66,8 @@ void RrtSharpProcessing::doCounters(CounterList& out) const {
   out.emplace_back("rrt_sharp_queue_size", static_cast<std::int64_t>(queue_.size()));
 }
 
-void RrtSharpProcessing::doCheckInvariants(const PlannerView& view,
-                                           std::vector<std::string>& out) const {
+void RrtSharpProcessing::checkInvariants(const PlannerView& view,
+                                         std::vector<std::string>& out) const {
   const ConnectivityGraph& graph = view.graph;
   const double bestCost = view.currentBestGoal().cost;
   const auto fail = [&](std::uint32_t i, const std::string& what) {

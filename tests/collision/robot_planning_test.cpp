@@ -8,6 +8,7 @@
 #include "lesplan/collision/cgal_collision_checker.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/register_robot_environments.h"
+#include "test_util.h"
 
 namespace lesplan {
 namespace {
@@ -63,7 +64,8 @@ TEST(RobotPlanning, PandaShelfPathRevalidatedAtFinerResolution) {
 /// Every sampler with RRT#, and every processing module with Informed, plans on panda-shelf: each
 /// runs to its first solution (at most 12,000 iterations) and 300 iterations beyond, so that
 /// Relevant Region and LES, which act once a solution exists, draw their own samples. The path's
-/// cost is its length and every edge re-validates at a finer resolution.
+/// cost is its length and every edge re-validates at a finer resolution. (Sanitizer builds run
+/// two of the pipelines and 100 iterations beyond the first solution.)
 TEST(RobotPlanning, PandaShelfWorksWithEverySamplerAndProcessing) {
   const Registries& r = builtinRegistries();
   auto env = r.environments.create("panda-shelf", {});
@@ -74,6 +76,10 @@ TEST(RobotPlanning, PandaShelfWorksWithEverySamplerAndProcessing) {
     pipelines.emplace_back(sampler, "rrt-sharp");
   for (const char* processing : {"none", "rrt-star"})
     pipelines.emplace_back("informed", processing);
+  if (testing::kSanitizedBuild) {
+    // Small budget under sanitizers: LES with RRT# and Informed with RRT*, 100 iterations beyond.
+    pipelines = {{"les", "rrt-sharp"}, {"informed", "rrt-star"}};
+  }
   for (const auto& [sampler, processing] : pipelines) {
     SCOPED_TRACE(sampler + " + " + processing);
     PipelineSpec s;
@@ -85,7 +91,7 @@ TEST(RobotPlanning, PandaShelfWorksWithEverySamplerAndProcessing) {
       planner->run(Termination{60.0, 500, -kInfinity});
     }
     ASSERT_TRUE(std::isfinite(planner->stats().bestCost)) << "no solution in 12000 iterations";
-    planner->run(Termination{60.0, 300, -kInfinity});
+    planner->run(Termination{60.0, testing::testBudget(300, 3), -kInfinity});
     for (const auto& [key, value] : planner->moduleCounters()) {
       if (key == "les_samples" || key == "rr_samples") {
         EXPECT_GT(value, 0u) << key;

@@ -3,7 +3,7 @@ lesplan_add_test(core_test
           objective_test.cpp collision_checker_test.cpp
   LIBS lesplan::lesplan lesplan::testing)
 lesplan_add_test(growth_conformance_test
-  SOURCES growth_conformance_test.cpp
+  SOURCES growth_conformance_test.cpp growth_steering_test.cpp
   LIBS lesplan::testing)
 lesplan_add_test(connect_growth_test
   SOURCES connect_growth_test.cpp

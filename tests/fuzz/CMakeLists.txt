@@ -3,7 +3,8 @@
 # copied into the build tree (new inputs are added there, never to the sources). Any crash,
 # sanitizer report, input slower than LESPLAN_FUZZ_TIMEOUT seconds or memory above 2 GiB fails
 # the test; libFuzzer leaves the input in the build tree as crash-*, timeout-* or oom-*, and it
-# becomes a regression test of the normal suite (tests/robot/reader_regression_test.cpp).
+# becomes a regression test of the normal suite: put it in tests/data/fuzz/<reader>/
+# (tests/tools/reader_regression_test.cpp feeds every file there to its reader).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(STATUS "lesplan: the fuzz targets need clang (tools/install-deps installs clang-14); "
                  "the fuzz tests are skipped")
@@ -18,24 +19,23 @@ set(LESPLAN_FUZZ_TIMEOUT 10 CACHE STRING "Seconds one input may take before it c
 set(robot_data ${CMAKE_SOURCE_DIR}/environments/robot/data)
 set(test_data ${CMAKE_SOURCE_DIR}/tests/data)
 
-# lesplan_add_fuzzer(NAME SOURCE file LIBS libs... SEEDS globs...)
+# lesplan_add_fuzzer(NAME SEEDS globs...): NAME_fuzzer.cpp, seeded with the files the globs match
+# and the regression inputs of tests/data/fuzz/NAME (the reader's name in readers.h).
 function(lesplan_add_fuzzer name)
-  cmake_parse_arguments(F "" "SOURCE;BASE_DIR" "LIBS;SEEDS" ${ARGN})
-  add_executable(${name}_fuzzer ${F_SOURCE})
-  target_link_libraries(${name}_fuzzer PRIVATE ${F_LIBS})
+  cmake_parse_arguments(F "" "" "SEEDS" ${ARGN})
+  add_executable(${name}_fuzzer ${name}_fuzzer.cpp)
+  target_link_libraries(${name}_fuzzer PRIVATE lesplan_benchtools)
   target_include_directories(${name}_fuzzer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(${name}_fuzzer PRIVATE -fsanitize=fuzzer)
-  target_compile_definitions(${name}_fuzzer PRIVATE
-    LESPLAN_FUZZ_BASE_DIR="${F_BASE_DIR}"
-    LESPLAN_FUZZ_ROBOT_URDF="${robot_data}/panda.urdf")
+  target_compile_definitions(${name}_fuzzer PRIVATE ${LESPLAN_FUZZ_READER_DIRS})
   lesplan_warnings(${name}_fuzzer)
   set(seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds/${name})
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${name})
   set(artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${name})
   file(REMOVE_RECURSE ${seeds})
   file(MAKE_DIRECTORY ${seeds} ${corpus} ${artifacts})
-  file(GLOB seed_files LIST_DIRECTORIES false ${F_SEEDS})
+  file(GLOB seed_files LIST_DIRECTORIES false ${F_SEEDS} ${test_data}/fuzz/${name}/*)
   if(NOT seed_files)
     message(FATAL_ERROR "fuzz target ${name}: no seed files match ${F_SEEDS}")
   endif()
@@ -52,30 +52,20 @@ function(lesplan_add_fuzzer name)
     TIMEOUT 600)
 endfunction()
 
-lesplan_add_fuzzer(environment_yaml SOURCE environment_yaml_fuzzer.cpp BASE_DIR ${robot_data}
-  LIBS lesplan::environments
+lesplan_add_fuzzer(environment_yaml
   SEEDS ${CMAKE_SOURCE_DIR}/environments/data/*.yaml ${robot_data}/*.yaml
         ${test_data}/*.yaml ${test_data}/moveit/panda.yaml)
-lesplan_add_fuzzer(robot_environment SOURCE robot_environment_fuzzer.cpp BASE_DIR ${robot_data}
-  LIBS lesplan::robot
+lesplan_add_fuzzer(robot_environment
   SEEDS ${robot_data}/*-shelf.yaml ${robot_data}/*-pillar.yaml ${robot_data}/boxes-2d.yaml
         ${robot_data}/*-spheres.yaml ${test_data}/*.yaml)
-lesplan_add_fuzzer(scene SOURCE scene_fuzzer.cpp BASE_DIR ${robot_data}
-  LIBS lesplan::robot
+lesplan_add_fuzzer(scene
   SEEDS ${robot_data}/shelf.yaml ${robot_data}/pillar.yaml
         ${test_data}/moveit/equivalence/scene_lesplan.yaml)
-lesplan_add_fuzzer(urdf SOURCE urdf_fuzzer.cpp BASE_DIR ${robot_data}
-  LIBS lesplan::robot
-  SEEDS ${robot_data}/*.urdf ${test_data}/lesplan_test_description/urdf/*.urdf)
-lesplan_add_fuzzer(experiment SOURCE experiment_fuzzer.cpp BASE_DIR ${CMAKE_SOURCE_DIR}/experiments
-  LIBS lesplan_benchtools
-  SEEDS ${CMAKE_SOURCE_DIR}/experiments/*.yaml)
-lesplan_add_fuzzer(moveit_scene SOURCE moveit_scene_fuzzer.cpp BASE_DIR ${test_data}/moveit
-  LIBS lesplan::robot
-  SEEDS ${test_data}/moveit/scene*.yaml ${test_data}/moveit/problems/*scene*.yaml)
-lesplan_add_fuzzer(moveit_request SOURCE moveit_request_fuzzer.cpp BASE_DIR ${test_data}/moveit
-  LIBS lesplan::robot
-  SEEDS ${test_data}/moveit/request*.yaml ${test_data}/moveit/problems/*request*.yaml)
-lesplan_add_fuzzer(srdf SOURCE srdf_fuzzer.cpp BASE_DIR ${test_data}/moveit
-  LIBS lesplan::robot
+lesplan_add_fuzzer(urdf SEEDS ${robot_data}/*.urdf ${test_data}/lesplan_test_description/urdf/*.urdf)
+lesplan_add_fuzzer(srdf
   SEEDS ${test_data}/moveit/*.srdf ${test_data}/lesplan_test_description/srdf/*.srdf)
+lesplan_add_fuzzer(experiment SEEDS ${CMAKE_SOURCE_DIR}/experiments/*.yaml)
+lesplan_add_fuzzer(moveit_scene
+  SEEDS ${test_data}/moveit/scene*.yaml ${test_data}/moveit/problems/*scene*.yaml)
+lesplan_add_fuzzer(moveit_request
+  SEEDS ${test_data}/moveit/request*.yaml ${test_data}/moveit/problems/*request*.yaml)

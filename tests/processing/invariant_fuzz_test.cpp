@@ -1,7 +1,7 @@
 // Invariant fuzzing of the planner: random pipelines (every registered sampler x growth x
 // processing, sometimes with a refinement and a goal bias) on random small problems (boxes in
 // [0, 1]^2 and [0, 1]^3 with the CGAL backend, potential cost-maps in 2-D to 4-D, objectives with
-// C_min = 1 and other), with Planner::invariantViolations() after every iteration: g(v) =
+// C_min = 1 and other), with testing::plannerInvariantViolations() after every iteration: g(v) =
 // g(parent) + edge cost, RRT#'s queue and lmc consistency, no cycles, the reported best cost equal
 // to the cost of the path in the graph. Every random choice draws from one seeded generator.
 // Budget: LESPLAN_INVARIANT_ITERATIONS (default 20000, a tenth of that under sanitizers); seed:
@@ -17,6 +17,7 @@
 #include "lesplan/environments/potential_costmap.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/point_world.h"
+#include "lesplan/testing/planner_invariants.h"
 #include "lesplan/testing/test_problems.h"
 #include "test_util.h"
 
@@ -142,6 +143,26 @@ PipelineSpec randomPipeline(Draw& draw, const Registries& r, PipelineSpec s) {
   return s;
 }
 
+/// buildPlanner's modules (lesplan/core/pipeline_builder.h), built here so that the test keeps
+/// a reference to the processing module for its invariants.
+std::unique_ptr<Planner> buildPipeline(const Registries& r, const Environment& env,
+                                       const PipelineSpec& spec, const Processing*& processing) {
+  PlannerModules modules;
+  modules.sampler = r.samplers.create(spec.sampler.name, spec.sampler.params);
+  if (spec.goalBias != 0.0) {
+    modules.sampler = std::make_unique<GoalBiasSampler>(std::move(modules.sampler), spec.goalBias);
+  }
+  modules.growth = r.growth.create(spec.growth.name, spec.growth.params);
+  modules.processing = r.processing.create(spec.processing.name, spec.processing.params);
+  processing = modules.processing.get();
+  modules.collision = r.collision.create(env.defaultCollision, {}, env);
+  if (spec.refinement.name != "none") modules.refinement = makeRefinement(r, spec.refinement);
+  PlannerOptions options;
+  options.eta = env.defaultEta;
+  options.seed = spec.seed;
+  return std::make_unique<Planner>(env.problem, std::move(modules), options);
+}
+
 TEST(InvariantFuzz, RandomPipelinesOnRandomProblemsKeepEveryInvariant) {
   const Registries& r = builtinRegistries();
   const std::uint64_t budget = envOr("LESPLAN_INVARIANT_ITERATIONS", testing::testBudget(20000));
@@ -160,7 +181,8 @@ TEST(InvariantFuzz, RandomPipelinesOnRandomProblemsKeepEveryInvariant) {
                               "), pipeline " + pipeline + " + refinement " + spec.refinement.name +
                               ", goal bias " + std::to_string(spec.goalBias) + ", seed " +
                               std::to_string(spec.seed);
-    const std::unique_ptr<Planner> planner = buildPlanner(r, *env, spec);
+    const Processing* processing = nullptr;
+    const std::unique_ptr<Planner> planner = buildPipeline(r, *env, spec, processing);
     ++problems;
     covered.insert(pipeline);
     const double lowerBound = planner->view().heuristic(env->problem.start);
@@ -170,7 +192,8 @@ TEST(InvariantFuzz, RandomPipelinesOnRandomProblemsKeepEveryInvariant) {
       if (planner->stats().bestCost <= lowerBound * (1.0 + 1e-12)) break;
       planner->iterate();
       ++iterations;
-      const std::vector<std::string> found = planner->invariantViolations();
+      const std::vector<std::string> found =
+          testing::plannerInvariantViolations(*planner, *processing);
       if (!found.empty()) {
         ++violations;
         ADD_FAILURE() << where << ", iteration " << i << ": " << found.size()

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lesplan/testing/test_problems.h"
+
 namespace lesplan {
 namespace {
 
@@ -130,6 +132,51 @@ TEST(InformedSampler, ClippedByTheBoundsAndUniformBeforeASolution) {
     farthest = std::max(farthest, (x - start).norm() + (x - goal).norm());
   }
   EXPECT_GT(farthest, 20.0);  // uniform in the box reaches far outside any small ellipse
+}
+
+// With C_min != 1 the informed set is {x : C_min (||x - x_s|| + ||x - x_g||) < c_best}: dividing
+// c_best by C_min and multiplying by it differ. Every sample must lie in the set and the samples
+// must reach its boundary, on both branches (the hyperspheroid when it is smaller than the
+// bounds, box rejection when it is larger) and for C_min above and below 1.
+TEST(InformedSampler, ScalesTheInformedSetByTheMinimumStateCost) {
+  const State start = (State(2) << 4.0, 4.0).finished(), goal = (State(2) << 5.0, 6.0).finished();
+  const double distance = (goal - start).norm();
+  for (double cmin : {0.25, 4.0}) {
+    // Transverse diameters c_best / C_min: 1.3 d (hyperspheroid), 12 (its area 102 > 100: box).
+    for (double transverse : {1.3 * distance, 12.0}) {
+      SCOPED_TRACE("C_min " + std::to_string(cmin) + ", transverse " + std::to_string(transverse));
+      const double cbest = cmin * transverse;
+      const RealVectorSpace space(State::Zero(2), State::Constant(2, 10.0));
+      const testing::ConstantCostObjective objective(2, cmin);
+      const GoalState goalSet(goal, 0.0);
+      ConnectivityGraph graph(2);
+      graph.addVertex(start);
+      const PlannerView view{space,       objective, goalSet,   graph, start,
+                             VertexId(0), {},        kNoVertex, cbest, 1.0};
+      InformedSampler sampler;
+      sampler.setup(view);
+      const State axis = (goal - start) / distance, centre = 0.5 * (start + goal);
+      EXPECT_TRUE(sampler.inInformedSet(view, centre + 0.49 * transverse * axis, cbest));
+      EXPECT_FALSE(sampler.inInformedSet(view, centre + 0.51 * transverse * axis, cbest));
+      Rng rng(11);
+      State x(2);
+      double largest = 0.0;
+      for (int i = 0; i < 4000; ++i) {
+        sampler.sample(view, rng, x);
+        const double cost = cmin * ((x - start).norm() + (x - goal).norm());
+        ASSERT_LT(cost, cbest) << "sample " << i;
+        largest = std::max(largest, cost);
+      }
+      EXPECT_GT(largest, 0.97 * cbest) << "the samples do not fill the informed set";
+      CounterList counters;
+      sampler.counters(counters);
+      for (const auto& [key, value] : counters) {
+        if (key == "informed_fallbacks") {
+          EXPECT_EQ(value, 0) << key;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

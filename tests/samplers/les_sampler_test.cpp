@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <span>
 
 #include "lesplan/environments/potential_environments.h"
 #include "lesplan/lesplan.h"
@@ -96,7 +98,8 @@ double bruteForceJ(const HandMadeTree& t, VertexId v, const State& x) {
     stack.push_back({u, gu});
   });
   while (!stack.empty()) {
-    const auto [w, gw] = stack.back();
+    const VertexId w = stack.back().first;
+    const double gw = stack.back().second;
     stack.pop_back();
     total += gw;
     g.forEachChild(w, [&](VertexId c) {
@@ -369,6 +372,64 @@ TEST(LesSampler, RegisteredWithParametersAndOneLineErrors) {
   EXPECT_NE(bad("relevant-region", {{"gamma_rel_form", std::string("x")}}).find("gamma_rel_form"),
             std::string::npos);
   EXPECT_NE(bad("les", {{"bogus", 1.0}}).find("bogus"), std::string::npos);
+}
+
+// The published code's children subset: a contiguous index range [b, e] of v's children list
+// with b ~ U{0..n-1} and e ~ U{b+1..n-1} (e = b when b = n - 1). So P(last child in S) =
+// (1 + H_{n-1}) / n and P(|S| = 1) = 1 / n, and every S is a non-empty range of the list.
+TEST(LesSampler, ContiguousChildrenSubsetIsARangeThatReachesTheLastChild) {
+  auto env = makePaperPotentialEnvironment(paperPotentialMaps()[0], {});
+  PlannerOptions options;
+  options.eta = env->defaultEta;
+  options.seed = 3;
+  LesOptions les;
+  les.probability = 1.0;
+  Planner planner(env->problem,
+                  testing::modules(std::make_unique<LesSampler>(les), makeProcessing("rrt-star")),
+                  options);
+  Termination t;
+  t.iterations = 1500;
+  planner.run(t);
+  ASSERT_TRUE(planner.stats().bestCost < kInfinity);
+  auto& sampler = dynamic_cast<LesSampler&>(planner.sampler());
+  const PlannerView view = planner.view();
+  Rng rng(17);
+  State x(2);
+  std::map<std::size_t, std::array<int, 3>> byCount;  // n -> {draws, last included, |S| = 1}
+  for (int i = 0; i < 20000; ++i) {
+    sampler.sample(view, rng, x);
+    const LesObjective& j = sampler.lastObjective();
+    std::vector<VertexId> list;
+    view.graph.forEachChild(j.vertex(), [&](VertexId c) { list.push_back(c); });
+    const std::span<const VertexId> subset = j.children();
+    const std::size_t n = list.size();
+    ASSERT_FALSE(subset.empty()) << "sample " << i;
+    const auto first = std::find(list.begin(), list.end(), subset.front());
+    ASSERT_NE(first, list.end());
+    const std::size_t b = static_cast<std::size_t>(first - list.begin());
+    const std::size_t e = b + subset.size() - 1;
+    ASSERT_LT(e, n);
+    for (std::size_t k = 0; k < subset.size(); ++k) ASSERT_EQ(subset[k], list[b + k]);
+    EXPECT_TRUE(b == n - 1 ? e == b : e >= b + 1) << "b " << b << ", e " << e << ", n " << n;
+    auto& c = byCount[n];
+    ++c[0];
+    if (e == n - 1) ++c[1];
+    if (subset.size() == 1) ++c[2];
+  }
+  int checked = 0;
+  for (const auto& [n, c] : byCount) {
+    if (n < 2 || c[0] < 500) continue;
+    double harmonic = 0.0;
+    for (std::size_t k = 1; k < n; ++k) harmonic += 1.0 / static_cast<double>(k);
+    const double pLast = (1.0 + harmonic) / static_cast<double>(n);
+    const double pSingle = 1.0 / static_cast<double>(n);
+    const double draws = c[0];
+    EXPECT_NEAR(c[1] / draws, pLast, 5.0 * std::sqrt(pLast * (1 - pLast) / draws)) << "n " << n;
+    EXPECT_NEAR(c[2] / draws, pSingle, 5.0 * std::sqrt(pSingle * (1 - pSingle) / draws))
+        << "n " << n;
+    ++checked;
+  }
+  EXPECT_GE(checked, 2);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 namespace lesplan {
 namespace {
 
+using testing::ConstantCostObjective;
 using testing::HandMadeTree;
 using testing::state2;
 
@@ -78,44 +79,54 @@ TEST(MaxRelevantStep, GuardsFallBack) {
 }
 
 TEST(RelevantRegionSampler, SamplesLieInTheRelevantRegionForPathLength) {
-  // Path length on the unit square: C = 1, so the closed form is exact and every sample x drawn
-  // around v satisfies ||x - v|| + g(v) + ||x - x_goal|| < c_best and ||x - v|| < epsilon.
-  HandMadeTree t(RealVectorSpace(State::Zero(2), State::Ones(2)),
-                 std::make_unique<PathLengthObjective>(2), state2(0.1, 0.1), state2(0.9, 0.9));
-  Rng build(8);
-  State u(2);
-  for (int i = 1; i < 300; ++i) {
-    const VertexId p(static_cast<std::uint32_t>(build.uniformIndex(i)));
-    build.unitBall(u);
-    t.add((t.graph.state(p) + 0.15 * u).cwiseMax(0.0).cwiseMin(1.0), p);
-  }
-  t.best = 1.05 * (t.goalSet.representative() - t.startState).norm() + 0.1;
-  t.eta = 0.1;
-  RelevantRegionOptions o;
-  o.probability = 1.0;
-  RelevantRegionSampler sampler(o);
-  const PlannerView view = t.view();
-  sampler.setup(view);
-  ASSERT_GT(sampler.relevantVertices().heapSize(), 5u);
-  Rng rng(1);
-  State x(2);
-  const double epsilon = 1.5 * t.eta;
-  for (int i = 0; i < 5000; ++i) {
-    sampler.sample(view, rng, x);
-    bool inside = false;
-    for (std::uint32_t k = 0; k < t.graph.numVertices() && !inside; ++k) {
-      const auto v = t.graph.state(VertexId(k));
-      const double f =
-          (x - v).norm() + t.graph.g(VertexId(k)) + (x - t.goalSet.representative()).norm();
-      inside = f < t.best && (x - v).norm() < epsilon;
+  // Path length on the unit square, and path length scaled by C_min = 2.5 (a constant state
+  // cost other than 1): the closed form is exact and every sample x drawn around v satisfies
+  // C (||x - v|| + ||x - x_goal||) + g(v) < c_best and ||x - v|| < epsilon.
+  for (const double cmin : {1.0, 2.5}) {
+    SCOPED_TRACE("C_min " + std::to_string(cmin));
+    std::unique_ptr<Objective> objective;
+    if (cmin == 1.0) {
+      objective = std::make_unique<PathLengthObjective>(2);
+    } else {
+      objective = std::make_unique<ConstantCostObjective>(2, cmin);
     }
-    ASSERT_TRUE(inside) << "sample " << i << " = " << x.transpose();
-  }
-  CounterList c;
-  sampler.counters(c);
-  for (const auto& [k, v] : c) {
-    if (k == "rr_samples") {
-      EXPECT_EQ(v, 5000);
+    HandMadeTree t(RealVectorSpace(State::Zero(2), State::Ones(2)), std::move(objective),
+                   state2(0.1, 0.1), state2(0.9, 0.9));
+    Rng build(8);
+    State u(2);
+    for (int i = 1; i < 300; ++i) {
+      const VertexId p(static_cast<std::uint32_t>(build.uniformIndex(i)));
+      build.unitBall(u);
+      t.add((t.graph.state(p) + 0.15 * u).cwiseMax(0.0).cwiseMin(1.0), p);
+    }
+    t.best = cmin * (1.05 * (t.goalSet.representative() - t.startState).norm() + 0.1);
+    t.eta = 0.1;
+    RelevantRegionOptions o;
+    o.probability = 1.0;
+    RelevantRegionSampler sampler(o);
+    const PlannerView view = t.view();
+    sampler.setup(view);
+    ASSERT_GT(sampler.relevantVertices().heapSize(), 5u);
+    Rng rng(1);
+    State x(2);
+    const double epsilon = 1.5 * t.eta;
+    for (int i = 0; i < 5000; ++i) {
+      sampler.sample(view, rng, x);
+      bool inside = false;
+      for (std::uint32_t k = 0; k < t.graph.numVertices() && !inside; ++k) {
+        const auto v = t.graph.state(VertexId(k));
+        const double f = cmin * ((x - v).norm() + (x - t.goalSet.representative()).norm()) +
+                         t.graph.g(VertexId(k));
+        inside = f < t.best && (x - v).norm() < epsilon;
+      }
+      ASSERT_TRUE(inside) << "sample " << i << " = " << x.transpose();
+    }
+    CounterList c;
+    sampler.counters(c);
+    for (const auto& [k, v] : c) {
+      if (k == "rr_samples") {
+        EXPECT_EQ(v, 5000);
+      }
     }
   }
 }
@@ -175,6 +186,47 @@ TEST_P(HeapWithProcessing, RelevantVerticesStayInStepWithThePlanner) {
 
 INSTANTIATE_TEST_SUITE_P(Processing, HeapWithProcessing,
                          ::testing::Values("rrt-star", "rrt-sharp"));
+
+// The heap key computed by hand: q_v = 10 n_expanded(v) + 5 |neighbours(v)| + 100 (g(v) + h(v)) /
+// c_best (the published Relevant Region code), for every vertex after the build and for each
+// vertex chooseVertex re-keys.
+TEST(RelevantVertexSet, HeapKeysAreThePublishedFormula) {
+  auto env = makePaperPotentialEnvironment(paperPotentialMaps()[0], {});
+  PlannerOptions options;
+  options.eta = env->defaultEta;
+  Planner planner(env->problem,
+                  testing::modules(std::make_unique<RelevantRegionSampler>(),
+                                   builtinRegistries().processing.create("rrt-sharp", {})),
+                  options);
+  Termination t;
+  t.iterations = 1500;
+  planner.run(t);
+  ASSERT_TRUE(planner.stats().bestCost < kInfinity);
+  const PlannerView view = planner.view();
+  const auto byHand = [&](VertexId v, double expansions) {
+    const double f = view.graph.g(v) + view.heuristic(v);
+    return 10.0 * expansions + 5.0 * static_cast<double>(view.graph.degree(v)) +
+           100.0 * f / view.bestCost;
+  };
+  RelevantVertexSet set(LocalSamplingOptions{}, /*skipStartGoalLeaves=*/false);
+  set.setup(view);
+  std::size_t keyed = 0;
+  for (std::uint32_t i = 0; i < view.graph.numVertices(); ++i) {
+    const VertexId v(i);
+    if (!set.inHeap(v)) continue;
+    EXPECT_NEAR(set.heapKey(v), byHand(v, 0.0), 1e-12 * byHand(v, 0.0)) << "vertex " << i;
+    ++keyed;
+  }
+  EXPECT_GT(keyed, 20u);
+  Rng rng(5);
+  for (int k = 0; k < 300; ++k) {
+    const VertexId v = set.chooseVertex(view, rng);
+    ASSERT_TRUE(v.valid());
+    ASSERT_GE(set.expansions(v), 1u);
+    const double want = byHand(v, set.expansions(v));
+    EXPECT_NEAR(set.heapKey(v), want, 1e-12 * want) << "vertex " << v.value();
+  }
+}
 
 }  // namespace
 }  // namespace lesplan

@@ -7,6 +7,7 @@ lesplan_add_library(lesplan_testing testing
   src/growth_checks.cpp
   src/growth_case.cpp
   src/hand_made_tree.cpp
+  src/planner_invariants.cpp
   src/processing_case.cpp
   src/recording_sampler.cpp
   src/refinement_case.cpp

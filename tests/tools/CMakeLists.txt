@@ -19,3 +19,12 @@ if(TARGET shipped_fingerprint_test)
     LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
     LESPLAN_FINGERPRINTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/shipped_experiment_fingerprints.txt")
 endif()
+
+# The inputs the fuzz targets found (tests/data/fuzz/<reader>/), fed to the readers of
+# tests/fuzz/readers.h.
+lesplan_add_test(reader_regression_test
+  SOURCES reader_regression_test.cpp
+  LIBS lesplan_benchtools)
+target_include_directories(reader_regression_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/fuzz)
+target_compile_definitions(reader_regression_test PRIVATE ${LESPLAN_FUZZ_READER_DIRS}
+  LESPLAN_FUZZ_REGRESSIONS="${CMAKE_SOURCE_DIR}/tests/data/fuzz")

@@ -7,7 +7,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include "lesplan/core/collision_checker.h"
@@ -143,16 +142,6 @@ class Planner final {
   [[nodiscard]] double solutionPathCost() const;
   /// Counters of the sampler and the processing module (and refinement_* with a refinement).
   [[nodiscard]] CounterList moduleCounters() const;
-  /// The invariants after an iteration, one line per violation (empty when all hold): the parent
-  /// map is acyclic and every parent chain reaches the start; children lists invert the parent
-  /// map; each tree edge is a graph edge whose cost parentEdgeCost caches and
-  /// lmc(v) = g(parent(v)) + c(parent(v), v); a vertex without a parent other than the start has
-  /// lmc = infinity; g(start) = lmc(start) = 0; every goal vertex satisfies the goal; c_best is
-  /// the least lmc over the goal vertices, equals the sum of the edge costs along the best
-  /// vertex's tree path and the objective's cost of solutionPath(); plus the processing module's
-  /// own (Processing::checkInvariants; g = lmc except for RRT#, whose queue it checks). O(V + E):
-  /// for tests and debug runs, never called by the planning loop.
-  [[nodiscard]] std::vector<std::string> invariantViolations() const;
   [[nodiscard]] Sampler& sampler() { return *modules_.sampler; }
   [[nodiscard]] const PlannerOptions& options() const { return options_; }
 

@@ -3,8 +3,6 @@
 /// The graph-processing interface (RRT* local rewiring, RRT# value iteration, ...).
 
 #include <span>
-#include <string>
-#include <vector>
 
 #include "lesplan/core/counters.h"
 #include "lesplan/core/graph_context.h"
@@ -29,19 +27,12 @@ class Processing {
     if (!added.empty()) doProcess(added, context);
   }
   void counters(CounterList& out) const { doCounters(out); }
-  /// Appends one line per violation of the module's own invariants, beyond the tree consistency
-  /// Planner::invariantViolations checks for every module, to `out`. For tests and debug runs
-  /// (after an iteration; never on the planning path). Default: g = lmc at every vertex.
-  void checkInvariants(const PlannerView& view, std::vector<std::string>& out) const {
-    doCheckInvariants(view, out);
-  }
 
  protected:
   Processing() = default;
   virtual void doSetup(GraphContext& context);
   virtual void doProcess(std::span<const NewVertex> added, GraphContext& context) = 0;
   virtual void doCounters(CounterList&) const {}
-  virtual void doCheckInvariants(const PlannerView& view, std::vector<std::string>& out) const;
 };
 
 }  // namespace lesplan

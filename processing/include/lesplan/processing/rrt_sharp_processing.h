@@ -2,6 +2,7 @@
 /// @file rrt_sharp_processing.h
 /// RRT# global rewiring by value iteration.
 
+#include <string>
 #include <vector>
 
 #include "lesplan/core/indexed_heap.h"
@@ -29,14 +30,17 @@ class RrtSharpProcessing final : public Processing {
     bool operator<(const Key& o) const { return f < o.f || (f == o.f && lmc < o.lmc); }
   };
 
+  /// Appends one line per violated invariant of the value iteration after a process() (for tests
+  /// and debug runs, O(V + E); never called while planning): every vertex outside the queue is
+  /// consistent (g = lmc) or not promising (lmc + h >= c_best); every queued one is inconsistent
+  /// with the key (lmc + h, lmc); lmc(v) <= g(u) + c(u, v) for every edge (u, v), v not the start;
+  /// the queue's minimum is not below (c_best, c_best).
+  void checkInvariants(const PlannerView& view, std::vector<std::string>& out) const;
+
  protected:
   void doSetup(GraphContext& context) override;
   void doProcess(std::span<const NewVertex> added, GraphContext& context) override;
   void doCounters(CounterList& out) const override;
-  /// Every vertex outside the queue is consistent (g = lmc) or not promising (lmc + h >= c_best);
-  /// every queued one is inconsistent with the key (lmc + h, lmc); lmc(v) <= g(u) + c(u, v) for
-  /// every edge; after replan the queue's minimum is not below (c_best, c_best).
-  void doCheckInvariants(const PlannerView& view, std::vector<std::string>& out) const override;
 
  private:
   void updateLmcFromNearSet(const NewVertex& nv, ConnectivityGraph& graph);

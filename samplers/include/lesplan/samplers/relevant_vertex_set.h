@@ -83,6 +83,8 @@ class RelevantVertexSet final {
   [[nodiscard]] std::size_t heapSize() const { return heap_.size(); }
   [[nodiscard]] double heuristic(VertexId v) const { return h_[v.value()]; }
   [[nodiscard]] std::uint32_t expansions(VertexId v) const { return expanded_[v.value()]; }
+  /// v's key q_v in the heap, as of its last re-key. Precondition: inHeap(v).
+  [[nodiscard]] double heapKey(VertexId v) const { return heap_.key(v); }
 
   /// Appends counters named prefix + "...".
   void counters(const std::string& prefix, CounterList& out) const;

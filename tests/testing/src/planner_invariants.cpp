@@ -1,11 +1,12 @@
-// Planner::invariantViolations (planner.h): the debug check of the tree after an iteration.
+#include "lesplan/testing/planner_invariants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "lesplan/core/planner.h"
+#include "lesplan/processing/rrt_sharp_processing.h"
 
-namespace lesplan {
+namespace lesplan::testing {
 namespace {
 
 /// a = b up to rounding (relative 1e-9; both infinite counts as equal).
@@ -91,40 +92,62 @@ void checkTreeCosts(const ConnectivityGraph& graph, VertexId start, std::vector<
 
 }  // namespace
 
-std::vector<std::string> Planner::invariantViolations() const {
+/// g = lmc at every vertex (every processing module but RRT#).
+void checkGEqualsLmc(const ConnectivityGraph& graph, std::vector<std::string>& out) {
+  for (std::uint32_t i = 0; i < graph.numVertices(); ++i) {
+    const VertexId v(i);
+    if (graph.g(v) != graph.lmc(v)) out.push_back(describe("g", i, graph.g(v), graph.lmc(v)));
+  }
+}
+
+/// c_best: the least lmc over the goal vertices, the cost along its tree path and the
+/// objective's cost of the path.
+void checkBestCost(const Planner& planner, std::vector<std::string>& out) {
+  const ConnectivityGraph& graph = planner.graph();
+  const double reported = planner.stats().bestCost;
+  const BestGoal best = planner.view().currentBestGoal();
+  const VertexId bestGoal = planner.bestGoalVertex();
+  if (best.cost != reported || best.vertex != bestGoal) {
+    out.push_back(describe("best cost (least lmc over the goal vertices)",
+                           best.vertex.valid() ? best.vertex.value() : 0, reported, best.cost));
+  }
+  if (!bestGoal.valid()) return;
+  double along = 0.0;
+  for (VertexId u = bestGoal; graph.parent(u).valid(); u = graph.parent(u)) {
+    along += graph.parentEdgeCost(u);
+  }
+  if (!nearlyEqual(reported, along)) {
+    out.push_back(describe("best cost against its tree path's edge costs", bestGoal.value(),
+                           reported, along));
+  }
+  const double recomputed = planner.solutionPathCost();
+  if (!nearlyEqual(reported, recomputed)) {
+    out.push_back(describe("best cost against the objective's cost of the path", bestGoal.value(),
+                           reported, recomputed));
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> plannerInvariantViolations(const Planner& planner,
+                                                    const Processing& processing) {
   std::vector<std::string> out;
-  checkParentMap(graph_, start_, out);
+  const ConnectivityGraph& graph = planner.graph();
+  checkParentMap(graph, planner.startVertex(), out);
   if (!out.empty()) return out;  // the cost checks walk parent chains
-  checkTreeCosts(graph_, start_, out);
-  const PlannerView v = view();
-  modules_.processing->checkInvariants(v, out);
-  for (VertexId g : goalVertices_) {
-    if (!problem_.goal->isSatisfied(graph_.state(g))) {
+  checkTreeCosts(graph, planner.startVertex(), out);
+  if (const auto* sharp = dynamic_cast<const RrtSharpProcessing*>(&processing)) {
+    sharp->checkInvariants(planner.view(), out);
+  } else {
+    checkGEqualsLmc(graph, out);
+  }
+  for (VertexId g : planner.goalVertices()) {
+    if (!planner.problem().goal->isSatisfied(graph.state(g))) {
       out.push_back("goal vertex " + std::to_string(g.value()) + " does not satisfy the goal");
     }
   }
-  const BestGoal best = v.currentBestGoal();
-  if (best.cost != stats_.bestCost || best.vertex != bestGoal_) {
-    out.push_back(describe("best cost (least lmc over the goal vertices)",
-                           best.vertex.valid() ? best.vertex.value() : 0, stats_.bestCost,
-                           best.cost));
-  }
-  if (bestGoal_.valid()) {
-    double along = 0.0;
-    for (VertexId u = bestGoal_; graph_.parent(u).valid(); u = graph_.parent(u)) {
-      along += graph_.parentEdgeCost(u);
-    }
-    if (!nearlyEqual(stats_.bestCost, along)) {
-      out.push_back(describe("best cost against its tree path's edge costs", bestGoal_.value(),
-                             stats_.bestCost, along));
-    }
-    const double recomputed = solutionPathCost();
-    if (!nearlyEqual(stats_.bestCost, recomputed)) {
-      out.push_back(describe("best cost against the objective's cost of the path",
-                             bestGoal_.value(), stats_.bestCost, recomputed));
-    }
-  }
+  checkBestCost(planner, out);
   return out;
 }
 
-}  // namespace lesplan
+}  // namespace lesplan::testing
