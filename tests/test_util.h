@@ -3,7 +3,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,21 +12,6 @@
 #include "lesplan/core/types.h"
 
 namespace lesplan::testing {
-
-/// True in sanitizer builds (LESPLAN_SANITIZED: LESPLAN_SANITIZE=ON, the debug and sanitize
-/// presets), where slow tests run a small budget so that the sanitizer pass fits CI's time.
-#ifdef LESPLAN_SANITIZED
-inline constexpr bool kSanitizedBuild = true;
-#else
-inline constexpr bool kSanitizedBuild = false;
-#endif
-
-/// A test's amount of work: n in a normal build, n / divisor (at least 1) in a sanitizer build.
-/// The oracles stay the same; only the number of cases, iterations or trials shrinks.
-inline std::uint64_t testBudget(std::uint64_t n, std::uint64_t divisor = 10) {
-  if (!kSanitizedBuild) return n;
-  return n / divisor > 0 ? n / divisor : 1;
-}
 
 /// The message of the lesplan::Error that f throws, or "" when it throws none.
 inline std::string errorOf(const std::function<void()>& f) {

@@ -8,7 +8,7 @@
 #include "lesplan/collision/cgal_collision_checker.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/register_robot_environments.h"
-#include "test_util.h"
+#include "test_budget.h"
 
 namespace lesplan {
 namespace {

@@ -17,9 +17,10 @@
 #include "lesplan/environments/potential_costmap.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/point_world.h"
+#include "lesplan/testing/constant_cost_objective.h"
 #include "lesplan/testing/planner_invariants.h"
 #include "lesplan/testing/test_problems.h"
-#include "test_util.h"
+#include "test_budget.h"
 
 namespace lesplan {
 namespace {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lesplan/testing/test_problems.h"
+#include "lesplan/testing/constant_cost_objective.h"
 
 namespace lesplan {
 namespace {

@@ -10,6 +10,7 @@
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/samplers/les_sampler.h"
+#include "lesplan/testing/constant_cost_objective.h"
 #include "lesplan/testing/hand_made_tree.h"
 #include "lesplan/testing/test_problems.h"
 

@@ -12,24 +12,6 @@
 
 namespace lesplan::testing {
 
-/// A constant state cost C(x) = cost > 0 (so C_min = cost) and c(a, b) = cost * ||b - a||: path
-/// length scaled, for checking that modules scale by C_min the right way (every other shipped
-/// objective has C_min = 1).
-class ConstantCostObjective final : public Objective {
- public:
-  ConstantCostObjective(int dimension, double cost) : Objective(dimension, cost), cost_(cost) {}
-  [[nodiscard]] std::string name() const override { return "constant-cost"; }
-
- protected:
-  double doStateCost(ConstStateRef) const override { return cost_; }
-  double doEdgeCost(ConstStateRef a, ConstStateRef b) const override {
-    return cost_ * (b - a).norm();
-  }
-
- private:
-  double cost_;
-};
-
 /// The obstacle-free unit-cost box [0, 1]^d from (0.1, ...) to the point goal (0.9, ...).
 [[nodiscard]] Problem unitSquareProblem(int d = 2);
 
