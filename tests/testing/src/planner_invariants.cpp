@@ -90,8 +90,6 @@ void checkTreeCosts(const ConnectivityGraph& graph, VertexId start, std::vector<
   }
 }
 
-}  // namespace
-
 /// g = lmc at every vertex (every processing module but RRT#).
 void checkGEqualsLmc(const ConnectivityGraph& graph, std::vector<std::string>& out) {
   for (std::uint32_t i = 0; i < graph.numVertices(); ++i) {
