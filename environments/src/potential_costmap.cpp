@@ -37,11 +37,14 @@ inline double gaussIntegral(double t0, double t1) {
 }
 
 // glibc's vector math (libmvec), AVX2 variants: four doubles per call. Called only from the
-// target("avx2,fma") functions below, and only on a CPU that has both.
+// target("avx2,fma") functions below, and only on a CPU that has both (declared with that target
+// too: clang refuses to pass __m256d to a function compiled without AVX).
 extern "C" {
-__m256d _ZGVdN4v_exp(__m256d x);   // NOLINT(readability-identifier-naming): glibc's ABI names
-__m256d _ZGVdN4v_erf(__m256d x);   // NOLINT(readability-identifier-naming)
-__m256d _ZGVdN4v_erfc(__m256d x);  // NOLINT(readability-identifier-naming)
+// NOLINTBEGIN(readability-identifier-naming): glibc's ABI names
+__attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_exp(__m256d x);
+__attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_erf(__m256d x);
+__attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_erfc(__m256d x);
+// NOLINTEND(readability-identifier-naming)
 }
 
 bool cpuHasAvx2Fma() {
