@@ -1,4 +1,4 @@
-// libFuzzer target: the experiment file reader (lesplan::parseExperiment).
+// libFuzzer target: the experiment file reader (lesplan::bench::parseExperiment).
 #include "fuzz_util.h"
 #include "readers.h"
 

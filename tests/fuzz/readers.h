@@ -39,9 +39,9 @@ inline void readUrdf(const std::string& text) {
 }
 /// lesplan::Srdf::fromString.
 inline void readSrdf(const std::string& text) { (void)Srdf::fromString(text, "fuzz"); }
-/// lesplan::parseExperiment.
+/// lesplan::bench::parseExperiment.
 inline void readExperiment(const std::string& text) {
-  (void)parseExperiment(text, LESPLAN_FUZZ_EXPERIMENTS "/fuzz.yaml");
+  (void)bench::parseExperiment(text, LESPLAN_FUZZ_EXPERIMENTS "/fuzz.yaml");
 }
 /// MoveItScene::fromYamlString against the Panda of the shipped data.
 inline void readMoveItScene(const std::string& text) {
