@@ -13,12 +13,23 @@ target_compile_definitions(tools_bench_tests PRIVATE
 add_dependencies(tools_bench_tests lesplan_cli)
 
 # Every shipped experiment's pipelines under an iteration budget, against recorded fingerprints.
-lesplan_add_test(shipped_fingerprint_test
+lesplan_add_test(shipped_fingerprint_test SLOW
   SOURCES shipped_experiments_fingerprint_test.cpp
   LIBS lesplan_benchtools)
-target_compile_definitions(shipped_fingerprint_test PRIVATE
-  LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
-  LESPLAN_FINGERPRINTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/shipped_experiment_fingerprints.txt")
+if(TARGET shipped_fingerprint_test)
+  target_compile_definitions(shipped_fingerprint_test PRIVATE
+    LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
+    LESPLAN_FINGERPRINTS_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/shipped_experiment_fingerprints.txt")
+endif()
+
+# The inputs the fuzz targets found (tests/data/fuzz/<reader>/), fed to the readers of
+# tests/fuzz/readers.h.
+lesplan_add_test(reader_regression_test
+  SOURCES reader_regression_test.cpp
+  LIBS lesplan_benchtools)
+target_include_directories(reader_regression_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/fuzz)
+target_compile_definitions(reader_regression_test PRIVATE ${LESPLAN_FUZZ_READER_DIRS}
+  LESPLAN_FUZZ_REGRESSIONS="${CMAKE_SOURCE_DIR}/tests/data/fuzz")
 
 # The `lesplan` binary on bad input: exit statuses and one-line messages (README's table).
 lesplan_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS nlohmann_json::nlohmann_json)

@@ -1,0 +1,7 @@
+// libFuzzer target: the scene reader (lesplan::Scene::fromYamlString).
+#include "fuzz_util.h"
+#include "readers.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return lesplan::fuzz::readInput(data, size, lesplan::fuzz::readScene);
+}
