@@ -48,8 +48,10 @@ TEST(OmplBench, OmplPipelinesRunBesideLesplanInOneDatabase) {
                   "SELECT COUNT(*) FROM plannerConfigs WHERE name = 'ompl:InformedRRTstar-r1' "
                   "AND settings LIKE '%range = 1%'"),
             1);
-  // Every OMPL run has its progress grid; OMPL reports no rewirings (NULL, not 0).
-  EXPECT_GE(count(c, "SELECT MIN(n) FROM (SELECT COUNT(*) AS n FROM progress GROUP BY runid)"), 4);
+  // Every OMPL run has its progress grid (sampled between iterations, so a descheduled planner
+  // may merge grid points: at least one crossing and the final sample); OMPL reports no rewirings
+  // (NULL, not 0).
+  EXPECT_GE(count(c, "SELECT MIN(n) FROM (SELECT COUNT(*) AS n FROM progress GROUP BY runid)"), 2);
   EXPECT_EQ(count(c,
                   "SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
                   "WHERE p.name LIKE 'ompl:%' AND r.rewirings IS NULL AND r.iterations > 0"),

@@ -44,8 +44,10 @@ TEST(BenchCli, TinyExperimentEndToEnd) {
   // Paired seeds: trial i has seed 5 + i in every pipeline.
   EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs WHERE seed = 5 + trial"), 4);
   EXPECT_EQ(count(c, "SELECT COUNT(DISTINCT plannerid) FROM runs WHERE trial = 1"), 2);
-  // Progress every 0.05 s of planning time: 3 crossings in 0.2 s plus the final sample.
-  EXPECT_GE(count(c, "SELECT MIN(n) FROM (SELECT COUNT(*) AS n FROM progress GROUP BY runid)"), 4);
+  // Progress every 0.05 s of planning time: up to 3 crossings in 0.2 s plus the final sample. The
+  // grid is sampled between iterations, so a planner descheduled across two grid points (a loaded
+  // machine) records one sample for both: at least one crossing and the final sample.
+  EXPECT_GE(count(c, "SELECT MIN(n) FROM (SELECT COUNT(*) AS n FROM progress GROUP BY runid)"), 2);
   EXPECT_EQ(count(c, "SELECT COUNT(*) FROM progress WHERE iterations IS NULL OR vertices IS NULL"),
             0);
   EXPECT_EQ(count(c,

@@ -27,7 +27,7 @@ TEST(ListCommand, ShowsTypesRangesChoicesUnitsAndDefaults) {
            "depth (string, default 2)",
            "heap_slots (int in [1, inf), default 10)",
            "epsilon_factor (double in (0, inf) [eta], default 1.5)",
-           "near (enum {radius, k}, default radius)",
+           "near (enum {radius, k, complete}, default radius)",
            "resolution (double in [0, inf) [state units], default 0)",
            "width (double in (0, inf), default 3)",
        }) {
