@@ -288,5 +288,29 @@ TEST(Planner, CompleteRuleConnectsEveryPairInFreeSpace) {
   EXPECT_EQ(planner.graph().numEdges(), n * (n - 1) / 2);
 }
 
+TEST(Planner, FirstSolutionIterationCountsTheIterationsUpToIt) {
+  // One iterate() at a time: the first solution's iteration is the number of iterations run when
+  // the best cost first became finite, and the trace's first point is that iteration.
+  const Problem problem = testing::unitSquareProblem(2);
+  PlannerOptions o;
+  o.eta = 0.05;
+  o.seed = 11;
+  Planner planner(
+      problem,
+      testing::modules(std::make_unique<UniformSampler>(), std::make_unique<RrtSharpProcessing>()),
+      o);
+  std::uint64_t calls = 0;
+  while (!(planner.stats().bestCost < kInfinity) && calls < 100000) {
+    planner.iterate();
+    ++calls;
+  }
+  ASSERT_TRUE(planner.stats().bestCost < kInfinity);
+  ASSERT_GT(calls, 10u);  // eta 0.05 on a diagonal of 1.13: many iterations first
+  EXPECT_EQ(planner.stats().iterations, calls);
+  EXPECT_EQ(planner.stats().firstSolutionIteration, calls);
+  ASSERT_FALSE(planner.stats().trace.empty());
+  EXPECT_EQ(planner.stats().trace.front().iteration, calls);
+}
+
 }  // namespace
 }  // namespace lesplan

@@ -10,6 +10,7 @@
 #include "lesplan/lesplan.h"
 #include "lesplan/processing/rrt_sharp_processing.h"
 #include "lesplan/samplers/les_sampler.h"
+#include "lesplan/samplers/local_sampling.h"
 #include "lesplan/testing/constant_cost_objective.h"
 #include "lesplan/testing/hand_made_tree.h"
 #include "lesplan/testing/test_problems.h"
@@ -227,6 +228,46 @@ TEST(RelevantVertexSet, HeapKeysAreThePublishedFormula) {
     const double want = byHand(v, set.expansions(v));
     EXPECT_NEAR(set.heapKey(v), want, 1e-12 * want) << "vertex " << v.value();
   }
+}
+
+TEST(LocalSampling, RelevantBallStepsAreUniformInTheBall) {
+  // x = v + u^(1/d) gamma_rel e fills the ball of radius gamma_rel uniformly: the step ratio
+  // rho = gamma / gamma_rel has P(rho <= t) = t^d, so rho^d is uniform on [0, 1] (mean 1/2, a
+  // quarter below 1/4). A step u gamma_rel would give rho^d = u^d, mean 1/(d + 1).
+  auto env = makePaperPotentialEnvironment(paperPotentialMaps()[0], {});
+  PlannerOptions options;
+  options.eta = env->defaultEta;
+  options.seed = 5;
+  Planner planner(env->problem,
+                  testing::modules(std::make_unique<RelevantRegionSampler>(),
+                                   std::make_unique<RrtSharpProcessing>()),
+                  options);
+  Termination t;
+  t.iterations = 1500;
+  planner.run(t);
+  ASSERT_TRUE(planner.stats().bestCost < kInfinity);
+  const PlannerView view = planner.view();
+  LocalSampling local(LocalSamplingOptions{}, false, "t_");
+  local.setup(view);
+  Rng rng(23);
+  const VertexId v = local.chooseVertex(view, rng);
+  ASSERT_TRUE(v.valid());
+  const double d = static_cast<double>(view.space.dimension());
+  State x(view.space.dimension());
+  double sum = 0.0;
+  int below = 0, n = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const RelevantBallStep step = local.sampleRelevantBall(view, v, rng, x);
+    if (!(step.gammaRel > 0.0)) continue;
+    const double u = std::pow(step.gamma / step.gammaRel, d);
+    sum += u;
+    below += u <= 0.25 ? 1 : 0;
+    ++n;
+  }
+  ASSERT_GT(n, 10000);
+  // Standard errors: sqrt(1/12 / n) for the mean, sqrt(3/16 / n) for the fraction.
+  EXPECT_NEAR(sum / n, 0.5, 5.0 * std::sqrt(1.0 / 12.0 / n));
+  EXPECT_NEAR(static_cast<double>(below) / n, 0.25, 5.0 * std::sqrt(3.0 / 16.0 / n));
 }
 
 }  // namespace
