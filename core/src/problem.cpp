@@ -19,4 +19,15 @@ void Problem::validate() const {
   for (const State& g : goal->states()) space.requireContains(g, "goal state");
 }
 
+std::vector<std::string> Environment::coordinateNames() const {
+  std::vector<std::string> names;
+  if (geometry) names = geometry->coordinateNames();
+  const int d = problem.space.dimension();
+  if (static_cast<int>(names.size()) != d) {
+    names.clear();
+    for (int i = 0; i < d; ++i) names.push_back("x" + std::to_string(i));
+  }
+  return names;
+}
+
 }  // namespace lesplan

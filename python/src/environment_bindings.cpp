@@ -29,17 +29,6 @@ std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& 
   return makeMoveItEnvironment(spec);
 }
 
-std::vector<std::string> coordinates(const Environment& env) {
-  std::vector<std::string> names;
-  if (env.geometry) names = env.geometry->coordinateNames();
-  const int d = env.problem.space.dimension();
-  if (static_cast<int>(names.size()) != d) {
-    names.clear();
-    for (int i = 0; i < d; ++i) names.push_back("x" + std::to_string(i));
-  }
-  return names;
-}
-
 }  // namespace
 
 void bindEnvironment(py::module_& m) {
@@ -62,7 +51,7 @@ void bindEnvironment(py::module_& m) {
       .def_readonly("default_eta", &E::defaultEta)
       .def_readonly("default_collision", &E::defaultCollision)
       .def_property_readonly("dimension", [](const E& e) { return e.problem.space.dimension(); })
-      .def_property_readonly("coordinates", &coordinates)
+      .def_property_readonly("coordinates", &Environment::coordinateNames)
       .def_property_readonly("lower", [](const E& e) { return toArray(e.problem.space.lower()); })
       .def_property_readonly("upper", [](const E& e) { return toArray(e.problem.space.upper()); })
       .def_property_readonly("start", [](const E& e) { return toArray(e.problem.start); })

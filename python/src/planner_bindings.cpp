@@ -228,32 +228,33 @@ py::array_t<double> trace(const PyPlanner& p) {
   return out;
 }
 
-/// ids, parents (-1: none), g, lmc (copies) and states: a read-only view of the graph's own
-/// storage unless `copy`.
+/// ids and parents (-1: none) as new arrays; g, lmc and states as read-only views of the graph's
+/// own storage (kept alive by the planner; run() refuses while a view exists) unless `copy`.
 py::tuple tree(py::object self, bool copy) {
   const PyPlanner& p = self.cast<const PyPlanner&>();
   const ConnectivityGraph& g = p.readable().graph();
   const auto n = static_cast<py::ssize_t>(g.numVertices());
   const auto d = static_cast<py::ssize_t>(g.dimension());
   py::array_t<std::int64_t> ids(n), parents(n);
-  py::array_t<double> gs(n), lmcs(n);
   for (py::ssize_t i = 0; i < n; ++i) {
-    const VertexId v(static_cast<std::uint32_t>(i));
     ids.mutable_data()[i] = i;
-    parents.mutable_data()[i] = idOf(g.parent(v));
-    gs.mutable_data()[i] = g.g(v);
-    lmcs.mutable_data()[i] = g.lmc(v);
+    parents.mutable_data()[i] = idOf(g.parent(VertexId(static_cast<std::uint32_t>(i))));
   }
-  py::array_t<double> states;
   if (copy) {
-    states = py::array_t<double>({n, d});
+    py::array_t<double> gs(n), lmcs(n), states({n, d});
+    std::copy(g.gData(), g.gData() + n, gs.mutable_data());
+    std::copy(g.lmcData(), g.lmcData() + n, lmcs.mutable_data());
     std::copy(g.stateData(), g.stateData() + n * d, states.mutable_data());
-  } else {
-    py::object guard = py::cast(std::make_unique<ArrayGuard>(self));
-    states = py::array_t<double>({n, d}, g.stateData(), guard);
-    states.attr("flags").attr("writeable") = false;
+    return py::make_tuple(ids, parents, gs, lmcs, states);
   }
-  return py::make_tuple(ids, parents, gs, lmcs, states);
+  py::object guard = py::cast(std::make_unique<ArrayGuard>(self));
+  auto view = [&guard](std::vector<py::ssize_t> shape, const double* data) {
+    py::array_t<double> a(shape, data, guard);
+    a.attr("flags").attr("writeable") = false;
+    return a;
+  };
+  return py::make_tuple(ids, parents, view({n}, g.gData()), view({n}, g.lmcData()),
+                        view({n, d}, g.stateData()));
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ def test_planner_by_name_runs_and_reports():
     assert t.iterations > 3000 and t.planning_time >= 0.2
 
 
-def test_tree_arrays_are_the_graph_and_states_are_zero_copy():
+def test_tree_arrays_are_the_graph_and_g_lmc_states_are_zero_copy():
     planner = lesplan.Planner(lesplan.Environment("potential-2d"), sampler="informed", seed=2)
     planner.run(iterations=500)
     tree = planner.tree()
@@ -92,7 +92,9 @@ def test_tree_arrays_are_the_graph_and_states_are_zero_copy():
     assert tree.parents[0] == -1 and np.all(tree.parents >= -1)
     in_tree = np.flatnonzero(tree.parents >= 0)
     assert len(in_tree) > n // 2
-    assert not tree.states.flags.writeable and not tree.states.flags.owndata
+    views = (tree.g, tree.lmc, tree.states)
+    assert all(not a.flags.writeable and not a.flags.owndata for a in views)
+    del views  # a view keeps the planner's memory pinned (run() refuses below while one exists)
     graph = planner.graph
     for v in (0, in_tree[len(in_tree) // 2], in_tree[-1]):
         assert graph.g(v) == tree.g[v] and graph.lmc(v) == tree.lmc[v]
@@ -106,7 +108,7 @@ def test_tree_arrays_are_the_graph_and_states_are_zero_copy():
     with pytest.raises(lesplan.Error, match="tree\\(copy=True\\)"):
         planner.run(iterations=10)
     kept = planner.tree(copy=True)
-    assert kept.states.flags.owndata
+    assert kept.states.flags.owndata and kept.g.flags.owndata and kept.lmc.flags.owndata
     del tree
     planner.run(iterations=10)
     assert kept.states.shape == (n, 2)

@@ -12,6 +12,7 @@
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/register_robot_environments.h"
 #include "lesplan/testing/sphere_arm.h"
+#include "test_budget.h"
 
 namespace lesplan {
 namespace {
@@ -72,8 +73,9 @@ TEST(SphereBackend, FloatKinematicsWithinStatedTolerance) {
 
 // On the shipped spherized Panda and Baxter among their primitive scenes, the spheres backend
 // agrees with the exact clearance on every one of 100,000 uniform states outside a 1e-5 m shell,
-// and with Bullet outside Bullet's 2 mm tolerance.
+// and with Bullet outside Bullet's 2 mm tolerance (10,000 in a sanitizer build).
 TEST(SphereBackend, SphereRobotsAgreeWithExactClearanceAndBullet) {
+  const int states = static_cast<int>(testing::testBudget(100000));
   for (const char* name : {"panda-shelf-spheres", "baxter-pillar-spheres"}) {
     const auto env = loadEnvironment(name);
     const RobotWorld& world = robotWorld(*env);
@@ -82,7 +84,7 @@ TEST(SphereBackend, SphereRobotsAgreeWithExactClearanceAndBullet) {
     Rng rng(5);
     State q(world.robot().dof());
     int outsideShell = 0, wrong = 0, bulletDisagrees = 0, bulletOutside = 0, colliding = 0;
-    for (int s = 0; s < 100000; ++s) {
+    for (int s = 0; s < states; ++s) {
       env->problem.space.sampleUniform(rng, q);
       const double clearance = testing::sphereRobotClearance(world, q);
       const bool valid = spheres.isValid(q);
@@ -102,9 +104,9 @@ TEST(SphereBackend, SphereRobotsAgreeWithExactClearanceAndBullet) {
     EXPECT_EQ(bulletDisagrees, 0) << name;
     EXPECT_GT(colliding, outsideShell / 20) << name;
     std::printf(
-        "%s: %d of 100000 states outside the 1e-5 m shell (%d colliding), %d compared "
+        "%s: %d of %d states outside the 1e-5 m shell (%d colliding), %d compared "
         "with Bullet, %d disagreements\n",
-        name, outsideShell, colliding, bulletOutside, bulletDisagrees);
+        name, outsideShell, states, colliding, bulletOutside, bulletDisagrees);
   }
 }
 
@@ -136,7 +138,7 @@ Comparison compareWithBullet(const Environment& env, int states, std::uint64_t s
 TEST(SphereBackend, GeneratedSpheresNeverMissACollision) {
   for (const char* name : {"panda-shelf", "baxter-pillar"}) {
     const auto env = loadEnvironment(name);
-    const Comparison c = compareWithBullet(*env, 100000, 9);
+    const Comparison c = compareWithBullet(*env, static_cast<int>(testing::testBudget(100000)), 9);
     EXPECT_EQ(c.missed, 0) << name;
     std::printf("%s: Bullet free in %d of %d states; spheres collide in %d of those (%.2f %%)\n",
                 name, c.bulletFree, c.states, c.falseCollisions,

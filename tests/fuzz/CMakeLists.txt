@@ -1,5 +1,6 @@
 # libFuzzer targets of the file readers (LESPLAN_FUZZ=ON, clang; the `sanitize` preset). Each
-# runs for LESPLAN_FUZZ_SECONDS in the ctest label `fuzz`, from a seed corpus of the shipped files
+# runs for LESPLAN_FUZZ_SECONDS in the ctest label `fuzz` (libFuzzer seed 1: the same inputs in the
+# same order on every machine, as far as the time allows), from a seed corpus of the shipped files
 # copied into the build tree (new inputs are added there, never to the sources). Any crash,
 # sanitizer report, input slower than LESPLAN_FUZZ_TIMEOUT seconds or memory above 2 GiB fails
 # the test; libFuzzer leaves the input in the build tree as crash-*, timeout-* or oom-*, and it
@@ -45,7 +46,7 @@ function(lesplan_add_fuzzer name)
     configure_file(${f} ${seeds}/${h}-${base} COPYONLY)
   endforeach()
   add_test(NAME fuzz.${name}
-    COMMAND ${name}_fuzzer -max_total_time=${LESPLAN_FUZZ_SECONDS}
+    COMMAND ${name}_fuzzer -seed=1 -max_total_time=${LESPLAN_FUZZ_SECONDS}
             -timeout=${LESPLAN_FUZZ_TIMEOUT} -rss_limit_mb=2048 -print_final_stats=1
             -artifact_prefix=${artifacts}/ ${corpus} ${seeds})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz

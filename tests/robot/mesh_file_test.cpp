@@ -79,7 +79,8 @@ TEST(MeshFile, ErrorsAreOneLineNamingTheFile) {
       {garbage, "cannot read mesh file '" + garbage + "'"},
       {missing, "mesh file '" + missing + "' not found"},
   };
-  for (const auto& [file, expected] : cases) {
+  for (const auto& [name, expected] : cases) {
+    const std::string& file = name;  // clang 14 cannot capture a structured binding
     const std::string msg = errorOf([&] { (void)readMeshParts(file); });
     EXPECT_NE(msg.find(expected), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;

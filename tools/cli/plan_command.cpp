@@ -62,18 +62,6 @@ std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
   return env;
 }
 
-/// The names of the state's coordinates: the environment's (a robot's joints) or x0, x1, ...
-std::vector<std::string> coordinateNames(const Environment& env) {
-  std::vector<std::string> names;
-  if (env.geometry) names = env.geometry->coordinateNames();
-  const int d = env.problem.space.dimension();
-  if (static_cast<int>(names.size()) != d) {
-    names.clear();
-    for (int i = 0; i < d; ++i) names.push_back("x" + std::to_string(i));
-  }
-  return names;
-}
-
 /// True when the environment names its coordinates (a robot's joints).
 bool hasJointNames(const Environment& env) {
   return env.geometry &&
@@ -131,7 +119,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   nlohmann::json j;
   j["env"] = env.name;
   j["dimension"] = env.problem.space.dimension();
-  j["coordinates"] = coordinateNames(env);
+  j["coordinates"] = env.coordinateNames();
   j["sampler"] = o.sampler;
   j["growth"] = o.growth;
   j["processing"] = o.processing;
@@ -251,7 +239,7 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
     if (f == "robot.json" && dynamic_cast<const RobotWorld*>(env.geometry.get())) continue;
     std::filesystem::remove(dir / f);
   }
-  const std::vector<std::string> names = coordinateNames(env);
+  const std::vector<std::string> names = env.coordinateNames();
   writeFileAtomically(dir / "summary.json", summaryJson(o, env, planner, spec).dump(2) + "\n");
   writeFileAtomically(dir / "path.csv", pathCsv(planner, names));
   writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));

@@ -142,6 +142,28 @@ class UrdfLogCapture final : public console_bridge::OutputHandler {
 /// the element: a `<box size="5 nan 5"/>` loses its collision element): any error it logs is an
 /// Error carrying the log, so nothing is dropped silently. console_bridge's handler is global,
 /// so parses are serialised.
+/// Clears every link's child lists: urdfdom links own their children by shared_ptr, so a model
+/// whose joints form a cycle (a link with two parents) would never be freed.
+void breakLinkCycles(urdf::ModelInterface& model) {
+  for (auto& [name, link] : model.links_) {
+    if (!link) continue;
+    link->child_links.clear();
+    link->child_joints.clear();
+  }
+}
+
+/// Breaks a parsed model's link cycles when it goes out of scope, however the scope is left.
+class LinkCycleBreaker {
+ public:
+  explicit LinkCycleBreaker(urdf::ModelInterface& model) : model_(model) {}
+  LinkCycleBreaker(const LinkCycleBreaker&) = delete;
+  LinkCycleBreaker& operator=(const LinkCycleBreaker&) = delete;
+  ~LinkCycleBreaker() { breakLinkCycles(model_); }
+
+ private:
+  urdf::ModelInterface& model_;
+};
+
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml) {
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
@@ -157,8 +179,14 @@ urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml) {
   console_bridge::restorePreviousOutputHandler();
   std::string log = capture.errors();
   if (!thrown.empty()) log = thrown + (log.empty() ? "" : "; " + log);
-  if (!log.empty()) throw Error("malformed URDF: " + log);
-  if (!model || !model->getRoot()) throw Error("malformed URDF: urdfdom found no robot in it");
+  if (!log.empty()) {
+    if (model) breakLinkCycles(*model);
+    throw Error("malformed URDF: " + log);
+  }
+  if (!model || !model->getRoot()) {
+    if (model) breakLinkCycles(*model);
+    throw Error("malformed URDF: urdfdom found no robot in it");
+  }
   return model;
 }
 
@@ -312,6 +340,7 @@ RobotModel RobotModel::loadUrdfFile(const std::string& path, const UrdfLoadOptio
 RobotModel RobotModel::loadUrdfString(const std::string& xml, const std::string& baseDir,
                                       const UrdfLoadOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = parseUrdf(xml);
+  const LinkCycleBreaker breaker(*model);
   checkTree(*model);
   const PackageResolver resolver(options.packagePaths);
   RobotModel robot;

@@ -93,6 +93,10 @@ class ConnectivityGraph final {
   }
   [[nodiscard]] double lmc(VertexId v) const { return lmc_[index(v)]; }
   void setLmc(VertexId v, double value) { lmc_[index(v)] = value; }
+  /// Every vertex's g and lmc, in vertex order (numVertices() each; for read-only views, which
+  /// adding a vertex invalidates).
+  [[nodiscard]] const double* gData() const { return g_.data(); }
+  [[nodiscard]] const double* lmcData() const { return lmc_.data(); }
 
   [[nodiscard]] VertexId parent(VertexId v) const { return parent_[index(v)]; }
   /// Cost of the edge (parent(v), v); infinity without a parent.

@@ -49,6 +49,10 @@ struct Environment {
   /// The file the environment was read from, or empty; buildPlanner's errors about the problem
   /// (a start or goal in collision, ...) name it.
   std::string source = {};
+
+  /// The names of the state's coordinates: the geometry's (a robot's joints) when it names every
+  /// coordinate, x0, x1, ... otherwise.
+  [[nodiscard]] std::vector<std::string> coordinateNames() const;
 };
 
 }  // namespace lesplan
