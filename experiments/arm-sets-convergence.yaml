@@ -2,12 +2,12 @@
 # "Generated arm problem sets"; problems/ at the top of the source tree): RRT# with Connect and
 # the `spheres` backend, Informed and LES, each without refinement and with the arm refinement
 # `reduce+partial-shortcut` (partial-shortcut: 1000 attempts, a random number of joints per
-# attempt; refine_share 0.3), 60 s, one trial on each of the first 2 problems of each scenario;
+# attempt; refine_share 0.3), 60 s, one trial on each of the first 4 problems of each scenario;
 # the progress table holds each run's cost at 1 s.
 #
 #   lesplan bench experiments/arm-sets-convergence.yaml -o results/arm-sets-convergence
 #
-# 4 pipelines x 10 problems x 60 s = 2400 s, about 20 min on two cores.
+# 4 pipelines x 20 problems x 60 s = 4800 s, about 40 min on two cores.
 name: arm-sets-convergence
 time: 60.0
 trials: 1
@@ -16,15 +16,15 @@ goal_bias: 0.05
 period: 0.05
 environments:
   - {name: shelf, problem_set: ../problems/shelf, moveit: ../tests/data/moveit/panda.yaml,
-     max_problems: 2}
+     max_problems: 4}
   - {name: cage, problem_set: ../problems/cage, moveit: ../tests/data/moveit/panda.yaml,
-     max_problems: 2}
+     max_problems: 4}
   - {name: box, problem_set: ../problems/box, moveit: ../tests/data/moveit/panda.yaml,
-     max_problems: 2}
+     max_problems: 4}
   - {name: table-pick, problem_set: ../problems/table-pick, moveit: ../tests/data/moveit/panda.yaml,
-     max_problems: 2}
+     max_problems: 4}
   - {name: table-under, problem_set: ../problems/table-under,
-     moveit: ../tests/data/moveit/panda.yaml, max_problems: 2}
+     moveit: ../tests/data/moveit/panda.yaml, max_problems: 4}
 pipelines:
   - {name: informed-connect, sampler: informed, growth: connect, processing: rrt-sharp,
      collision: spheres}
