@@ -10,6 +10,7 @@ lesplan_add_library(lesplan_collision collision
   src/cgal_collision_checker.cpp
   src/convex_hull_planes.cpp
   src/sphere_collision_checker.cpp
+  src/sphere_motion_rates.cpp
   src/sphere_kernel_scalar.cpp
   src/sphere_kernel_avx2.cpp
   src/point_cloud_index.cpp

@@ -11,6 +11,7 @@
 #include "lesplan/collision/point_cloud_index.h"
 #include "lesplan/core/rng.h"
 #include "sphere_kernel.h"
+#include "sphere_motion_rates.h"
 
 namespace lesplan {
 namespace {
@@ -642,37 +643,120 @@ class SphereCollisionChecker::Impl {
   static constexpr int kDeadlinePollBatches =
       static_cast<int>(CollisionChecker::kDeadlinePollStates) / kLanes;
 
-  /// States a + (i/n)(b - a), i = 1..n (n = `states`), in bisection order, kLanes per kernel
-  /// call; false once `deadline` has passed (polled every kDeadlinePollBatches calls; the motion
-  /// is then not checked to the end, so not valid). Returns the number of states checked through
-  /// `checked`.
+  /// The motion bounds (SphereMotionRates) and the buffers of validMotion, once the checks are
+  /// ordered. travel[v]: the largest |q_v| a prismatic variable reaches.
+  void prepareMotions(const std::vector<double>& travel) {
+    rates_ = spheres::SphereMotionRates(robotView_, dof_, travel);
+    double extent = 0.0;
+    for (const float x : world_.aabbs) extent = std::max(extent, std::abs(double(x)));
+    screenMargin_ = static_cast<float>(
+        kScreenMargin + kScreenRelativeMargin * (extent + std::min(rates_.reach(), 1e4)));
+    delta_.assign(q_.size(), 0.0);
+    absDelta_.assign(q_.size(), 0.0);
+    // Speeds of the links, then of the pairs (one slot even without pairs).
+    speed_.assign(static_cast<std::size_t>(rates_.numLinks() + std::max(1, rates_.numPairs())),
+                  0.0f);
+  }
+
+  /// Growth added to every screened radius (metres) on top of the motion bound: float32
+  /// rounding of the poses and distances, bounded by 1e-4 m plus 1e-5 of the coordinates'
+  /// magnitude (the robot's reach and the obstacles' extent), far above float32's 6e-8.
+  static constexpr double kScreenMargin = 1e-4;
+  static constexpr double kScreenRelativeMargin = 1e-5;
+
+  /// States lo..hi of a motion (state i is a + (i/n)(b - a)).
+  struct Stretch {
+    long lo, hi;
+  };
+
+  /// Whether states a + (i/n)(b - a), i = 1..n (n = `states`), are all free: the answer of
+  /// checking each, found by checking stretches of the motion first. A kernel call screens
+  /// kLanes stretches, each at its middle with the robot grown by how far it can move within
+  /// the stretch (SphereMotionRates); a stretch that may collide is halved, down to single
+  /// states, which are checked exactly; the rest are free. Stretches go breadth first, so the
+  /// motion is searched coarse to fine. False once `deadline` has passed (polled every
+  /// kDeadlinePollBatches calls; the motion is then not checked to the end, so not valid).
+  /// `checked` returns the number of kernel lanes used (stretches and states).
   bool validMotion(ConstStateRef a, ConstStateRef b, long n, const Deadline& deadline,
                    std::uint64_t& checked) {
+    checked = 0;
     if (alwaysCollides_) {
       checked = 1;
       return false;
     }
-    BisectionOrder order(n);
-    long idx[kLanes];
-    checked = 0;
-    for (int v = 0; v < dof_; ++v) step_[v] = (b[v] - a[v]) / static_cast<double>(n);
+    for (int v = 0; v < dof_; ++v) {
+      delta_[v] = b[v] - a[v];
+      absDelta_[v] = std::abs(delta_[v]);
+      step_[v] = delta_[v] / static_cast<double>(n);
+    }
+    rates_.speeds(absDelta_.data(), speed_.data());
+    const spheres::Growth growth{speed_.data(), speed_.data() + rates_.numLinks(), half_.f,
+                                 laneMargin_.f};
+    queue_.clear();
+    queue_.push_back({1, n});
+    std::size_t head = 0;
     const bool polling = !deadline.isNever();
     int untilPoll = kDeadlinePollBatches;
-    for (int lanes; (lanes = order.next(idx)) > 0;) {
+    Stretch lane[kLanes];
+    while (head < queue_.size()) {
       if (polling && --untilPoll == 0) {
         if (deadline.expired()) return false;
         untilPoll = kDeadlinePollBatches;
       }
-      double t[kLanes];  // lanes beyond `lanes` repeat the first
-      for (int k = 0; k < kLanes; ++k) t[k] = static_cast<double>(idx[k < lanes ? k : 0]);
-      for (int v = 0; v < dof_; ++v) {
-        const double from = a[v], step = step_[v];
-        for (int k = 0; k < kLanes; ++k) q_[v].f[k] = static_cast<float>(from + step * t[k]);
-      }
+      const int lanes = takeBatch(head, lane);
+      fillBatch(a, n, lane, lanes);
       checked += static_cast<std::uint64_t>(lanes);
-      if (kernel_->collides(robotView_, worldView_, q_.front().f, lanes, scratch())) return false;
+      unsigned bits = kernel_->screen(robotView_, worldView_, q_.front().f, growth, scratch());
+      for (bits &= (1u << lanes) - 1u; bits != 0; bits &= bits - 1) {
+        const Stretch& s = lane[__builtin_ctz(bits)];
+        if (s.lo == s.hi) return false;  // a state collides
+        const long mid = s.lo + (s.hi - s.lo) / 2;
+        queue_.push_back({s.lo, mid});
+        queue_.push_back({mid + 1, s.hi});
+      }
+      if (head > 256 && 2 * head > queue_.size()) {
+        queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(head));
+        head = 0;
+      }
     }
     return true;
+  }
+
+  /// Up to kLanes stretches from the queue's head; while lanes are left, the widest of them is
+  /// halved. Returns how many.
+  int takeBatch(std::size_t& head, Stretch* lane) {
+    int count = 0;
+    while (count < kLanes && head < queue_.size()) lane[count++] = queue_[head++];
+    while (count < kLanes) {
+      int widest = 0;
+      for (int k = 1; k < count; ++k) {
+        if (lane[k].hi - lane[k].lo > lane[widest].hi - lane[widest].lo) widest = k;
+      }
+      const Stretch s = lane[widest];
+      if (s.hi == s.lo) break;
+      const long mid = s.lo + (s.hi - s.lo) / 2;
+      lane[widest] = {s.lo, mid};
+      lane[count++] = {mid + 1, s.hi};
+    }
+    return count;
+  }
+
+  /// The lanes' configurations (each stretch's middle) and the half-widths (in t) and margins
+  /// of their growths (0 for a single state). Lanes beyond `lanes` repeat the first.
+  void fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes) {
+    double middle[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const Stretch& s = lane[k < lanes ? k : 0];
+      middle[k] = 0.5 * static_cast<double>(s.lo + s.hi);
+      half_.f[k] =
+          static_cast<float>(0.5 * static_cast<double>(s.hi - s.lo) / static_cast<double>(n));
+      laneMargin_.f[k] = s.hi == s.lo ? 0.0f : screenMargin_;
+    }
+    for (int v = 0; v < dof_; ++v) {
+      const double from = a[v], step = step_[v];
+      float* out = q_[v].f;
+      for (int k = 0; k < kLanes; ++k) out[k] = static_cast<float>(from + step * middle[k]);
+    }
   }
 
   std::vector<Eigen::Vector3d> posedSpheres(ConstStateRef x, int modelLink) {
@@ -696,37 +780,6 @@ class SphereCollisionChecker::Impl {
     return out;
   }
 
-  /// Generates indices n, then odd multiples of n's largest power-of-two stride below n, down
-  /// to stride 1 (as CollisionChecker's default order), kLanes at a time.
-  class BisectionOrder {
-   public:
-    explicit BisectionOrder(long n) : n_(n) {
-      while (stride_ * 2 < n_) stride_ *= 2;
-      i_ = stride_;
-    }
-    int next(long* out) {
-      int k = 0;
-      if (first_) {
-        out[k++] = n_;
-        first_ = false;
-      }
-      while (k < kLanes && stride_ >= 1) {
-        if (i_ < n_) {
-          out[k++] = i_;
-          i_ += 2 * stride_;
-        } else {
-          stride_ /= 2;
-          i_ = stride_;
-        }
-      }
-      return k;
-    }
-
-   private:
-    long n_, stride_ = 1, i_ = 1;
-    bool first_ = true;
-  };
-
   struct alignas(32) Block {
     float f[kLanes] = {};
   };
@@ -740,6 +793,12 @@ class SphereCollisionChecker::Impl {
   std::vector<Block> scratch_;
   std::vector<Block> q_;      ///< q_[v].f[k]: variable v of lane k
   std::vector<double> step_;  ///< per variable: the motion's step between interpolated states
+  std::vector<double> delta_, absDelta_;  ///< per variable: b - a and |b - a| of the motion
+  spheres::SphereMotionRates rates_;
+  float screenMargin_ = kScreenMargin;
+  std::vector<float> speed_;    ///< of the motion's links and pairs (SphereMotionRates::speeds)
+  Block half_, laneMargin_;     ///< of the batch's stretches (spheres::Growth)
+  std::vector<Stretch> queue_;  ///< stretches still to check
   int dof_ = 0;
   int numPairs_ = 0;
   bool alwaysCollides_ = false;
@@ -781,6 +840,12 @@ SphereCollisionChecker::SphereCollisionChecker(const RobotWorld& world,
   for (const auto& c : world.scene().pointClouds) addCloud(c, world.padding(), impl.world_);
   impl.finish(std::move(fixed));
   impl.orderChecks(robot.lower(), robot.upper(), kOrderSamples);
+  std::vector<double> travel(static_cast<std::size_t>(robot.dof()));
+  for (int v = 0; v < robot.dof(); ++v) {
+    travel[static_cast<std::size_t>(v)] =
+        std::max(std::abs(robot.lower()[v]), std::abs(robot.upper()[v]));
+  }
+  impl.prepareMotions(travel);
 }
 
 SphereCollisionChecker::SphereCollisionChecker(const PointWorld& world,
@@ -798,6 +863,8 @@ SphereCollisionChecker::SphereCollisionChecker(const PointWorld& world,
     addPrism(world.polygons()[i], i, impl.world_);
   }
   impl.finish(RobotData{});
+  // The point robot has no revolute joint, so no joint's rate depends on a prismatic travel.
+  impl.prepareMotions(std::vector<double>(static_cast<std::size_t>(impl.dof_), 0.0));
 }
 
 SphereCollisionChecker::~SphereCollisionChecker() = default;

@@ -119,6 +119,16 @@ struct WorldView {
   WorldBlocks blocks;
 };
 
+/// The growths of a screening call (Kernel::screen): in lane k, every radius of link l grows by
+/// linkSpeed[l] half[k] + margin[k] in its tests against the world, and every sum of the radii
+/// of checked pair p (RobotView::pairs) by pairSpeed[p] half[k] + margin[k].
+struct Growth {
+  const float* linkSpeed;  ///< per link
+  const float* pairSpeed;  ///< per pair
+  const float* half;       ///< kLanes
+  const float* margin;     ///< kLanes
+};
+
 /// One compiled kernel (an instruction set).
 struct Kernel {
   const char* isa;
@@ -128,6 +138,12 @@ struct Kernel {
   /// floats, 32-byte aligned.
   bool (*collides)(const RobotView& robot, const WorldView& world, const float* q, int lanes,
                    float* scratch);
+  /// Lane bits (bit k: configuration k) of the configurations, all kLanes of them, that may
+  /// collide with the radii grown as `growth` says. With zero growth a lane's answer is
+  /// collides()'s for that configuration alone; a lane whose growths bound how far the robot
+  /// moves over a stretch of a motion says whether the stretch may collide (SphereMotionRates).
+  unsigned (*screen)(const RobotView& robot, const WorldView& world, const float* q,
+                     const Growth& growth, float* scratch);
   /// Whether the single configuration q[v * kLanes] collides: the same answer as
   /// collides(..., lanes = 1) up to float rounding, with spheres rather than configurations in
   /// the lanes (sphere_kernel_one.h).

@@ -50,6 +50,11 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
   return collidesLanes(robot, world, q, lanes, scratch);
 }
 
+unsigned screen(const RobotView& robot, const WorldView& world, const float* q,
+                const Growth& growth, float* scratch) {
+  return screenLanes(robot, world, q, growth, scratch);
+}
+
 bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
   return collidesOneConfiguration(robot, world, q, scratch);
 }
@@ -61,7 +66,7 @@ void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch,
 }  // namespace
 
 const Kernel& avx2Kernel() {
-  static const Kernel kernel{"avx2", &collides, &collidesOne, &bodyPoses};
+  static const Kernel kernel{"avx2", &collides, &screen, &collidesOne, &bodyPoses};
   return kernel;
 }
 

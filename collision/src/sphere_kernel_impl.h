@@ -198,33 +198,46 @@ inline V polytopeDistance(const V* c, const float* o) {
   return d;
 }
 
-/// Whether some lane's point is strictly within its lane's r of some ball of the clouds.
-inline bool cloudsHit(const WorldView& w, const V* c, V r, int lanes) {
+/// Lane bits of the lanes whose point is strictly within its lane's r of some ball of the
+/// clouds; only the first `lanes` lanes are queried, and with `first` the search stops at the
+/// first lane that hits.
+inline unsigned cloudsBits(const WorldView& w, const V* c, V r, int lanes, bool first) {
   float x[kW], y[kW], z[kW], radius[kW];
   storeLanes(x, c[0]);
   storeLanes(y, c[1]);
   storeLanes(z, c[2]);
   storeLanes(radius, r);
-  for (int k = 0; k < w.numClouds; ++k) {
-    const float* b = w.cloudBounds + 6 * k;
-    for (int l = 0; l < lanes && l < kW; ++l) {
-      const float rl = radius[l];
+  unsigned bits = 0;
+  for (int l = 0; l < lanes && l < kW; ++l) {
+    const float rl = radius[l];
+    for (int k = 0; k < w.numClouds; ++k) {
+      const float* b = w.cloudBounds + 6 * k;
       if (x[l] + rl <= b[0] || y[l] + rl <= b[1] || z[l] + rl <= b[2] || x[l] - rl >= b[3] ||
           y[l] - rl >= b[4] || z[l] - rl >= b[5]) {
         continue;
       }
-      if (w.cloudQuery(w.clouds[k], x[l], y[l], z[l], rl)) return true;
+      if (w.cloudQuery(w.clouds[k], x[l], y[l], z[l], rl)) {
+        bits |= 1u << l;
+        break;
+      }
     }
+    if (first && bits != 0) break;
   }
-  return false;
+  return bits;
 }
 
-/// Polytope p (record as in WorldView) against balls at the lanes' points: its bounding sphere
-/// first, then its planes.
-inline bool polytopeHit(const V* c, V r, const float* p) {
+/// Whether some lane's point is strictly within its lane's r of some ball of the clouds.
+inline bool cloudsHit(const WorldView& w, const V* c, V r, int lanes) {
+  return cloudsBits(w, c, r, lanes, true) != 0;
+}
+
+/// Polytope p (record as in WorldView) against balls at the lanes' points, lane by lane: bit k
+/// set when lane k's ball meets both the polytope's bounding sphere and (the test above) its
+/// planes. Both are needed of the same ball: the planes alone reach beyond sharp vertices.
+inline unsigned polytopeBits(const V* c, V r, const float* p) {
   const V reach = r + splat(p[4]);
-  return anyLane(sphereDistance2(c, Bcast{p + 1}) <= reach * reach) &&
-         anyLane(polytopeDistance(c, p) <= r);
+  const unsigned near = laneBits(sphereDistance2(c, Bcast{p + 1}) <= reach * reach);
+  return near == 0 ? 0u : near & laneBits(polytopeDistance(c, p) <= r);
 }
 
 /// Scratch: body poses, then posed sphere centres (3 V each) and per-link flags.
@@ -253,44 +266,92 @@ inline void poseSpheres(const RobotView& robot, Scratch& s, int link) {
   s.ready[link] = 1.0f;
 }
 
-/// Whether `link` meets the obstacle whose lane-wise test is hit(centres, radius): its bounding
-/// sphere first, then (posing them on first use) its spheres.
-template <class Hit>
-inline bool linkHits(const RobotView& robot, Scratch& s, int link, Hit&& hit) {
-  if (!hit(s.bounds + 3 * link, robot.bound[4 * link + 3])) return false;
+/// The radii of a batch check: the robot's own (Exact, Kernel::collides), or, per lane, grown
+/// as Growth says (Grown, Kernel::screen). linkGrowth(l) and pairGrowth(p) give the growth of a
+/// link's radii against the world and of a pair's sums of radii; grown(r, growth) the radius.
+struct Exact {
+  struct None {};
+  None linkGrowth(int) const { return {}; }
+  None pairGrowth(int) const { return {}; }
+  static V grown(float r, None) { return splat(r); }
+};
+struct Grown {
+  const float* linkSpeed;
+  const float* pairSpeed;
+  V half, margin;
+  V linkGrowth(int l) const { return splat(linkSpeed[l]) * half + margin; }
+  V pairGrowth(int p) const { return splat(pairSpeed[p]) * half + margin; }
+  static V grown(float r, V growth) { return splat(r) + growth; }
+};
+
+/// What a batch check looks for: FirstHit stops at the first hit in any lane (the answer of
+/// Kernel::collides); EveryLane finds which lanes hit, and stops once all of them have
+/// (Kernel::screen). add() records a test's lane bits and says whether to stop; open() is the
+/// lanes whose answer is still unknown.
+struct FirstHit {
+  static constexpr bool kFirst = true;
+  unsigned hits = 0;
+  static constexpr unsigned open() { return ~0u; }
+  bool add(unsigned bits) {
+    hits |= bits;
+    return bits != 0;
+  }
+};
+struct EveryLane {
+  static constexpr bool kFirst = false;
+  unsigned hits = 0;
+  unsigned all = (1u << kW) - 1u;
+  unsigned open() const { return all & ~hits; }
+  bool add(unsigned bits) {
+    hits |= bits;
+    return (hits & all) == all;
+  }
+};
+
+/// Whether `link` meets the obstacle whose lane-wise test hit(centres, radii) gives lane bits:
+/// its bounding sphere first, then (posing them on first use) its spheres, in the lanes whose
+/// bounding sphere meets it. Returns whether the check is over (see FirstHit, EveryLane).
+template <class G, class A, class Hit>
+inline bool linkHits(const RobotView& robot, Scratch& s, int link, const G& g, A& acc, Hit&& hit) {
+  const auto growth = g.linkGrowth(link);
+  const unsigned near =
+      hit(s.bounds + 3 * link, G::grown(robot.bound[4 * link + 3], growth)) & acc.open();
+  if (near == 0) return false;
   poseSpheres(robot, s, link);
   for (int i = robot.linkBegin[link]; i < robot.linkBegin[link + 1]; ++i) {
-    if (hit(s.centres + 3 * i, robot.sphere[4 * i + 3])) return true;
+    if (acc.add(hit(s.centres + 3 * i, G::grown(robot.sphere[4 * i + 3], growth)) & near)) {
+      return true;
+    }
   }
   return false;
 }
 
 /// Polytopes and point clouds, one obstacle at a time, against `link`'s spheres (batch layout).
+template <class G, class A>
 inline bool linkHitsPolytopesAndClouds(const RobotView& robot, const WorldView& w, Scratch& s,
-                                       int link, int lanes) {
+                                       int link, int lanes, const G& g, A& acc) {
   const float* p = w.polytopes;
   for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
-    if (linkHits(robot, s, link,
-                 [p](const V* c, float r) { return polytopeHit(c, splat(r), p); })) {
+    if (linkHits(robot, s, link, g, acc, [p](const V* c, V r) { return polytopeBits(c, r, p); })) {
       return true;
     }
   }
-  return w.numClouds > 0 && linkHits(robot, s, link, [&w, lanes](const V* c, float r) {
-           return cloudsHit(w, c, splat(r), lanes);
+  return w.numClouds > 0 && linkHits(robot, s, link, g, acc, [&w, lanes](const V* c, V r) {
+           return cloudsBits(w, c, r, lanes, A::kFirst);
          });
 }
 
-/// The box around a link's bounding spheres over the lanes: min and max of the centres, grown
-/// by the radius.
+/// The box around a link's bounding spheres over the lanes: min and max of the centres, each
+/// lane's grown by its radius.
 struct LaneBox {
   float lo[3], hi[3];
 };
 
-inline LaneBox laneBox(const V* c, float r) {
+inline LaneBox laneBox(const V* c, V r) {
   LaneBox b;
   for (int d = 0; d < 3; ++d) {
-    b.lo[d] = laneMin(c[d]) - r;
-    b.hi[d] = laneMax(c[d]) + r;
+    b.lo[d] = laneMin(c[d] - r);
+    b.hi[d] = laneMax(c[d] + r);
   }
   return b;
 }
@@ -311,75 +372,86 @@ inline unsigned overlapBits(const LaneBox& box, const float* block) {
   return bits;
 }
 
-/// Whether `link` meets obstacle g of the world (numbered as WorldView::aabbs), its record
-/// broadcast to the lanes (the lanes hold configurations).
+/// Whether `link` meets obstacle o of the world (numbered as WorldView::aabbs), its record
+/// broadcast to the lanes (the lanes hold configurations); the check's answer as linkHits.
+template <class G, class A>
 inline bool linkHitsObstacle(const RobotView& robot, const WorldView& w, Scratch& s, int link,
-                             int g) {
+                             int o, const G& g, A& acc) {
   auto test = [&](auto hit) {
-    return linkHits(robot, s, link,
-                    [hit](const V* c, float r) { return anyLane(hit(c, splat(r))); });
+    return linkHits(robot, s, link, g, acc, [hit](const V* c, V r) { return laneBits(hit(c, r)); });
   };
-  if (g < w.numAxisBoxes) {
-    const Bcast o{w.axisBoxes + 6 * g};
-    return test([o](const V* c, V r) { return axisBoxHit(c, r, o); });
+  if (o < w.numAxisBoxes) {
+    const Bcast b{w.axisBoxes + 6 * o};
+    return test([b](const V* c, V r) { return axisBoxHit(c, r, b); });
   }
-  g -= w.numAxisBoxes;
-  if (g < w.numBoxes) {
-    const Bcast o{w.boxes + 15 * g};
-    return test([o](const V* c, V r) { return boxHit(c, r, o); });
+  o -= w.numAxisBoxes;
+  if (o < w.numBoxes) {
+    const Bcast b{w.boxes + 15 * o};
+    return test([b](const V* c, V r) { return boxHit(c, r, b); });
   }
-  g -= w.numBoxes;
-  if (g < w.numSpheres) {
-    const Bcast o{w.spheres + 4 * g};
-    return test([o](const V* c, V r) { return sphereHit(c, r, o); });
+  o -= w.numBoxes;
+  if (o < w.numSpheres) {
+    const Bcast b{w.spheres + 4 * o};
+    return test([b](const V* c, V r) { return sphereHit(c, r, b); });
   }
-  g -= w.numSpheres;
-  if (g < w.numCapsules) {
-    const Bcast o{w.capsules + 8 * g};
-    return test([o](const V* c, V r) { return capsuleHit(c, r, o); });
+  o -= w.numSpheres;
+  if (o < w.numCapsules) {
+    const Bcast b{w.capsules + 8 * o};
+    return test([b](const V* c, V r) { return capsuleHit(c, r, b); });
   }
-  g -= w.numCapsules;
-  const Bcast o{w.cylinders + 8 * g};
-  return test([o](const V* c, V r) { return cylinderHit(c, r, o); });
+  o -= w.numCapsules;
+  const Bcast b{w.cylinders + 8 * o};
+  return test([b](const V* c, V r) { return cylinderHit(c, r, b); });
 }
 
 /// Whether `link` meets an obstacle of the world (touching counts, so a point, radius 0, on a
 /// box's boundary collides). The primitive obstacles whose boxes the lanes' link box misses are
 /// skipped, kLanes boxes per test. `lanes` bounds the lanes the point-cloud queries look at.
+template <class G, class A>
 inline bool linkHitsWorld(const RobotView& robot, const WorldView& w, Scratch& s, int link,
-                          int lanes) {
-  const LaneBox box = laneBox(s.bounds + 3 * link, robot.bound[4 * link + 3]);
+                          int lanes, const G& g, A& acc) {
+  const LaneBox box =
+      laneBox(s.bounds + 3 * link, G::grown(robot.bound[4 * link + 3], g.linkGrowth(link)));
   for (int b = 0; b < w.numAabbBlocks; ++b) {
     for (unsigned bits = overlapBits(box, w.aabbBlocks + 6 * kLanes * b); bits != 0;
          bits &= bits - 1) {
-      if (linkHitsObstacle(robot, w, s, link, kLanes * b + __builtin_ctz(bits))) return true;
+      if (linkHitsObstacle(robot, w, s, link, kLanes * b + __builtin_ctz(bits), g, acc)) {
+        return true;
+      }
     }
   }
   return (w.numPolytopes > 0 || w.numClouds > 0) &&
-         linkHitsPolytopesAndClouds(robot, w, s, link, lanes);
+         linkHitsPolytopesAndClouds(robot, w, s, link, lanes, g, acc);
 }
 
-inline bool ballsOverlap(const V* a, const V* b, float r) {
+/// Lane bits of the lanes whose balls at a and b, with radii summing to r, overlap.
+inline unsigned ballsBits(const V* a, const V* b, V r) {
   const V dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return anyLane(dx * dx + dy * dy + dz * dz <= splat(r * r));
+  return laneBits(dx * dx + dy * dy + dz * dz <= r * r);
 }
 
-inline bool linksHit(const RobotView& robot, Scratch& s, int a, int b) {
-  if (!ballsOverlap(s.bounds + 3 * a, s.bounds + 3 * b,
-                    robot.bound[4 * a + 3] + robot.bound[4 * b + 3])) {
-    return false;
-  }
+/// Whether links a and b of checked pair p touch: their bounding spheres, then each sphere of a
+/// against b's bounding sphere and spheres; the check's answer as linkHits.
+template <class G, class A>
+inline bool linksHit(const RobotView& robot, Scratch& s, int p, const G& g, A& acc) {
+  const int a = robot.pairs[2 * p], b = robot.pairs[2 * p + 1];
+  const float rb = robot.bound[4 * b + 3];
+  const auto growth = g.pairGrowth(p);
+  const unsigned near =
+      ballsBits(s.bounds + 3 * a, s.bounds + 3 * b, G::grown(robot.bound[4 * a + 3] + rb, growth)) &
+      acc.open();
+  if (near == 0) return false;
   poseSpheres(robot, s, a);
   poseSpheres(robot, s, b);
-  const float rb = robot.bound[4 * b + 3];
   for (int i = robot.linkBegin[a]; i < robot.linkBegin[a + 1]; ++i) {
     // A sphere of a that misses b's bounding sphere misses all of b's spheres.
-    if (!ballsOverlap(s.centres + 3 * i, s.bounds + 3 * b, robot.sphere[4 * i + 3] + rb)) continue;
+    const float ri = robot.sphere[4 * i + 3];
+    const unsigned ni =
+        ballsBits(s.centres + 3 * i, s.bounds + 3 * b, G::grown(ri + rb, growth)) & near;
+    if (ni == 0) continue;
     for (int k = robot.linkBegin[b]; k < robot.linkBegin[b + 1]; ++k) {
-      if (ballsOverlap(s.centres + 3 * i, s.centres + 3 * k,
-                       robot.sphere[4 * i + 3] + robot.sphere[4 * k + 3])) {
-        return true;
-      }
+      const V r = G::grown(ri + robot.sphere[4 * k + 3], growth);
+      if (acc.add(ballsBits(s.centres + 3 * i, s.centres + 3 * k, r) & ni)) return true;
     }
   }
   return false;
@@ -399,24 +471,43 @@ inline bool checksInOrder(const RobotView& robot, WorldHit worldHit, SelfHit sel
   return robot.pairsFirst ? selfHit() || againstWorld() : againstWorld() || selfHit();
 }
 
-/// The kernel on kW lanes, one configuration per lane: forward kinematics and link bounds,
-/// then the checks.
-inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
-                          float* raw) {
+/// The checks on kW lanes, one configuration per lane: forward kinematics and link bounds, then
+/// the world and self tests with the radii of g, recorded in acc.
+template <class G, class A>
+inline void checkLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+                       float* raw, const G& g, A& acc) {
   Scratch s = scratchOf(robot, raw);
   forwardKinematics(robot, q, s.poses);
   for (int l = 0; l < robot.numLinks; ++l) {
     transformLanes(s.poses[robot.linkBody[l]], robot.boundLanes + 3 * kLanes * l, s.bounds + 3 * l);
     s.ready[l] = 0.0f;
   }
-  return checksInOrder(
-      robot, [&](int link) { return linkHitsWorld(robot, world, s, link, lanes); },
+  checksInOrder(
+      robot, [&](int link) { return linkHitsWorld(robot, world, s, link, lanes, g, acc); },
       [&] {
         for (int p = 0; p < robot.numPairs; ++p) {
-          if (linksHit(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
+          if (linksHit(robot, s, p, g, acc)) return true;
         }
         return false;
       });
+}
+
+/// Kernel::collides on kW lanes.
+inline bool collidesLanes(const RobotView& robot, const WorldView& world, const float* q, int lanes,
+                          float* raw) {
+  FirstHit acc;
+  checkLanes(robot, world, q, lanes, raw, Exact{}, acc);
+  return acc.hits != 0;
+}
+
+/// Kernel::screen on kW lanes: the lane bits of the configurations that may collide.
+inline unsigned screenLanes(const RobotView& robot, const WorldView& world, const float* q,
+                            const Growth& growth, float* raw) {
+  EveryLane acc;
+  const Grown g{growth.linkSpeed, growth.pairSpeed, loadLanes(growth.half),
+                loadLanes(growth.margin)};
+  checkLanes(robot, world, q, kW, raw, g, acc);
+  return acc.hits;
 }
 
 #include "sphere_kernel_one.h"

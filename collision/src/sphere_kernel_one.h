@@ -183,7 +183,8 @@ inline bool linkHitsWorldOne(const RobotView& robot, const WorldView& w, Scratch
   if (w.numPolytopes == 0 && w.numClouds == 0) return false;
   const float* p = w.polytopes;
   for (int i = 0; i < w.numPolytopes; ++i, p += 5 + 4 * static_cast<int>(p[0])) {
-    if (spheresHitOne(robot, s, link, [p](const V* c, V r) { return polytopeHit(c, r, p); })) {
+    if (spheresHitOne(robot, s, link,
+                      [p](const V* c, V r) { return polytopeBits(c, r, p) != 0u; })) {
       return true;
     }
   }

@@ -36,6 +36,16 @@ bool collides(const RobotView& robot, const WorldView& world, const float* q, in
   return false;
 }
 
+unsigned screen(const RobotView& robot, const WorldView& world, const float* q,
+                const Growth& growth, float* scratch) {
+  unsigned bits = 0;
+  for (int k = 0; k < kLanes; ++k) {
+    const Growth lane{growth.linkSpeed, growth.pairSpeed, growth.half + k, growth.margin + k};
+    bits |= screenLanes(robot, world, q + k, lane, scratch) << k;
+  }
+  return bits;
+}
+
 bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
   return collidesOneConfiguration(robot, world, q, scratch);
 }
@@ -47,7 +57,7 @@ void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch,
 }  // namespace
 
 const Kernel& scalarKernel() {
-  static const Kernel kernel{"scalar", &collides, &collidesOne, &bodyPoses};
+  static const Kernel kernel{"scalar", &collides, &screen, &collidesOne, &bodyPoses};
   return kernel;
 }
 

@@ -10,6 +10,7 @@
 #include "lesplan/collision/sphere_collision_checker.h"
 #include "lesplan/core/rng.h"
 #include "lesplan/lesplan.h"
+#include "lesplan/robot/point_world.h"
 #include "lesplan/robot/register_robot_environments.h"
 #include "lesplan/testing/sphere_arm.h"
 #include "test_budget.h"
@@ -174,9 +175,9 @@ TEST(SphereBackend, PathsRevalidateWithBulletAtTenTimesTheResolution) {
 // point-cloud index exact, so on the spherized Panda (the same spheres for both backends) it is
 // never free where Bullet finds a collision, over 20,000 uniform states. Bullet grows hulls and
 // cones by its 1 mm margin, so the spheres backend's world gets 1 mm more padding.
-TEST(SphereBackend, ConesMeshesAndCloudsAreConservative) {
-  const auto env = loadEnvironment("panda-shelf-spheres");
-  const RobotWorld& base = robotWorld(*env);
+/// The spherized Panda's world with a cone, a convex mesh and a point cloud of 500 balls, padded
+/// by `padding`.
+RobotWorld conesMeshesAndCloud(const RobotWorld& base, double padding) {
   Scene scene;
   CollisionPrimitive cone;
   cone.type = CollisionPrimitive::Type::kCone;
@@ -199,11 +200,17 @@ TEST(SphereBackend, ConesMeshesAndCloudsAreConservative) {
     cloud.radii.push_back(rng.uniform(0.005, 0.02));
   }
   scene.pointClouds = {cloud};
-  const auto acm = [&base] {
-    return base.allowedCollisions([](const RobotModel& r) { return computeAllowedCollisions(r); });
-  };
-  const RobotWorld world(base.robot(), scene, 0.004, base.resolution(), acm());
-  const RobotWorld padded(base.robot(), scene, 0.005, base.resolution(), acm());
+  return RobotWorld(
+      base.robot(), scene, padding, base.resolution(),
+      base.allowedCollisions([](const RobotModel& r) { return computeAllowedCollisions(r); }));
+}
+
+TEST(SphereBackend, ConesMeshesAndCloudsAreConservative) {
+  const auto env = loadEnvironment("panda-shelf-spheres");
+  const RobotWorld& base = robotWorld(*env);
+  const RobotWorld world = conesMeshesAndCloud(base, 0.004);
+  const RobotWorld padded = conesMeshesAndCloud(base, 0.005);
+  Rng rng(17);
   SphereCollisionChecker spheres(padded);
   BulletCollisionChecker bullet(world, world.resolution());
   State q(world.robot().dof());
@@ -226,6 +233,80 @@ TEST(SphereBackend, ConesMeshesAndCloudsAreConservative) {
       "cones, meshes, clouds: Bullet collides in %d of 20000 states, spheres miss %d; "
       "spheres collide in %d of Bullet's %d free states\n",
       bulletHits, missed, extra, bulletFree);
+}
+
+/// Motions with `checker` from states sampled in `env`'s space: how many answers differ from
+/// checking each state a + (i/n)(b - a), i = 1..n, alone (n at the checker's resolution).
+/// Lengths 0.05 to 3 eta, in random directions; counts the valid motions in `valid`.
+int motionsUnlikeTheirStates(const Environment& env, CollisionChecker& checker, int motions,
+                             int& valid) {
+  Rng rng(29);
+  const int dof = static_cast<int>(env.problem.space.dimension());
+  State a(dof), dir(dof), x(dof);
+  int wrong = 0;
+  for (int m = 0; m < motions; ++m) {
+    env.problem.space.sampleUniform(rng, a);
+    rng.unitDirection(dir);
+    State b = a + rng.uniform(0.05, 3.0) * env.defaultEta * dir;
+    env.problem.space.clamp(b);
+    const long n = static_cast<long>(checker.statesFor((b - a).norm()));
+    bool statesFree = true;
+    for (long i = 1; i <= n && statesFree; ++i) {
+      x = a + (static_cast<double>(i) / static_cast<double>(n)) * (b - a);
+      statesFree = checker.isValid(x);
+    }
+    const bool motion = checker.isValidMotion(a, b);
+    valid += motion;
+    if (motion != statesFree && ++wrong <= 3) {
+      ADD_FAILURE() << env.name << ": motion " << (motion ? "valid" : "invalid") << ", states "
+                    << (statesFree ? "free" : "not") << ": " << a.transpose() << " -> "
+                    << b.transpose();
+    }
+  }
+  return wrong;
+}
+
+// A motion's answer is that of its states, each checked alone, although the backend skips the
+// states of every stretch of the motion it certifies free (SphereMotionRates): on random motions
+// of the spherized and generated arms and of a scene with a cone, a convex mesh and a point
+// cloud, with either kernel.
+TEST(SphereBackend, MotionsAnswerAsTheirStates) {
+  const int motions = static_cast<int>(testing::testBudget(1500, 5));
+  for (const char* name : {"panda-shelf-spheres", "panda-shelf", "baxter-pillar-spheres"}) {
+    const auto env = loadEnvironment(name);
+    for (SphereIsa isa : isas()) {
+      SphereCheckerOptions o;
+      o.isa = isa;
+      SphereCollisionChecker c(robotWorld(*env), o);
+      int valid = 0;
+      EXPECT_EQ(motionsUnlikeTheirStates(*env, c, motions, valid), 0) << name;
+      EXPECT_GT(valid, motions / 20) << name;
+      EXPECT_LT(valid, motions * 19 / 20) << name;
+    }
+  }
+  const auto env = loadEnvironment("panda-shelf-spheres");
+  SphereCollisionChecker c(conesMeshesAndCloud(robotWorld(*env), 0.005));
+  int valid = 0;
+  EXPECT_EQ(motionsUnlikeTheirStates(*env, c, motions, valid), 0) << "cones, meshes, cloud";
+  EXPECT_GT(valid, motions / 20);
+}
+
+// A motion that grazes an obstacle along its whole length has no stretch to certify, so each of
+// its states is checked, and an expired deadline stops it after at most kDeadlinePollStates of
+// them plus one batch: a point 5e-5 from a box's face (below the screening margin of 1e-4),
+// moving 1 along it at resolution 1e-5.
+TEST(SphereBackend, AnExpiredDeadlineStopsAMotionAlongAFace) {
+  const PointWorld world(2, {{State::Constant(2, 0.0), State::Constant(2, 1.0)}}, {}, 1e-5);
+  SphereCollisionChecker c(world);
+  const State a = (State(2) << 0.0, 1.0 + 5e-5).finished();
+  const State b = (State(2) << 1.0, 1.0 + 5e-5).finished();
+  std::uint64_t before = c.counters().stateChecks;
+  EXPECT_TRUE(c.isValidMotion(a, b));
+  EXPECT_GE(c.counters().stateChecks - before, 100000u);
+  c.setDeadline(Deadline::after(0.0));
+  before = c.counters().stateChecks;
+  EXPECT_FALSE(c.isValidMotion(a, b));
+  EXPECT_LE(c.counters().stateChecks - before, CollisionChecker::kDeadlinePollStates + 8);
 }
 
 }  // namespace

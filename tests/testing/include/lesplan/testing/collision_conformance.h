@@ -124,7 +124,8 @@ TEST_P(CollisionConformance, CountersIncrease) {
 // deadline has passed and reports the motion invalid, within kDeadlinePollStates states (plus
 // one batch of at most 8 for backends that test states in batches). A free motion of length 3 at
 // resolution 1e-5 (300,000 states) is valid without a deadline and invalid, after few states,
-// with an expired one. Exact backends (few state checks per motion) have nothing to stop.
+// with an expired one. Backends that check few states of this motion (exact ones, and ones that
+// certify stretches of a motion free, as `spheres` does) have nothing to stop here.
 TEST_P(CollisionConformance, ExpiredDeadlineStopsALongMotion) {
   const auto env = pointScene2d();
   auto c = GetParam().make(*env, 1e-5);
