@@ -653,6 +653,7 @@ class SphereCollisionChecker::Impl {
         kScreenMargin + kScreenRelativeMargin * (extent + std::min(rates_.reach(), 1e4)));
     delta_.assign(q_.size(), 0.0);
     absDelta_.assign(q_.size(), 0.0);
+    queue_.reserve(kQueueReserve);
     // Speeds of the links, then of the pairs (one slot even without pairs).
     speed_.assign(static_cast<std::size_t>(rates_.numLinks() + std::max(1, rates_.numPairs())),
                   0.0f);
@@ -663,6 +664,11 @@ class SphereCollisionChecker::Impl {
   /// magnitude (the robot's reach and the obstacles' extent), far above float32's 6e-8.
   static constexpr double kScreenMargin = 1e-4;
   static constexpr double kScreenRelativeMargin = 1e-5;
+
+  /// Stretches validMotion's queue holds without allocating: the queue holds disjoint stretches
+  /// and, until it is compacted, at most 256 checked ones before them, so every motion of up to
+  /// 1,900 states fits; a longer one grows it once, for good.
+  static constexpr std::size_t kQueueReserve = 4096;
 
   /// States lo..hi of a motion (state i is a + (i/n)(b - a)).
   struct Stretch {

@@ -54,10 +54,17 @@ struct SphereCheckerOptions {
 /// 1e-5 m (tested), so answers agree with an exact double computation except for states that
 /// are within 1e-5 m of contact.
 ///
-/// Motions: the states a + (i / n)(b - a), i = 1 .. n, n = ceil(|b - a| / resolution), in
-/// bisection order (coarse to fine: b, the midpoint, the quarter points, ...), eight per kernel
-/// call, stopping at the first batch that collides (VAMP's rake: Thomason, Kingston & Kavraki,
-/// ICRA 2024). A check allocates nothing.
+/// Motions: valid exactly when the states a + (i / n)(b - a), i = 1 .. n,
+/// n = ceil(|b - a| / resolution), are all free, but most of them are never checked one by one.
+/// Each kernel call screens eight stretches of the motion (VAMP's lanes: Thomason, Kingston &
+/// Kavraki, ICRA 2024): a stretch's middle configuration with every radius grown by how far its
+/// link can move within the stretch (a bound from the joints' travel and the kinematic chain;
+/// for a self pair, from the joints below the two links' common ancestor), plus 1e-4 m and 1e-5
+/// of the scene's extent for float32 rounding. A stretch that passes holds no colliding state;
+/// one that does not is halved, breadth first (coarse to fine), down to single states, checked
+/// without growth. The distance bound is Schwarzer, Saha & Latombe's (IEEE T-RO 2005). Counters
+/// count the kernel's lanes (stretches and states) as state checks. A check allocates nothing
+/// (motions of up to 1,900 states; a longer one grows a buffer once).
 /// Thread safety: one checker per thread. The world must outlive the checker.
 class SphereCollisionChecker final : public CollisionChecker {
  public:
