@@ -56,6 +56,23 @@ TEST(RefinementOracle, ShortcutAndReduceStraightenAZigZagInFreeSpace) {
   EXPECT_LT(c.cost, c.inputCost);
 }
 
+// The detour a shortcut replaces is the whole sub-path, its last edge included: on a three-state
+// path whose first edge is short (0.05) and whose last is long (|(0.75, 0.8)| = 1.0966), the
+// detour costs 1.1466 and the direct segment |(0.8, 0.8)| = 1.1314, so the only pair (0, 2) is
+// cut. Without the last edge the detour would cost 0.05 and nothing would be cut.
+TEST(RefinementOracle, ShortcutCountsTheDetourUpToItsLastEdge) {
+  const Problem problem = testing::unitSquareProblem(2);
+  NoCollisionChecker free;
+  const RefinementContext context{problem.space, *problem.objective, free};
+  const std::vector<State> path{state2(0.1, 0.1), state2(0.15, 0.1), state2(0.9, 0.9)};
+  Rng rng(1);
+  ShortcutRefinement shortcut(ShortcutOptions{200});
+  const RefinedPath refined = shortcut.refine(path, context, rng, Deadline::never());
+  ASSERT_EQ(refined.states.size(), 2u);
+  EXPECT_NEAR(refined.inputCost, 0.05 + std::hypot(0.75, 0.8), 1e-12);
+  EXPECT_NEAR(refined.cost, 0.8 * std::numbers::sqrt2, 1e-12);
+}
+
 /// A motion along x through the free unit cube from (0.1, 0.5, 0.5) to (0.9, 0.5, 0.5) with a
 /// detour in z only (z = 0.5 + 0.3 sin(pi t), 9 waypoints): the optimum is the straight segment.
 std::vector<State> detourInZ() {
