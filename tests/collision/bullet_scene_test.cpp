@@ -1,8 +1,10 @@
 // The bullet backend on the scene entries the sphere backend is tested against: point clouds
-// (one sphere obstacle per point) and capsules, with and without padding.
+// (one sphere obstacle per point) and capsules, with and without padding; and both backends on a
+// padded capsule's and cylinder's ends along their axes, at contact positions computed by hand.
 #include <gtest/gtest.h>
 
 #include "lesplan/collision/bullet_collision_checker.h"
+#include "lesplan/collision/sphere_collision_checker.h"
 #include "lesplan/robot/allowed_collision_matrix.h"
 #include "lesplan/robot/robot_world.h"
 
@@ -82,6 +84,41 @@ TEST(BulletScene, CapsuleWithPadding) {
   EXPECT_FALSE(p.isValid(at(-0.64)));  // the cap grows to -0.72
   EXPECT_TRUE(p.isValid(at(-0.61)));
   EXPECT_FALSE(p.isValid(at(-0.63)));
+}
+
+// Along its axis, a capsule grows by the padding at its rounded end (it is a segment's
+// Minkowski sum with a ball: padding grows its radius) and a cylinder at its flat end (boxes and
+// cylinders grow by the padding in every direction). The capsule of kCapsule ends at x = -0.75
+// (-0.72 padded by 0.03), so the ball of radius 0.1 touches it at q = -0.65 (-0.62); a cylinder
+// of radius 0.05 along x from x = 0.8 to 1.2 ends at 0.8 (0.77), touched at q = 0.7 (0.67).
+// Both backends give these answers, 0.01 either side of contact.
+constexpr const char* kRodAndPost =
+    "obstacles:\n"
+    "  - {name: rod, type: capsule, radius: 0.05, length: 0.4, centre: [-1, 0, 0], "
+    "rpy: [0, 1.5707963267948966, 0]}\n"
+    "  - {name: post, type: cylinder, radius: 0.05, length: 0.4, centre: [1, 0, 0], "
+    "rpy: [0, 1.5707963267948966, 0]}\n";
+
+void expectEndsAt(CollisionChecker& c, double capsuleContact, double cylinderContact) {
+  EXPECT_TRUE(c.isValid(at(capsuleContact + 0.01)));
+  EXPECT_FALSE(c.isValid(at(capsuleContact - 0.01)));
+  EXPECT_TRUE(c.isValid(at(cylinderContact - 0.01)));
+  EXPECT_FALSE(c.isValid(at(cylinderContact + 0.01)));
+}
+
+TEST(BulletAndSpheres, PaddingGrowsCapsuleAndCylinderEndsAlongTheAxis) {
+  for (const double padding : {0.0, 0.03}) {
+    SCOPED_TRACE("padding " + std::to_string(padding));
+    const RobotWorld world = sliderWorld(kRodAndPost, padding);
+    BulletCollisionChecker bullet(world, world.resolution());
+    SphereCollisionChecker spheres(world);
+    ASSERT_EQ(spheres.numObstacles(), 2);
+    for (CollisionChecker* c :
+         {static_cast<CollisionChecker*>(&bullet), static_cast<CollisionChecker*>(&spheres)}) {
+      expectEndsAt(*c, -0.65 + padding, 0.7 - padding);
+      EXPECT_TRUE(c->isValid(at(0)));
+    }
+  }
 }
 
 }  // namespace
