@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "lesplan/collision/bullet_collision_checker.h"
 #include "lesplan/collision/cgal_collision_checker.h"
@@ -65,7 +66,8 @@ TEST(RobotPlanning, PandaShelfPathRevalidatedAtFinerResolution) {
 /// runs to its first solution (at most 12,000 iterations) and 300 iterations beyond, so that
 /// Relevant Region and LES, which act once a solution exists, draw their own samples. The path's
 /// cost is its length and every edge re-validates at a finer resolution. (Sanitizer builds run
-/// two of the pipelines and 100 iterations beyond the first solution.)
+/// two of the pipelines, with seed 9, and 100 iterations beyond the first solution: seed 3 finds
+/// it after 10,500 to 11,000 iterations, seed 9 within 500, which is most of the test's time.)
 TEST(RobotPlanning, PandaShelfWorksWithEverySamplerAndProcessing) {
   const Registries& r = builtinRegistries();
   auto env = r.environments.create("panda-shelf", {});
@@ -80,17 +82,20 @@ TEST(RobotPlanning, PandaShelfWorksWithEverySamplerAndProcessing) {
     // Small budget under sanitizers: LES with RRT# and Informed with RRT*, 100 iterations beyond.
     pipelines = {{"les", "rrt-sharp"}, {"informed", "rrt-star"}};
   }
+  const std::uint64_t seed = testing::kSanitizedBuild ? 9 : 3;
   for (const auto& [sampler, processing] : pipelines) {
     SCOPED_TRACE(sampler + " + " + processing);
     PipelineSpec s;
     s.sampler = {sampler, {}};
     s.processing = {processing, {}};
-    s.seed = 3;
+    s.seed = seed;
     auto planner = buildPlanner(r, *env, s);
     while (!std::isfinite(planner->stats().bestCost) && planner->stats().iterations < 12000) {
       planner->run(Termination{60.0, 500, -kInfinity});
     }
     ASSERT_TRUE(std::isfinite(planner->stats().bestCost)) << "no solution in 12000 iterations";
+    std::printf("%s + %s: first solution by iteration %llu\n", sampler.c_str(), processing.c_str(),
+                static_cast<unsigned long long>(planner->stats().iterations));
     planner->run(Termination{60.0, testing::testBudget(300, 3), -kInfinity});
     for (const auto& [key, value] : planner->moduleCounters()) {
       if (key == "les_samples" || key == "rr_samples") {
