@@ -3,8 +3,11 @@
 // behaviour leaves every graph (states, costs, parents, edges), every module counter and the
 // stats the same bit for bit.
 //
-// Every pipeline of every shipped experiment (about half a minute). To record the fingerprints
-// anew after a deliberate change of behaviour, run the test binary with
+// Every pipeline of every shipped experiment (about half a minute). In sanitizer builds
+// (LESPLAN_SANITIZED), where the whole set takes many minutes, the first lesplan pipeline of each
+// experiment and environment (12 of the 50 runs), against the same recorded lines. To record the
+// fingerprints
+// anew after a deliberate change of behaviour, run the release test binary with
 //   LESPLAN_WRITE_FINGERPRINTS=tests/tools/data/shipped_experiment_fingerprints.txt
 // in the environment.
 #include <gtest/gtest.h>
@@ -14,6 +17,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -21,6 +25,7 @@
 
 #include "bench_lib/experiment_config.h"
 #include "lesplan/lesplan.h"
+#include "test_budget.h"
 
 namespace lesplan {
 namespace {
@@ -87,10 +92,12 @@ std::uint64_t iterationsFor(const std::string& environment) {
   return 2500;
 }
 
-/// Runs trial 0 of each selected lesplan pipeline of the experiment file under an iteration budget.
+/// Runs trial 0 of each selected lesplan pipeline of the experiment file under an iteration budget
+/// (at most `perEnvironment` pipelines per environment, the first ones listed).
 std::vector<FingerprintRun> runExperiment(const std::string& file, const Registries& registries,
                                           const std::vector<std::string>& environments,
-                                          const std::vector<std::string>& pipelines) {
+                                          const std::vector<std::string>& pipelines,
+                                          std::size_t perEnvironment) {
   const bench::ExperimentConfig config =
       bench::loadExperimentFile(std::string(LESPLAN_EXPERIMENTS_DIR) + "/" + file);
   auto selected = [](const std::vector<std::string>& list, const std::string& name) {
@@ -104,8 +111,10 @@ std::vector<FingerprintRun> runExperiment(const std::string& file, const Registr
   for (const bench::EnvironmentConfig& e : config.environments) {
     if (!selected(environments, e.name)) continue;
     const auto env = registries.environments.create(e.name, e.params);
+    std::size_t ran = 0;
     for (const bench::PipelineConfig& p : config.pipelines) {
       if (p.isOmpl() || !selected(pipelines, p.name)) continue;
+      if (ran++ == perEnvironment) break;
       PipelineSpec spec = p.spec;
       spec.seed = config.seed;
       spec.eta = bench::resolvedEta(p, e, env->defaultEta);
@@ -152,11 +161,17 @@ Registries builtins() {
 
 TEST(ShippedExperiments, EveryPipelineGivesTheRecordedResultsBitForBit) {
   const Registries registries = builtins();
+  const char* out = std::getenv("LESPLAN_WRITE_FINGERPRINTS");
+  const bool write = out != nullptr && *out != '\0';
+  const std::size_t perEnvironment =
+      testing::kSanitizedBuild && !write ? 1 : std::numeric_limits<std::size_t>::max();
   std::vector<FingerprintRun> runs;
   for (const char* file : {"quick.yaml", "les-paper.yaml", "ablation-les.yaml", "vs-ompl.yaml"}) {
-    for (FingerprintRun& r : runExperiment(file, registries, {}, {})) runs.push_back(std::move(r));
+    for (FingerprintRun& r : runExperiment(file, registries, {}, {}, perEnvironment)) {
+      runs.push_back(std::move(r));
+    }
   }
-  if (const char* out = std::getenv("LESPLAN_WRITE_FINGERPRINTS"); out && *out) {
+  if (write) {
     std::ofstream file(out);
     file << "# experiment/environment/pipeline iterations fingerprint best-cost (trial 0)\n";
     for (const FingerprintRun& r : runs) file << r.line << '\n';
