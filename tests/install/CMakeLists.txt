@@ -1,7 +1,12 @@
 # `cmake --install` exports a package: an outside project's find_package(lesplan) and
 # target_link_libraries(x lesplan::lesplan) work against the installed tree.
 # A sanitized build installs sanitized libraries: the consumer must then be built with the same
-# runtime (linked first), or the libraries' code runs before the sanitizer is initialised.
+# runtime (linked first), or the libraries' code runs before the sanitizer is initialised. The
+# consumer is built with the compiler of the libraries: header code compiled by both must agree,
+# and it need not across compilers (Eigen frees its aligned blocks with its own header and
+# offset under GCC's -fsanitize=address, which defines __SANITIZE_ADDRESS__, and with free()
+# under clang 14, which does not: a vector allocated in a clang-built library and freed in a
+# GCC-built consumer is a heap-buffer-overflow).
 set(consumer_flags "")
 if(LESPLAN_SANITIZE)
   set(consumer_flags "-fsanitize=address,undefined")
@@ -10,6 +15,7 @@ add_test(NAME install.ConsumerProjectBuildsAndPlans
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR}
     "-DCONSUMER_FLAGS=${consumer_flags}"
+    -DCONSUMER_COMPILER=${CMAKE_CXX_COMPILER}
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DCONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
