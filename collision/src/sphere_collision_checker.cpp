@@ -651,7 +651,6 @@ class SphereCollisionChecker::Impl {
     for (const float x : world_.aabbs) extent = std::max(extent, std::abs(double(x)));
     screenMargin_ = static_cast<float>(
         kScreenMargin + kScreenRelativeMargin * (extent + std::min(rates_.reach(), 1e4)));
-    delta_.assign(q_.size(), 0.0);
     absDelta_.assign(q_.size(), 0.0);
     queue_.reserve(kQueueReserve);
     // Speeds of the links, then of the pairs (one slot even without pairs).
@@ -691,9 +690,9 @@ class SphereCollisionChecker::Impl {
       return false;
     }
     for (int v = 0; v < dof_; ++v) {
-      delta_[v] = b[v] - a[v];
-      absDelta_[v] = std::abs(delta_[v]);
-      step_[v] = delta_[v] / static_cast<double>(n);
+      const double delta = b[v] - a[v];
+      absDelta_[v] = std::abs(delta);
+      step_[v] = delta / static_cast<double>(n);
     }
     rates_.speeds(absDelta_.data(), speed_.data());
     const spheres::Growth growth{speed_.data(), speed_.data() + rates_.numLinks(), half_.f,
@@ -797,9 +796,9 @@ class SphereCollisionChecker::Impl {
   spheres::RobotView robotView_;
   spheres::WorldView worldView_;
   std::vector<Block> scratch_;
-  std::vector<Block> q_;      ///< q_[v].f[k]: variable v of lane k
-  std::vector<double> step_;  ///< per variable: the motion's step between interpolated states
-  std::vector<double> delta_, absDelta_;  ///< per variable: b - a and |b - a| of the motion
+  std::vector<Block> q_;          ///< q_[v].f[k]: variable v of lane k
+  std::vector<double> step_;      ///< per variable: the motion's step between interpolated states
+  std::vector<double> absDelta_;  ///< per variable: |b - a| of the motion
   spheres::SphereMotionRates rates_;
   float screenMargin_ = kScreenMargin;
   std::vector<float> speed_;    ///< of the motion's links and pairs (SphereMotionRates::speeds)

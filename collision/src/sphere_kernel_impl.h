@@ -300,11 +300,11 @@ struct FirstHit {
 struct EveryLane {
   static constexpr bool kFirst = false;
   unsigned hits = 0;
-  unsigned all = (1u << kW) - 1u;
-  unsigned open() const { return all & ~hits; }
+  static constexpr unsigned kAll = (1u << kW) - 1u;
+  unsigned open() const { return kAll & ~hits; }
   bool add(unsigned bits) {
     hits |= bits;
-    return (hits & all) == all;
+    return (hits & kAll) == kAll;
   }
 };
 

@@ -71,7 +71,7 @@ void SphereMotionRates::addChain(const RobotView& robot, int body, int stop, con
   if (b == 0) reach_ = std::max(reach_, d + length3(robot.bodyOrigin + 9));
 }
 
-void SphereMotionRates::speeds(const double* absDelta, float* speed) const {
+void SphereMotionRates::speeds(const double* absDelta, float* speed) {
   const std::size_t n = sum_.size();
   std::fill(sum_.begin(), sum_.end(), 0.0);
   for (int v = 0; v < dof_; ++v) {

@@ -34,7 +34,7 @@ class SphereMotionRates {
 
   /// The speed bounds of a motion whose variables change by absDelta[v] >= 0: link l's at
   /// speed[l], then pair p's at speed[numLinks + p], rounded up to float.
-  void speeds(const double* absDelta, float* speed) const;
+  void speeds(const double* absDelta, float* speed);
 
   [[nodiscard]] int numLinks() const { return numLinks_; }
   [[nodiscard]] int numPairs() const { return numPairs_; }
@@ -52,7 +52,7 @@ class SphereMotionRates {
   /// rate_[v * (numLinks_ + numPairs_) + i]: of variable v for link i (i < numLinks_) or pair
   /// i - numLinks_, variable-major so that a motion's speeds are one pass per variable.
   std::vector<double> rate_;
-  mutable std::vector<double> sum_;  ///< speeds() scratch
+  std::vector<double> sum_;  ///< speeds() scratch
   double reach_ = 0.0;
 };
 
