@@ -1,7 +1,5 @@
 #include "lesplan/core/pool_allocator.h"
 
-#include <sys/mman.h>
-
 #include <bit>
 #include <cstdint>
 #include <cstdlib>
@@ -13,17 +11,15 @@ namespace {
 constexpr std::size_t kMinBlock = 16;
 constexpr std::size_t kMaxBlock = 64 * 1024;
 constexpr int kClasses = 13;  // 16 B .. 64 KiB
-/// Chunks are 2 MiB and 2 MiB-aligned, and the kernel is asked to back them with one transparent
-/// huge page each (MADV_HUGEPAGE; a hint, ignored where THP is off): a growing graph then takes one
-/// page fault per chunk instead of 512, which matters when most new memory is adjacency.
+/// Chunks are 2 MiB and 2 MiB-aligned, in ordinary pages. They are not hinted as transparent huge
+/// pages (MADV_HUGEPAGE): in a virtual machine whose memory the host backs on first touch, a huge
+/// page's first fault costs the host's faults for all of its 2 MiB at once, and a growing graph
+/// then spent up to half of a planning run in the kernel (BENCHMARKS.md, "The block pool's pages").
 constexpr std::size_t kChunk = std::size_t{1} << 21;
 
 void* newChunk() {
   void* p = std::aligned_alloc(kChunk, kChunk);
   if (p == nullptr) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-  ::madvise(p, kChunk, MADV_HUGEPAGE);
-#endif
   return p;
 }
 

@@ -7,12 +7,12 @@
 
 namespace lesplan::detail {
 
-/// Thread-local pool of power-of-two blocks (16 B .. 64 KiB) carved from 2 MiB chunks (hinted to
-/// the kernel as transparent huge pages); freed blocks go to per-class free lists and are reused.
-/// A growing graph's per-vertex adjacency then costs no call to the system allocator in steady
-/// state beyond one chunk per 2 MiB of adjacency. Larger blocks go to ::operator new. Contract: a
-/// block is freed on the thread that allocated it (a graph is built and destroyed on one thread, as
-/// planners are); chunks are returned at thread exit once every block of the thread is free.
+/// Thread-local pool of power-of-two blocks (16 B .. 64 KiB) carved from 2 MiB chunks; freed blocks
+/// go to per-class free lists and are reused. A growing graph's per-vertex adjacency then costs no
+/// call to the system allocator in steady state beyond one chunk per 2 MiB of adjacency. Larger
+/// blocks go to ::operator new. Contract: a block is freed on the thread that allocated it (a graph
+/// is built and destroyed on one thread, as planners are); chunks are returned at thread exit once
+/// every block of the thread is free.
 class BlockPool final {
  public:
   static void* allocate(std::size_t bytes);
