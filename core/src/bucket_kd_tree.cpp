@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "lesplan/core/nearest_neighbors.h"
@@ -12,23 +13,39 @@ namespace {
 
 constexpr int kBucket = 32;
 
+/// Four doubles (one AVX2 register; two SSE2 registers in the baseline clone).
+using Double4 = double __attribute__((vector_size(32)));
+
 /// d2[i] = squared distance from x to point i of a bucket stored coordinate-major (c[k * kBucket
-/// + i]); returns min_i d2[i]. Compiled for AVX2 and for the baseline, chosen at load time.
+/// + i]); returns min_i d2[i]. Eight points at a time are summed in registers, each over the
+/// coordinates in order (so the distances do not depend on the blocking), and the minimum is kept
+/// per slot and reduced once. Compiled for AVX2 (without FMA, so the sums round as in the
+/// baseline) and for the baseline, chosen at load time.
 __attribute__((target_clones("avx2", "default"))) double bucketDistances(const double* c,
                                                                          const double* x, int d,
                                                                          double* d2) {
-  for (int i = 0; i < kBucket; ++i) d2[i] = 0.0;
-  for (int k = 0; k < d; ++k) {
-    const double xk = x[k];
-    const double* ck = c + k * kBucket;
-    for (int i = 0; i < kBucket; ++i) {
-      const double t = ck[i] - xk;
-      d2[i] += t * t;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Double4 low0 = {kInf, kInf, kInf, kInf}, low1 = low0;
+  for (int i = 0; i < kBucket; i += 8) {
+    Double4 sum0 = {}, sum1 = {};
+    for (int k = 0; k < d; ++k) {
+      const Double4 xk = {x[k], x[k], x[k], x[k]};
+      const double* ck = c + k * kBucket + i;
+      Double4 t0, t1;
+      std::memcpy(&t0, ck, sizeof t0);
+      std::memcpy(&t1, ck + 4, sizeof t1);
+      t0 -= xk;
+      t1 -= xk;
+      sum0 += t0 * t0;
+      sum1 += t1 * t1;
     }
+    std::memcpy(d2 + i, &sum0, sizeof sum0);
+    std::memcpy(d2 + i + 4, &sum1, sizeof sum1);
+    low0 = sum0 < low0 ? sum0 : low0;
+    low1 = sum1 < low1 ? sum1 : low1;
   }
-  double lowest = d2[0];
-  for (int i = 1; i < kBucket; ++i) lowest = std::min(lowest, d2[i]);
-  return lowest;
+  const Double4 low = low1 < low0 ? low1 : low0;
+  return std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
 }
 
 /// A squared distance with the vertex it belongs to; ordered as the NearestNeighbors contract

@@ -74,6 +74,12 @@ VertexId ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from, Grap
     nearIds_.clear();
     for (std::uint32_t u = 0; u + 1 < n; ++u) nearIds_.emplace_back(u);
   }
+  // Each near vertex's state and adjacency are far apart in memory: its state and its adjacency's
+  // bookkeeping are fetched two motion checks ahead of their use, the slot of its edge one ahead.
+  const std::size_t count = nearIds_.size();
+  for (std::size_t i = 0; i < std::min<std::size_t>(count, 2); ++i) {
+    graph.prefetchVertex(nearIds_[i]);
+  }
   const VertexId v = graph.addVertex(x);
   context.nearest.add(v);
   const auto xs = graph.state(v);  // x may alias storage that addVertex moved: use the copy
@@ -82,7 +88,11 @@ VertexId ExtendGrowth::addVertexWithNearSet(ConstStateRef x, VertexId from, Grap
   const double fromCost = context.view.objective.edgeCost(graph.state(from), xs);
   graph.addEdge(from, v, fromCost);
   batch.addEdge(from, fromCost);
-  for (VertexId u : nearIds_) {
+  if (count > 0) graph.prefetchNextEdge(nearIds_.front());
+  for (std::size_t i = 0; i < count; ++i) {
+    const VertexId u = nearIds_[i];
+    if (i + 2 < count) graph.prefetchVertex(nearIds_[i + 2]);
+    if (i + 1 < count) graph.prefetchNextEdge(nearIds_[i + 1]);
     if (u == from) continue;
     const auto us = graph.state(u);
     if (!context.collision.isValidMotion(xs, us)) continue;

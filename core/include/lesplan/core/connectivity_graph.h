@@ -77,6 +77,21 @@ class ConnectivityGraph final {
   /// not already present (not checked in release builds), cost >= 0.
   void addEdge(VertexId a, VertexId b, double cost);
 
+  /// Asks the memory system for v's state and its adjacency's bookkeeping ahead of use (a hint:
+  /// no effect on the graph). A growth module that checks a near set's edges one by one calls it
+  /// for the next vertex while it checks the current one.
+  void prefetchVertex(VertexId v) const {
+    const double* x = states_.data() + index(v) * dimension_;
+    __builtin_prefetch(x);
+    __builtin_prefetch(x + dimension_ - 1);
+    __builtin_prefetch(&adjacency_[index(v)]);
+  }
+  /// Asks for the slot v's next edge will be written to (after prefetchVertex(v)).
+  void prefetchNextEdge(VertexId v) const {
+    const NeighborList& list = adjacency_[index(v)];
+    __builtin_prefetch(list.data() + list.size(), 1);
+  }
+
   [[nodiscard]] Eigen::Map<const Eigen::VectorXd> state(VertexId v) const {
     return Eigen::Map<const Eigen::VectorXd>(states_.data() + index(v) * dimension_, dimension_);
   }
