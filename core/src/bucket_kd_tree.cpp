@@ -24,6 +24,7 @@ using Double4 = double __attribute__((vector_size(32)));
 __attribute__((target_clones("avx2", "default"))) double bucketDistances(const double* c,
                                                                          const double* x, int d,
                                                                          double* d2) {
+  static_assert(kBucket % 8 == 0, "buckets are summed eight points at a time");
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Double4 low0 = {kInf, kInf, kInf, kInf}, low1 = low0;
   for (int i = 0; i < kBucket; i += 8) {
