@@ -60,6 +60,20 @@ inline void jointSinCos(const RobotView& robot, const float* q, Scratch1& s) {
   }
 }
 
+/// The rotation of a revolute body whose origin's rotation O is a signed permutation
+/// (RobotView::bodyPerm): column j of R_p O is sign_j times column perm[j] of R_p, and the signs
+/// of columns 0 and 1 fold into the joint's cosine and sine, so that a body costs the chain one
+/// multiply and one multiply-add instead of the full product and the turn. The entries of O are
+/// exactly 0 or +-1, so the columns are those of the full product.
+inline void revolutePermuted(const Pose1& p, const float* o, const int* perm, float sn, float cs,
+                             Pose1& t) {
+  const float s0 = o[3 * perm[0]], s1 = o[3 * perm[1] + 1], s2 = o[3 * perm[2] + 2];
+  const F4 c0 = p.col[perm[0]], c1 = p.col[perm[1]];
+  t.col[0] = c0 * (s0 * cs) + c1 * (s1 * sn);
+  t.col[1] = c1 * (s1 * cs) - c0 * (s0 * sn);
+  t.col[2] = p.col[perm[2]] * s2;
+}
+
 /// Poses of every body for the configuration q[v * kLanes] (the same frames as
 /// forwardKinematics, composed in another order, so equal up to float rounding): a body's
 /// columns are its parent's rotation times its origin's columns.
@@ -74,10 +88,15 @@ inline void forwardKinematicsOne(const RobotView& robot, const float* q, Scratch
     const Pose1& p = s.poses[robot.bodyParent[b]];
     o = robot.bodyOrigin + 12 * b;
     Pose1& t = s.poses[b];
+    t.col[3] = p.col[0] * o[9] + p.col[1] * o[10] + p.col[2] * o[11] + p.col[3];
+    const int* perm = robot.bodyPerm + 3 * b;
+    if (perm[0] >= 0 && !robot.bodyPrismatic[b]) {
+      revolutePermuted(p, o, perm, s.sines[b], s.sines[n + b], t);
+      continue;
+    }
     for (int j = 0; j < 3; ++j) {
       t.col[j] = p.col[0] * o[j] + p.col[1] * o[3 + j] + p.col[2] * o[6 + j];
     }
-    t.col[3] = p.col[0] * o[9] + p.col[1] * o[10] + p.col[2] * o[11] + p.col[3];
     if (robot.bodyPrismatic[b]) {  // t <- t + v * (column 2 of R)
       t.col[3] = t.col[3] + t.col[2] * q[robot.bodyVariable[b] * kLanes];
       continue;
@@ -192,30 +211,33 @@ inline bool linkHitsWorldOne(const RobotView& robot, const WorldView& w, Scratch
          spheresHitOne(robot, s, link, [&w](const V* c, V r) { return cloudsHit(w, c, r, kW); });
 }
 
-inline float distance2(const float* a, const float* b) {
-  const float dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return dx * dx + dy * dy + dz * dz;
-}
-
-/// Whether a sphere of b meets a sphere of a (a's spheres fill the lanes): each sphere of b
-/// that meets a's bounding sphere against a's spheres, kW at a time.
+/// Whether a sphere of b meets a sphere of a (a's spheres fill the lanes): b's spheres against
+/// a's bounding sphere kW at a time, then each that meets it against a's spheres, kW at a time.
 inline bool spheresOfHitOne(const RobotView& robot, Scratch1& s, int a, int b) {
-  const float ra = robot.bound[4 * a + 3];
   const float* boundA = s.bounds + 4 * a;
-  const int nb = robot.linkBegin[b + 1] - robot.linkBegin[b];
-  for (int k = 0; k < nb; ++k) {
-    const int blk = robot.linkBlock[b] + k / kLanes, slot = k % kLanes;
-    const float* c = s.centres + 3 * kLanes * blk + slot;
-    const float centre[3] = {c[0], c[kLanes], c[2 * kLanes]};
-    const float r = robot.sphereBlocks[4 * kLanes * blk + 3 * kLanes + slot];
-    if (distance2(centre, boundA) > (r + ra) * (r + ra)) continue;
-    const V other[3] = {splat(centre[0]), splat(centre[1]), splat(centre[2])};
-    const V radius = splat(r);
-    if (spheresHitOne(robot, s, a, [&other, radius](const V* x, V rx) {
-          return sphereDistance2(x, [&other](int i) { return other[i]; }) <=
-                 (rx + radius) * (rx + radius);
-        })) {
-      return true;
+  const V centreA[3] = {splat(boundA[0]), splat(boundA[1]), splat(boundA[2])};
+  const V ra = splat(robot.bound[4 * a + 3]);
+  for (int blk = robot.linkBlock[b]; blk < robot.linkBlock[b + 1]; ++blk) {
+    const float* c = s.centres + 3 * kLanes * blk;
+    const float* r = robot.sphereBlocks + 4 * kLanes * blk + 3 * kLanes;
+    for (int slot = 0; slot < kLanes; slot += kW) {
+      const V centre[3] = {loadLanes(c + slot), loadLanes(c + kLanes + slot),
+                           loadLanes(c + 2 * kLanes + slot)};
+      const V reach = loadLanes(r + slot) + ra;
+      // Padding slots sit 1e18 away and never meet the bound.
+      unsigned near = laneBits(sphereDistance2(centre, [&centreA](int i) { return centreA[i]; }) <=
+                               reach * reach);
+      for (; near != 0; near &= near - 1) {
+        const int k = slot + __builtin_ctz(near);
+        const V other[3] = {splat(c[k]), splat(c[kLanes + k]), splat(c[2 * kLanes + k])};
+        const V radius = splat(r[k]);
+        if (spheresHitOne(robot, s, a, [&other, radius](const V* x, V rx) {
+              return sphereDistance2(x, [&other](int i) { return other[i]; }) <=
+                     (rx + radius) * (rx + radius);
+            })) {
+          return true;
+        }
+      }
     }
   }
   return false;
