@@ -45,6 +45,33 @@ inline void sinCos(V x, V& s, V& c) {
   c = (((k + 1) & 2) != 0) ? -c0 : c0;
 }
 
+/// t's translation: p's, plus p's rotation times the origin's offset.
+inline void translateByOrigin(const Pose& p, const float* o, Pose& t) {
+  for (int i = 0; i < 3; ++i) t.t[i] = p.t[i];
+  for (int k = 0; k < 3; ++k) {
+    if (o[9 + k] == 0.0f) continue;  // origins are sparse: skip zero offsets
+    const V offset = splat(o[9 + k]);
+    for (int i = 0; i < 3; ++i) t.t[i] = t.t[i] + p.r[3 * i + k] * offset;
+  }
+}
+
+/// The rotation of a revolute body whose origin's rotation is a signed permutation, turned by
+/// the lanes' joint values v: as revolutePermuted (sphere_kernel_one.h), the columns picked from
+/// p's and the signs folded into the cosines and sines.
+inline void revolutePermutedLanes(const Pose& p, const float* o, const int* perm, V v, Pose& t) {
+  V sn, cs;
+  sinCos(v, sn, cs);
+  const V s0 = splat(o[3 * perm[0]]), s1 = splat(o[3 * perm[1] + 1]);
+  const V s2 = splat(o[3 * perm[2] + 2]);
+  const V c0 = s0 * cs, n0 = s0 * sn, c1 = s1 * cs, n1 = s1 * sn;
+  for (int i = 0; i < 3; ++i) {
+    const V a = p.r[3 * i + perm[0]], e = p.r[3 * i + perm[1]];
+    t.r[3 * i] = a * c0 + e * n1;
+    t.r[3 * i + 1] = e * c1 - a * n0;
+    t.r[3 * i + 2] = p.r[3 * i + perm[2]] * s2;
+  }
+}
+
 /// Poses of every body for the configurations in q (see Kernel::collides).
 inline void forwardKinematics(const RobotView& robot, const float* q, Pose* poses) {
   const float* o = robot.bodyOrigin;
@@ -55,6 +82,11 @@ inline void forwardKinematics(const RobotView& robot, const float* q, Pose* pose
     o = robot.bodyOrigin + 12 * b;
     Pose& t = poses[b];
     const int* perm = robot.bodyPerm + 3 * b;
+    translateByOrigin(p, o, t);
+    if (perm[0] >= 0 && !robot.bodyPrismatic[b]) {
+      revolutePermutedLanes(p, o, perm, loadLanes(q + robot.bodyVariable[b] * kLanes), t);
+      continue;
+    }
     if (perm[0] >= 0) {
       // The origin's rotation is a signed permutation (URDF rpy in multiples of pi/2): column j
       // of R_p O is sign * column perm[j] of R_p.
@@ -69,12 +101,6 @@ inline void forwardKinematics(const RobotView& robot, const float* q, Pose* pose
           t.r[3 * i + j] = a0 * splat(o[j]) + a1 * splat(o[3 + j]) + a2 * splat(o[6 + j]);
         }
       }
-    }
-    for (int i = 0; i < 3; ++i) t.t[i] = p.t[i];
-    for (int k = 0; k < 3; ++k) {
-      if (o[9 + k] == 0.0f) continue;  // origins are sparse: skip zero offsets
-      const V offset = splat(o[9 + k]);
-      for (int i = 0; i < 3; ++i) t.t[i] = t.t[i] + p.r[3 * i + k] * offset;
     }
     const V v = loadLanes(q + robot.bodyVariable[b] * kLanes);
     if (robot.bodyPrismatic[b]) {
