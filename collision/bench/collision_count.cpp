@@ -1,6 +1,6 @@
 // collision_count: a fixed amount of collision-checking work, for instruction counts under
 // callgrind (which the machine's load does not change):
-//   valgrind --tool=callgrind --toggle-collect='*measured*' \
+//   valgrind --tool=callgrind --toggle-collect='*measured*'
 //     build/release/collision/bench/collision_count ENV states|edges [COUNT] [bullet|spheres]
 //     [deadline]
 // states: COUNT uniform states within the joint limits (seeded); edges: COUNT edges of length

@@ -764,6 +764,24 @@ class SphereCollisionChecker::Impl {
     }
   }
 
+  double motionSpeedBound(ConstStateRef a, ConstStateRef b, int modelLink, int other) {
+    for (int v = 0; v < dof_; ++v) absDelta_[v] = std::abs(b[v] - a[v]);
+    rates_.speeds(absDelta_.data(), speed_.data());
+    const std::vector<int>& link = robot_.robotLink;
+    for (int p = 0; other >= 0 && p < rates_.numPairs(); ++p) {
+      const int x = link[static_cast<std::size_t>(robot_.pairs[2 * p])];
+      const int y = link[static_cast<std::size_t>(robot_.pairs[2 * p + 1])];
+      if ((x == modelLink && y == other) || (x == other && y == modelLink)) {
+        return speed_[static_cast<std::size_t>(rates_.numLinks() + p)];
+      }
+    }
+    for (int l = 0; other < 0 && l < rates_.numLinks(); ++l) {
+      if (link[static_cast<std::size_t>(l)] == modelLink)
+        return speed_[static_cast<std::size_t>(l)];
+    }
+    return -1.0;
+  }
+
   std::vector<Eigen::Vector3d> posedSpheres(ConstStateRef x, int modelLink) {
     for (int v = 0; v < dof_; ++v) std::fill_n(q_[v].f, kLanes, static_cast<float>(x[v]));
     std::vector<float> poses(static_cast<std::size_t>(12 * robotView_.numBodies));
@@ -884,6 +902,13 @@ int SphereCollisionChecker::numSelfPairs() const { return impl_->numPairs_; }
 std::vector<Eigen::Vector3d> SphereCollisionChecker::posedSpheres(ConstStateRef q, int link) {
   requireFiniteState(q, impl_->dof_, "collision 'spheres': state");
   return impl_->posedSpheres(q, link);
+}
+
+double SphereCollisionChecker::motionSpeedBound(ConstStateRef a, ConstStateRef b, int link,
+                                                int other) {
+  requireFiniteState(a, impl_->dof_, "collision 'spheres': motion start");
+  requireFiniteState(b, impl_->dof_, "collision 'spheres': motion end");
+  return impl_->motionSpeedBound(a, b, link, other);
 }
 
 bool SphereCollisionChecker::doIsValid(ConstStateRef x) { return impl_->validState(x); }

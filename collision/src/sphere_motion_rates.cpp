@@ -57,16 +57,35 @@ SphereMotionRates::SphereMotionRates(const RobotView& robot, int dof,
 
 void SphereMotionRates::addChain(const RobotView& robot, int body, int stop, const float* centre,
                                  float radius, const std::vector<double>& travel, double* rate) {
-  // d: the largest distance of the ball's points from the origin of body b's frame, which the
-  // joint of b turns about (its axis passes through that origin).
+  // Two bounds on where the ball's points are in body b's frame, over every value of the joints
+  // between b and the ball's body; each bounds a point's distance from b's joint axis (z), and
+  // the smaller counts:
+  // - d, their largest distance from the frame's origin, which the axis passes through;
+  // - a ball (x, rho) holding them: a point of it is at most hypot(x_x, x_y) + rho from the axis.
+  //   Turning it about z sweeps it into the ball at (0, 0, x_z) of that radius; sliding it along
+  //   z by up to the travel grows it by the travel.
   double d = length3(centre) + radius;
+  double x[3] = {centre[0], centre[1], centre[2]};
+  double rho = radius;
   int b = body;
   for (; b > 0 && b != stop; b = robot.bodyParent[b]) {
     const int v = robot.bodyVariable[b];
     const bool prismatic = robot.bodyPrismatic[b] != 0;
-    rate[v] += prismatic ? 1.0 : d;
-    d += length3(robot.bodyOrigin + 12 * b + 9) +
-         (prismatic ? travel[static_cast<std::size_t>(v)] : 0.0);
+    const double fromAxis = std::hypot(x[0], x[1]) + rho;
+    rate[v] += prismatic ? 1.0 : std::min(d, fromAxis);
+    const double slide = prismatic ? travel[static_cast<std::size_t>(v)] : 0.0;
+    if (prismatic) {
+      rho += slide;
+    } else {
+      x[0] = x[1] = 0.0;
+      rho = fromAxis;
+    }
+    const float* o = robot.bodyOrigin + 12 * b;  // into the parent's frame: o's rotation, offset
+    double y[3];
+    for (int i = 0; i < 3; ++i)
+      y[i] = o[3 * i] * x[0] + o[3 * i + 1] * x[1] + o[3 * i + 2] * x[2] + o[9 + i];
+    std::copy(y, y + 3, x);
+    d = std::min(d + length3(o + 9) + slide, std::hypot(x[0], x[1], x[2]) + rho);
   }
   if (b == 0) reach_ = std::max(reach_, d + length3(robot.bodyOrigin + 9));
 }

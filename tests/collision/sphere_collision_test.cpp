@@ -266,6 +266,59 @@ int motionsUnlikeTheirStates(const Environment& env, CollisionChecker& checker, 
   return wrong;
 }
 
+// The motion check's speed bounds (Schwarzer, Saha & Latombe 2005) hold: along random motions
+// of the spherized arms, no sphere centre (posed by the double-precision kinematics) moves
+// faster than its link's bound, and no distance between the centres of a checked self pair
+// changes faster than the pair's, measured by differences over 1/2000 of the motion.
+TEST(SphereBackend, MotionSpeedBoundsHold) {
+  const int motions = static_cast<int>(testing::testBudget(200, 10));
+  for (const char* name : {"panda-shelf-spheres", "baxter-pillar-spheres"}) {
+    const auto env = loadEnvironment(name);
+    const RobotModel& robot = robotWorld(*env).robot();
+    const SphereModel model = SphereModel::fromRobot(robot);
+    SphereCollisionChecker c(robotWorld(*env));
+    Rng rng(11);
+    State a(robot.dof()), b(robot.dof());
+    std::vector<Eigen::Isometry3d> p0(static_cast<std::size_t>(robot.numLinks())), p1 = p0;
+    auto centre = [&](const std::vector<Eigen::Isometry3d>& poses, int l, std::size_t i) {
+      return Eigen::Vector3d(poses[static_cast<std::size_t>(l)] * model.spheres(l)[i].centre);
+    };
+    double worst = 0.0;  // largest measured speed / bound
+    int pairs = 0;
+    for (int m = 0; m < motions; ++m) {
+      env->problem.space.sampleUniform(rng, a);
+      env->problem.space.sampleUniform(rng, b);
+      const double dt = 1.0 / 2000.0;
+      for (int k = 0; k < 2000; k += 37) {
+        robot.forwardKinematics(a + (k * dt) * (b - a), p0);
+        robot.forwardKinematics(a + ((k + 1) * dt) * (b - a), p1);
+        for (int l = 0; l < robot.numLinks(); ++l) {
+          const double bound = c.motionSpeedBound(a, b, l);
+          for (std::size_t i = 0; bound >= 0 && i < model.spheres(l).size(); ++i) {
+            const double speed = (centre(p1, l, i) - centre(p0, l, i)).norm() / dt;
+            worst = std::max(worst, speed / bound);
+          }
+          for (int o = 0; o < l; ++o) {
+            const double pair = c.motionSpeedBound(a, b, l, o);
+            if (pair < 0) continue;
+            pairs += (m == 0 && k == 0);
+            for (std::size_t i = 0; i < model.spheres(l).size(); ++i) {
+              for (std::size_t j = 0; j < model.spheres(o).size(); ++j) {
+                const double d0 = (centre(p0, l, i) - centre(p0, o, j)).norm();
+                const double d1 = (centre(p1, l, i) - centre(p1, o, j)).norm();
+                worst = std::max(worst, std::abs(d1 - d0) / dt / pair);
+              }
+            }
+          }
+        }
+      }
+    }
+    EXPECT_EQ(pairs, c.numSelfPairs()) << name;
+    EXPECT_LT(worst, 1.0 + 1e-6) << name;
+    std::printf("%s: fastest measured speed %.3f of its bound\n", name, worst);
+  }
+}
+
 // A motion's answer is that of its states, each checked alone, although the backend skips the
 // states of every stretch of the motion it certifies free (SphereMotionRates): on random motions
 // of the spherized and generated arms and of a scene with a cone, a convex mesh and a point

@@ -83,6 +83,11 @@ class SphereCollisionChecker final : public CollisionChecker {
   /// Test aid: the world-frame centres of link `link`'s spheres at q, as the kernel poses them
   /// (float32). Not counted in counters().
   [[nodiscard]] std::vector<Eigen::Vector3d> posedSpheres(ConstStateRef q, int link);
+  /// Test aid: along the motion q(t) = a + t (b - a), t in [0, 1], the bound the motion check
+  /// uses on how fast (metres per unit of t) a point of link `link`'s spheres moves; with
+  /// `other` >= 0, on how fast the distance between a point of each of the two links changes.
+  /// -1 when the link has no spheres or the two links are not a checked self pair.
+  [[nodiscard]] double motionSpeedBound(ConstStateRef a, ConstStateRef b, int link, int other = -1);
 
  protected:
   bool doIsValid(ConstStateRef x) override;
