@@ -59,6 +59,7 @@ std::array<int, 3> signedPermutation(const Eigen::Matrix3d& r, Eigen::Matrix3d& 
 /// The arrays behind a RobotView (see sphere_kernel.h).
 struct RobotData {
   std::vector<int> bodyParent, bodyVariable, bodyPrismatic, bodyPerm;
+  std::vector<int> bodyVariableLanes;  ///< built from bodyVariable by view()
   std::vector<float> bodyOrigin;
   std::vector<int> linkBody, linkBegin{0}, linkBlock{0};
   std::vector<float> bound, sphere, sphereBlocks;
@@ -130,6 +131,11 @@ struct RobotData {
     v.numBodies = static_cast<int>(bodyParent.size());
     v.bodyParent = bodyParent.data();
     v.bodyVariable = bodyVariable.data();
+    bodyVariableLanes = bodyVariable;
+    bodyVariableLanes.resize((bodyVariable.size() + kLanes - 1) / kLanes * kLanes, 0);
+    v.bodyVariableLanes = bodyVariableLanes.data();
+    v.numVariables =
+        bodyVariable.empty() ? 0 : *std::max_element(bodyVariable.begin(), bodyVariable.end()) + 1;
     v.bodyPrismatic = bodyPrismatic.data();
     v.bodyOrigin = bodyOrigin.data();
     v.bodyPerm = bodyPerm.data();
@@ -622,10 +628,8 @@ class SphereCollisionChecker::Impl {
   int countHits(const std::vector<State>& qs) {
     const spheres::RobotView v = robot_.view();
     int hits = 0;
-    for (const State& q : qs) {
-      for (int k = 0; k < dof_; ++k) std::fill_n(q_[k].f, kLanes, static_cast<float>(q[k]));
-      hits += kernel_->collidesOne(v, worldView_, q_.front().f, scratch()) ? 1 : 0;
-    }
+    for (const State& q : qs)
+      hits += kernel_->collidesOne(v, worldView_, q.data(), scratch()) ? 1 : 0;
     return hits;
   }
 
@@ -633,9 +637,7 @@ class SphereCollisionChecker::Impl {
 
   bool validState(ConstStateRef x) {
     if (alwaysCollides_) return false;
-    for (int v = 0; v < dof_; ++v)
-      q_[v].f[0] = static_cast<float>(x[v]);  // collidesOne reads lane 0
-    return !kernel_->collidesOne(robotView_, worldView_, q_.front().f, scratch());
+    return !kernel_->collidesOne(robotView_, worldView_, x.data(), scratch());
   }
 
   /// Batches of kLanes states between two polls of the deadline: the default motion check's

@@ -25,6 +25,10 @@ struct RobotView {
   int numBodies = 0;
   const int* bodyParent = nullptr;
   const int* bodyVariable = nullptr;
+  /// bodyVariable again, padded with 0 to a multiple of kLanes bodies, and the number of joint
+  /// variables: what the one-configuration kernel reads its joint values by.
+  const int* bodyVariableLanes = nullptr;
+  int numVariables = 0;
   const int* bodyPrismatic = nullptr;
   const float* bodyOrigin = nullptr;
   /// 3 per body: when the origin's rotation is a signed permutation, perm[j] is the row of
@@ -144,10 +148,10 @@ struct Kernel {
   /// moves over a stretch of a motion says whether the stretch may collide (SphereMotionRates).
   unsigned (*screen)(const RobotView& robot, const WorldView& world, const float* q,
                      const Growth& growth, float* scratch);
-  /// Whether the single configuration q[v * kLanes] collides: the same answer as
-  /// collides(..., lanes = 1) up to float rounding, with spheres rather than configurations in
-  /// the lanes (sphere_kernel_one.h).
-  bool (*collidesOne)(const RobotView& robot, const WorldView& world, const float* q,
+  /// Whether the single configuration x (numVariables doubles, each rounded to float) collides:
+  /// the same answer as collides(..., lanes = 1) up to float rounding, with spheres rather than
+  /// configurations in the lanes (sphere_kernel_one.h).
+  bool (*collidesOne)(const RobotView& robot, const WorldView& world, const double* x,
                       float* scratch);
   /// The bodies' poses of configuration `lane` (12 floats per body, as bodyOrigin), for tests.
   void (*bodyPoses)(const RobotView& robot, const float* q, int lane, float* scratch, float* poses);

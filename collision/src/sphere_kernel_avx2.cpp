@@ -29,6 +29,24 @@ inline V gatherLanes(const float* base, const int* indices) {
   return (V)_mm256_i32gather_ps(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices)),
                                 4);
 }
+/// Lane k: x[variable[k]] as float (variable[k] < n), from x's doubles in registers: each
+/// chunk of eight converted and permuted, the lanes whose variable it holds kept.
+inline V variableLanes(const double* x, int n, const int* variable) {
+  const __m256i index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(variable));
+  const __m256i upTo4 = _mm256_setr_epi64x(0, 1, 2, 3);
+  __m256 out = _mm256_setzero_ps();
+  for (int c = 0; 8 * c < n; ++c) {
+    const int left = n - 8 * c;
+    const __m256i low = _mm256_cmpgt_epi64(_mm256_set1_epi64x(left), upTo4);
+    const __m256i high = _mm256_cmpgt_epi64(_mm256_set1_epi64x(left - 4), upTo4);
+    const __m128 a = _mm256_cvtpd_ps(_mm256_maskload_pd(x + 8 * c, low));
+    const __m128 b = _mm256_cvtpd_ps(_mm256_maskload_pd(x + 8 * c + 4, high));
+    const __m256 chunk = _mm256_insertf128_ps(_mm256_castps128_ps256(a), b, 1);
+    const __m256i mine = _mm256_cmpeq_epi32(_mm256_srli_epi32(index, 3), _mm256_set1_epi32(c));
+    out = _mm256_blendv_ps(out, _mm256_permutevar8x32_ps(chunk, index), _mm256_castsi256_ps(mine));
+  }
+  return (V)out;
+}
 inline unsigned laneBits(I mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
 inline float laneMin(V a) {
   const __m128 m =
@@ -55,8 +73,8 @@ unsigned screen(const RobotView& robot, const WorldView& world, const float* q,
   return screenLanes(robot, world, q, growth, scratch);
 }
 
-bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
-  return collidesOneConfiguration(robot, world, q, scratch);
+bool collidesOne(const RobotView& robot, const WorldView& world, const double* x, float* scratch) {
+  return collidesOneConfiguration(robot, world, x, scratch);
 }
 
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {

@@ -45,16 +45,13 @@ inline Scratch1 scratchOfOne(const RobotView& robot, float* raw) {
 }
 
 /// sin and cos of every body's joint variable, kW bodies per call (bodies without a revolute
-/// joint get those of 0 or of their prismatic offset, unused).
-inline void jointSinCos(const RobotView& robot, const float* q, Scratch1& s) {
+/// joint get those of another variable, unused). The joint values go from x to the lanes without
+/// passing through memory (variableLanes), so no store has to be forwarded to a wider load.
+inline void jointSinCos(const RobotView& robot, const double* x, Scratch1& s) {
   const int n = paddedBodies(robot);
-  float* angle = s.sines + 2 * n;
-  angle[0] = 0.0f;
-  for (int b = 1; b < robot.numBodies; ++b) angle[b] = q[robot.bodyVariable[b] * kLanes];
-  for (int b = robot.numBodies; b < n; ++b) angle[b] = 0.0f;
   for (int b = 0; b < n; b += kW) {
     V sn, cs;
-    sinCos(loadLanes(angle + b), sn, cs);
+    sinCos(variableLanes(x, robot.numVariables, robot.bodyVariableLanes + b), sn, cs);
     storeLanes(s.sines + b, sn);
     storeLanes(s.sines + n + b, cs);
   }
@@ -74,11 +71,11 @@ inline void revolutePermuted(const Pose1& p, const float* o, const int* perm, fl
   t.col[2] = p.col[perm[2]] * s2;
 }
 
-/// Poses of every body for the configuration q[v * kLanes] (the same frames as
+/// Poses of every body for the configuration x (the same frames as
 /// forwardKinematics, composed in another order, so equal up to float rounding): a body's
 /// columns are its parent's rotation times its origin's columns.
-inline void forwardKinematicsOne(const RobotView& robot, const float* q, Scratch1& s) {
-  jointSinCos(robot, q, s);
+inline void forwardKinematicsOne(const RobotView& robot, const double* x, Scratch1& s) {
+  jointSinCos(robot, x, s);
   const int n = paddedBodies(robot);
   const float* o = robot.bodyOrigin;
   Pose1& root = s.poses[0];
@@ -98,7 +95,7 @@ inline void forwardKinematicsOne(const RobotView& robot, const float* q, Scratch
       t.col[j] = p.col[0] * o[j] + p.col[1] * o[3 + j] + p.col[2] * o[6 + j];
     }
     if (robot.bodyPrismatic[b]) {  // t <- t + v * (column 2 of R)
-      t.col[3] = t.col[3] + t.col[2] * q[robot.bodyVariable[b] * kLanes];
+      t.col[3] = t.col[3] + t.col[2] * static_cast<float>(x[robot.bodyVariable[b]]);
       continue;
     }
     const float sn = s.sines[b], cs = s.sines[n + b];
@@ -278,12 +275,12 @@ inline bool selfHitsOne(const RobotView& robot, Scratch1& s) {
   return false;
 }
 
-/// The kernel for one configuration q[v * kLanes]: the same checks, in the same order, as
+/// The kernel for one configuration x: the same checks, in the same order, as
 /// collidesLanes.
-inline bool collidesOneConfiguration(const RobotView& robot, const WorldView& world, const float* q,
-                                     float* raw) {
+inline bool collidesOneConfiguration(const RobotView& robot, const WorldView& world,
+                                     const double* x, float* raw) {
   Scratch1 s = scratchOfOne(robot, raw);
-  forwardKinematicsOne(robot, q, s);
+  forwardKinematicsOne(robot, x, s);
   for (int l = 0; l < robot.numLinks; ++l) {
     posePointOne(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 4 * l);
     s.ready[l] = 0.0f;

@@ -23,6 +23,9 @@ inline int quadrant(V j) { return static_cast<int>(j); }
 inline bool anyLane(bool mask) { return mask; }
 inline unsigned laneBits(bool mask) { return mask ? 1u : 0u; }
 inline V gatherLanes(const float* base, const int* indices) { return base[indices[0]]; }
+inline V variableLanes(const double* x, int, const int* variable) {
+  return static_cast<float>(x[variable[0]]);
+}
 inline float laneMin(V a) { return a; }
 inline float laneMax(V a) { return a; }
 
@@ -46,8 +49,8 @@ unsigned screen(const RobotView& robot, const WorldView& world, const float* q,
   return bits;
 }
 
-bool collidesOne(const RobotView& robot, const WorldView& world, const float* q, float* scratch) {
-  return collidesOneConfiguration(robot, world, q, scratch);
+bool collidesOne(const RobotView& robot, const WorldView& world, const double* x, float* scratch) {
+  return collidesOneConfiguration(robot, world, x, scratch);
 }
 
 void bodyPoses(const RobotView& robot, const float* q, int lane, float* scratch, float* poses) {
