@@ -68,6 +68,8 @@ struct RobotData {
   std::vector<int> pairBoundIndex;  ///< built from pairs by view()
   std::vector<float> pairReach;
   std::vector<int> robotLink;  ///< view link -> link of the robot model (-1: point robot)
+  bool pairsFirst = false;     ///< RobotView::pairsFirst
+  int numLeadPairs = 0;        ///< RobotView::numLeadPairs (at most the pairs there are)
 
   int addBody(int parent, int variable, bool prismatic, const Eigen::Isometry3d& origin) {
     bodyParent.push_back(parent);
@@ -114,11 +116,12 @@ struct RobotData {
   /// The view of the arrays (the pairs' blocks rebuilt from `pairs`).
   [[nodiscard]] spheres::RobotView view() {
     const std::size_t numPairs = pairs.size() / 2;
-    const std::size_t blocks = (numPairs + kLanes - 1) / kLanes;
+    const std::size_t lead = std::min(numPairs, static_cast<std::size_t>(numLeadPairs));
+    const std::size_t blocks = (numPairs - lead + kLanes - 1) / kLanes;
     pairBoundIndex.assign(2 * kLanes * blocks, 0);
     pairReach.assign(kLanes * blocks, 0.0f);
-    for (std::size_t p = 0; p < numPairs; ++p) {
-      const std::size_t blk = p / kLanes, slot = p % kLanes;
+    for (std::size_t p = lead; p < numPairs; ++p) {
+      const std::size_t blk = (p - lead) / kLanes, slot = (p - lead) % kLanes;
       const int a = pairs[2 * p], b = pairs[2 * p + 1];
       pairBoundIndex[2 * kLanes * blk + slot] = 4 * a;
       pairBoundIndex[2 * kLanes * blk + kLanes + slot] = 4 * b;
@@ -139,6 +142,8 @@ struct RobotData {
     v.bodyPrismatic = bodyPrismatic.data();
     v.bodyOrigin = bodyOrigin.data();
     v.bodyPerm = bodyPerm.data();
+    v.pairsFirst = pairsFirst;
+    v.numLeadPairs = static_cast<int>(lead);
     v.numLinks = static_cast<int>(linkBody.size());
     v.linkBody = linkBody.data();
     v.linkBegin = linkBegin.data();
@@ -620,9 +625,38 @@ class SphereCollisionChecker::Impl {
       robot_.pairs.push_back(pairs[2 * static_cast<std::size_t>(p)]);
       robot_.pairs.push_back(pairs[2 * static_cast<std::size_t>(p) + 1]);
     }
-    robotView_ = robot_.view();
-    robotView_.pairsFirst =
+    robot_.pairsFirst =
         !pairHits.empty() && (envHits.empty() || pairHits.front().first < envHits.front().first);
+    robot_.numLeadPairs = 0;
+    while (robot_.pairsFirst && 2 * robot_.numLeadPairs < static_cast<int>(robot_.pairs.size()) &&
+           boundsAlwaysMeet(qs, robot_.numLeadPairs)) {
+      ++robot_.numLeadPairs;
+    }
+    robotView_ = robot_.view();
+  }
+
+  /// Whether the bounding spheres of checked pair p meet at every configuration of qs.
+  bool boundsAlwaysMeet(const std::vector<State>& qs, int p) {
+    const spheres::RobotView v = robot_.view();
+    std::vector<float> poses(static_cast<std::size_t>(12 * v.numBodies));
+    auto centre = [&](int l) {
+      const float* t = poses.data() + 12 * v.linkBody[l];
+      const float* c = v.bound + 4 * l;
+      Eigen::Vector3d out;
+      for (int i = 0; i < 3; ++i) {
+        out[i] = double(t[3 * i]) * c[0] + double(t[3 * i + 1]) * c[1] +
+                 double(t[3 * i + 2]) * c[2] + t[9 + i];
+      }
+      return out;
+    };
+    const int a = v.pairs[2 * p], b = v.pairs[2 * p + 1];
+    const double reach = double(v.bound[4 * a + 3]) + v.bound[4 * b + 3];
+    for (const State& q : qs) {
+      for (int k = 0; k < dof_; ++k) std::fill_n(q_[k].f, kLanes, static_cast<float>(q[k]));
+      kernel_->bodyPoses(v, q_.front().f, 0, scratch(), poses.data());
+      if ((centre(a) - centre(b)).norm() > reach) return false;
+    }
+    return true;
   }
 
   int countHits(const std::vector<State>& qs) {

@@ -53,14 +53,19 @@ struct RobotView {
   const int* envLinks = nullptr;
   int numPairs = 0;
   const int* pairs = nullptr;  ///< 2 per pair
-  /// The pairs again in blocks of kLanes, for their bounding-sphere tests: per block, 4 a of
-  /// each slot's pair (a, b), then 4 b (2 * kLanes ints), and ra + rb (kLanes floats); slots
-  /// past numPairs hold link 0 twice and are never read.
+  /// The pairs from numLeadPairs on again in blocks of kLanes, for their bounding-sphere tests:
+  /// per block, 4 a of each slot's pair (a, b), then 4 b (2 * kLanes ints), and ra + rb (kLanes
+  /// floats); slots past numPairs hold link 0 twice and are never read.
   const int* pairBoundIndex = nullptr;
   const float* pairReach = nullptr;
   /// Whether self pairs are checked before the world (the order only changes how soon a
   /// collision is found, never the answer).
   bool pairsFirst = false;
+  /// With pairsFirst: the first pairs, whose bounding spheres met in every ordering sample, so
+  /// that their test decides nothing. The one-configuration kernel tests their spheres straight
+  /// after the kinematics, before it poses the other links' bounds, and leaves them out of
+  /// pairBoundIndex (whose blocks start at pair numLeadPairs).
+  int numLeadPairs = 0;
 };
 
 /// A query of a point-cloud structure: is some ball of the cloud within r of (x, y, z)?

@@ -253,7 +253,8 @@ inline bool linkSpheresHitOne(const RobotView& robot, Scratch1& s, int a, int b)
 /// Whether a checked pair of links touches: the pairs' bounding spheres kW at a time, then in
 /// order the spheres of each pair whose bounding spheres meet.
 inline bool selfHitsOne(const RobotView& robot, Scratch1& s) {
-  for (int blk = 0; blk * kLanes < robot.numPairs; ++blk) {
+  const int numBlocked = robot.numPairs - robot.numLeadPairs;
+  for (int blk = 0; blk * kLanes < numBlocked; ++blk) {
     const int* ia = robot.pairBoundIndex + 2 * kLanes * blk;
     const int* ib = ia + kLanes;
     const float* reach = robot.pairReach + kLanes * blk;
@@ -265,10 +266,10 @@ inline bool selfHitsOne(const RobotView& robot, Scratch1& s) {
       const V r = loadLanes(reach + slot);
       bits |= laneBits(dx * dx + dy * dy + dz * dz <= r * r) << slot;
     }
-    const int remaining = robot.numPairs - blk * kLanes;
+    const int remaining = numBlocked - blk * kLanes;
     if (remaining < kLanes) bits &= (1u << remaining) - 1u;
     for (; bits != 0; bits &= bits - 1) {
-      const int p = blk * kLanes + __builtin_ctz(bits);
+      const int p = robot.numLeadPairs + blk * kLanes + __builtin_ctz(bits);
       if (linkSpheresHitOne(robot, s, robot.pairs[2 * p], robot.pairs[2 * p + 1])) return true;
     }
   }
@@ -281,10 +282,17 @@ inline bool collidesOneConfiguration(const RobotView& robot, const WorldView& wo
                                      const double* x, float* raw) {
   Scratch1 s = scratchOfOne(robot, raw);
   forwardKinematicsOne(robot, x, s);
-  for (int l = 0; l < robot.numLinks; ++l) {
+  for (int l = 0; l < robot.numLinks; ++l) s.ready[l] = 0.0f;
+  auto poseBound = [&](int l) {
     posePointOne(s.poses[robot.linkBody[l]], robot.bound + 4 * l, s.bounds + 4 * l);
-    s.ready[l] = 0.0f;
+  };
+  for (int p = 0; p < robot.numLeadPairs; ++p) {  // with pairsFirst only
+    const int a = robot.pairs[2 * p], b = robot.pairs[2 * p + 1];
+    poseBound(a);
+    poseBound(b);
+    if (linkSpheresHitOne(robot, s, a, b)) return true;
   }
+  for (int l = 0; l < robot.numLinks; ++l) poseBound(l);
   return checksInOrder(
       robot, [&](int link) { return linkHitsWorldOne(robot, world, s, link); },
       [&] { return selfHitsOne(robot, s); });
