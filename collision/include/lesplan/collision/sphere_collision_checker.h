@@ -43,7 +43,9 @@ struct SphereCheckerOptions {
 ///   circumscribed 32-sided pyramid; the mesh's convex hull) whose faces move out by the padding,
 ///   tested conservatively near edges and vertices; point clouds through a PointCloudIndex;
 /// - self-collision: link pairs outside the allowed-collision matrix (the world's), a pair's
-///   bounding spheres tested before its spheres;
+///   bounding spheres tested before its spheres (in a single-state check, not for the leading
+///   pairs whose bounding spheres overlapped in every one of the configurations the checks are
+///   ordered by: their spheres are tested at once);
 /// - a state collides when a robot sphere meets an obstacle or another link's sphere; touching
 ///   (distance 0) counts as collision, which differs from `bullet` only on a set of measure zero.
 /// Point worlds: one sphere of radius pointRadius at the state (z = 0 in 2-D) among the world's
