@@ -26,7 +26,7 @@ struct Scratch1 {
   float* centres;  ///< per block of kLanes spheres: x[kLanes], y[kLanes], z[kLanes]
   Pose1* poses;    ///< per body
   float* bounds;   ///< per link: posed bounding-sphere centre x y z, then a spare float
-  float* sines;    ///< per body (padded to kLanes): sin, then (at +paddedBodies) cos, then angles
+  float* sines;    ///< per body (padded to kLanes): sin, then (at +paddedBodies) cos
   float* ready;    ///< per link: 1 once its spheres are posed
 };
 
@@ -40,7 +40,7 @@ inline Scratch1 scratchOfOne(const RobotView& robot, float* raw) {
   s.poses = reinterpret_cast<Pose1*>(raw + 3 * kLanes * robot.linkBlock[robot.numLinks]);
   s.bounds = reinterpret_cast<float*>(s.poses + robot.numBodies);
   s.sines = s.bounds + 4 * robot.numLinks;
-  s.ready = s.sines + 3 * paddedBodies(robot);
+  s.ready = s.sines + 2 * paddedBodies(robot);
   return s;
 }
 

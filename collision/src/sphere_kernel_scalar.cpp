@@ -75,11 +75,11 @@ std::int64_t scratchFloats(const RobotView& robot) {
   const std::int64_t vectors =
       12LL * robot.numBodies + 3LL * robot.linkBegin[robot.numLinks] + 3LL * robot.numLinks;
   const std::int64_t lanes = vectors * kLanes + robot.numLinks + kLanes;
-  // One-configuration layout: 3 * kLanes centres per block, 12 per body, 4 per link, sines,
-  // cosines and angles of the padded bodies, ready flags.
+  // One-configuration layout: 3 * kLanes centres per block, a pose of four four-float columns
+  // per body, 4 per link, sines and cosines of the padded bodies, ready flags.
   const std::int64_t padded = (robot.numBodies + kLanes - 1) / kLanes * kLanes;
-  const std::int64_t one = 3LL * kLanes * robot.linkBlock[robot.numLinks] + 12LL * robot.numBodies +
-                           5LL * robot.numLinks + 3 * padded + kLanes;
+  const std::int64_t one = 3LL * kLanes * robot.linkBlock[robot.numLinks] + 16LL * robot.numBodies +
+                           5LL * robot.numLinks + 2 * padded + kLanes;
   return lanes > one ? lanes : one;
 }
 
