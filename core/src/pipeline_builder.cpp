@@ -6,6 +6,7 @@
 #include "lesplan/core/connect_growth.h"
 #include "lesplan/core/extend_growth.h"
 #include "lesplan/core/goal_bias_sampler.h"
+#include "lesplan/core/lean_connect_growth.h"
 #include "lesplan/core/partial_shortcut_refinement.h"
 #include "lesplan/core/reduce_refinement.h"
 #include "lesplan/core/relax_refinement.h"
@@ -107,6 +108,10 @@ void registerGrowth(Registries& registries) {
       "connect",
       "RRT-Connect (Kuffner & LaValle 2000) with RRG near sets: a goal tree and the graph "
       "alternate extend and greedy connect until they meet, then Extend");
+  registries.growth.addModule<LeanConnectGrowth>(
+      "lean-connect",
+      "RRT-Connect in flat trees outside the graph (balanced, dynamic domain: VAMP's RRTC) until "
+      "they meet; the joined path enters the graph, then Extend");
 }
 
 void registerRefinement(Registries& registries) {

@@ -222,18 +222,21 @@ CounterList Planner::moduleCounters() const {
 void Planner::refineNewBest() {
   RefinementStats& r = stats_.refinement;
   const double t0 = stopwatchSeconds();
+  // The first solution is refined in full (up to the run's own deadline); later ones share.
+  const bool first = r.calls == 0 && r.skipped == 0;
   const double allowance = options_.refineShare * t0 - r.seconds;
-  if (!(allowance > 0.0)) {
+  if (!first && !(allowance > 0.0)) {
     ++r.skipped;
     return;
   }
+  const Deadline deadline = first ? modules_.collision->deadline() : Deadline::after(allowance);
   const std::vector<VertexId> vertices = solutionVertices();
   std::vector<State> path;
   for (VertexId v : vertices) path.emplace_back(graph_.state(v));
   if (path.size() >= 2) {
     const RefinementContext context{problem_.space, *problem_.objective, *modules_.collision};
     const RefinedPath refined =
-        modules_.refinement->refine(path, context, refineRng_, Deadline::after(allowance));
+        modules_.refinement->refine(path, context, refineRng_, deadline);
     ++r.calls;
     if (refined.deadlineReached) ++r.deadlineHits;
     r.lastRefinedCost = refined.cost;

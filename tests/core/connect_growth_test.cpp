@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "lesplan/core/lean_connect_growth.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/point_world.h"
 #include "lesplan/testing/test_problems.h"
@@ -296,6 +297,133 @@ TEST(ConnectGrowth, RejectsAnOutOfRangeOption) {
   options.goalSamples = 0;
   EXPECT_THROW(ConnectGrowth{options}, Error);
   EXPECT_TRUE(builtinRegistries().growth.contains("connect"));
+}
+
+// ---- Lean connect: flat trees until the meet ----
+
+TEST(LeanConnectGrowth, FindsANarrowPassageSolutionInFarFewerIterationsThanExtend) {
+  const auto env = twoRooms();
+  std::vector<double> extendIterations, leanIterations;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    auto extend = makePlanner(*env, std::make_unique<ExtendGrowth>(), "uniform", "none", seed);
+    auto lean = makePlanner(*env, std::make_unique<LeanConnectGrowth>(), "uniform", "none", seed);
+    extendIterations.push_back(static_cast<double>(iterateToFirstSolution(*extend, 20000)));
+    leanIterations.push_back(static_cast<double>(iterateToFirstSolution(*lean, 20000)));
+    EXPECT_TRUE(lean->view().hasSolution()) << "seed " << seed;
+  }
+  const double e = median(extendIterations), c = median(leanIterations);
+  RecordProperty("lean_median_iterations", std::to_string(c));
+  EXPECT_LT(4.0 * c, e) << "median iterations: lean-connect " << c << ", extend " << e;
+}
+
+// Until the trees meet nothing enters the planner's graph; at the meet the joined path does, as
+// a chain whose every edge is collision-free (an exact segment test) and at most eta long; then
+// RRT# improves the solution from the graph as Extend grows it.
+TEST(LeanConnectGrowth, OnlyTheJoinedPathEntersTheGraphAndRrtSharpImprovesIt) {
+  const auto env = goalInABox();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    auto growth = std::make_unique<LeanConnectGrowth>();
+    const LeanConnectGrowth& lean = *growth;
+    auto planner = makePlanner(*env, std::move(growth), "informed", "rrt-sharp", seed);
+    planner->iterate();
+    ASSERT_FALSE(planner->view().hasSolution());
+    EXPECT_TRUE(lean.bidirectional());
+    EXPECT_GE(lean.startTreeSize() + lean.goalTreeSize(), 2u);
+    while (!planner->view().hasSolution() && planner->stats().iterations < 20000) {
+      EXPECT_EQ(planner->graph().numVertices(), 1u);
+      planner->iterate();
+    }
+    ASSERT_TRUE(planner->view().hasSolution()) << "seed " << seed;
+    EXPECT_FALSE(lean.bidirectional());
+    EXPECT_EQ(lean.startTreeSize() + lean.goalTreeSize(), 0u);
+    EXPECT_EQ(planner->graph().numVertices(), planner->solutionPath().size());
+    EXPECT_EQ(planner->graph().numEdges() + 1, planner->graph().numVertices());
+    EXPECT_EQ(planner->solutionPath().back(), state2(0.8, 0.5));
+    expectValidConnectedGraph(*planner, *env);
+    expectPathCostIsSumOfEdges(*planner);
+    const double first = planner->stats().bestCost;
+    Termination t;
+    t.iterations = 3000;
+    planner->run(t);
+    EXPECT_LT(planner->stats().bestCost, first) << "seed " << seed;
+    expectValidConnectedGraph(*planner, *env);
+    expectPathCostIsSumOfEdges(*planner);
+    testing::expectAcyclic(planner->graph(), planner->startVertex());
+  }
+}
+
+// A free straight start-goal segment is taken at the first call, in pieces of at most eta.
+TEST(LeanConnectGrowth, TakesAFreeStraightSegmentAtOnce) {
+  auto env = pointWorld({box2(0.3, 0.0, 0.4, 0.3)},
+                        std::make_unique<GoalState>(state2(0.9, 0.5), 0.0), 0.05);
+  auto planner = makePlanner(*env, std::make_unique<LeanConnectGrowth>(), "uniform", "none", 1);
+  planner->iterate();
+  ASSERT_TRUE(planner->view().hasSolution());
+  EXPECT_NEAR(planner->stats().bestCost, 0.8, 1e-12);
+  EXPECT_GE(planner->solutionPath().size(), 17u);  // pieces of at most 0.05
+  expectValidConnectedGraph(*planner, *env);
+}
+
+TEST(LeanConnectGrowth, EachOfSeveralGoalStatesAndAGoalRegionCanBeReached) {
+  const std::vector<State> goals{state2(0.8, 0.2), state2(0.8, 0.5), state2(0.8, 0.8)};
+  for (std::size_t open = 0; open < goals.size(); ++open) {
+    std::vector<AxisBox> boxes;
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      addBoxWithOpening(boxes, 0.7, goals[i][1] - 0.08, 0.9, goals[i][1] + 0.08,
+                        i == open ? 0.06 : 0.0);
+    }
+    const auto env = pointWorld(std::move(boxes), std::make_unique<GoalStates>(goals, 0.0), 0.05);
+    auto planner =
+        makePlanner(*env, std::make_unique<LeanConnectGrowth>(), "uniform", "rrt-sharp", 4);
+    iterateToFirstSolution(*planner, 30000);
+    ASSERT_TRUE(planner->view().hasSolution()) << "goal " << open;
+    EXPECT_EQ(planner->solutionPath().back(), goals[open]);
+    expectValidConnectedGraph(*planner, *env);
+  }
+  auto env = pointWorld({box2(0.45, 0.0, 0.55, 0.7), box2(0.45, 0.75, 0.55, 1.0)},
+                        std::make_unique<GoalBox>(state2(0.8, 0.4), state2(0.9, 0.6)), 0.05);
+  LeanConnectOptions options;
+  options.goalSamples = 5;
+  auto growth = std::make_unique<LeanConnectGrowth>(options);
+  const LeanConnectGrowth& lean = *growth;
+  auto planner = makePlanner(*env, std::move(growth), "uniform", "rrt-sharp", 3);
+  planner->iterate();
+  ASSERT_FALSE(planner->view().hasSolution());
+  EXPECT_GE(lean.goalTreeSize(), 5u);
+  iterateToFirstSolution(*planner, 20000);
+  ASSERT_TRUE(planner->view().hasSolution());
+  EXPECT_TRUE(env->problem.goal->isSatisfied(planner->solutionPath().back()));
+  expectValidConnectedGraph(*planner, *env);
+}
+
+TEST(LeanConnectGrowth, SameSeedGivesTheSameGraph) {
+  const auto env = goalInABox();
+  auto run = [&](std::uint64_t seed) {
+    auto planner =
+        makePlanner(*env, std::make_unique<LeanConnectGrowth>(), "uniform", "rrt-sharp", seed);
+    Termination t;
+    t.iterations = 1500;
+    planner->run(t);
+    return planner;
+  };
+  const auto a = run(7), b = run(7), c = run(8);
+  testing::expectSameGraph(a->graph(), b->graph());
+  EXPECT_EQ(a->stats().firstSolutionIteration, b->stats().firstSolutionIteration);
+  EXPECT_EQ(a->stats().bestCost, b->stats().bestCost);
+  EXPECT_NE(a->stats().bestCost, c->stats().bestCost);
+}
+
+TEST(LeanConnectGrowth, RejectsAnOutOfRangeOption) {
+  LeanConnectOptions options;
+  options.radius = 0.0;
+  EXPECT_THROW(LeanConnectGrowth{options}, Error);
+  options = {};
+  options.alpha = 1.0;
+  EXPECT_THROW(LeanConnectGrowth{options}, Error);
+  options = {};
+  options.goalSamples = 0;
+  EXPECT_THROW(LeanConnectGrowth{options}, Error);
+  EXPECT_TRUE(builtinRegistries().growth.contains("lean-connect"));
 }
 
 /// A growth call on a one-vertex graph in the obstacle-free unit square, eta 0.2.

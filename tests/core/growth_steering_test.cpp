@@ -1,14 +1,15 @@
 // Steering by every registered growth module, with samples placed at chosen distances from the
 // graph (a little inside and a little beyond eta among them): each new vertex lies in the bounds
 // and at most eta from the vertex it was steered from; while a module extends towards the sample
-// (Extend; Connect once its trees have met), the first new vertex is min(distance, eta) from the
-// sample's nearest vertex, on the segment towards it; with the radius rule every edge is at most
-// eta long.
+// (Extend; Connect and lean connect once their trees have met), the first new vertex is
+// min(distance, eta) from the sample's nearest vertex, on the segment towards it; with the radius
+// rule every edge is at most eta long.
 #include <gtest/gtest.h>
 
 #include <array>
 
 #include "lesplan/core/connect_growth.h"
+#include "lesplan/core/lean_connect_growth.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/testing/test_problems.h"
 
@@ -57,7 +58,10 @@ class SteeringCheck final : public Growth {
       }
     }
     const auto* connect = dynamic_cast<const ConnectGrowth*>(inner_.get());
-    const bool towardsSample = connect == nullptr || !connect->bidirectional();
+    const auto* lean = dynamic_cast<const LeanConnectGrowth*>(inner_.get());
+    const bool towardsSample = (connect == nullptr || !connect->bidirectional()) &&
+                               (lean == nullptr || (!lean->bidirectional() && calls_ > 0));
+    ++calls_;
     const std::span<const NewVertex> added = inner_->extend(sample, context, rng);
     for (const NewVertex& nv : added) {
       const auto x = graph.state(nv.id);
@@ -85,6 +89,7 @@ class SteeringCheck final : public Growth {
 
  private:
   std::unique_ptr<Growth> inner_;
+  int calls_ = 0;
 };
 
 TEST(GrowthSteering, EveryModuleStepsAtMostEtaAndExactlyMinDistanceEta) {
@@ -110,8 +115,10 @@ TEST(GrowthSteering, EveryModuleStepsAtMostEtaAndExactlyMinDistanceEta) {
       for (std::size_t i = 0; i < c.failures.size() && i < 5; ++i) ADD_FAILURE() << c.failures[i];
       EXPECT_TRUE(c.failures.empty()) << c.failures.size() << " failures";
       // Connect's bidirectional phase is left out of the exact check (odd calls steer the main
-      // graph towards the goal tree, not the sample); Extend steers towards every sample.
-      if (growth != "connect") {
+      // graph towards the goal tree, not the sample), and so is lean connect's, whose trees
+      // grow outside the graph: samples near the graph's one vertex may never let them meet;
+      // Extend steers towards every sample.
+      if (growth != "connect" && growth != "lean-connect") {
         EXPECT_GT(c.exactSteps, 300);
         EXPECT_GT(c.beyondEta, 10);
       }

@@ -13,3 +13,8 @@ target_link_libraries(lesplan_allocation_count PRIVATE lesplan::lesplan)
 add_executable(sampler_bench sampler_bench.cpp)
 target_link_libraries(sampler_bench PRIVATE lesplan::lesplan benchmark::benchmark)
 lesplan_warnings(sampler_bench)
+
+# The time to a first solution on MoveIt problem sets, in one process (see BENCHMARKS.md).
+add_executable(first_solution_profile first_solution_profile.cpp)
+target_link_libraries(first_solution_profile PRIVATE lesplan::lesplan)
+lesplan_warnings(first_solution_profile)

@@ -5,6 +5,7 @@
 #include "lesplan/core/connect_growth.h"
 #include "lesplan/core/extend_growth.h"
 #include "lesplan/core/goal_bias_sampler.h"
+#include "lesplan/core/lean_connect_growth.h"
 #include "lesplan/core/pipeline_builder.h"
 #include "lesplan/core/planner.h"
 #include "lesplan/core/registry.h"

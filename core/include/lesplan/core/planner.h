@@ -109,7 +109,9 @@ struct PlannerStats {
 /// of the start and goal, and throws Error with a one-line message otherwise.
 /// Under an iteration budget, the same problem, modules and seed give the same graph bit for bit.
 ///
-/// Refinement (optional module): when an iteration of run() finds a new best solution and the
+/// Refinement (optional module): the first solution is refined in full, with the run's own
+/// deadline (VAMP and OMPL simplify their first path the same way), so that a short budget returns
+/// a short path; then, when an iteration of run() finds a new best solution and the
 /// refinement time so far is below refineShare x planning time, the best path is refined with
 /// the rest of that allowance as deadline (and a generator of its own, seeded from the seed, so
 /// the sampler's stream is unchanged); a cheaper result is inserted into the graph (PathInsertion)

@@ -72,8 +72,9 @@ class NoRefinement final : public Refinement {
 };
 
 /// When the planner refines: the share of planning time refinement may use. The planner refines
-/// on each new best solution, as long as the refinement time so far is below share x planning
-/// time so far; each call's deadline is the rest of that allowance.
+/// the first solution in full (deadline: the run's), then each new best solution as long as the
+/// refinement time so far is below share x planning time so far; each later call's deadline is
+/// the rest of that allowance.
 struct RefinementSchedule {
   double share = 0.1;  ///< refine_share
 

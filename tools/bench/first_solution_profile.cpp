@@ -1,0 +1,98 @@
+// The time to a first solution on MoveIt problem sets, in one process: what the profile of the
+// bidirectional phase runs (BENCHMARKS.md, "Where the first solution's microseconds go").
+//
+//   first_solution_profile SETS_DIR URDF SRDF GROUP GROWTH [ETA=1] [SEEDS=1] [REPEATS=3]
+//
+// Every SETS_DIR/SCENARIO/sceneNNNN.yaml + requestNNNN.yaml pair is loaded once (collision
+// `spheres`, resolution 0.01); per seed, a planner (informed sampler, rrt-sharp, goal bias 0.05,
+// the growth module GROWTH) is built REPEATS times and run until its first solution (or 1 s), so
+// that later runs see warm caches; the last run's planning time is kept. Prints one line per
+// scenario (median, 95th percentile, worst, unsolved) and, under callgrind, only the planning
+// runs are counted: valgrind --tool=callgrind --toggle-collect='*measuredRun*' ...
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lesplan/lesplan.h"
+#include "lesplan/robot/moveit_environment.h"
+
+namespace {
+
+using namespace lesplan;
+namespace fs = std::filesystem;
+
+/// Runs until the first solution; not inlined, so that callgrind can count it alone.
+__attribute__((noinline)) double measuredRun(Planner& planner) {
+  Termination t;
+  t.seconds = 1.0;
+  t.targetCost = 1e300;  // any solution ends the run
+  return planner.run(t).firstSolutionTime;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 6) {
+    std::fprintf(stderr,
+                 "usage: first_solution_profile SETS_DIR URDF SRDF GROUP GROWTH [ETA] [SEEDS] "
+                 "[REPEATS]\n");
+    return 2;
+  }
+  const double eta = argc > 6 ? std::stod(argv[6]) : 1.0;
+  const int seeds = argc > 7 ? std::stoi(argv[7]) : 1;
+  const int repeats = argc > 8 ? std::stoi(argv[8]) : 3;
+  std::vector<fs::path> scenarios;
+  for (const auto& e : fs::directory_iterator(argv[1])) {
+    if (e.is_directory()) scenarios.push_back(e.path());
+  }
+  std::sort(scenarios.begin(), scenarios.end());
+  try {
+    for (const fs::path& dir : scenarios) {
+      std::vector<double> times;
+      int unsolved = 0;
+      for (const MoveItProblemFiles& files : listProblemSet(dir.string())) {
+        MoveItProblemSpec spec;
+        spec.urdf = argv[2];
+        spec.srdf = argv[3];
+        spec.group = argv[4];
+        spec.scene = files.scene;
+        spec.request = files.request;
+        spec.collision = "spheres";
+        spec.eta = eta;
+        const auto env = makeMoveItEnvironment(spec);
+        for (int seed = 1; seed <= seeds; ++seed) {
+          double t = 0.0;
+          for (int r = 0; r < repeats; ++r) {
+            PipelineSpec pipeline;
+            pipeline.growth = {argv[5], {}};
+            pipeline.seed = static_cast<std::uint64_t>(seed);
+            auto planner = buildPlanner(builtinRegistries(), *env, pipeline);
+            t = measuredRun(*planner);
+          }
+          if (t < 1e300) {
+            times.push_back(t);
+          } else {
+            ++unsolved;
+          }
+        }
+      }
+      std::printf("%-12s runs %4zu  median %8.1f us  p95 %8.1f us  max %9.1f us  unsolved %d\n",
+                  dir.filename().c_str(), times.size() + static_cast<std::size_t>(unsolved),
+                  1e6 * quantile(times, 0.5), 1e6 * quantile(times, 0.95),
+                  1e6 * quantile(times, 1.0), unsolved);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "first_solution_profile: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
