@@ -19,6 +19,7 @@ lesplan_add_library(lesplan_core core
   src/extend_growth.cpp
   src/connect_growth.cpp
   src/lean_connect_growth.cpp
+  src/process_memory.cpp
   src/goal_bias_sampler.cpp
   src/deadline.cpp
   src/refinement.cpp

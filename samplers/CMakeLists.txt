@@ -1,6 +1,7 @@
 lesplan_add_library(lesplan_samplers samplers
   src/register_samplers.cpp
   src/informed_sampler.cpp
+  src/halton_sequence.cpp
   src/relevant_vertex_set.cpp
   src/subtree_sizes.cpp
   src/les_objective.cpp

@@ -733,6 +733,7 @@ class SphereCollisionChecker::Impl {
     rates_.speeds(absDelta_.data(), speed_.data());
     const spheres::Growth growth{speed_.data(), speed_.data() + rates_.numLinks(), half_.f,
                                  laneMargin_.f};
+    if (n >= kLanes && probeCollides(a, n, growth, checked)) return false;
     queue_.clear();
     queue_.push_back({1, n});
     std::size_t head = 0;
@@ -761,6 +762,22 @@ class SphereCollisionChecker::Impl {
       }
     }
     return true;
+  }
+
+  /// Whether one of kLanes states spread evenly over the motion, the last b, collides (checked
+  /// exactly, as single states): most motions that collide do so at one of them (VAMP's rake),
+  /// and are then refused by one kernel call instead of a descent through stretches.
+  bool probeCollides(ConstStateRef a, long n, const spheres::Growth& growth,
+                     std::uint64_t& checked) {
+    Stretch lane[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const long i = (static_cast<long>(k) + 1) * n / kLanes;
+      lane[k] = {i, i};
+    }
+    fillBatch(a, n, lane, kLanes);
+    checked += kLanes;
+    const unsigned bits = kernel_->screen(robotView_, worldView_, q_.front().f, growth, scratch());
+    return (bits & ((1u << kLanes) - 1u)) != 0;
   }
 
   /// Up to kLanes stretches from the queue's head; while lanes are left, the widest of them is

@@ -14,7 +14,11 @@ const ParamSet<InformedOptions>& InformedOptions::paramSet() {
           .add("max_attempts", &InformedOptions::maxAttempts,
                ParamRange::closed(1, std::numeric_limits<int>::max()),
                "rejections at the bounds before one sample falls back to a uniform sample of the "
-               "bounds (counted as a fallback)");
+               "bounds (counted as a fallback)")
+          .add("uninformed", &InformedOptions::uninformed,
+               {{"uniform", UninformedSequence::kUniform}, {"halton", UninformedSequence::kHalton}},
+               "samples before the first solution: uniform random, or a Halton sequence (bases "
+               "3, 5, 7, ..., shifted by offsets drawn from the planner's generator)");
   return set;
 }
 
@@ -23,6 +27,9 @@ InformedSampler::InformedSampler(InformedOptions options)
 
 void InformedSampler::doSetup(const PlannerView& view) {
   const int d = view.space.dimension();
+  if (options_.uninformed == UninformedSequence::kHalton) {
+    halton_ = std::make_unique<HaltonSequence>(d, true);
+  }
   focusStart_ = view.startState;
   focusGoal_ = view.goal.representative();
   pointGoal_ = view.goal.isPointGoal();
@@ -78,7 +85,11 @@ bool InformedSampler::sampleBoxRejection(const PlannerView& view, double cost, R
 
 void InformedSampler::sampleInformed(const PlannerView& view, double cost, Rng& rng, StateRef out) {
   if (!(cost < kInfinity)) {
-    view.space.sampleUniform(rng, out);
+    if (halton_) {
+      halton_->next(view.space, rng, out);
+    } else {
+      view.space.sampleUniform(rng, out);
+    }
     return;
   }
   bool ok = false;

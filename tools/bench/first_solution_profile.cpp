@@ -2,20 +2,26 @@
 // bidirectional phase runs (BENCHMARKS.md, "Where the first solution's microseconds go").
 //
 //   first_solution_profile SETS_DIR URDF SRDF GROUP GROWTH [ETA=1] [SEEDS=1] [REPEATS=3]
+//                          [RESOLUTION=0.01] [GOAL_BIAS=0.05]
+//                          [SAMPLER=informed, or NAME:KEY=VALUE]
 //
 // Every SETS_DIR/SCENARIO/sceneNNNN.yaml + requestNNNN.yaml pair is loaded once (collision
 // `spheres`, resolution 0.01); per seed, a planner (informed sampler, rrt-sharp, goal bias 0.05,
 // the growth module GROWTH) is built REPEATS times and run until its first solution (or 1 s), so
 // that later runs see warm caches; the last run's planning time is kept. Prints one line per
 // scenario (median, 95th percentile, worst, unsolved) and, under callgrind, only the planning
-// runs are counted: valgrind --tool=callgrind --toggle-collect='*measuredRun*' ...
+// runs are counted (FIRST_SOLUTION_PROFILE_ROWS=1 in the environment also prints one row per
+// run on stderr: scenario,id,seed,us): valgrind --tool=callgrind --toggle-collect='*measuredRun*'
+// ...
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "lesplan/core/process_memory.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/robot/moveit_environment.h"
 
@@ -41,15 +47,19 @@ double quantile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  retainFreedMemory();
   if (argc < 6) {
     std::fprintf(stderr,
                  "usage: first_solution_profile SETS_DIR URDF SRDF GROUP GROWTH [ETA] [SEEDS] "
-                 "[REPEATS]\n");
+                 "[REPEATS] [RESOLUTION] [GOAL_BIAS] [SAMPLER]\n");
     return 2;
   }
   const double eta = argc > 6 ? std::stod(argv[6]) : 1.0;
   const int seeds = argc > 7 ? std::stoi(argv[7]) : 1;
   const int repeats = argc > 8 ? std::stoi(argv[8]) : 3;
+  const double resolution = argc > 9 ? std::stod(argv[9]) : 0.01;
+  const double goalBias = argc > 10 ? std::stod(argv[10]) : 0.05;
+  const std::string sampler = argc > 11 ? argv[11] : "informed";
   std::vector<fs::path> scenarios;
   for (const auto& e : fs::directory_iterator(argv[1])) {
     if (e.is_directory()) scenarios.push_back(e.path());
@@ -68,15 +78,27 @@ int main(int argc, char** argv) {
         spec.request = files.request;
         spec.collision = "spheres";
         spec.eta = eta;
+        spec.resolution = resolution;
         const auto env = makeMoveItEnvironment(spec);
         for (int seed = 1; seed <= seeds; ++seed) {
           double t = 0.0;
           for (int r = 0; r < repeats; ++r) {
             PipelineSpec pipeline;
             pipeline.growth = {argv[5], {}};
+            pipeline.sampler = {sampler.substr(0, sampler.find(':')), {}};
+            if (const auto colon = sampler.find(':'); colon != std::string::npos) {
+              const std::string kv = sampler.substr(colon + 1);
+              pipeline.sampler.params.set(kv.substr(0, kv.find('=')),
+                                          std::string(kv.substr(kv.find('=') + 1)));
+            }
+            pipeline.goalBias = goalBias;
             pipeline.seed = static_cast<std::uint64_t>(seed);
             auto planner = buildPlanner(builtinRegistries(), *env, pipeline);
             t = measuredRun(*planner);
+          }
+          if (std::getenv("FIRST_SOLUTION_PROFILE_ROWS") != nullptr) {
+            std::fprintf(stderr, "%s,%s,%d,%.1f\n", dir.filename().c_str(), files.id.c_str(), seed,
+                         1e6 * t);
           }
           if (t < 1e300) {
             times.push_back(t);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "lesplan/core/process_memory.h"
 
 #ifndef LESPLAN_VERSION
 #define LESPLAN_VERSION "unknown"
@@ -59,6 +60,7 @@ std::string oneLine(std::string s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  lesplan::retainFreedMemory();
   CLI::App app{"lesplan: sampling-based motion planning with Locally Exploitative Sampling"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("lesplan ") + LESPLAN_VERSION);

@@ -3,20 +3,30 @@
 /// Direct informed sampling of the prolate hyperspheroid.
 
 #include <cstdint>
+#include <memory>
 
 #include "lesplan/core/params.h"
 #include "lesplan/core/sampler.h"
+#include "lesplan/samplers/halton_sequence.h"
 
 namespace lesplan {
 
+/// The samples before the first solution (and whenever the cost bound is infinite).
+enum class UninformedSequence {
+  kUniform,  ///< uniform random samples of the bounds
+  kHalton,   ///< the shifted Halton sequence (HaltonSequence), as VAMP's planners sample
+};
+
 /// The parameters of InformedSampler; names, ranges and docs in paramSet() (`lesplan list`).
 struct InformedOptions {
-  int maxAttempts = 10000;  ///< max_attempts
+  int maxAttempts = 10000;                                       ///< max_attempts
+  UninformedSequence uninformed = UninformedSequence::kUniform;  ///< uninformed
 
   [[nodiscard]] static const ParamSet<InformedOptions>& paramSet();
 };
 
-/// Informed sampling. Before the first solution: uniform in the bounds. After: uniform in the
+/// Informed sampling. Before the first solution: uniform in the bounds (`uninformed: uniform`),
+/// or the points of a shifted Halton sequence (`uninformed: halton`). After: uniform in the
 /// informed set X_f = {x : ||x - x_s|| + ||x - x_g|| < c_best / C_min} intersected with the bounds,
 /// by the direct method (unit-ball sample, scaled by the hyperspheroid's radii, rotated into the
 /// world frame and translated to the centre of the foci) with rejection at the bounds. When the
@@ -47,6 +57,7 @@ class InformedSampler final : public Sampler {
   bool sampleBoxRejection(const PlannerView& view, double cost, Rng& rng, StateRef out);
 
   InformedOptions options_;
+  std::unique_ptr<HaltonSequence> halton_;
   State focusStart_, focusGoal_, centre_, radii_, ball_;
   Eigen::MatrixXd rotation_;
   double minTransverse_ = 0.0;  ///< c_min = ||x_g - x_s||
