@@ -17,7 +17,7 @@ std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& 
                                     const std::string& group, const std::string& scene,
                                     const std::string& request,
                                     const std::vector<std::string>& packagePaths,
-                                    const std::string& collision) {
+                                    const std::string& collision, bool strict) {
   MoveItProblemSpec spec;
   spec.urdf = urdf;
   spec.srdf = srdf;
@@ -26,6 +26,7 @@ std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& 
   spec.request = request;
   spec.packagePaths = packagePaths;
   spec.collision = collision;
+  spec.strict = strict;
   return makeMoveItEnvironment(spec);
 }
 
@@ -46,10 +47,12 @@ void bindEnvironment(py::module_& m) {
       .def_static("from_moveit", &moveit, py::kw_only(), py::arg("urdf"), py::arg("srdf"),
                   py::arg("group") = "", py::arg("scene") = "", py::arg("request") = "",
                   py::arg("package_paths") = std::vector<std::string>{},
-                  py::arg("collision") = "bullet")
+                  py::arg("collision") = "bullet", py::arg("strict") = false)
       .def_readonly("name", &E::name)
       .def_readonly("default_eta", &E::defaultEta)
       .def_readonly("default_collision", &E::defaultCollision)
+      .def_readonly("ignored_joints", &E::ignoredJoints,
+                    "joints the URDF declares fixed whose values the files gave (ignored)")
       .def_property_readonly("dimension", [](const E& e) { return e.problem.space.dimension(); })
       .def_property_readonly("coordinates", &Environment::coordinateNames)
       .def_property_readonly("lower", [](const E& e) { return toArray(e.problem.space.lower()); })

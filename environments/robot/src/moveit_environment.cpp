@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <set>
 
 #include "lesplan/core/goal.h"
 #include "lesplan/core/objective.h"
@@ -53,15 +54,60 @@ MoveItInputs readInputs(const MoveItProblemSpec& spec) {
           std::move(request)};
 }
 
+/// The joints the scene's robot_state and the request's start_state give values for that the
+/// problem does not plan for: movable joints to hold, and joints the URDF declares fixed (whose
+/// values are ignored), sorted.
+struct HeldJoints {
+  JointValues held;
+  std::set<std::string> ignored;
+};
+
+std::string quotedList(const std::set<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
+
+/// Adds the values `values` of the state `key` of file `file` to `out`: a name that is no joint
+/// of the robot is an error naming it and the file, as is one of a fixed joint when `strict`.
+void addStateValues(const JointValues& values, const std::string& file, const std::string& key,
+                    const MoveItInputs& in, bool strict, HeldJoints& out) {
+  std::map<std::string, JointType> types;
+  for (const RobotLink& l : in.robot.links()) {
+    if (l.parent >= 0) types[l.jointName] = l.jointType;
+  }
+  std::set<std::string> fixed;
+  for (const auto& [name, value] : values) {
+    const auto it = types.find(name);
+    if (it == types.end()) {
+      throw Error(file + ": " + key + ": unknown joint '" + name + "' (robot '" + in.robot.name() +
+                  "' has no joint of that name)");
+    }
+    if (it->second == JointType::kFixed) {
+      fixed.insert(name);
+    } else {
+      out.held[name] = value;  // the request's start state after the scene's robot state
+    }
+  }
+  if (strict && !fixed.empty()) {
+    throw Error(file + ": " + key + ": values of joints the URDF declares fixed: " +
+                quotedList(fixed) + " (strict: an error, not ignored)");
+  }
+  out.ignored.insert(fixed.begin(), fixed.end());
+}
+
 /// The values of the joints the problem does not plan for: the scene's robot state, then the
 /// request's start state on top of it (MoveIt's start state is a difference to the scene's).
-JointValues heldPositions(const MoveItInputs& in) {
-  JointValues held = in.scene.jointPositions;
+HeldJoints heldJoints(const MoveItProblemSpec& spec, const MoveItInputs& in) {
+  HeldJoints out;
+  addStateValues(in.scene.jointPositions, spec.scene, "robot_state.joint_state", in, spec.strict,
+                 out);
   if (in.request) {
-    for (const auto& [name, value] : in.request->startJoints) held[name] = value;
+    addStateValues(in.request->startJoints, spec.request, "start_state.joint_state", in,
+                   spec.strict, out);
   }
-  for (const std::string& j : in.joints) held.erase(j);
-  return held;
+  for (const std::string& j : in.joints) out.held.erase(j);
+  return out;
 }
 
 State stateFromValues(const std::vector<std::string>& joints, const JointValues& values,
@@ -152,7 +198,8 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
   const std::string group = groupOf(spec, in.request);
   const State start = startState(spec, in, group);
   std::unique_ptr<Goal> goal = goalOf(spec, in, group);
-  RobotModel robot = in.robot.withHeldPositions(heldPositions(in));
+  const HeldJoints held = heldJoints(spec, in);
+  RobotModel robot = in.robot.withHeldPositions(held.held);
   AllowedCollisionMatrix acm = allowedCollisions(in, robot);
   const double eta = spec.eta.value_or(defaultEta(robot));
   const double resolution = spec.resolution.value_or(0.01);
@@ -168,6 +215,7 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
       displayName(spec),
       Problem{std::move(space), start, std::move(goal), std::make_unique<PathLengthObjective>(d)},
       eta, spec.collision, std::move(world)});
+  env->ignoredJoints.assign(held.ignored.begin(), held.ignored.end());
   env->problem.validate();
   return env;
 }

@@ -175,7 +175,7 @@ MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
                                  const std::string& source) {
   kYaml.checkKeys(root, "",
                   {"type", "name", "urdf", "srdf", "group", "scene", "request", "package_paths",
-                   "resolution", "eta", "collision", "padding", "start", "goal"});
+                   "resolution", "eta", "collision", "padding", "start", "goal", "strict"});
   MoveItProblemSpec spec;
   spec.name =
       root["name"] ? kYaml.readString(root["name"], "name") : fs::path(source).stem().string();
@@ -195,6 +195,7 @@ MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
   if (root["padding"]) spec.padding = kYaml.readDouble(root["padding"], "padding");
   if (root["start"]) spec.start = readStateChoice(root["start"], "start");
   if (root["goal"]) spec.goal = readStateChoice(root["goal"], "goal");
+  if (root["strict"]) spec.strict = kYaml.readBool(root["strict"], "strict");
   return spec;
 }
 

@@ -49,6 +49,11 @@ struct Environment {
   /// The file the environment was read from, or empty; buildPlanner's errors about the problem
   /// (a start or goal in collision, ...) name it.
   std::string source = {};
+  /// Joints whose values the problem's files give although the robot declares them fixed (a
+  /// MoveIt start state or scene robot_state naming a joint the URDF declares `fixed`, as
+  /// MotionBenchMaker's Panda problems do for the fingers): ignored when the environment was made,
+  /// sorted, each once; empty when none. The library does not print them; programs may warn.
+  std::vector<std::string> ignoredJoints = {};
 
   /// The names of the state's coordinates: the geometry's (a robot's joints) when it names every
   /// coordinate, x0, x1, ... otherwise.

@@ -41,6 +41,9 @@ struct MoveItProblemSpec {
   double padding = 0.0;
   MoveItStateChoice start;
   MoveItStateChoice goal;
+  /// Values of joints the URDF declares fixed in the scene's robot_state or the request's
+  /// start_state: false: ignored (listed in Environment::ignoredJoints); true: an error.
+  bool strict = false;
 };
 
 /// Builds the environment:
@@ -48,7 +51,9 @@ struct MoveItProblemSpec {
 ///   packagePaths, ROS_PACKAGE_PATH and AMENT_PREFIX_PATH's share/), the configuration from the
 ///   SRDF group's joints (in the model's tree order), the SRDF checked against the model;
 /// - obstacles from the scene's world.collision_objects; joints the problem does not plan for
-///   held at the scene's robot_state (then the request's start_state) values;
+///   held at the scene's robot_state (then the request's start_state) values; values of joints
+///   the URDF declares fixed are ignored and listed in Environment::ignoredJoints (an error with
+///   spec.strict); a name that is no joint of the URDF is an error naming the joint and the file;
 /// - the allowed-collision matrix: adjacent links, the SRDF's disable_collisions and the scene's
 ///   allowed_collision_matrix;
 /// - the start from the request's start_state; the goal from goal_constraints[0]'s joint

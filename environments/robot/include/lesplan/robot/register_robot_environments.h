@@ -32,6 +32,8 @@ namespace lesplan {
 /// eta: 1.5                     # default: 0.2 x the joint-limit box's diagonal (OMPL's)
 /// padding: 0.0                 # clearance around the scene's obstacles, metres
 /// collision: bullet
+/// strict: false                # true: values of URDF-fixed joints in the scene's robot_state
+///                              # or the request's start_state are an error (default: ignored)
 /// ```
 /// Robot form:
 /// ```
