@@ -42,9 +42,33 @@ struct PlanOptions {
   std::string out;
   std::vector<std::string> plugins;
   bool quiet = false;
+  /// Values of URDF-fixed joints in a MoveIt problem's start state are an error (--strict).
+  bool strict = false;
   /// A MoveIt problem from the command line (--urdf ... --request ...).
   MoveItProblemSpec moveit;
 };
+
+/// 'a', 'b', ... of `names`.
+std::string quotedNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
+
+/// The environment's ignored joints (Environment::ignoredJoints): an error with --strict, else
+/// one warning line on stderr naming them and the file.
+void reportIgnoredJoints(const Environment& env, bool strict) {
+  if (env.ignoredJoints.empty()) return;
+  const std::string names = quotedNames(env.ignoredJoints);
+  const std::string file = env.source.empty() ? env.name : env.source;
+  if (strict) {
+    throw Error(file + ": the start state gives values of joints the URDF declares fixed: " +
+                names + " (--strict)");
+  }
+  std::fprintf(stderr,
+               "lesplan: warning: ignored the start state's values of fixed joints %s (%s)\n",
+               names.c_str(), file.c_str());
+}
 
 /// The environment: a MoveIt problem (--urdf), an environment file or a registered one.
 std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
@@ -57,8 +81,10 @@ std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
     throw Error("--urdf describes the environment: not with --env, --env-file or --env-param");
   }
   if (o.moveit.srdf.empty()) throw Error("--urdf needs --srdf (the planning groups)");
-  std::unique_ptr<Environment> env = makeMoveItEnvironment(o.moveit);
-  env->source = o.moveit.request.empty() ? o.moveit.urdf : o.moveit.request;
+  MoveItProblemSpec spec = o.moveit;
+  spec.strict = o.strict;
+  std::unique_ptr<Environment> env = makeMoveItEnvironment(spec);
+  env->source = spec.request.empty() ? spec.urdf : spec.request;
   return env;
 }
 
@@ -120,6 +146,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   j["env"] = env.name;
   j["dimension"] = env.problem.space.dimension();
   j["coordinates"] = env.coordinateNames();
+  j["ignored_joints"] = env.ignoredJoints;
   j["sampler"] = o.sampler;
   j["growth"] = o.growth;
   j["processing"] = o.processing;
@@ -290,6 +317,7 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
 void runPlan(const PlanOptions& o) {
   loadPlugins(o.plugins);
   const std::unique_ptr<Environment> env = planEnvironment(o);
+  reportIgnoredJoints(*env, o.strict);
   PipelineSpec spec;
   spec.sampler = {o.sampler, parseAssignments(o.samplerParams)};
   spec.growth = {o.growth, parseAssignments(o.growthParams)};
@@ -376,7 +404,10 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--out", o->out,
                   "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
-  cmd->add_flag("--quiet", o->quiet, "print nothing");
+  cmd->add_flag("--quiet", o->quiet, "print nothing (warnings still go to stderr)");
+  cmd->add_flag("--strict", o->strict,
+                "a start state or scene robot_state value of a joint the URDF declares fixed is "
+                "an error (default: ignored, with a warning)");
   cmd->callback([o] { runPlan(*o); });
 }
 
