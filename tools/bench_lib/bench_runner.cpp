@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "bench_lib/benchmark_database.h"
@@ -76,7 +77,7 @@ std::string setupText(const ExperimentConfig& c, const EnvironmentConfig& e) {
 ExperimentRecord experimentRecord(const ExperimentConfig& c, const EnvironmentConfig& env,
                                   const ExperimentIdentity& id, const std::string& host,
                                   const std::string& cpu) {
-  const Environment& made = *id.environment;
+  const Environment* made = id.environment.get();
   ExperimentRecord r;
   r.name = c.name + "/" + env.name;
   r.benchName = c.name;
@@ -93,7 +94,9 @@ ExperimentRecord experimentRecord(const ExperimentConfig& c, const EnvironmentCo
   r.seed = std::to_string(c.seed);
   r.setup = setupText(c, env);
   r.period = c.period;
-  r.dimension = made.problem.space.dimension();
+  r.dimension = made ? made->problem.space.dimension() : 0;
+  r.invalid = env.invalid;
+  if (!env.invalid.empty()) r.runCount = 0;  // no trial runs on an invalid problem
   return r;
 }
 
@@ -148,6 +151,11 @@ BenchPlan planTasks(const ExperimentConfig& c, const Registries& registries, Ben
     const ExperimentRecord record = experimentRecord(c, env, id, host, cpu);
     requireSameFiles(db, record, c.file, database);
     const std::int64_t experimentId = db.findOrCreateExperiment(record);
+    if (!env.invalid.empty()) {
+      ++summary.invalid;
+      ordinal += c.pipelines.size() * static_cast<std::size_t>(c.trials);  // shards stay aligned
+      continue;
+    }
     for (std::size_t p = 0; p < c.pipelines.size(); ++p) {
       const PipelineConfig& pipe = c.pipelines[p];
       const double eta = resolvedEta(pipe, env, made->defaultEta);
@@ -184,6 +192,52 @@ void printPlan(const ExperimentConfig& c, const BenchSummary& s, const BenchOpti
                c.name.c_str(), c.environments.size(), c.pipelines.size(), c.trials, share.c_str(),
                s.skipped, s.planned - s.skipped, jobsOf(o),
                o.ranks > 1 ? (" per rank, " + std::to_string(o.ranks) + " ranks").c_str() : "");
+}
+
+/// 'a', 'b', ... of `names`.
+std::string quotedNames(const std::set<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
+
+/// What checkExperiment() found of one problem set's problems.
+struct ProblemSetNotes {
+  std::size_t problems = 0;
+  std::vector<const EnvironmentConfig*> invalid;
+  std::set<std::string> ignoredJoints;
+  std::size_t withIgnoredJoints = 0;
+};
+
+/// One warning line per problem set with invalid problems (their ids and the first reason), and
+/// one per problem set whose problems' start states gave values of URDF-fixed joints.
+void warnAboutProblems(const ExperimentConfig& c) {
+  std::map<std::string, ProblemSetNotes> sets;
+  for (const EnvironmentConfig& e : c.environments) {
+    if (e.problemSet.empty()) continue;
+    ProblemSetNotes& n = sets[e.problemSet];
+    ++n.problems;
+    if (!e.invalid.empty()) n.invalid.push_back(&e);
+    n.ignoredJoints.insert(e.ignoredJoints.begin(), e.ignoredJoints.end());
+    n.withIgnoredJoints += !e.ignoredJoints.empty();
+  }
+  for (const auto& [set, n] : sets) {
+    if (n.withIgnoredJoints > 0) {
+      std::fprintf(stderr,
+                   "lesplan: warning: problem set '%s': ignored the start state's values of fixed "
+                   "joints %s (%zu of %zu problems)\n",
+                   set.c_str(), quotedNames(n.ignoredJoints).c_str(), n.withIgnoredJoints,
+                   n.problems);
+    }
+    if (n.invalid.empty()) continue;
+    std::string ids;
+    for (const EnvironmentConfig* e : n.invalid) ids += (ids.empty() ? "" : ", ") + e->problemId;
+    std::fprintf(stderr,
+                 "lesplan: warning: problem set '%s': %zu of %zu problems invalid, not run (%s; "
+                 "first: %s)\n",
+                 set.c_str(), n.invalid.size(), n.problems, ids.c_str(),
+                 n.invalid.front()->invalid.c_str());
+  }
 }
 
 /// The crashed trials of the run's rows (trials below the experiment's count) into `s`.
@@ -388,7 +442,8 @@ void prepareExperiment(ExperimentConfig& config, const Registries& registries,
                        const BenchOptions& options) {
   filterExperiment(config, options.pipelines, options.environments);
   if (options.trials > 0) config.trials = options.trials;
-  validateExperiment(config, registries);
+  if (options.strict) config.strict = true;
+  checkExperiment(config, registries);
 }
 
 BenchSummary runBenchmark(ExperimentConfig config, const Registries& registries,
@@ -408,6 +463,7 @@ BenchSummary runPreparedBenchmark(const ExperimentConfig& config, const Registri
   policy.maxRetries = options.retryCrashes ? 1 : 0;
   BenchPlan plan =
       planTasks(config, registries, db, options.database, policy, options.shard, summary);
+  warnAboutProblems(config);
   if (!options.quiet || options.dryRun) printPlan(config, summary, options);
   if (options.dryRun) return summary;
   if (!plan.tasks.empty()) {

@@ -31,6 +31,9 @@ struct BenchOptions {
   Shard shard;
   /// The processes of an MPI launch that run the trials (set by the launch; messages only).
   unsigned ranks = 1;
+  /// Values of URDF-fixed joints in a problem's start state are an error (`--strict`; the
+  /// experiment file's `strict: true` too).
+  bool strict = false;
 };
 
 struct BenchSummary {
@@ -40,6 +43,7 @@ struct BenchSummary {
   std::size_t elsewhere = 0;  // stored, or being run, by another process meanwhile
   std::size_t crashed = 0;    // trials of the experiment stored as Crash at the end
   std::string firstCrash;     // the error of the first of them
+  std::size_t invalid = 0;    // problems of problem sets recorded as invalid (no trials run)
   bool interrupted = false;
   double wallSeconds = 0.0;
 };
@@ -48,7 +52,11 @@ struct BenchSummary {
 constexpr double kHeartbeatSeconds = 10.0;
 
 /// Validates the experiment through the registries, then runs it: its missing trials in
-/// `options.shard`, longest budgets first, on the executor `executor` makes. SIGINT (Ctrl-C) stops
+/// `options.shard`, longest budgets first, on the executor `executor` makes. A problem of a
+/// problem set that checkExperiment() found invalid gets its experiments row with the reason
+/// (ExperimentRecord::invalid) and no trials; one warning line per problem set on stderr names
+/// its invalid problems, and one the URDF-fixed joints its problems' start states gave values
+/// for (ignored) and how many problems did. SIGINT (Ctrl-C) stops
 /// dispatching new trials and lets the running ones finish and commit; a second SIGINT exits at
 /// once (committed trials stay in the database, the open transaction is rolled back by SQLite).
 /// A database error while results are written (a lock held past the busy timeout, a full disk,
@@ -62,9 +70,9 @@ BenchSummary runBenchmark(ExperimentConfig config, const Registries& registries,
 BenchSummary runPreparedBenchmark(const ExperimentConfig& config, const Registries& registries,
                                   const BenchOptions& options, const ExecutorFactory& executor);
 
-/// What runBenchmark() runs of `config`: the options' pipelines, environments and trial count
-/// applied, validated through the registries (every process of a distributed bench prepares the
-/// experiment alike, so that task indices agree).
+/// What runBenchmark() runs of `config`: the options' pipelines, environments, trial count and
+/// strictness applied, checked through the registries (checkExperiment()) (every process of a
+/// distributed bench prepares the experiment alike, so that task indices agree).
 void prepareExperiment(ExperimentConfig& config, const Registries& registries,
                        const BenchOptions& options);
 

@@ -193,6 +193,8 @@ void BenchmarkDatabase::migrate() {
   db_.exec(kClaimsTable);
   if (!hasColumn(db_, "experiments", "file_hash"))
     db_.exec("ALTER TABLE experiments ADD file_hash TEXT");
+  if (!hasColumn(db_, "experiments", "invalid"))
+    db_.exec("ALTER TABLE experiments ADD invalid TEXT");
   db_.exec("PRAGMA user_version = " + std::to_string(kSchemaVersion));
 }
 
@@ -215,6 +217,10 @@ std::int64_t BenchmarkDatabase::findOrCreateExperiment(const ExperimentRecord& r
           .bind(2, id)
           .run();
     }
+    db_.prepare("UPDATE experiments SET invalid = ? WHERE id = ?")
+        .bind(1, r.invalid.empty() ? SqlValue{} : SqlValue{r.invalid})
+        .bind(2, id)
+        .run();
     find.reset();
     transaction.commit();
     return id;
@@ -222,13 +228,14 @@ std::int64_t BenchmarkDatabase::findOrCreateExperiment(const ExperimentRecord& r
   SqliteStatement insert = db_.prepare(
       "INSERT INTO experiments (name, totaltime, timelimit, memorylimit, runcount, version, "
       "hostname, cpuinfo, date, seed, setup, bench_name, environment, config_hash, config, "
-      "progress_period, dimension, file_hash) "
-      "VALUES (?, 0, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "progress_period, dimension, file_hash, invalid) "
+      "VALUES (?, 0, ?, 0, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   insert.bind(1, r.name).bind(2, r.timeLimit).bind(3, r.runCount).bind(4, r.version);
   insert.bind(5, r.hostname).bind(6, r.cpuinfo).bind(7, r.date).bind(8, r.seed).bind(9, r.setup);
   insert.bind(10, r.benchName).bind(11, r.environment).bind(12, r.configHash).bind(13, r.config);
   insert.bind(14, r.period).bind(15, r.dimension);
-  insert.bind(16, r.fileHash.empty() ? SqlValue{} : SqlValue{r.fileHash}).run();
+  insert.bind(16, r.fileHash.empty() ? SqlValue{} : SqlValue{r.fileHash});
+  insert.bind(17, r.invalid.empty() ? SqlValue{} : SqlValue{r.invalid}).run();
   const std::int64_t id = db_.lastInsertId();
   transaction.commit();
   return id;
@@ -435,12 +442,14 @@ bool BenchmarkDatabase::insertRun(std::int64_t experimentId, std::int64_t planne
 }
 
 std::vector<ExperimentRecord> BenchmarkDatabase::experiments(const std::string& filter) {
-  // A read-only database of schema version 1 is not migrated: it has no file_hash column.
+  // A read-only database of an older schema version is not migrated: it may lack file_hash and
+  // invalid.
   const std::string fileHash = hasColumn(db_, "experiments", "file_hash") ? "file_hash" : "NULL";
+  const std::string invalid = hasColumn(db_, "experiments", "invalid") ? "invalid" : "NULL";
   SqliteStatement s = db_.prepare(
       "SELECT id, name, bench_name, environment, config_hash, config, totaltime, timelimit, "
       "runcount, version, hostname, cpuinfo, date, seed, setup, progress_period, dimension, " +
-      fileHash +
+      fileHash + ", " + invalid +
       " FROM experiments WHERE ?1 = '' OR name = ?1 OR bench_name = ?1 OR environment = ?1 "
       "ORDER BY id");
   s.bind(1, filter);
@@ -465,6 +474,7 @@ std::vector<ExperimentRecord> BenchmarkDatabase::experiments(const std::string& 
     r.period = s.isNull(15) ? 0.05 : s.columnDouble(15);
     r.dimension = s.columnInt(16);
     r.fileHash = s.isNull(17) ? std::string() : s.columnText(17);
+    r.invalid = s.isNull(18) ? std::string() : s.columnText(18);
     out.push_back(std::move(r));
   }
   return out;

@@ -34,7 +34,11 @@ struct ExperimentRecord {
   std::string seed;
   std::string setup;
   double period = 0.05;
-  std::int64_t dimension = 0;
+  std::int64_t dimension = 0;  // 0 for an invalid problem that does not load
+  /// Column `invalid`: empty (NULL) for an environment whose trials run; for a problem of a
+  /// problem set that is invalid (it does not load, or its start or goal is in collision), the
+  /// reason: the row records the problem, and no trial runs on it (it has no runs rows).
+  std::string invalid;
 };
 
 struct PlannerRecord {
@@ -103,8 +107,9 @@ class BenchmarkDatabase final {
  public:
   /// The schema version this code writes (PRAGMA user_version). 0: the schema before `runs` was
   /// UNIQUE per trial, before `retries` and `trialClaims`; 1: before experiments.file_hash (NULL
-  /// in migrated rows until a bench of the experiment runs). Opening such a database migrates it.
-  static constexpr int kSchemaVersion = 2;
+  /// in migrated rows until a bench of the experiment runs); 2: before experiments.invalid (NULL
+  /// in migrated rows). Opening such a database migrates it.
+  static constexpr int kSchemaVersion = 3;
 
   /// Opens the database; with `create`, creates the file and the schema when missing. A writable
   /// database of an older schema version is migrated (duplicate runs of one trial: the first one
@@ -117,7 +122,7 @@ class BenchmarkDatabase final {
 
   /// The experiment named `record.name` with `record.configHash`, created when missing (its id
   /// is returned; runcount is raised to record.runCount, file_hash set to a non-empty
-  /// record.fileHash). Atomic: concurrent callers get one row.
+  /// record.fileHash, invalid set to record.invalid). Atomic: concurrent callers get one row.
   std::int64_t findOrCreateExperiment(const ExperimentRecord& record);
   std::int64_t findOrCreatePlanner(const std::string& name, const std::string& settings);
   /// The stored runs of (experiment, planner), ordered by trial.

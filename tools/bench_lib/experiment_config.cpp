@@ -350,7 +350,7 @@ std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Nod
 void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConfig& config) {
   ctx.checkKeys(root, "",
                 {"name", "time", "iterations", "trials", "seed", "goal_bias", "eta", "period",
-                 "environments", "pipelines"});
+                 "strict", "environments", "pipelines"});
   for (const char* required : {"name", "time", "environments", "pipelines"}) {
     (void)ctx.require(root, "", required);
   }
@@ -365,6 +365,7 @@ void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConf
   if (root["period"]) config.period = positiveDouble(ctx, root["period"], "period");
   if (root["iterations"])
     config.iterations = iterationBudget(ctx, root["iterations"], "iterations");
+  if (root["strict"]) config.strict = ctx.readBool(root["strict"], "strict");
   checkSamples(ctx, root, config);
 }
 
@@ -427,10 +428,80 @@ void validateModule(const YamlReader& ctx, const R& registry, const ModuleSpec& 
   }
 }
 
-}  // namespace
+/// 'a', 'b', ... of `names`.
+std::string quotedNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
 
-void validateExperiment(const ExperimentConfig& config, const Registries& registries) {
-  const YamlReader ctx = contextOf(config.file);
+/// Creates environment `e` and builds every pipeline on it. An error of the environment (it does
+/// not load, its start or goal is in collision, ...) is returned for a problem of a problem set
+/// and thrown naming the file and line otherwise; an OMPL pipeline's error is always thrown.
+/// Records the joints the environment ignored in `e`.
+std::string checkEnvironment(const YamlReader& ctx, const ExperimentConfig& config,
+                             EnvironmentConfig& e, const Registries& registries) {
+  const bool problem = !e.problemSet.empty();
+  const std::string key = "environments[" + e.name + "]";
+  std::unique_ptr<Environment> env;
+  try {
+    env = registries.environments.create(e.registryName(), e.params);
+  } catch (const Error& err) {
+    if (problem) return err.what();
+    ctx.failAt(e.line, key, err.what());
+  }
+  e.ignoredJoints = env->ignoredJoints;
+  if (config.strict && !e.ignoredJoints.empty()) {
+    ctx.failAt(e.line, key,
+               "the start state gives values of joints the URDF declares fixed: " +
+                   quotedNames(e.ignoredJoints) + " (strict)");
+  }
+  for (const PipelineConfig& p : config.pipelines) {
+    if (p.isOmpl() && e.iterations > 0) {
+      ctx.failAt(p.line, "pipelines[" + p.name + "]",
+                 "an iteration budget (iterations) applies to lesplan pipelines only; OMPL's "
+                 "planners stop at the time budget");
+    }
+    try {
+      const double eta = resolvedEta(p, e, env->defaultEta);
+      if (p.isOmpl()) {
+        (void)omplPipelineSettings(registries, *env, p, eta);  // planner and its params
+      } else {
+        PipelineSpec spec = p.spec;
+        spec.eta = eta;
+        (void)buildPlanner(registries, *env, spec);  // collision backend, start/goal validity
+      }
+    } catch (const Error& err) {
+      // An OMPL planner's parameters are the pipeline's; anything else is the environment's.
+      if (p.isOmpl()) ctx.failAt(p.line, "pipelines[" + p.name + "]", err.what());
+      if (problem) return err.what();
+      ctx.failAt(e.line, key, err.what());
+    }
+  }
+  return {};
+}
+
+/// Throws Error naming the first problem of a problem set none of whose problems is valid.
+void requireValidProblems(const YamlReader& ctx, const ExperimentConfig& config) {
+  std::map<std::string, const EnvironmentConfig*> firstInvalid;
+  std::set<std::string> withValid;
+  for (const EnvironmentConfig& e : config.environments) {
+    if (e.problemSet.empty()) continue;
+    if (e.invalid.empty()) {
+      withValid.insert(e.problemSet);
+    } else {
+      firstInvalid.emplace(e.problemSet, &e);
+    }
+  }
+  for (const auto& [set, e] : firstInvalid) {
+    if (withValid.count(set)) continue;
+    ctx.failAt(e->line, "environments[" + set + "]",
+               "no problem of the problem set is valid (" + e->problemId + ": " + e->invalid + ")");
+  }
+}
+
+void validatePipelines(const YamlReader& ctx, const ExperimentConfig& config,
+                       const Registries& registries) {
   for (const PipelineConfig& p : config.pipelines) {
     const std::string k = "pipelines[" + p.name + "].";
     // OMPL pipelines are checked per environment below (omplPipelineSettings, which also says
@@ -451,35 +522,22 @@ void validateExperiment(const ExperimentConfig& config, const Registries& regist
                      k + "collision");
     }
   }
-  for (const EnvironmentConfig& e : config.environments) {
-    std::unique_ptr<Environment> env;
-    try {
-      env = registries.environments.create(e.registryName(), e.params);
-    } catch (const Error& err) {
-      ctx.failAt(e.line, "environments[" + e.name + "]", err.what());
-    }
-    for (const PipelineConfig& p : config.pipelines) {
-      if (p.isOmpl() && e.iterations > 0) {
-        ctx.failAt(p.line, "pipelines[" + p.name + "]",
-                   "an iteration budget (iterations) applies to lesplan pipelines only; OMPL's "
-                   "planners stop at the time budget");
-      }
-      try {
-        const double eta = resolvedEta(p, e, env->defaultEta);
-        if (p.isOmpl()) {
-          (void)omplPipelineSettings(registries, *env, p, eta);  // planner and its params
-        } else {
-          PipelineSpec spec = p.spec;
-          spec.eta = eta;
-          (void)buildPlanner(registries, *env, spec);  // collision backend, start/goal validity
-        }
-      } catch (const Error& err) {
-        // An OMPL planner's parameters are the pipeline's; anything else is the environment's.
-        if (p.isOmpl()) ctx.failAt(p.line, "pipelines[" + p.name + "]", err.what());
-        ctx.failAt(e.line, "environments[" + e.name + "]", err.what());
-      }
-    }
+}
+
+}  // namespace
+
+void checkExperiment(ExperimentConfig& config, const Registries& registries) {
+  const YamlReader ctx = contextOf(config.file);
+  validatePipelines(ctx, config, registries);
+  for (EnvironmentConfig& e : config.environments) {
+    e.invalid = checkEnvironment(ctx, config, e, registries);
   }
+  requireValidProblems(ctx, config);
+}
+
+void validateExperiment(const ExperimentConfig& config, const Registries& registries) {
+  ExperimentConfig copy = config;
+  checkExperiment(copy, registries);
 }
 
 double resolvedEta(const PipelineConfig& pipeline, const EnvironmentConfig& env,
@@ -582,8 +640,14 @@ ExperimentIdentity experimentIdentity(const ExperimentConfig& config, const Envi
   nlohmann::json j = nlohmann::json::parse(resolvedConfigJson(config, env, registries));
   {
     const FileReadLog log;
-    id.environment = registries.environments.create(env.registryName(), env.params);
-    const std::filesystem::path dir = std::filesystem::path(config.file).parent_path();
+    try {
+      id.environment = registries.environments.create(env.registryName(), env.params);
+    } catch (const Error&) {
+      if (env.invalid.empty()) throw;  // an invalid problem is recorded without its environment
+    }
+    // An experiment file named without a directory ("exp.yaml") is in the working directory.
+    std::filesystem::path dir = std::filesystem::path(config.file).parent_path();
+    if (dir.empty()) dir = ".";
     nlohmann::json files = nlohmann::json::object();
     for (const auto& [path, hash] : log.files()) files[relativeTo(dir, path)] = hash;
     if (!files.empty()) j["files"] = files;

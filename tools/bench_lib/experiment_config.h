@@ -13,6 +13,8 @@
 /// eta: 1.5                     # optional range override (environments, pipelines may override)
 /// period: 0.05                 # progress period in seconds of planning time (default 0.05;
 ///                              # time / period <= kMaxProgressSamples)
+/// strict: false                # true: a problem whose start state gives values of joints the
+///                              # URDF declares fixed is an error (default: they are ignored)
 /// environments:
 ///   - potential-6d             # a registered name, or:
 ///   - {name: potential-2d, params: {width: 1.0}, time: 5, eta: 0.4, iterations: 2000}
@@ -64,6 +66,11 @@ struct EnvironmentConfig {
   /// The problem set it belongs to (empty for other environments) and its problem's number.
   std::string problemSet;
   std::string problemId;
+  /// Set by checkExperiment() for a problem of a problem set: why it is invalid (it does not
+  /// load, or its start or goal is in collision; no trial runs on it), empty when valid; and the
+  /// URDF-fixed joints whose start-state values it ignored (Environment::ignoredJoints).
+  std::string invalid;
+  std::vector<std::string> ignoredJoints;
   [[nodiscard]] const std::string& registryName() const { return module.empty() ? name : module; }
 };
 
@@ -90,6 +97,8 @@ struct ExperimentConfig {
   double seconds = 0.0;
   std::uint64_t iterations = 0;  ///< 0: no iteration budget
   double period = 0.05;
+  /// Values of URDF-fixed joints in a problem's start state are an error (`strict`, --strict).
+  bool strict = false;
   /// experimentFileHash() of the file's text: which file the experiment's runs came from.
   std::string fileHash;
   std::vector<EnvironmentConfig> environments;
@@ -111,6 +120,14 @@ constexpr std::int64_t kMaxTrials = 1000000;
 
 /// Checks every module name and parameter, and creates every environment once, through the
 /// registries; throws Error naming the file and line. Call before running any trial.
+/// A problem of a problem set that does not load, or whose start or goal a pipeline rejects (in
+/// collision, ...), is not an error: it is marked EnvironmentConfig::invalid with the reason
+/// (the first error), unless every problem of its set is invalid (an error naming the first,
+/// since then the robot file or a pipeline is the likelier cause). The URDF-fixed joints a
+/// problem ignored are recorded in EnvironmentConfig::ignoredJoints; with config.strict they
+/// are an error.
+void checkExperiment(ExperimentConfig& config, const Registries& registries);
+/// checkExperiment() of a copy of `config`.
 void validateExperiment(const ExperimentConfig& config, const Registries& registries);
 
 /// The pipeline's parameters with defaults filled in, as "key = value" lines (the OMPL planner's
@@ -142,7 +159,8 @@ void validateExperiment(const ExperimentConfig& config, const Registries& regist
 /// scene, URDF, SRDF, allowed-collision, point-cloud, mesh and problem files), keyed by their
 /// path relative to the experiment file's folder; `hash` is its configHash. Two identities are
 /// equal when the experiment's settings and every file's contents are. `environment` is the
-/// environment, created once for it.
+/// environment, created once for it; null for an environment marked invalid that does not load
+/// (the files it read before the error are in the identity).
 struct ExperimentIdentity {
   std::string config;
   std::string hash;

@@ -112,7 +112,7 @@ std::string problemSetOf(const ExperimentRecord& experiment) {
 
 std::string problemSetsCsvHeader() {
   return "problem_set,pipeline,problems,runs,solved_fraction,first_solution_time_median,"
-         "first_solution_time_p95,initial_cost_median,final_cost_median\n";
+         "first_solution_time_p95,initial_cost_median,final_cost_median,invalid_problems\n";
 }
 
 std::string problemsCsvHeader() {
@@ -120,15 +120,41 @@ std::string problemsCsvHeader() {
          "first_solution_cost,final_cost\n";
 }
 
+namespace {
+
+/// The Markdown of a set's invalid problems: how many, and each id with its reason.
+std::string invalidProblemsMd(const std::vector<const ExperimentRecord*>& invalid) {
+  if (invalid.empty()) return {};
+  std::string md = "\nInvalid problems (recorded, not run; not in the table): " +
+                   std::to_string(invalid.size()) + "\n\n| problem | reason |\n|---|---|\n";
+  for (const ExperimentRecord* e : invalid) {
+    std::string reason = e->invalid;  // a '|' would end the table's cell
+    for (std::size_t at = 0; (at = reason.find('|', at)) != std::string::npos; at += 2) {
+      reason.replace(at, 1, "\\|");
+    }
+    md += "| " + text(configOf(*e), "problem") + " | " + reason + " |\n";
+  }
+  return md;
+}
+
+}  // namespace
+
 void summariseProblemSets(BenchmarkDatabase& db, const std::vector<ExperimentRecord>& experiments,
                           std::string& md, std::string& sets, std::string& problems) {
   std::map<std::string, std::map<std::string, PipelineRuns>> bySet;
+  std::map<std::string, std::vector<const ExperimentRecord*>> invalidBySet;
   for (const ExperimentRecord& e : experiments) {
     const std::string set = problemSetOf(e);
     if (set.empty()) continue;
+    bySet[set];  // a set of invalid problems only still gets its section
+    if (!e.invalid.empty()) {
+      invalidBySet[set].push_back(&e);
+      continue;
+    }
     for (const PlannerRecord& p : db.planners(e.id)) loadProblemRuns(db, e, p, bySet[set][p.name]);
   }
   for (const auto& [set, pipelines] : bySet) {
+    const std::vector<const ExperimentRecord*>& invalid = invalidBySet[set];
     md += "\n## Problem set " + set +
           "\n\nSolved: runs with a solution within the budget. Time to first solution over all "
           "runs, an unsolved run counted as the budget; costs: medians over the solved runs.\n\n"
@@ -142,7 +168,8 @@ void summariseProblemSets(BenchmarkDatabase& db, const std::vector<ExperimentRec
             num(s.finalCost) + " |\n";
       sets += csvQuoted(set) + "," + csvQuoted(name) + "," + std::to_string(s.problems) + "," +
               std::to_string(runs.runs.size()) + "," + num(s.solved) + "," + num(s.ttfsMedian) +
-              "," + num(s.ttfsP95) + "," + num(s.initialCost) + "," + num(s.finalCost) + "\n";
+              "," + num(s.ttfsP95) + "," + num(s.initialCost) + "," + num(s.finalCost) + "," +
+              std::to_string(invalid.size()) + "\n";
       for (const ProblemRun& r : runs.runs) {
         problems += csvQuoted(set) + "," + csvQuoted(r.problem) + "," + csvQuoted(r.scene) + "," +
                     csvQuoted(r.request) + "," + csvQuoted(name) + "," + std::to_string(r.trial) +
@@ -150,6 +177,7 @@ void summariseProblemSets(BenchmarkDatabase& db, const std::vector<ExperimentRec
                     num(r.firstSolutionCost) + "," + num(r.bestCost) + "\n";
       }
     }
+    md += invalidProblemsMd(invalid);
   }
 }
 

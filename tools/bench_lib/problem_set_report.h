@@ -19,6 +19,9 @@ namespace lesplan::bench {
 /// over runs, an unsolved run counted as the budget) and the median initial (first-solution) and
 /// final costs over the solved runs. `sets` receives the same as CSV rows and `problems` one row
 /// per run (problem, scene and request files, pipeline, trial, solved, times and costs).
+/// Problems recorded as invalid (ExperimentRecord::invalid) are not in the statistics: below
+/// the table, their count and each id with its reason; `sets` gives their count per set
+/// (column invalid_problems).
 void summariseProblemSets(BenchmarkDatabase& db, const std::vector<ExperimentRecord>& experiments,
                           std::string& md, std::string& sets, std::string& problems);
 

@@ -105,7 +105,9 @@ void addBenchCommand(CLI::App& app) {
                                  "SQLite database with OMPL's benchmark schema; "
                                  "re-running resumes an interrupted experiment, and "
                                  "benches started on one database split its trials. "
-                                 "Exit status: 0 when every trial is stored without a crash, "
+                                 "Exit status: 0 when every trial is stored without a crash "
+                                 "(problems of a problem set that are invalid are recorded "
+                                 "as such, with a warning, and do not change it), "
                                  "1 when some trial is stored as Crash (retried once on "
                                  "resume), 2 for a bad experiment or option or a database "
                                  "error (trials committed before it are kept)");
@@ -128,6 +130,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_flag("!--no-views", o->views,
                 "with -o: skip the 3-D views (they re-run the best trial of each pipeline)");
   cmd->add_flag("--dry-run", o->bench.dryRun, "validate and print what would run");
+  cmd->add_flag("--strict", o->bench.strict,
+                "a problem whose start state gives values of joints the URDF declares fixed is "
+                "an error (default: they are ignored, with a warning per problem set)");
   cmd->add_flag("--quiet", o->bench.quiet, "no progress output");
   cmd->add_flag(
       "--no-retry", [o](std::int64_t) { o->bench.retryCrashes = false; },
