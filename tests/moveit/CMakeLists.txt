@@ -1,7 +1,8 @@
 # MoveIt problems end to end: the same scene in MoveIt's and lesplan's formats (Bullet answers on
-# random states), a moveit environment planned, a problem set through `lesplan bench`.
+# random states), a moveit environment planned, a problem set through `lesplan bench`, start
+# states that name URDF-fixed joints and a problem set with an invalid problem.
 lesplan_add_test(moveit_problem_test
-  SOURCES moveit_problem_test.cpp moveit_bench_test.cpp
+  SOURCES moveit_problem_test.cpp moveit_bench_test.cpp fixed_joints_test.cpp
   LIBS lesplan_benchtools)
 target_compile_definitions(moveit_problem_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"

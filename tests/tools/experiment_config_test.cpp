@@ -332,6 +332,19 @@ TEST(ExperimentConfig, IdentityCoversTheContentsOfEveryFileRead) {
             resolvedConfigJson(p, p.environments[0], testRegistries()));
 }
 
+// An experiment file named without a folder ("experiment.yaml", as `lesplan bench
+// experiment.yaml` in its folder gives it) is in the working directory: its files are relative
+// to that.
+TEST(ExperimentConfig, IdentityOfAnExperimentFileNamedWithoutAFolder) {
+  ExperimentConfig c = parseExperiment(
+      "name: id\ntime: 1\nenvironments: [panda-shelf]\npipelines:\n  - {name: u, sampler: "
+      "uniform}\n",
+      "experiment.yaml");
+  const ExperimentIdentity id = experimentIdentity(c, c.environments[0], testRegistries());
+  const nlohmann::json files = nlohmann::json::parse(id.config).at("files");
+  EXPECT_EQ(files.size(), 4u) << files.dump();
+}
+
 // compareIdentities: equal settings with a file of other contents names the file; a stored text
 // without files is the same experiment from before files were part of it; other settings are
 // another experiment.
