@@ -63,6 +63,17 @@ def test_moveit_environments_from_a_file_and_from_the_problem_files(source, tmp_
     assert planner.run(iterations=20).iterations == 20
 
 
+def test_start_state_values_of_fixed_joints_are_ignored_and_listed(source):
+    data = source / "tests/data/moveit/fixed-fingers"
+    files = dict(urdf=str(data / "arm.urdf"), srdf=str(data / "arm.srdf"), group="panda_arm",
+                 scene=str(data / "set/scene0001.yaml"), request=str(data / "set/request0001.yaml"))
+    env = lesplan.Environment.from_moveit(**files)
+    assert env.ignored_joints == ["panda_finger_joint1", "panda_finger_joint2"]
+    assert lesplan.Environment("potential-2d").ignored_joints == []
+    with pytest.raises(lesplan.Error, match="declares fixed"):
+        lesplan.Environment.from_moveit(**files, strict=True)
+
+
 def test_planner_by_name_runs_and_reports():
     env = lesplan.Environment("potential-2d")
     planner = lesplan.Planner(env, sampler="les", processing="rrt-sharp", growth="extend",
