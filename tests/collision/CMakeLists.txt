@@ -24,3 +24,8 @@ target_compile_definitions(collision_moveit_formats_test PRIVATE
 lesplan_add_test(collision_sphere_test
   SOURCES sphere_collision_test.cpp
   LIBS lesplan::testing)
+lesplan_add_test(collision_arm_path_validity_test
+  SOURCES arm_path_validity_test.cpp
+  LIBS lesplan::lesplan)
+target_compile_definitions(collision_arm_path_validity_test PRIVATE
+  LESPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
