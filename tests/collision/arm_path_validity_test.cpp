@@ -43,7 +43,7 @@ void expectFreeAt(const Environment& env, const std::vector<State>& path,
 TEST(ArmPathValidity, PathsAreFreeAtATenthOfTheResolutionForBothBackends) {
   const std::vector<Pipeline> pipelines{
       {"lean-connect", "none"}, {"lean-connect", "reduce+partial-shortcut"}, {"connect", "none"}};
-  const std::uint64_t perSet = testBudget(4, 4);
+  const std::uint64_t perSet = testing::testBudget(4, 4);
   int solved = 0;
   for (const char* scenario : {"box", "cage", "shelf", "table-pick", "table-under"}) {
     const auto files = listProblemSet(source("tests/data/moveit/arm-sets/") + scenario, perSet);
