@@ -20,6 +20,10 @@ pybind11_add_module(lesplan_python MODULE NO_EXTRAS
 set_target_properties(lesplan_python PROPERTIES OUTPUT_NAME _lesplan
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/lesplan)
 target_link_libraries(lesplan_python PRIVATE lesplan::lesplan lesplan_benchtools)
+# The OMPL pipelines of lesplan.bench run in the module's process: it links the OMPL backend.
+if(TARGET lesplan_bench_ompl_linked)
+  target_link_libraries(lesplan_python PRIVATE lesplan_bench_ompl_linked)
+endif()
 lesplan_warnings(lesplan_python)
 set(LESPLAN_PYTHON_FILES lesplan/__init__.py lesplan/bench.py)
 foreach(f ${LESPLAN_PYTHON_FILES})
@@ -46,8 +50,5 @@ install(FILES ${LESPLAN_PYTHON_FILES} DESTINATION ${LESPLAN_PYTHON_INSTALL_DIR}/
 if(LESPLAN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-# The module links the bench tools, and through them the OMPL backend when it is built: its
-# library is then installed too (not exported: find_package(lesplan) consumers never need OMPL).
-if(TARGET lesplan_ompl)
-  install(TARGETS lesplan_ompl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-endif()
+# The module links the OMPL backend when it is built; tools/ompl installs its libraries (not
+# exported: find_package(lesplan) consumers never need OMPL).

@@ -12,6 +12,10 @@ target_compile_definitions(tools_bench_tests PRIVATE
   LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
   LESPLAN_SCHEMA_V0_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/benchmark_schema_v0.sql")
 add_dependencies(tools_bench_tests lesplan_cli)
+# The shipped experiments' OMPL pipelines validate in-process (ExperimentConfig tests).
+if(TARGET lesplan_bench_ompl_linked)
+  target_link_libraries(tools_bench_tests PRIVATE lesplan_bench_ompl_linked)
+endif()
 
 # Every shipped experiment's pipelines under an iteration budget, against recorded fingerprints.
 lesplan_add_test(shipped_fingerprint_test SLOW

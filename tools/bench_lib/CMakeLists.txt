@@ -24,23 +24,46 @@ add_library(lesplan_benchtools STATIC
   ompl_trial.cpp
   write_file_atomically.cpp
   reference_cost_search.cpp
+  tool_module.cpp
 )
 target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan lesplan::yaml SQLite::SQLite3
-  nlohmann_json::nlohmann_json Threads::Threads)
+  nlohmann_json::nlohmann_json Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+# The install tree's library directory, relative to its bindir: where tool_module.cpp looks for
+# the modules below when they are not next to the executable (the build tree).
+file(RELATIVE_PATH lesplan_module_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 target_compile_definitions(lesplan_benchtools PRIVATE
-  LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/..")
+  LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
+  LESPLAN_MODULE_DIR="${lesplan_module_dir}")
 lesplan_warnings(lesplan_benchtools)
-# `ompl:*` pipelines run through the optional OMPL backend (tools/ompl, added by the top level).
-# `mpirun -np N lesplan bench ...` spreads trials over MPI ranks (mpi/, LESPLAN_WITH_MPI).
+
+# lesplan_add_tool_module(TARGET sources...): a library of `lesplan bench` that only the runs
+# needing it load (tool_module.h): built next to the `lesplan` executable, installed in the
+# libdir, every symbol it uses resolved at link time (-Wl,--no-undefined).
+function(lesplan_add_tool_module target)
+  add_library(${target} SHARED ${ARGN})
+  set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:lesplan_cli>
+    INSTALL_RPATH "$ORIGIN")
+  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  lesplan_warnings(${target})
+  add_dependencies(lesplan_cli ${target})
+  install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+# `ompl:*` pipelines run through the optional OMPL backend (tools/ompl, added by the top level:
+# liblesplan_bench_ompl.so, ompl_backend_api.h). `mpirun -np N lesplan bench ...` spreads trials
+# over MPI ranks (mpi/, LESPLAN_WITH_MPI); only liblesplan_bench_mpi.so (mpi/mpi_transport.cpp)
+# links MPI.
 if(LESPLAN_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
   target_sources(lesplan_benchtools PRIVATE mpi/mpi_session.cpp mpi/mpi_executor.cpp
     mpi/mpi_worker.cpp mpi/mpi_launch.cpp)
-  target_link_libraries(lesplan_benchtools PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(lesplan_benchtools PRIVATE LESPLAN_HAVE_MPI OMPI_SKIP_MPICXX=1)
+  target_compile_definitions(lesplan_benchtools PRIVATE LESPLAN_HAVE_MPI)
+  lesplan_add_tool_module(lesplan_bench_mpi mpi/mpi_transport.cpp)
+  target_include_directories(lesplan_bench_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(lesplan_bench_mpi PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(lesplan_bench_mpi PRIVATE OMPI_SKIP_MPICXX=1)
 endif()
 if(LESPLAN_WITH_OMPL)
-  target_link_libraries(lesplan_benchtools PRIVATE lesplan::ompl)
   target_compile_definitions(lesplan_benchtools PRIVATE LESPLAN_HAVE_OMPL)
 endif()

@@ -1,149 +1,105 @@
 #include "bench_lib/ompl_trial.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <mutex>
+#include <atomic>
+#include <string>
 
-#ifdef LESPLAN_HAVE_OMPL
-#include "lesplan/ompl/ompl_runner.h"
-#endif
+#include "bench_lib/ompl_backend_api.h"
+#include "bench_lib/tool_module.h"
 
 namespace lesplan::bench {
-
-#ifdef LESPLAN_HAVE_OMPL
-
-namespace ob = ompl_backend;
-
 namespace {
 
-/// One OMPL trial at a time in the process (see the header on seeding).
-std::mutex gOmplTrialMutex;
+/// The backend a program linked in (provideOmplBackend), if any.
+std::atomic<const OmplBackendApi*> gProvidedBackend{nullptr};
 
-ob::OmplTrialSpec trialSpec(const PipelineConfig& pipeline, std::uint64_t seed, double eta,
-                            double seconds, double period) {
-  ob::OmplTrialSpec spec;
-  spec.planner = pipeline.omplPlanner;
-  spec.params = pipeline.omplParams;
-  spec.collision = pipeline.spec.collision;
-  spec.seconds = seconds;
-  spec.seed = seed;
-  spec.eta = eta;
-  spec.goalBias = pipeline.spec.goalBias;
-  spec.period = period;
-  return spec;
-}
-
-RunStatus statusOf(ob::OmplStatus s) {
-  const auto v = static_cast<std::int64_t>(s);
-  // OMPL's ABORT has no counterpart in the logs' status enum of OMPL 1.5.2's benchmark tool.
-  return v >= 0 && v <= static_cast<std::int64_t>(RunStatus::kCrash) ? static_cast<RunStatus>(v)
-                                                                     : RunStatus::kUnknown;
-}
-
-ProgressSample sampleOf(const ob::OmplProgress& p) {
-  return {p.time,        p.bestCost,    p.iterations.value_or(0), 0, p.vertices.value_or(0), 0,
-          p.stateChecks, p.motionChecks};
-}
-
-std::string formatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-
-void copyResult(const ob::OmplRunResult& o, TrialResult& r) {
-  r.status = statusOf(o.status);
-  r.iterationsKnown = o.iterations.has_value();
-  r.rewiringsKnown = false;
-  PlannerStats& st = r.stats;
-  st.iterations = o.iterations.value_or(0);
-  st.vertices = o.vertices;
-  st.edges = o.edges;
-  st.stateChecks = o.collision.stateChecks;
-  st.motionChecks = o.collision.motionChecks;
-  st.planningTime = o.planningTime;
-  st.firstSolutionTime = o.firstSolutionTime;
-  st.firstSolutionCost = o.firstSolutionCost;
-  st.bestCost = o.finalCost;
-  for (const ob::OmplProgress& p : o.progress) r.progress.push_back(sampleOf(p));
-  if (!o.solutionPath.empty()) {
-    r.solutionLength = o.solutionLength;
-    r.solutionSegments = static_cast<std::int64_t>(o.solutionPath.size()) - 1;
-    r.pathCost = o.finalCost;
+#ifdef LESPLAN_HAVE_OMPL
+/// Loads kOmplBackendFile (tool_module.h); nullptr, with `why` saying why, when it is missing,
+/// cannot be loaded or comes from another build.
+const OmplBackendApi* loadBackendLibrary(std::string& why) {
+  void* entry = nullptr;
+  try {
+    entry = loadToolModule({kOmplBackendFile, kOmplBackendEntry}, &why);
+  } catch (const Error& e) {
+    why = e.what();
+    return nullptr;
   }
+  if (entry == nullptr) {
+    why = "its library " + std::string(kOmplBackendFile) + " is not installed (looked for " + why +
+          ")";
+    return nullptr;
+  }
+  const OmplBackendApi* api = reinterpret_cast<OmplBackendEntry>(entry)();
+  if (api->abi == kOmplBackendAbi) return api;
+  why = std::string(kOmplBackendFile) + " is from another build of lesplan";
+  return nullptr;
+}
+#endif
+
+/// The loaded backend, or nullptr with `why` saying why there is none. Loads the library once.
+const OmplBackendApi* loadedBackend(std::string& why) {
+  if (const OmplBackendApi* api = gProvidedBackend.load()) return api;
+#ifdef LESPLAN_HAVE_OMPL
+  struct Loaded {
+    const OmplBackendApi* api = nullptr;
+    std::string why;
+  };
+  static const Loaded loaded = [] {  // once per process (thread-safe)
+    Loaded l;
+    l.api = loadBackendLibrary(l.why);
+    return l;
+  }();
+  why = loaded.why;
+  return loaded.api;
+#else
+  why =
+      "configure with -DLESPLAN_WITH_OMPL=ON (cmake --preset release does) after "
+      "tools/install-deps";
+  return nullptr;
+#endif
+}
+
+/// The backend; throws Error naming the pipeline when there is none.
+const OmplBackendApi& backendFor(const PipelineConfig& pipeline) {
+  std::string why;
+  const OmplBackendApi* api = loadedBackend(why);
+  if (api == nullptr) {
+    throw Error("pipeline '" + pipeline.name + "' needs the OMPL comparison backend: " + why);
+  }
+  return *api;
 }
 
 }  // namespace
 
-bool omplBackendAvailable() { return true; }
+void provideOmplBackend(const OmplBackendApi* api) { gProvidedBackend.store(api); }
+
+bool omplBackendAvailable() {
+  std::string why;
+  return loadedBackend(why) != nullptr;
+}
 
 std::vector<std::pair<std::string, std::string>> omplPipelineSettings(
     const Registries& registries, const Environment& environment, const PipelineConfig& pipeline,
     double eta) {
-  const ob::OmplTrialSpec spec = trialSpec(pipeline, 1, eta, 1.0, 0.05);
-  std::vector<std::pair<std::string, std::string>> out =
-      ob::validateOmplPlanner(registries, environment, spec);
-  out.emplace_back("collision",
-                   pipeline.spec.collision.name.empty() ? "default" : pipeline.spec.collision.name);
-  out.emplace_back("planner", "ompl:" + pipeline.omplPlanner);
-  out.emplace_back("experiment_goal_bias", formatNumber(pipeline.spec.goalBias));
-  std::sort(out.begin(), out.end());
-  return out;
+  return backendFor(pipeline).pipelineSettings(registries, environment, pipeline, eta);
 }
 
 TrialResult runOmplTrial(const Registries& registries, const Environment& environment,
                          const PipelineConfig& pipeline, std::uint64_t seed, double eta,
                          double seconds, double period) {
-  TrialResult r;
-  r.seed = seed;
-  const std::lock_guard<std::mutex> lock(gOmplTrialMutex);
-  const auto wall0 = std::chrono::steady_clock::now();
+  const OmplBackendApi* api = nullptr;
+  std::string error;
   try {
-    copyResult(ob::runOmplPlanner(registries, environment,
-                                  trialSpec(pipeline, seed, eta, seconds, period)),
-               r);
-  } catch (const std::exception& e) {
-    r.status = RunStatus::kCrash;
-    r.error = e.what();
+    api = &backendFor(pipeline);
+  } catch (const Error& e) {
+    error = e.what();
   }
-  r.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return r;
-}
-
-#else  // LESPLAN_HAVE_OMPL
-
-namespace {
-[[noreturn]] void noBackend(const PipelineConfig& pipeline) {
-  throw Error("pipeline '" + pipeline.name +
-              "' needs the OMPL comparison backend: configure with -DLESPLAN_WITH_OMPL=ON "
-              "(cmake --preset release does) after tools/install-deps");
-}
-}  // namespace
-
-bool omplBackendAvailable() { return false; }
-
-std::vector<std::pair<std::string, std::string>> omplPipelineSettings(const Registries&,
-                                                                      const Environment&,
-                                                                      const PipelineConfig& p,
-                                                                      double) {
-  noBackend(p);
-}
-
-TrialResult runOmplTrial(const Registries&, const Environment&, const PipelineConfig& p,
-                         std::uint64_t seed, double, double, double) {
+  if (api != nullptr)
+    return api->runTrial(registries, environment, pipeline, seed, eta, seconds, period);
   TrialResult r;
   r.seed = seed;
   r.status = RunStatus::kCrash;
-  try {
-    noBackend(p);
-  } catch (const Error& e) {
-    r.error = e.what();
-  }
+  r.error = error;
   return r;
 }
-
-#endif  // LESPLAN_HAVE_OMPL
 
 }  // namespace lesplan::bench

@@ -31,3 +31,15 @@ lesplan_warnings(ompl_vs_lesplan)
 add_executable(ompl_near_set_probe ompl_near_set_probe.cpp)
 target_link_libraries(ompl_near_set_probe PRIVATE lesplan::ompl)
 lesplan_warnings(ompl_near_set_probe)
+
+# liblesplan_bench_ompl.so: the `ompl:*` pipelines of `lesplan bench` (ompl_backend_api.h), loaded
+# only by runs that have such pipelines, so that no other command maps OMPL.
+lesplan_add_tool_module(lesplan_bench_ompl src/ompl_bench_backend.cpp)
+target_include_directories(lesplan_bench_ompl PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+target_link_libraries(lesplan_bench_ompl PRIVATE lesplan::ompl)
+# lesplan_bench_ompl_linked: for programs that carry the backend in-process instead (the Python
+# module, tests): links the library and hands it to the bench tools (provideOmplBackend).
+add_library(lesplan_bench_ompl_linked OBJECT src/provide_ompl_bench_backend.cpp)
+target_include_directories(lesplan_bench_ompl_linked PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+target_link_libraries(lesplan_bench_ompl_linked PUBLIC lesplan_bench_ompl lesplan::lesplan)
+lesplan_warnings(lesplan_bench_ompl_linked)

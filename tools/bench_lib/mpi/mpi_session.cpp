@@ -1,20 +1,34 @@
 #include "bench_lib/mpi/mpi_session.h"
 
-#include <mpi.h>
-
 #include <cstdlib>
 
+#include "bench_lib/mpi/mpi_transport.h"
+#include "bench_lib/tool_module.h"
 #include "lesplan/core/types.h"
 
 namespace lesplan::bench::mpi {
 
-MpiSession::MpiSession() {
-  int provided = 0;
-  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
-    throw Error("MPI_Init_thread failed");
-  }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+const MpiTransportApi& mpiTransport() {
+  static const MpiTransportApi* api = [] {  // loaded once per process (thread-safe)
+    std::string missing;
+    // RTLD_GLOBAL: OpenMPI's components resolve their symbols against libmpi.
+    void* entry = loadToolModule({kMpiTransportFile, kMpiTransportEntry, true}, &missing);
+    if (entry == nullptr) {
+      throw Error("this process was started by an MPI launcher, but MPI's library " +
+                  std::string(kMpiTransportFile) + " is not installed (looked for " + missing +
+                  ")");
+    }
+    const MpiTransportApi* a = reinterpret_cast<MpiTransportEntry>(entry)();
+    if (a->abi != kMpiTransportAbi) {
+      throw Error(std::string(kMpiTransportFile) + " is from another build of lesplan");
+    }
+    return a;
+  }();
+  return *api;
+}
+
+MpiSession::MpiSession() : mpi_(&mpiTransport()) {
+  if (!mpi_->init(&rank_, &size_)) throw Error("MPI_Init_thread failed");
 }
 
 MpiSession::~MpiSession() { finalize(); }
@@ -22,41 +36,30 @@ MpiSession::~MpiSession() { finalize(); }
 void MpiSession::finalize() {
   if (finalized_) return;
   finalized_ = true;
-  MPI_Finalize();
+  mpi_->finalize();
 }
 
 void MpiSession::send(int to, Tag tag, const std::string& bytes) const {
-  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, static_cast<int>(tag),
-           MPI_COMM_WORLD);
+  mpi_->send(to, static_cast<int>(tag), bytes.data(), static_cast<int>(bytes.size()));
 }
 
 std::optional<Message> MpiSession::tryReceive(int from) const {
-  int flag = 0;
-  MPI_Status status;
-  MPI_Iprobe(from < 0 ? MPI_ANY_SOURCE : from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-  if (!flag) return std::nullopt;
-  int count = 0;
-  MPI_Get_count(&status, MPI_BYTE, &count);
-  Message m{status.MPI_SOURCE, static_cast<Tag>(status.MPI_TAG), std::string(count, '\0')};
-  MPI_Recv(m.bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
+  int source = 0, tag = 0, count = 0;
+  if (!mpi_->probe(from, &source, &tag, &count)) return std::nullopt;
+  Message m{source, static_cast<Tag>(tag), std::string(count, '\0')};
+  mpi_->receive(source, tag, m.bytes.data(), count);
   return m;
 }
 
 std::string MpiSession::broadcast(const std::string& text) const {
   std::uint64_t n = text.size();
-  MPI_Bcast(&n, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  mpi_->broadcastSize(&n);
   std::string out = rank_ == 0 ? text : std::string(n, '\0');
-  MPI_Bcast(out.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD);
+  mpi_->broadcastBytes(out.data(), static_cast<int>(n));
   return out;
 }
 
-bool MpiSession::anyRank(bool flag) const {
-  int in = flag ? 1 : 0;
-  int out = 0;
-  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  return out != 0;
-}
+bool MpiSession::anyRank(bool flag) const { return mpi_->maxOverRanks(flag ? 1 : 0) != 0; }
 
 bool launchedByMpi() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"}) {

@@ -14,6 +14,8 @@
 
 namespace lesplan::bench::mpi {
 
+struct MpiTransportApi;
+
 enum class Tag : int { kHello = 1, kTask = 2, kResult = 3, kStop = 4, kBye = 5 };
 
 /// A message: who sent it, its tag and its bytes.
@@ -24,7 +26,8 @@ struct Message {
 };
 
 /// MPI_Init_thread in the constructor, MPI_Finalize in finalize() or the destructor. One per
-/// process.
+/// process. MPI's calls go through mpiTransport() (mpi_transport.h), which the constructor loads:
+/// it throws Error when that library is missing or MPI_Init_thread fails.
 class MpiSession final {
  public:
   MpiSession();
@@ -46,6 +49,7 @@ class MpiSession final {
   void finalize();
 
  private:
+  const MpiTransportApi* mpi_;
   int rank_ = 0;
   int size_ = 1;
   bool finalized_ = false;
