@@ -27,6 +27,7 @@ add_executable(lesplan_cli
   cli/generate_problems_command.cpp
   cli/view_command.cpp
   cli/reference_cost_command.cpp
+  cli/process_clock.cpp
 )
 set_target_properties(lesplan_cli PROPERTIES OUTPUT_NAME lesplan)
 target_compile_definitions(lesplan_cli PRIVATE LESPLAN_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
 #include "lesplan/robot/moveit_environment.h"
+#include "process_clock.h"
 #include "view/view_data.h"
 
 namespace lesplan::cli {
@@ -112,9 +113,10 @@ void addRefinementJson(nlohmann::json& j, const Planner& planner, const Pipeline
                      {"improvement", r.improvement}};
 }
 
-/// summary.json: the run's settings, statistics, module counters and best-cost trace.
+/// summary.json: the run's settings, statistics, module counters and best-cost trace, and the
+/// process's wall time up to the end of planning (`processSeconds`, start-up included).
 nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const Planner& planner,
-                           const PipelineSpec& spec) {
+                           const PipelineSpec& spec, double processSeconds) {
   const PlannerStats& s = planner.stats();
   nlohmann::json j;
   j["env"] = env.name;
@@ -142,6 +144,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   j["state_checks"] = s.stateChecks;
   j["motion_checks"] = s.motionChecks;
   j["planning_time"] = s.planningTime;
+  j["process_seconds"] = processSeconds;
   j["start"] = toVector(env.problem.start);
   j["goal"] = toVector(env.problem.goal->representative());
   j["lower"] = toVector(env.problem.space.lower());
@@ -231,7 +234,7 @@ const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",   
 /// names) or costmap.csv in 2-D, into `dir`; removes the other files of kOutputFiles an earlier
 /// run left there, so that the directory describes this run only.
 void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
-                  const Planner& planner, const PipelineSpec& spec) {
+                  const Planner& planner, const PipelineSpec& spec, double processSeconds) {
   std::filesystem::create_directories(dir);
   for (const std::string& f : kOutputFiles) {
     if (f == "trajectory.yaml" && hasJointNames(env)) continue;
@@ -240,7 +243,8 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
     std::filesystem::remove(dir / f);
   }
   const std::vector<std::string> names = env.coordinateNames();
-  writeFileAtomically(dir / "summary.json", summaryJson(o, env, planner, spec).dump(2) + "\n");
+  writeFileAtomically(dir / "summary.json",
+                      summaryJson(o, env, planner, spec, processSeconds).dump(2) + "\n");
   writeFileAtomically(dir / "path.csv", pathCsv(planner, names));
   writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));
   if (hasJointNames(env))
@@ -250,7 +254,8 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
   view::writeViewData(dir, env, planner, registries(), spec.collision);
 }
 
-void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner) {
+void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner,
+                  double processSeconds) {
   const PlannerStats& s = planner.stats();
   std::printf("env %s  sampler %s  processing %s  seed %llu  eta %g\n", env.name.c_str(),
               o.sampler.c_str(), o.processing.c_str(), static_cast<unsigned long long>(o.seed),
@@ -276,6 +281,8 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
       static_cast<unsigned long long>(s.rewirings), static_cast<unsigned long long>(s.vertices),
       static_cast<unsigned long long>(s.edges), s.planningTime,
       s.planningTime > 0 ? static_cast<double>(s.iterations) / s.planningTime : 0.0);
+  std::printf("process %.3f s wall since start (planning %.3f s of it)\n", processSeconds,
+              s.planningTime);
   if (o.refinement != "none") {
     const RefinementStats& r = s.refinement;
     std::printf(
@@ -308,9 +315,10 @@ void runPlan(const PlanOptions& o) {
   if (o.iterations > 0) t.iterations = o.iterations;
   t.targetCost = o.targetCost;
   planner->run(t);
-  if (!o.quiet) printSummary(*env, o, *planner);
+  const double processSeconds = cli::processSeconds();  // start-up to the end of planning
+  if (!o.quiet) printSummary(*env, o, *planner, processSeconds);
   if (!o.out.empty()) {
-    writeOutputs(o.out, o, *env, *planner, spec);
+    writeOutputs(o.out, o, *env, *planner, spec, processSeconds);
     if (!o.quiet)
       std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s,scene.json%s}\n", o.out.c_str(),
                   hasJointNames(*env) ? ",trajectory.yaml" : "",
