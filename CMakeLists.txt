@@ -52,11 +52,15 @@ find_package(CLI11 REQUIRED)
 # (-Bsymbolic-functions). Without it, the dynamic linker lets any library loaded earlier
 # interpose template instantiations we also instantiate: with libompl in the process, Eigen's
 # JacobiSVD from OMPL's build replaced ours and the Informed sampler's rotation came out zero
-# (every hyperspheroid sample at the centre). tests/ompl guards against that. The reverse (libompl
-# binding to our copies) does not happen while libompl precedes our libraries in the load order,
-# as in every binary built here; hidden visibility with export macros would rule it out.
+# (every hyperspheroid sample at the centre). tests/ompl guards against that. The reverse: `lesplan`
+# loads libompl after our libraries (on demand, tools/bench_lib/tool_module.h), and libompl then
+# bound its Eigen calls (JacobiSVD, ColPivHouseholderQR, ...) to liblesplan_samplers' copies.
+# cmake/local-eigen.map keeps every library's Eigen instantiations out of its dynamic symbol table,
+# so that neither side can bind to the other's (tests/tools/startup_libraries_test.cmake checks
+# libompl's bindings); hidden visibility with export macros would rule out the rest.
 if(BUILD_SHARED_LIBS)
-  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,-Bsymbolic-functions")
+  string(APPEND CMAKE_SHARED_LINKER_FLAGS " -Wl,-Bsymbolic-functions"
+    " -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/local-eigen.map")
 endif()
 
 function(lesplan_warnings target)
