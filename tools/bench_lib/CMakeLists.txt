@@ -29,12 +29,9 @@ add_library(lesplan_benchtools STATIC
 target_include_directories(lesplan_benchtools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lesplan_benchtools PUBLIC lesplan::lesplan lesplan::yaml SQLite::SQLite3
   nlohmann_json::nlohmann_json Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
-# The install tree's library directory, relative to its bindir: where tool_module.cpp looks for
-# the modules below when they are not next to the executable (the build tree).
-file(RELATIVE_PATH lesplan_module_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 target_compile_definitions(lesplan_benchtools PRIVATE
   LESPLAN_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/.."
-  LESPLAN_MODULE_DIR="${lesplan_module_dir}")
+  LESPLAN_MODULE_DIR="${LESPLAN_MODULE_DIR}")  # see tools/CMakeLists.txt
 lesplan_warnings(lesplan_benchtools)
 
 # lesplan_add_tool_module(TARGET sources...): a library of `lesplan bench` that only the runs

@@ -1,6 +1,7 @@
-// lesplan: the command-line tool of the lesplan framework. Exit statuses (README.md, "Exit
-// statuses"): 0 done (plan: solved), 1 plan found no solution within its budget, 2 a usage or
-// input error (one line on stderr), 130 interrupted.
+// lesplan: the command-line tool of the lesplan framework (liblesplan_cli.so's entry, which the
+// `lesplan` executable calls: launcher.cpp). Exit statuses (README.md, "Exit statuses"): 0 done
+// (plan: solved), 1 plan found no solution within its budget, 2 a usage or input error (one line
+// on stderr), 130 interrupted.
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "cli_entry.h"
 
 #ifndef LESPLAN_VERSION
 #define LESPLAN_VERSION "unknown"
@@ -58,7 +60,9 @@ std::string oneLine(std::string s) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+extern "C" [[gnu::visibility("default")]] int lesplan_cli_main(
+    int argc, char** argv, const lesplan::cli::ProcessStart* start) {
+  if (start != nullptr) lesplan::cli::setProcessStart(*start);
   CLI::App app{"lesplan: sampling-based motion planning with Locally Exploitative Sampling"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("lesplan ") + LESPLAN_VERSION);

@@ -7,10 +7,8 @@
 namespace lesplan::cli {
 namespace {
 
-/// The monotonic clock and the task's CPU plus run-queue time, in ns, when the program's first
-/// code ran (markProcessStart).
-long long gStartClockNs = -1;
-long long gStartTaskNs = 0;
+/// The point processSeconds() counts from.
+ProcessStart gStart;
 
 long long monotonicNs() {
   timespec t{};
@@ -42,20 +40,20 @@ long long taskNs() {
   return n > 0 ? sumOfFirstTwoNumbers(buf, static_cast<long>(n)) : 0;
 }
 
-void markProcessStart(int, char**, char**) {
-  gStartTaskNs = taskNs();
-  gStartClockNs = monotonicNs();
-}
-
-/// Runs markProcessStart before any shared library's initialiser (executables only).
-[[gnu::section(".preinit_array"),
-  gnu::used]] void (*const kMarkProcessStart)(int, char**, char**) = &markProcessStart;
-
 }  // namespace
 
+ProcessStart processStartNow() {
+  ProcessStart p;
+  p.taskNs = taskNs();
+  p.clockNs = monotonicNs();
+  return p;
+}
+
+void setProcessStart(const ProcessStart& start) { gStart = start; }
+
 double processSeconds() {
-  if (gStartClockNs < 0) markProcessStart(0, nullptr, nullptr);
-  return static_cast<double>(monotonicNs() - gStartClockNs + gStartTaskNs) * 1e-9;
+  if (gStart.clockNs < 0) gStart = processStartNow();
+  return static_cast<double>(monotonicNs() - gStart.clockNs + gStart.taskNs) * 1e-9;
 }
 
 }  // namespace lesplan::cli

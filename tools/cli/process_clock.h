@@ -6,12 +6,23 @@
 
 namespace lesplan::cli {
 
-/// Seconds of wall time since the process was created. Before the program's first code ran (a
-/// .preinit_array function, which runs before every library's initialiser) the kernel's
-/// accounting of the task's time on a CPU and waiting for one (/proc/self/schedstat) stands in
-/// for the wall time; from there on it is the monotonic clock. Time the task slept before that
-/// point (rare: reading libraries that are not in the page cache) is not counted. Without
-/// /proc/self/schedstat it counts from the .preinit_array function only.
+/// A point in the process's life: the monotonic clock, and the task's time on a CPU plus time
+/// waiting for one since the process was created (/proc/self/schedstat; 0 without it), in ns.
+struct ProcessStart {
+  long long clockNs = -1;
+  long long taskNs = 0;
+};
+
+/// The present point. System calls only: the launcher calls it from a .preinit_array function,
+/// before every library's initialiser (launcher.cpp).
+[[nodiscard]] ProcessStart processStartNow();
+
+/// The point processSeconds() counts from (the launcher's); without it, the first call's.
+void setProcessStart(const ProcessStart& start);
+
+/// Seconds of wall time since the process was created: the task's CPU and run-queue time up to
+/// the start point (which stands in for the wall time of exec and the dynamic loader; time the
+/// task slept then, rare, is missed), plus the monotonic clock since.
 [[nodiscard]] double processSeconds();
 
 }  // namespace lesplan::cli
