@@ -66,3 +66,10 @@ add_test(NAME slurm_scripts_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts_test.sh $<TARGET_FILE:lesplan_cli>
           ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_scripts_test PROPERTIES LABELS fast TIMEOUT 300)
+
+# The shared libraries `lesplan --version`, `plan` and an OMPL bench map (not timed).
+add_test(NAME startup_libraries_test
+  COMMAND ${CMAKE_COMMAND} -DLESPLAN=$<TARGET_FILE:lesplan_cli>
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/startup_libraries -DWITH_OMPL=${LESPLAN_WITH_OMPL}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.cmake)
+set_tests_properties(startup_libraries_test PROPERTIES LABELS fast TIMEOUT 120)
