@@ -31,6 +31,12 @@ if(LESPLAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(LESPLAN_SANITIZED)
 endif()
+# The libraries that `lesplan` loads on demand (tools/) resolve every symbol at link time, except in
+# sanitizer builds: clang links the sanitizer runtime into executables only.
+set(LESPLAN_NO_UNDEFINED "")
+if(NOT LESPLAN_SANITIZE)
+  set(LESPLAN_NO_UNDEFINED -Wl,--no-undefined)
+endif()
 # libFuzzer's coverage instrumentation for every library (the fuzz targets link the driver).
 if(LESPLAN_FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_compile_options(-fsanitize=fuzzer-no-link)

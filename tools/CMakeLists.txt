@@ -52,7 +52,7 @@ set_target_properties(lesplan_cli_library PROPERTIES OUTPUT_NAME lesplan_cli
 target_compile_definitions(lesplan_cli_library PRIVATE LESPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lesplan_cli_library PRIVATE lesplan::lesplan CLI11::CLI11
   nlohmann_json::nlohmann_json)
-target_link_options(lesplan_cli_library PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_link_options(lesplan_cli_library PRIVATE -Wl,--exclude-libs,ALL ${LESPLAN_NO_UNDEFINED})
 add_subdirectory(bench_lib)
 add_subdirectory(view)
 target_link_libraries(lesplan_cli_library PRIVATE lesplan_benchtools lesplan_view)

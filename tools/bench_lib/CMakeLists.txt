@@ -36,12 +36,12 @@ lesplan_warnings(lesplan_benchtools)
 
 # lesplan_add_tool_module(TARGET sources...): a library of `lesplan bench` that only the runs
 # needing it load (tool_module.h): built next to the `lesplan` executable, installed in the
-# libdir, every symbol it uses resolved at link time (-Wl,--no-undefined).
+# libdir, every symbol it uses resolved at link time (LESPLAN_NO_UNDEFINED, tools/CMakeLists.txt).
 function(lesplan_add_tool_module target)
   add_library(${target} SHARED ${ARGN})
   set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:lesplan_cli>
     INSTALL_RPATH "$ORIGIN")
-  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  target_link_options(${target} PRIVATE ${LESPLAN_NO_UNDEFINED})
   lesplan_warnings(${target})
   add_dependencies(lesplan_cli ${target})
   install(TARGETS ${target} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
