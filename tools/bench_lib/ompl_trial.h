@@ -5,7 +5,10 @@
 /// pipeline, and its trials land in the same database, on the same progress grid.
 ///
 /// The backend is optional (CMake option LESPLAN_WITH_OMPL). Without it, validation of an
-/// experiment that names an OMPL pipeline fails with an error saying how to enable it.
+/// experiment that names an OMPL pipeline fails with an error saying how to enable it. With it,
+/// the backend is the library liblesplan_bench_ompl.so (ompl_backend_api.h), loaded by the first
+/// call below (or linked into the program); a missing library file is the same error, naming the
+/// paths looked at.
 ///
 /// Seeding: OMPL seeds every generator from one process-wide generator, and some planners create
 /// generators inside solve(). OMPL trials therefore run one at a time (a process-wide lock held
@@ -21,7 +24,8 @@
 
 namespace lesplan::bench {
 
-/// True when this build has the OMPL comparison backend.
+/// True when this build has the OMPL comparison backend and its library loads (it is loaded
+/// here on first use).
 [[nodiscard]] bool omplBackendAvailable();
 
 /// Creates and configures the pipeline's OMPL planner on `environment` without planning, and
