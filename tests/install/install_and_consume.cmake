@@ -17,6 +17,17 @@ execute_process(COMMAND ${PREFIX}/bin/lesplan plan --env potential-2d --iteratio
 if(NOT rc EQUAL 0 OR NOT EXISTS ${PREFIX}/plan-out/summary.json)
   message(FATAL_ERROR "the installed lesplan plan failed (${rc}): ${err}")
 endif()
+# The installed lesplan loads its OMPL backend from the install libdir (an ompl:* pipeline
+# validates: --dry-run).
+if(WITH_OMPL)
+  file(WRITE ${PREFIX}/ompl.yaml "name: installed-ompl\ntime: 0.05\ntrials: 1\n"
+    "environments: [potential-2d]\npipelines: [{name: 'ompl:RRTsharp'}]\n")
+  execute_process(COMMAND ${PREFIX}/bin/lesplan bench ${PREFIX}/ompl.yaml --db ${PREFIX}/ompl.db
+    --dry-run RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the installed lesplan bench with an OMPL pipeline failed (${rc}): ${err}")
+  endif()
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${CONSUMER_BUILD}
   -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CONSUMER_COMPILER}
   "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}"
