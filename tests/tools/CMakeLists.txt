@@ -12,6 +12,10 @@ target_compile_definitions(tools_bench_tests PRIVATE
   LESPLAN_EXPERIMENTS_DIR="${CMAKE_SOURCE_DIR}/experiments"
   LESPLAN_SCHEMA_V0_FILE="${CMAKE_CURRENT_SOURCE_DIR}/data/benchmark_schema_v0.sql")
 add_dependencies(tools_bench_tests lesplan_cli)
+# The shipped experiments' OMPL pipelines validate in-process (ExperimentConfig tests).
+if(TARGET lesplan_bench_ompl_linked)
+  target_link_libraries(tools_bench_tests PRIVATE lesplan_bench_ompl_linked)
+endif()
 
 # Every shipped experiment's pipelines under an iteration budget, against recorded fingerprints.
 lesplan_add_test(shipped_fingerprint_test SLOW
@@ -62,3 +66,10 @@ add_test(NAME slurm_scripts_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_scripts_test.sh $<TARGET_FILE:lesplan_cli>
           ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_scripts_test PROPERTIES LABELS fast TIMEOUT 300)
+
+# The shared libraries `lesplan --version`, `plan` and an OMPL bench map (not timed).
+add_test(NAME startup_libraries_test
+  COMMAND ${CMAKE_COMMAND} -DLESPLAN=$<TARGET_FILE:lesplan_cli>
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/startup_libraries -DWITH_OMPL=${LESPLAN_WITH_OMPL}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.cmake)
+set_tests_properties(startup_libraries_test PROPERTIES LABELS fast TIMEOUT 120)
