@@ -38,6 +38,16 @@ __attribute__((noinline)) double measuredRun(Planner& planner) {
   return planner.run(t).firstSolutionTime;
 }
 
+/// Per-run counts: iterations, motion checks, state checks (a backend's kernel lanes).
+struct Counts {
+  std::vector<double> iterations, motions, states;
+  void add(const PlannerStats& s) {
+    iterations.push_back(static_cast<double>(s.iterations));
+    motions.push_back(static_cast<double>(s.motionChecks));
+    states.push_back(static_cast<double>(s.stateChecks));
+  }
+};
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -68,6 +78,7 @@ int main(int argc, char** argv) {
   try {
     for (const fs::path& dir : scenarios) {
       std::vector<double> times;
+      Counts counts;
       int unsolved = 0;
       for (const MoveItProblemFiles& files : listProblemSet(dir.string())) {
         MoveItProblemSpec spec;
@@ -95,6 +106,7 @@ int main(int argc, char** argv) {
             pipeline.seed = static_cast<std::uint64_t>(seed);
             auto planner = buildPlanner(builtinRegistries(), *env, pipeline);
             t = measuredRun(*planner);
+            if (r + 1 == repeats) counts.add(planner->stats());
           }
           if (std::getenv("FIRST_SOLUTION_PROFILE_ROWS") != nullptr) {
             std::fprintf(stderr, "%s,%s,%d,%.1f\n", dir.filename().c_str(), files.id.c_str(), seed,
@@ -107,10 +119,13 @@ int main(int argc, char** argv) {
           }
         }
       }
-      std::printf("%-12s runs %4zu  median %8.1f us  p95 %8.1f us  max %9.1f us  unsolved %d\n",
-                  dir.filename().c_str(), times.size() + static_cast<std::size_t>(unsolved),
-                  1e6 * quantile(times, 0.5), 1e6 * quantile(times, 0.95),
-                  1e6 * quantile(times, 1.0), unsolved);
+      std::printf(
+          "%-12s runs %4zu  median %8.1f us  p95 %8.1f us  max %9.1f us  unsolved %d  "
+          "medians: iterations %.0f, motion checks %.0f, state checks %.0f\n",
+          dir.filename().c_str(), times.size() + static_cast<std::size_t>(unsolved),
+          1e6 * quantile(times, 0.5), 1e6 * quantile(times, 0.95), 1e6 * quantile(times, 1.0),
+          unsolved, quantile(counts.iterations, 0.5), quantile(counts.motions, 0.5),
+          quantile(counts.states, 0.5));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "first_solution_profile: error: %s\n", e.what());
