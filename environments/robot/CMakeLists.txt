@@ -29,7 +29,14 @@ lesplan_add_library(lesplan_robot robot
 )
 target_link_libraries(lesplan_robot
   PUBLIC lesplan::core Eigen3::Eigen
-  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 assimp::assimp lesplan::yaml)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2 lesplan::yaml
+  ${CMAKE_DL_LIBS})
+# assimp is loaded when the first mesh is read (mesh_file.cpp), by the soname built against: its
+# headers only at build time.
+target_include_directories(lesplan_robot SYSTEM PRIVATE
+  $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(lesplan_robot PRIVATE
+  LESPLAN_ASSIMP_SONAME="$<TARGET_SONAME_FILE_NAME:assimp::assimp>")
 target_compile_definitions(lesplan_robot PRIVATE
   LESPLAN_ROBOT_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   LESPLAN_ROBOT_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/lesplan/robot")

@@ -2,21 +2,82 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <dlfcn.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <assimp/Importer.hpp>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <set>
 
 #include "lesplan/core/text_file.h"
 #include "lesplan/core/types.h"
 
+#ifndef LESPLAN_ASSIMP_SONAME
+#define LESPLAN_ASSIMP_SONAME "libassimp.so.5"
+#endif
+
 namespace lesplan {
 namespace {
+
+/// assimp's C interface, loaded the first time a mesh is read: a process that reads no mesh (a
+/// robot of spheres and primitives, a cost-map) does not pay the library's start-up (about 5 ms
+/// with its own dependencies). The library is the one lesplan was built against, by its fixed
+/// soname; nothing a data file names is loaded.
+struct AssimpLibrary {
+  using ImportFile = const aiScene* (*)(const char*, unsigned int);
+  using ErrorString = const char* (*)();
+  using ReleaseImport = void (*)(const aiScene*);
+  ImportFile importFile = nullptr;
+  ErrorString errorString = nullptr;
+  ReleaseImport releaseImport = nullptr;
+  std::string error;
+
+  AssimpLibrary() {
+    void* handle = dlopen(LESPLAN_ASSIMP_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* why = dlerror();
+      error = std::string("cannot load the mesh reader ") + LESPLAN_ASSIMP_SONAME + ": " +
+              (why != nullptr ? why : "unknown error");
+      return;
+    }
+    importFile = reinterpret_cast<ImportFile>(dlsym(handle, "aiImportFile"));
+    errorString = reinterpret_cast<ErrorString>(dlsym(handle, "aiGetErrorString"));
+    releaseImport = reinterpret_cast<ReleaseImport>(dlsym(handle, "aiReleaseImport"));
+    if (!importFile || !errorString || !releaseImport) {
+      error = std::string(LESPLAN_ASSIMP_SONAME) +
+              " lacks aiImportFile, aiGetErrorString or "
+              "aiReleaseImport";
+    }
+  }
+
+  /// The loaded library; throws Error naming the problem when it could not be loaded.
+  static const AssimpLibrary& get() {
+    static const AssimpLibrary library;
+    if (!library.error.empty()) throw Error(library.error);
+    return library;
+  }
+};
+
+/// A scene imported by assimp's C interface, released on destruction.
+class ImportedScene {
+ public:
+  ImportedScene(const AssimpLibrary& library, const std::string& path)
+      : library_(library), scene_(library.importFile(path.c_str(), aiProcess_Triangulate)) {}
+  ~ImportedScene() {
+    if (scene_ != nullptr) library_.releaseImport(scene_);
+  }
+  ImportedScene(const ImportedScene&) = delete;
+  ImportedScene& operator=(const ImportedScene&) = delete;
+  [[nodiscard]] const aiScene* get() const { return scene_; }
+
+ private:
+  const AssimpLibrary& library_;
+  const aiScene* scene_;
+};
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -89,13 +150,18 @@ std::vector<std::vector<Eigen::Vector3d>> readMeshParts(const std::string& path,
                 "' (supported: .stl, .obj, .dae)");
   }
   (void)readTextFile(path, "mesh file");  // its contents enter the thread's FileReadLog
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  const AssimpLibrary& assimp = AssimpLibrary::get();
+  // The C interface keeps its last error in one global string: imports are serialised.
+  static std::mutex importMutex;
+  std::unique_lock<std::mutex> lock(importMutex);
+  const ImportedScene imported(assimp, path);
+  const aiScene* scene = imported.get();
   if (!scene || !scene->mRootNode) {
-    std::string why = importer.GetErrorString();
+    std::string why = assimp.errorString();
     std::replace(why.begin(), why.end(), '\n', ' ');
     throw Error("cannot read mesh file '" + path + "': " + why);
   }
+  lock.unlock();
   const Eigen::Affine3d toLink = ext == ".dae" ? yUpToZUp() : Eigen::Affine3d::Identity();
   std::vector<std::vector<Eigen::Vector3d>> parts;
   collectParts(*scene, *scene->mRootNode, toLink, scale, parts);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file mesh_file.h
 /// Reading the vertices of triangle mesh files (for convex-hull collision volumes), with assimp.
-/// assimp is used only inside mesh_file.cpp.
+/// assimp is used only inside mesh_file.cpp, loaded when the first mesh is read.
 
 #include <Eigen/Core>
 #include <string>
