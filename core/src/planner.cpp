@@ -235,8 +235,7 @@ void Planner::refineNewBest() {
   for (VertexId v : vertices) path.emplace_back(graph_.state(v));
   if (path.size() >= 2) {
     const RefinementContext context{problem_.space, *problem_.objective, *modules_.collision};
-    const RefinedPath refined =
-        modules_.refinement->refine(path, context, refineRng_, deadline);
+    const RefinedPath refined = modules_.refinement->refine(path, context, refineRng_, deadline);
     ++r.calls;
     if (refined.deadlineReached) ++r.deadlineHits;
     r.lastRefinedCost = refined.cost;
