@@ -179,9 +179,10 @@ TEST(ConnectGrowth, AfterTheTreesMeetTheGraphIsAValidRrgThatRrtSharpImproves) {
   }
 }
 
-// Three goal states, each in a box; for each, a world where only its box is open: the solution
-// ends at that state, so each root of the goal tree can meet the main graph.
-TEST(ConnectGrowth, EachOfSeveralGoalStatesCanBeReached) {
+/// Three goal states, each in a box; for each, a world where only its box is open: `G`'s solution
+/// ends at that state, so each root of the goal tree can meet the main graph.
+template <class G>
+void expectEachOfSeveralGoalStatesCanBeReached() {
   const std::vector<State> goals{state2(0.8, 0.2), state2(0.8, 0.5), state2(0.8, 0.8)};
   for (std::size_t open = 0; open < goals.size(); ++open) {
     std::vector<AxisBox> boxes;
@@ -190,7 +191,7 @@ TEST(ConnectGrowth, EachOfSeveralGoalStatesCanBeReached) {
                         i == open ? 0.06 : 0.0);
     }
     const auto env = pointWorld(std::move(boxes), std::make_unique<GoalStates>(goals, 0.0), 0.05);
-    auto planner = makePlanner(*env, std::make_unique<ConnectGrowth>(), "uniform", "rrt-sharp", 4);
+    auto planner = makePlanner(*env, std::make_unique<G>(), "uniform", "rrt-sharp", 4);
     iterateToFirstSolution(*planner, 30000);
     ASSERT_TRUE(planner->view().hasSolution()) << "goal " << open;
     const std::vector<State> path = planner->solutionPath();
@@ -198,6 +199,10 @@ TEST(ConnectGrowth, EachOfSeveralGoalStatesCanBeReached) {
     expectValidConnectedGraph(*planner, *env);
     expectPathCostIsSumOfEdges(*planner);
   }
+}
+
+TEST(ConnectGrowth, EachOfSeveralGoalStatesCanBeReached) {
+  expectEachOfSeveralGoalStatesCanBeReached<ConnectGrowth>();
 }
 
 /// Two exact goal states, goal bias 0: B = (0.5, 0.5) inside the box [0.4, 0.6]^2 (walls 0.02
@@ -271,11 +276,13 @@ TEST(ConnectGrowth, RootsTheGoalTreeAtSamplesOfAGoalRegion) {
   expectValidConnectedGraph(*planner, *env);
 }
 
-TEST(ConnectGrowth, SameSeedGivesTheSameGraph) {
+/// 1500 iterations of `G` (uniform, RRT#) on goalInABox with seeds 7, 7 and 8: the same graph
+/// and results for the same seed, others for another.
+template <class G>
+void expectSameSeedGivesTheSameGraph() {
   const auto env = goalInABox();
   auto run = [&](std::uint64_t seed) {
-    auto planner =
-        makePlanner(*env, std::make_unique<ConnectGrowth>(), "uniform", "rrt-sharp", seed);
+    auto planner = makePlanner(*env, std::make_unique<G>(), "uniform", "rrt-sharp", seed);
     Termination t;
     t.iterations = 1500;
     planner->run(t);
@@ -288,6 +295,8 @@ TEST(ConnectGrowth, SameSeedGivesTheSameGraph) {
   EXPECT_FALSE(a->graph().numVertices() == c->graph().numVertices() &&
                a->stats().bestCost == c->stats().bestCost);
 }
+
+TEST(ConnectGrowth, SameSeedGivesTheSameGraph) { expectSameSeedGivesTheSameGraph<ConnectGrowth>(); }
 
 TEST(ConnectGrowth, RejectsAnOutOfRangeOption) {
   ConnectOptions options;
@@ -365,21 +374,7 @@ TEST(LeanConnectGrowth, TakesAFreeStraightSegmentAtOnce) {
 }
 
 TEST(LeanConnectGrowth, EachOfSeveralGoalStatesAndAGoalRegionCanBeReached) {
-  const std::vector<State> goals{state2(0.8, 0.2), state2(0.8, 0.5), state2(0.8, 0.8)};
-  for (std::size_t open = 0; open < goals.size(); ++open) {
-    std::vector<AxisBox> boxes;
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-      addBoxWithOpening(boxes, 0.7, goals[i][1] - 0.08, 0.9, goals[i][1] + 0.08,
-                        i == open ? 0.06 : 0.0);
-    }
-    const auto env = pointWorld(std::move(boxes), std::make_unique<GoalStates>(goals, 0.0), 0.05);
-    auto planner =
-        makePlanner(*env, std::make_unique<LeanConnectGrowth>(), "uniform", "rrt-sharp", 4);
-    iterateToFirstSolution(*planner, 30000);
-    ASSERT_TRUE(planner->view().hasSolution()) << "goal " << open;
-    EXPECT_EQ(planner->solutionPath().back(), goals[open]);
-    expectValidConnectedGraph(*planner, *env);
-  }
+  expectEachOfSeveralGoalStatesCanBeReached<LeanConnectGrowth>();
   auto env = pointWorld({box2(0.45, 0.0, 0.55, 0.7), box2(0.45, 0.75, 0.55, 1.0)},
                         std::make_unique<GoalBox>(state2(0.8, 0.4), state2(0.9, 0.6)), 0.05);
   LeanConnectOptions options;
@@ -397,20 +392,7 @@ TEST(LeanConnectGrowth, EachOfSeveralGoalStatesAndAGoalRegionCanBeReached) {
 }
 
 TEST(LeanConnectGrowth, SameSeedGivesTheSameGraph) {
-  const auto env = goalInABox();
-  auto run = [&](std::uint64_t seed) {
-    auto planner =
-        makePlanner(*env, std::make_unique<LeanConnectGrowth>(), "uniform", "rrt-sharp", seed);
-    Termination t;
-    t.iterations = 1500;
-    planner->run(t);
-    return planner;
-  };
-  const auto a = run(7), b = run(7), c = run(8);
-  testing::expectSameGraph(a->graph(), b->graph());
-  EXPECT_EQ(a->stats().firstSolutionIteration, b->stats().firstSolutionIteration);
-  EXPECT_EQ(a->stats().bestCost, b->stats().bestCost);
-  EXPECT_NE(a->stats().bestCost, c->stats().bestCost);
+  expectSameSeedGivesTheSameGraph<LeanConnectGrowth>();
 }
 
 TEST(LeanConnectGrowth, RejectsAnOutOfRangeOption) {
