@@ -5,7 +5,8 @@ usage: plot_bench.py DB --output DIR [--experiment NAME] [--list FILE] [--stat m
                      [--log-time cost|all|none]
 
 For each experiment (one environment of an experiment file; the latest database row of each name)
-writes DIR/<name>.{png,svg} with four panels, one colour per pipeline:
+writes DIR/<name>.{png,svg} (the name as one safe file name: safe_path_component) with four panels,
+one colour per pipeline:
   best solution cost vs planning time, rewirings vs time, iterations vs time, and the fraction of
   trials that have a solution vs time.
 Values are taken on the checkpoint grid k * period (period = the experiment's progress period):
@@ -27,12 +28,59 @@ import argparse
 import math
 import os
 import sqlite3
+import string
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+
+MAX_PATH_COMPONENT = 80
+KEPT_AS_IS = frozenset(string.ascii_letters + string.digits + "-+=,.:@[]%")
+
+
+def fnv1a_hex(data):
+    """64-bit FNV-1a of the bytes, as 16 lowercase hex digits (lesplan's fnv1aHex)."""
+    h = 14695981039346656037
+    for b in data:
+        h = ((h ^ b) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+    return f"{h:016x}"
+
+
+def safe_path_component(name):
+    """The name as one safe path component: lesplan::bench::safePathComponent (output_paths.h).
+
+    '/' becomes '_'; letters, digits and -+=,.:@[]% are kept; any other change (another
+    character, a '_' of the name, a leading '.', a '.' after a '.', an empty or too long name)
+    puts '_' there (or truncates) and appends '~' and 8 hex digits of the name's FNV-1a hash."""
+    data = name.encode("utf-8", "surrogateescape")
+    changed = len(data) == 0 or len(data) > MAX_PATH_COMPONENT
+    out = []
+    for b in data[:MAX_PATH_COMPONENT]:
+        c = chr(b)
+        bad_dot = c == "." and (not out or out[-1] == ".")
+        if c == "/":
+            out.append("_")
+        elif c in KEPT_AS_IS and not bad_dot:
+            out.append(c)
+        else:
+            out.append("_")
+            changed = True
+    text = "".join(out) or "_"
+    if changed:
+        text += "~" + fnv1a_hex(data)[:8]
+    return text
+
+
+def inside(root, path):
+    """`path`, once it is checked to lie strictly inside `root` (symbolic links resolved)."""
+    r = os.path.realpath(root)
+    p = os.path.realpath(path)
+    if p == r or os.path.commonpath([r, p]) != r:
+        sys.exit(f"plot_bench.py: refusing to write '{path}': not inside '{root}'")
+    return path
 
 
 def latest_experiments(conn, name_filter):
@@ -231,10 +279,10 @@ def plot_experiment(conn, exp, output, stat="median", log_time="cost"):
         ax.grid(True, alpha=0.3, which="both" if log else "major")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
-    base = os.path.join(output, name.replace("/", "_"))
+    base = os.path.join(output, safe_path_component(name))
     files = []
     for ext in ("png", "svg"):
-        fig.savefig(f"{base}.{ext}", dpi=120)
+        fig.savefig(inside(output, f"{base}.{ext}"), dpi=120)
         files.append(f"{base}.{ext}")
     plt.close(fig)
     return files

@@ -73,3 +73,16 @@ add_test(NAME startup_libraries_test
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/startup_libraries -DWITH_OMPL=${LESPLAN_WITH_OMPL}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries_test.cmake)
 set_tests_properties(startup_libraries_test PROPERTIES LABELS fast TIMEOUT 120)
+
+# A library that creates $LESPLAN_MARKER_FILE when it is loaded, and the tests that name it in a
+# database: `plot` must not load it; no name in a database or experiment file makes `bench -o`,
+# `plot` or `export` write or delete outside the output directory.
+add_library(lesplan_marker_plugin MODULE marker_plugin.cpp)
+set_target_properties(lesplan_marker_plugin PROPERTIES PREFIX "")
+lesplan_add_test(tools_database_safety_test SOURCES database_safety_test.cpp
+  LIBS lesplan_benchtools)
+target_compile_definitions(tools_database_safety_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_MARKER_PLUGIN="$<TARGET_FILE:lesplan_marker_plugin>"
+  LESPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(tools_database_safety_test lesplan_cli lesplan_marker_plugin)

@@ -21,6 +21,8 @@ add_library(lesplan_benchtools STATIC
   problem_set_report.cpp
   problem_generator.cpp
   plot_runner.cpp
+  stored_pipeline.cpp
+  output_paths.cpp
   ompl_trial.cpp
   write_file_atomically.cpp
   reference_cost_search.cpp

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -347,6 +348,32 @@ std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Nod
   return expandSweep(p, parseSweep(ctx, node["sweep"], false));
 }
 
+/// Why `name` (of a pipeline or environment) cannot name the output files of `bench -o`: a '/', a
+/// control character or a leading '.'; empty when it can.
+std::string outputNameProblem(const std::string& name) {
+  if (name.find('/') != std::string::npos) return "must not contain '/'";
+  if (std::any_of(name.begin(), name.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+    return "must not contain control characters";
+  }
+  if (!name.empty() && name.front() == '.') return "must not start with '.'";
+  return {};
+}
+
+/// Throws (naming the file and line) for a pipeline or environment name that outputNameProblem()
+/// refuses; a problem set is checked by its set name (its problems are SET/NNNN).
+void checkOutputNames(const YamlReader& ctx, const ExperimentConfig& config) {
+  for (const PipelineConfig& p : config.pipelines) {
+    if (const std::string problem = outputNameProblem(p.name); !problem.empty())
+      ctx.failAt(p.line, "pipelines[].name", "'" + p.name + "' " + problem);
+  }
+  for (const EnvironmentConfig& e : config.environments) {
+    const std::string& name = e.problemSet.empty() ? e.name : e.problemSet;
+    if (const std::string problem = outputNameProblem(name); !problem.empty())
+      ctx.failAt(e.line, "environments[].name", "'" + name + "' " + problem);
+  }
+}
+
 void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConfig& config) {
   ctx.checkKeys(root, "",
                 {"name", "time", "iterations", "trials", "seed", "goal_bias", "eta", "period",
@@ -408,6 +435,7 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
     if (!envNames.insert(e.name).second)
       ctx.failAt(e.line, "environments[].name", "duplicate environment '" + e.name + "'");
   }
+  checkOutputNames(ctx, config);
   return config;
 }
 

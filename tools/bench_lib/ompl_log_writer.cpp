@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_lib/output_paths.h"
 #include "bench_lib/write_file_atomically.h"
 
 namespace lesplan::bench {
@@ -157,9 +158,8 @@ std::vector<std::string> exportOmplLogs(BenchmarkDatabase& db, const std::string
   std::filesystem::create_directories(directory);
   std::vector<std::string> paths;
   for (const ExperimentRecord& e : experiments) {
-    std::string file = e.name;
-    std::replace(file.begin(), file.end(), '/', '_');
-    const std::filesystem::path path = std::filesystem::path(directory) / (file + ".log");
+    const std::filesystem::path path = requireInside(
+        directory, std::filesystem::path(directory) / (safePathComponent(e.name) + ".log"));
     writeFileAtomically(path, omplLogText(db, e));
     paths.push_back(path.string());
   }

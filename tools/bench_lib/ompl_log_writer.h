@@ -13,8 +13,9 @@ namespace lesplan::bench {
 /// The log text of one experiment.
 [[nodiscard]] std::string omplLogText(BenchmarkDatabase& db, const ExperimentRecord& experiment);
 
-/// Writes DIR/<experiment name with '/' as '_'>.log for each experiment matching `filter` (all
-/// when empty); returns the paths. Throws Error when nothing matches.
+/// Writes DIR/<safePathComponent(experiment name)>.log ('/' as '_': output_paths.h) for each
+/// experiment matching `filter` (all when empty), each checked to lie inside DIR; returns the
+/// paths. Throws Error when nothing matches.
 std::vector<std::string> exportOmplLogs(BenchmarkDatabase& db, const std::string& filter,
                                         const std::string& directory);
 

@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <map>
 #include <sstream>
 
 #include "bench_lib/benchmark_database.h"
+#include "bench_lib/output_paths.h"
+#include "bench_lib/stored_pipeline.h"
 
 namespace lesplan::bench {
 namespace {
@@ -26,31 +28,72 @@ std::string shellQuote(const std::string& s) {
   return q;
 }
 
-/// Runs the representative trial (seed = the experiment's base seed) of each pipeline of a 2-D
-/// experiment and draws it; returns the tree pictures.
-std::vector<std::string> plotTrees(BenchmarkDatabase& db, const ExperimentRecord& e,
-                                   const PlotOptions& o, const std::string& scriptDir) {
-  std::vector<std::string> out;
-  std::string dirName = e.name;
-  std::replace(dirName.begin(), dirName.end(), '/', '_');
-  const std::filesystem::path base = std::filesystem::path(o.directory) / "trees" / dirName;
+/// One representative trial to run and draw, its arguments checked before any runs.
+struct TreeRun {
+  std::filesystem::path dir;
+  std::vector<std::string> argv;
+  std::string what;
+};
+
+/// The representative trials (seed = the experiment's base seed) of each lesplan pipeline of a
+/// 2-D experiment, each in DIRECTORY/trees/<experiment>/<pipeline>/; throws Error for a stored
+/// setting that is refused (stored_pipeline.h) or a directory outside o.directory.
+std::vector<TreeRun> treeRuns(BenchmarkDatabase& db, const ExperimentRecord& e,
+                              const PlotOptions& o, const Registries& registries) {
+  const std::filesystem::path base =
+      std::filesystem::path(o.directory) / "trees" / safePathComponent(e.name);
+  const std::vector<std::string> environment = environmentArguments(e, registries);
+  const double seconds = o.treeSeconds > 0 ? o.treeSeconds : e.timeLimit;
+  std::vector<TreeRun> out;
   for (const PlannerRecord& p : db.planners(e.id)) {
-    const std::filesystem::path runDir = base / p.name;
-    std::vector<std::string> argv{o.lesplan, "plan", "--quiet"};
-    for (const std::string& a : environmentArguments(e)) argv.push_back(a);
-    for (const std::string& a : planArguments(p)) argv.push_back(a);
-    const double seconds = o.treeSeconds > 0 ? o.treeSeconds : e.timeLimit;
-    for (const std::string& a : {std::string("--seed"), e.seed, std::string("--time"),
-                                 std::to_string(seconds), std::string("--out"), runDir.string()}) {
-      argv.push_back(a);
+    if (isOmplPlanner(p)) continue;
+    TreeRun run{requireInside(o.directory, base / safePathComponent(p.name)),
+                {o.lesplan, "plan", "--quiet"},
+                "representative trial of " + p.name + " on " + e.environment};
+    for (const auto& part :
+         {pluginArguments(o.plugins), environment, planArguments(p, registries),
+          std::vector<std::string>{"--seed", baseSeed(e), "--time", std::to_string(seconds),
+                                   "--out", run.dir.string()}}) {
+      run.argv.insert(run.argv.end(), part.begin(), part.end());
     }
-    runCommand(argv, "representative trial of " + p.name + " on " + e.environment, true);
-    runCommand(
-        {o.python, scriptDir + "/plot_plan.py", runDir.string(), "--output", runDir.string()},
-        "plot_plan.py");
-    out.push_back((runDir / "tree.png").string());
+    out.push_back(std::move(run));
   }
   return out;
+}
+
+/// Checks the stored settings of every lesplan pipeline of `experiments` (stored_pipeline.h);
+/// throws Error naming the database and the first refused setting.
+void checkStoredPipelines(BenchmarkDatabase& db, const std::vector<ExperimentRecord>& experiments,
+                          const Registries& registries, const std::string& database) {
+  for (const ExperimentRecord& e : experiments) {
+    for (const PlannerRecord& p : db.planners(e.id)) {
+      if (isOmplPlanner(p)) continue;
+      try {
+        (void)planArguments(p, registries);
+      } catch (const Error& err) {
+        throw Error("database '" + database + "' refused: " + err.what());
+      }
+    }
+  }
+}
+
+/// The representative trials of every 2-D experiment (the latest row of each name), all checked
+/// before the first runs; throws Error naming the database and what is refused.
+std::vector<TreeRun> allTreeRuns(BenchmarkDatabase& db,
+                                 const std::vector<ExperimentRecord>& experiments,
+                                 const PlotOptions& o, const Registries& registries) {
+  std::map<std::string, ExperimentRecord> latest;
+  for (const ExperimentRecord& e : experiments) latest[e.name] = e;
+  std::vector<TreeRun> runs;
+  for (const auto& [name, e] : latest) {
+    if (e.dimension != 2) continue;
+    try {
+      for (TreeRun& r : treeRuns(db, e, o, registries)) runs.push_back(std::move(r));
+    } catch (const Error& err) {
+      throw Error("database '" + o.database + "' refused: " + err.what());
+    }
+  }
+  return runs;
 }
 
 }  // namespace
@@ -69,35 +112,10 @@ void runCommand(const std::vector<std::string>& argv, const std::string& what,
   }
 }
 
-std::vector<std::string> planArguments(const PlannerRecord& planner) {
+std::vector<std::string> pluginArguments(const std::vector<std::string>& plugins) {
   std::vector<std::string> args;
-  for (const auto& [key, value] : parsePlannerSettings(planner.settings)) {
-    const auto dot = key.find('.');
-    if (dot == std::string::npos) {
-      if (key == "collision" && value == "default") continue;
-      // Settings are snake_case, options kebab-case (goal_bias: --goal-bias); range is --eta.
-      std::string option = "--" + (key == "range" ? std::string("eta") : key);
-      std::replace(option.begin(), option.end(), '_', '-');
-      args.push_back(option);
-      args.push_back(value);
-    } else {
-      std::string option = "--";
-      option.append(key, 0, dot).append("-param");
-      args.push_back(option);
-      args.push_back(key.substr(dot + 1) + "=" + value);
-    }
-  }
+  for (const std::string& p : plugins) args.insert(args.end(), {"--plugin", p});
   return args;
-}
-
-std::vector<std::string> environmentArguments(const ExperimentRecord& e) {
-  std::vector<std::string> argv{"--env", e.environment};
-  const nlohmann::json config = nlohmann::json::parse(e.config);
-  for (const auto& [k, v] : config["environment_params"].items()) {
-    argv.push_back("--env-param");
-    argv.push_back(k + "=" + v.get<std::string>());
-  }
-  return argv;
 }
 
 std::string defaultScriptDir() {
@@ -105,11 +123,14 @@ std::string defaultScriptDir() {
   return LESPLAN_TOOLS_DIR;
 }
 
-std::vector<std::string> makePlots(const PlotOptions& o) {
+std::vector<std::string> makePlots(const PlotOptions& o, const Registries& registries) {
   const std::string scriptDir = o.scriptDir.empty() ? defaultScriptDir() : o.scriptDir;
   BenchmarkDatabase db(o.database, false);
   const std::vector<ExperimentRecord> experiments = db.experiments(o.experiment);
   if (experiments.empty()) throw Error("no experiment to plot in '" + o.database + "'");
+  checkStoredPipelines(db, experiments, registries, o.database);
+  const std::vector<TreeRun> trees =
+      o.trees ? allTreeRuns(db, experiments, o, registries) : std::vector<TreeRun>{};
   std::filesystem::create_directories(o.directory);
   const std::string listFile = (std::filesystem::path(o.directory) / "figures.txt").string();
   std::vector<std::string> argv{
@@ -123,12 +144,11 @@ std::vector<std::string> makePlots(const PlotOptions& o) {
   std::vector<std::string> files;
   std::ifstream list(listFile);
   for (std::string line; std::getline(list, line);) files.push_back(line);
-  if (!o.trees) return files;
-  std::map<std::string, ExperimentRecord> latest;
-  for (const ExperimentRecord& e : experiments) latest[e.name] = e;
-  for (const auto& [name, e] : latest) {
-    if (e.dimension != 2) continue;
-    for (const std::string& f : plotTrees(db, e, o, scriptDir)) files.push_back(f);
+  for (const TreeRun& t : trees) {
+    runCommand(t.argv, t.what, true);
+    runCommand({o.python, scriptDir + "/plot_plan.py", t.dir.string(), "--output", t.dir.string()},
+               "plot_plan.py");
+    files.push_back((t.dir / "tree.png").string());
   }
   return files;
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "lesplan/lesplan.h"
+
 namespace lesplan::bench {
 
 struct PlotOptions {
@@ -20,20 +22,25 @@ struct PlotOptions {
   bool trees = true;
   /// Seconds of the representative trials (0: the experiment's budget).
   double treeSeconds = 0.0;
+  /// Plugins the representative trials load (`--plugin`, from the command line only).
+  std::vector<std::string> plugins;
 };
 
 /// The folder of the plotting scripts: $LESPLAN_TOOLS_DIR, else the source tree's tools/.
 [[nodiscard]] std::string defaultScriptDir();
 
-/// Makes the figures; returns the files written. Throws Error when a script fails.
-std::vector<std::string> makePlots(const PlotOptions& options);
+/// Makes the figures; returns the files written. Before anything runs, every stored pipeline of
+/// the plotted experiments (and, with trees, every 2-D experiment's environment) is checked
+/// against `registries` (stored_pipeline.h): a database naming a key that is not a pipeline
+/// setting (`plugin`, ...) is refused with an Error naming it, and nothing is run or written.
+/// Every file is named by safePathComponent() and checked to lie inside options.directory.
+/// OMPL pipelines get no tree picture (`lesplan plan` does not run them). Throws Error when a
+/// script or a trial fails.
+std::vector<std::string> makePlots(const PlotOptions& options, const Registries& registries);
 
-struct PlannerRecord;
-struct ExperimentRecord;
-/// `lesplan plan` arguments reproducing a pipeline from its stored settings.
-[[nodiscard]] std::vector<std::string> planArguments(const PlannerRecord& planner);
-/// `lesplan plan` arguments selecting the experiment's environment (--env, --env-param ...).
-[[nodiscard]] std::vector<std::string> environmentArguments(const ExperimentRecord& experiment);
+/// "--plugin P" for each of `plugins`: what a `lesplan plan` child needs to see the modules the
+/// user loaded.
+[[nodiscard]] std::vector<std::string> pluginArguments(const std::vector<std::string>& plugins);
 /// Runs `argv` (shell-quoted); throws Error naming `what` and the command when it fails: unless
 /// it exits with 0 or, with `noSolutionIsFine`, 1 (`lesplan plan`'s status for a run without a
 /// solution, which is still worth drawing).

@@ -31,7 +31,8 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
   plot.directory = o.out;
   plot.experiment = experimentName;
   plot.lesplan = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::vector<std::string> files = bench::makePlots(plot);
+  plot.plugins = o.plugins;
+  const std::vector<std::string> files = bench::makePlots(plot, registries());
   bench::BenchmarkDatabase db(o.bench.database, false);
   bench::ReportOptions report;
   report.experiment = experimentName;
@@ -52,8 +53,10 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
   views.directory = o.out;
   views.experiment = experimentName;
   views.lesplan = plot.lesplan;
+  views.plugins = o.plugins;
   std::printf("views (the best trial of each pipeline, re-run):\n");
-  for (const std::string& f : view::writeBenchViews(views)) std::printf("  %s\n", f.c_str());
+  for (const std::string& f : view::writeBenchViews(views, registries()))
+    std::printf("  %s\n", f.c_str());
 }
 
 void runBench(BenchCommandOptions o) {

@@ -8,10 +8,15 @@
 namespace lesplan::cli {
 namespace {
 
+/// Loads the user's plugins (never one a database names), then plots; a database whose stored
+/// settings are refused (bench_lib/stored_pipeline.h) is an Error: exit status 2.
 void runPlot(bench::PlotOptions o, const std::vector<std::string>& plugins) {
   loadPlugins(plugins);
+  o.plugins = plugins;
   if (o.lesplan.empty()) o.lesplan = std::filesystem::read_symlink("/proc/self/exe").string();
-  for (const std::string& f : bench::makePlots(o)) std::printf("wrote %s\n", f.c_str());
+  for (const std::string& f : bench::makePlots(o, registries())) {
+    std::printf("wrote %s\n", f.c_str());
+  }
 }
 
 }  // namespace
@@ -21,7 +26,11 @@ void addPlotCommand(CLI::App& app) {
   auto plugins = std::make_shared<std::vector<std::string>>();
   auto* cmd = app.add_subcommand("plot",
                                  "figures like the LES paper's Fig. 4 (best cost, "
-                                 "rewirings, iterations vs time) and Fig. 2 (2-D trees)");
+                                 "rewirings, iterations vs time) and Fig. 2 (2-D trees). "
+                                 "A database's settings are checked before anything runs: "
+                                 "one naming a key that is not a pipeline setting (plugin, "
+                                 "...), an unregistered module or a free-text parameter is "
+                                 "refused with exit status 2; nothing it names is loaded");
   cmd->add_option("database", o->database, "results database")
       ->required()
       ->check(CLI::ExistingFile);

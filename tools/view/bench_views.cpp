@@ -10,7 +10,9 @@
 #include <optional>
 
 #include "bench_lib/benchmark_database.h"
+#include "bench_lib/output_paths.h"
 #include "bench_lib/plot_runner.h"
+#include "bench_lib/stored_pipeline.h"
 #include "bench_lib/write_file_atomically.h"
 #include "view/view_page.h"
 
@@ -73,58 +75,102 @@ std::string rerunNote(const BestTrial& b, const fs::path& runDir) {
   return note;
 }
 
-std::string safeName(std::string s) {
-  std::replace(s.begin(), s.end(), '/', '_');
-  return s;
-}
+/// One re-run of a best trial, its arguments checked before any runs.
+struct Rerun {
+  fs::path dir;
+  std::vector<std::string> argv;
+  std::string pipeline;
+  BestTrial best;
+};
 
-/// The page of one experiment, or nothing when no pipeline could be shown.
-std::optional<std::string> experimentView(bench::BenchmarkDatabase& db,
-                                          const bench::ExperimentRecord& e,
-                                          const BenchViewOptions& o) {
-  const fs::path base = fs::path(o.directory) / "views";
-  std::vector<ViewRun> runs;
+/// The re-runs of one experiment, and the OMPL pipelines it does not show.
+struct ExperimentReruns {
+  std::vector<Rerun> runs;
   std::vector<std::string> skipped;
+};
+
+/// The re-runs of one experiment (one per lesplan pipeline with a trial); throws Error for a
+/// stored setting that is refused (bench_lib/stored_pipeline.h) or a directory outside
+/// o.directory.
+ExperimentReruns reruns(bench::BenchmarkDatabase& db, const bench::ExperimentRecord& e,
+                        const BenchViewOptions& o, const Registries& registries) {
+  const fs::path base = fs::path(o.directory) / "views" / bench::safePathComponent(e.name);
+  ExperimentReruns out;
   for (const bench::PlannerRecord& p : db.planners(e.id)) {
-    if (p.name.rfind("ompl:", 0) == 0 || p.settings.find("planner = ompl:") != std::string::npos) {
-      skipped.push_back(p.name);
+    if (bench::isOmplPlanner(p)) {
+      out.skipped.push_back(p.name);
       continue;
     }
     const std::optional<BestTrial> b = bestTrial(db, e.id, p.id);
     if (!b) continue;
-    const fs::path runDir = base / safeName(e.name) / safeName(p.name);
-    std::vector<std::string> argv{o.lesplan, "plan", "--quiet"};
-    for (const std::string& a : bench::environmentArguments(e)) argv.push_back(a);
-    for (const std::string& a : bench::planArguments(p)) argv.push_back(a);
-    argv.insert(argv.end(), {"--seed", std::to_string(b->seed), "--time",
-                             number(4 * e.timeLimit + 10), "--out", runDir.string()});
-    if (b->iterations) argv.insert(argv.end(), {"--iterations", std::to_string(*b->iterations)});
-    bench::runCommand(argv, "re-run of the best trial of " + p.name + " on " + e.name, true);
-    runs.push_back({runDir, p.name, rerunNote(*b, runDir)});
+    Rerun r{bench::requireInside(o.directory, base / bench::safePathComponent(p.name)),
+            {o.lesplan, "plan", "--quiet"},
+            p.name,
+            *b};
+    for (const auto& part :
+         {bench::pluginArguments(o.plugins), bench::environmentArguments(e, registries),
+          bench::planArguments(p, registries)}) {
+      r.argv.insert(r.argv.end(), part.begin(), part.end());
+    }
+    r.argv.insert(r.argv.end(), {"--seed", std::to_string(b->seed), "--time",
+                                 number(4 * e.timeLimit + 10), "--out", r.dir.string()});
+    if (b->iterations)
+      r.argv.insert(r.argv.end(), {"--iterations", std::to_string(*b->iterations)});
+    out.runs.push_back(std::move(r));
+  }
+  return out;
+}
+
+/// Checks every re-run of the experiments `latest` before the first runs; throws Error naming the
+/// database and what is refused.
+std::map<std::string, ExperimentReruns> allReruns(
+    bench::BenchmarkDatabase& db, const std::map<std::string, bench::ExperimentRecord>& latest,
+    const BenchViewOptions& o, const Registries& registries) {
+  std::map<std::string, ExperimentReruns> out;
+  for (const auto& [name, e] : latest) {
+    try {
+      out[name] = reruns(db, e, o, registries);
+    } catch (const Error& err) {
+      throw Error("database '" + o.database + "' refused: " + err.what());
+    }
+  }
+  return out;
+}
+
+/// Runs the re-runs of one experiment and writes its page; nothing when no pipeline is shown.
+std::optional<std::string> experimentView(const bench::ExperimentRecord& e,
+                                          const ExperimentReruns& checked,
+                                          const BenchViewOptions& o) {
+  std::vector<ViewRun> runs;
+  for (const Rerun& r : checked.runs) {
+    bench::runCommand(r.argv, "re-run of the best trial of " + r.pipeline + " on " + e.name, true);
+    runs.push_back({r.dir, r.pipeline, rerunNote(r.best, r.dir)});
   }
   if (runs.empty()) return std::nullopt;
-  if (!skipped.empty()) {
+  if (!checked.skipped.empty()) {
     std::string list;
-    for (const std::string& s : skipped) list += (list.empty() ? "" : ", ") + s;
+    for (const std::string& s : checked.skipped) list += (list.empty() ? "" : ", ") + s;
     runs.front().note += "\nnot shown (OMPL pipelines, which lesplan plan does not run): " + list;
   }
   ViewPageOptions page;
   page.threeDir = o.threeDir;
   page.title = "lesplan bench: " + e.name + ", the best trial of each pipeline";
-  const fs::path file = base / (safeName(e.name) + ".html");
+  const fs::path file = bench::requireInside(
+      o.directory, fs::path(o.directory) / "views" / (bench::safePathComponent(e.name) + ".html"));
   bench::writeFileAtomically(file, viewPage(runs, page));
   return file.string();
 }
 
 }  // namespace
 
-std::vector<std::string> writeBenchViews(const BenchViewOptions& o) {
+std::vector<std::string> writeBenchViews(const BenchViewOptions& o, const Registries& registries) {
   bench::BenchmarkDatabase db(o.database, false);
   std::map<std::string, bench::ExperimentRecord> latest;
   for (const bench::ExperimentRecord& e : db.experiments(o.experiment)) latest[e.name] = e;
+  const auto checked = allReruns(db, latest, o, registries);
   std::vector<std::string> files;
   for (const auto& [name, e] : latest) {
-    if (auto f = experimentView(db, e, o)) files.push_back(*f);
+    if (auto f = experimentView(e, checked.at(name), o)) files.push_back(*f);
   }
   return files;
 }

@@ -16,12 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "lesplan/lesplan.h"
+
 namespace lesplan::view {
 
 struct BenchViewOptions {
   std::string database;
   /// The output directory: pages go to DIRECTORY/views/<experiment>.html, the re-runs to
-  /// DIRECTORY/views/<experiment>/<pipeline>/.
+  /// DIRECTORY/views/<experiment>/<pipeline>/ (names mapped by bench::safePathComponent()).
   std::string directory;
   /// Only this experiment (NAME/ENV, NAME or ENV; empty: all).
   std::string experiment;
@@ -29,10 +31,17 @@ struct BenchViewOptions {
   std::string lesplan;
   /// three.js folder (empty: the default).
   std::string threeDir;
+  /// Plugins the re-runs load (`--plugin`, from the command line only).
+  std::vector<std::string> plugins;
 };
 
-/// Writes the pages; returns their paths. Throws Error when a re-run fails or three.js is
-/// missing.
-std::vector<std::string> writeBenchViews(const BenchViewOptions& options);
+/// Writes the pages; returns their paths. Before the first re-run, every stored pipeline and
+/// environment it re-runs is checked against `registries` (bench_lib/stored_pipeline.h): a
+/// database naming a key that is not a pipeline setting (`plugin`, ...), an unregistered module
+/// or environment, or a free-text parameter is refused with an Error naming it, and nothing runs.
+/// Directories and pages are named by safePathComponent() and checked to lie inside
+/// options.directory. Throws Error when a re-run fails or three.js is missing.
+std::vector<std::string> writeBenchViews(const BenchViewOptions& options,
+                                         const Registries& registries);
 
 }  // namespace lesplan::view
