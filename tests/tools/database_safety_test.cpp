@@ -57,10 +57,22 @@ void execute(const std::string& db, const std::string& sql) {
   c.prepare(sql).step();
 }
 
-TEST(SafePathComponent, KeepsPlainNamesAndMapsSlashes) {
-  EXPECT_EQ(safePathComponent("tiny/potential-2d"), "tiny_potential-2d");
-  EXPECT_EQ(safePathComponent("ompl:RRTstar"), "ompl:RRTstar");
-  EXPECT_EQ(safePathComponent("reduce+partial-shortcut"), "reduce+partial-shortcut");
+/// Names and their components; tests/view/plot_bench_statistics_test.py checks plot_bench.py's
+/// safe_path_component() against the same table.
+const std::vector<std::pair<std::string, std::string>> kComponents = {
+    {"tiny/potential-2d", "tiny_potential-2d"},
+    {"ompl:RRTstar", "ompl:RRTstar"},
+    {"reduce+partial-shortcut", "reduce+partial-shortcut"},
+    {"../../x", "_._.__x~0e455557"},
+    {"a_b", "a_b~e6c4a319"},
+    {"les[p_les=0.25]", "les[p_les=0.25]~9d8ddd33"},
+    {".hidden", "_hidden~28280da0"},
+    {"\xc3\xa9", "__~0ac21707"}};
+
+TEST(SafePathComponent, KeepsPlainNamesMapsSlashesAndHashesTheRest) {
+  for (const auto& [name, component] : kComponents) {
+    EXPECT_EQ(safePathComponent(name), component) << name;
+  }
 }
 
 TEST(SafePathComponent, NeverLeavesTheDirectoryAndKeepsNamesDistinct) {

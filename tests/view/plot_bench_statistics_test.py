@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """plot_bench.py's statistics against oracles: its quantiles equal numpy's linear percentiles on
 finite data and follow report.md's rule for runs without a solution (+inf, and a quantile that
-would interpolate towards +inf is +inf); the median series of hand-made runs in closed form.
+would interpolate towards +inf is +inf); the median series of hand-made runs in closed form; the
+file names of experiments (safe_path_component, as lesplan's safePathComponent).
 
 usage: plot_bench_statistics_test.py TOOLS_DIR
 """
@@ -49,6 +50,16 @@ check(f"solved fractions {s['solved']}", s["solved"] == [1 / 3, 2 / 3, 1.0])
 check(f"cost medians {s['cost_med']}", s["cost_med"] == [inf, 5.0, 2.0])
 check(f"cost Q1 {s['cost_q1']}", s["cost_q1"] == [inf, 4.5, 1.5])
 check(f"iteration medians {s['it_med']}", s["it_med"] == [12, 22, 32])
+
+# File names: the same table as tests/tools/database_safety_test.cpp (safePathComponent).
+for name, component in [("tiny/potential-2d", "tiny_potential-2d"),
+                        ("ompl:RRTstar", "ompl:RRTstar"),
+                        ("reduce+partial-shortcut", "reduce+partial-shortcut"),
+                        ("../../x", "_._.__x~0e455557"), ("a_b", "a_b~e6c4a319"),
+                        ("les[p_les=0.25]", "les[p_les=0.25]~9d8ddd33"),
+                        (".hidden", "_hidden~28280da0"), ("\u00e9", "__~0ac21707")]:
+    got = plot_bench.safe_path_component(name)
+    check(f"safe_path_component({name!r}) = {got!r}, not {component!r}", got == component)
 
 if failures:
     print("FAIL:\n  " + "\n  ".join(failures))
