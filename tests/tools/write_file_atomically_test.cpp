@@ -30,7 +30,7 @@ TEST(WriteFileAtomically, WritesAndReplacesWithoutLeavingATemporaryFile) {
   EXPECT_EQ(contentOf(path), "first\n");
   writeFileAtomically(path, "second");
   EXPECT_EQ(contentOf(path), "second");
-  EXPECT_FALSE(fs::exists(dir / "out.txt.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "out.txt.tmp"));  // only out.txt is left (below)
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   fs::remove_all(dir);
 }
@@ -41,10 +41,27 @@ TEST(WriteFileAtomically, UnwritableDirectoryThrows) {
     writeFileAtomically(path, "x");
     FAIL() << "no Error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot write '" + path.string() + ".tmp'"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cannot write '" + path.string() + "'"), std::string::npos)
         << e.what();
   }
+}
+
+// A symbolic link planted at the name the temporary file had before ("<path>.tmp") is not
+// written through, and nothing is written through a link to a file outside the directory.
+TEST(WriteFileAtomically, DoesNotWriteThroughAPlantedSymbolicLink) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "lesplan_atomic_symlink";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out");
+  const fs::path victim = dir / "victim.txt";
+  std::ofstream(victim) << "keep";
+  fs::create_symlink(victim, dir / "out" / "summary.json.tmp");
+  const fs::path path = dir / "out" / "summary.json";
+  for (int i = 0; i < 3; ++i) writeFileAtomically(path, "new");
+  EXPECT_EQ(contentOf(victim), "keep");
+  EXPECT_EQ(contentOf(path), "new");
+  EXPECT_TRUE(fs::is_symlink(dir / "out" / "summary.json.tmp"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "out"), fs::directory_iterator()), 2);
+  fs::remove_all(dir);
 }
 
 }  // namespace
