@@ -1,9 +1,12 @@
 // The paths lean connect finds on the arm problem sets (tests/data/moveit/arm-sets: the Panda
-// among shelves, cages, boxes and tables) with the `spheres` backend at resolution 0.01, alone and
-// with the arms' refinement, re-checked edge by edge at a tenth of that resolution by both
-// backends: `spheres` and Bullet on the URDF's meshes (the spheres cover the meshes, so a path
-// free for them is free for Bullet). The same check runs on connect's paths, the growth module
-// lean connect stands beside.
+// among shelves, cages, boxes and tables) with the `spheres` backend at resolution 0.01, alone
+// (after 400 iterations) and with the arms' refinement (the refined first solution), re-checked
+// edge by edge at a tenth of that resolution by both backends: `spheres` and Bullet on the
+// URDF's meshes (the spheres cover the meshes, so a path free for them is free for Bullet). The
+// same check runs on connect's paths, the growth module lean connect stands beside. Every run is
+// deterministic (iteration budgets; no refinement under a time share), so the check is a
+// regression oracle on these inputs: motions are checked at their resolution, and an edge free
+// at 0.01 need not be free at 0.001 in general.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,9 +67,17 @@ TEST(ArmPathValidity, PathsAreFreeAtATenthOfTheResolutionForBothBackends) {
         pipeline.refinement = {p.refinement, {}};
         pipeline.seed = 3;
         auto planner = buildPlanner(builtinRegistries(), *env, pipeline);
-        Termination t;
-        t.iterations = 400;
-        planner->run(t);
+        if (p.refinement == "none") {
+          Termination t;
+          t.iterations = 400;
+          planner->run(t);
+        } else {
+          // The first solution's refinement runs in full, so the refined path does not depend
+          // on timing; later refinements are budgeted by a share of the wall-clock time.
+          while (!planner->view().hasSolution() && planner->stats().iterations < 400) {
+            planner->iterate();
+          }
+        }
         if (!planner->view().hasSolution()) continue;
         ++solved;
         const std::string what =

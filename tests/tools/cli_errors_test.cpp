@@ -127,6 +127,16 @@ TEST_F(CliErrors, ParseErrorsExit2WithOneLine) {
   expectUsageError({}, {"subcommand"});
 }
 
+// The flags of a MoveIt problem without --urdf are usage errors, not dropped.
+TEST_F(CliErrors, MoveItFlagsWithoutUrdfExit2) {
+  expectUsageError({"plan", "--scene", "scene.yaml"}, {"--scene", "--urdf"});
+  expectUsageError({"plan", "--request", "r.yaml", "--group", "arm"},
+                   {"--group", "--request", "--urdf"});
+  expectUsageError({"plan", "--srdf", "robot.srdf"}, {"--srdf"});
+  expectUsageError({"plan", "--env", "potential-2d", "--scene", "scene.yaml"}, {"--scene"});
+  expectUsageError({"plan", "--env-file", "env.yaml", "--scene", "scene.yaml"}, {"--scene"});
+}
+
 TEST_F(CliErrors, UnknownCommandSuggestsTheNearest) {
   expectUsageError({"frobnicate"}, {"unknown command 'frobnicate'", "did you mean"});
   expectUsageError({"pln", "--env", "potential-2d"}, {"unknown command 'pln'", "'plan'"});

@@ -71,13 +71,33 @@ void reportIgnoredJoints(const Environment& env, bool strict) {
                names.c_str(), file.c_str());
 }
 
+/// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would
+/// otherwise be dropped silently: the environment would be --env's or --env-file's).
+void requireNoMoveItFlags(const MoveItProblemSpec& m) {
+  std::string given;
+  const auto note = [&given](bool set, const char* flag) {
+    if (set) given += (given.empty() ? "" : ", ") + std::string(flag);
+  };
+  note(!m.srdf.empty(), "--srdf");
+  note(!m.group.empty(), "--group");
+  note(!m.scene.empty(), "--scene");
+  note(!m.request.empty(), "--request");
+  note(!m.packagePaths.empty(), "--package-path");
+  if (!given.empty()) {
+    throw Error(given + " describe" + (given.find(',') == std::string::npos ? "s" : "") +
+                " a MoveIt problem: give --urdf too (and not --env or --env-file)");
+  }
+}
+
 /// The environment: a MoveIt problem (--urdf), an environment file or a registered one.
 std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
   if (o.envGiven && !o.envFile.empty()) {
     throw Error("--env and --env-file both name the environment: give one of them");
   }
-  if (o.moveit.urdf.empty())
+  if (o.moveit.urdf.empty()) {
+    requireNoMoveItFlags(o.moveit);
     return makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
+  }
   if (o.envGiven || !o.envFile.empty() || !o.envParams.empty()) {
     throw Error("--urdf describes the environment: not with --env, --env-file or --env-param");
   }
