@@ -81,6 +81,22 @@ TEST(FixtureArm, UnresolvedPackageNamesPackageLinkAndDirectories) {
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
 
+// 50,000 nested elements (350 KB): a one-line error, not a stack overflow in the XML parser.
+TEST(UrdfReading, DeeplyNestedXmlIsAnErrorNotACrash) {
+  std::string xml = "<robot name=\"deep\"><link name=\"a\">";
+  constexpr int kDepth = 50000;
+  for (int i = 0; i < kDepth; ++i) xml += "<x>";
+  for (int i = 0; i < kDepth; ++i) xml += "</x>";
+  xml += "</link></robot>";
+  const std::string message = errorOf([&] { (void)RobotModel::loadUrdfString(xml, "."); });
+  EXPECT_NE(message.find("nested more than 100 deep"), std::string::npos) << message;
+  // A URDF at ordinary depth is unaffected.
+  EXPECT_NO_THROW((void)RobotModel::loadUrdfString(
+      "<robot name=\"r\"><link name=\"a\"><visual><geometry><box size=\"1 1 1\"/>"
+      "</geometry></visual></link></robot>",
+      "."));
+}
+
 TEST(RobotModelJoints, WithActiveJointsPicksAndChecksJoints) {
   const RobotModel arm = RobotModel::loadUrdfFile(fixtureUrdf(), fixtureOptions());
   const RobotModel two = arm.withActiveJoints({"joint3", "joint1"});

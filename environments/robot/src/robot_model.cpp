@@ -1,6 +1,7 @@
 #include "lesplan/robot/robot_model.h"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -164,7 +165,21 @@ class LinkCycleBreaker {
   urdf::ModelInterface& model_;
 };
 
+/// Throws Error when the XML nests elements deeper than tinyxml2's limit
+/// (TINYXML2_MAX_ELEMENT_DEPTH, 100; a URDF needs about 5): urdfdom's parser recurses once per
+/// level and would overflow the stack on input nested tens of thousands deep. tinyxml2 stops at
+/// its limit without recursing further. Other XML errors are left to urdfdom, which names them.
+void requireShallowXml(const std::string& xml) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
+    throw Error("malformed URDF: elements nested more than " +
+                std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) + " deep (line " +
+                std::to_string(doc.ErrorLineNum()) + ")");
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml) {
+  requireShallowXml(xml);
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
   UrdfLogCapture capture;
