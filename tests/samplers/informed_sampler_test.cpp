@@ -200,3 +200,56 @@ TEST(InformedSampler, ScalesTheInformedSetByTheMinimumStateCost) {
 
 }  // namespace
 }  // namespace lesplan
+
+// ---- The Halton sequence (uninformed=halton) ----
+
+namespace lesplan {
+namespace {
+
+// Closed forms: the radical inverse mirrors the digits about the point.
+TEST(HaltonSequence, RadicalInverseMirrorsTheDigits) {
+  EXPECT_DOUBLE_EQ(radicalInverse(0, 3), 0.0);
+  EXPECT_DOUBLE_EQ(radicalInverse(1, 3), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(radicalInverse(2, 3), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(radicalInverse(3, 3), 1.0 / 9.0);               // 10 in base 3 -> 0.01
+  EXPECT_DOUBLE_EQ(radicalInverse(5, 3), 7.0 / 9.0);               // 12 -> 0.21
+  EXPECT_DOUBLE_EQ(radicalInverse(7, 5), 2.0 / 5.0 + 1.0 / 25.0);  // 12 in base 5 -> 0.21
+}
+
+// Unshifted: VAMP's sequence, bases 3, 5, 7; the first 3^4 points fill each of the 81 strata of
+// the first coordinate exactly once and the first 5^2 each of the 25 of the second (the
+// low-discrepancy property a random sample lacks); every point lies in the box.
+TEST(HaltonSequence, UnshiftedPointsStratifyEachCoordinate) {
+  const RealVectorSpace space(State::Constant(3, -2.0), State::Constant(3, 2.0));
+  HaltonSequence halton(3, false);
+  Rng rng(1);
+  State x(3);
+  std::vector<int> first(81, 0), second(25, 0);
+  for (int i = 1; i <= 81; ++i) {
+    halton.next(space, rng, x);
+    EXPECT_TRUE(space.contains(x)) << x.transpose();
+    ++first[static_cast<std::size_t>(std::floor((x[0] + 2.0) / 4.0 * 81.0 + 1e-9))];
+    if (i <= 25) ++second[static_cast<std::size_t>(std::floor((x[1] + 2.0) / 4.0 * 25.0 + 1e-9))];
+  }
+  EXPECT_TRUE(std::all_of(first.begin(), first.end(), [](int c) { return c == 1; }));
+  EXPECT_TRUE(std::all_of(second.begin(), second.end(), [](int c) { return c == 1; }));
+  EXPECT_EQ(halton.index(), 81u);
+  EXPECT_THROW(HaltonSequence(65, true), Error);
+}
+
+// Shifted: a seed gives its own sequence, the same seed the same one.
+TEST(HaltonSequence, TheShiftComesFromTheGenerator) {
+  const RealVectorSpace space(State::Zero(2), State::Ones(2));
+  auto points = [&](std::uint64_t seed) {
+    HaltonSequence halton(2, true);
+    Rng rng(seed);
+    std::vector<State> out(5, State(2));
+    for (State& x : out) halton.next(space, rng, x);
+    return out;
+  };
+  EXPECT_EQ(points(3), points(3));
+  EXPECT_NE(points(3), points(4));
+}
+
+}  // namespace
+}  // namespace lesplan

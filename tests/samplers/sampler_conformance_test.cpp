@@ -50,6 +50,7 @@ using lesplan::testing::SamplerCase;
 
 LESPLAN_SAMPLER_CONFORMANCE(
     Registered, conformanceRegistries, SamplerCase{"uniform"}, SamplerCase{"informed"},
+    SamplerCase{"informed", {{"uninformed", std::string("halton")}}},
     SamplerCase{"relevant-region"}, SamplerCase{"les"},
     SamplerCase{"les", {{"depth", std::string("exact")}, {"gradient", std::string("numeric")}}},
     SamplerCase{"les", {{"depth", std::string("3")}, {"children_subset", std::string("all")}}},
