@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lesplan/core/goal_roots.h"
+
 namespace lesplan {
 
 const ParamSet<ConnectOptions>& ConnectOptions::paramSet() {
@@ -59,18 +61,8 @@ void ConnectGrowth::setupGoalTree(GraphContext& context, Rng& rng) {
   const int d = context.view.space.dimension();
   goalGraph_ = std::make_unique<ConnectivityGraph>(d);
   goalNearest_ = context.nearest.makeEmpty(*goalGraph_);
-  const Goal& goal = context.view.goal;
-  if (!goal.states().empty()) {
-    for (const State& s : goal.states()) addRoot(s, context);
-  } else {
-    target_.resize(d);
-    std::int64_t roots = 0;
-    for (std::int64_t draws = 0; roots < options_.goalSamples && draws < 100 * options_.goalSamples;
-         ++draws) {
-      goal.sample(rng, target_);
-      if (addRoot(target_, context)) ++roots;
-    }
-  }
+  addGoalRoots(context.view.goal, options_.goalSamples, rng, target_,
+               [&](ConstStateRef x) { return addRoot(x, context); });
   if (goalGraph_->numVertices() == 0) {
     dropGoalTree();  // nothing to grow from: Extend (documented fallback)
     return;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lesplan/core/goal_roots.h"
+
 namespace lesplan {
 
 const ParamSet<LeanConnectOptions>& LeanConnectOptions::paramSet() {
@@ -74,17 +76,7 @@ void LeanConnectGrowth::setup(GraphContext& context, Rng& rng) {
     goal_.add(x, Tree::kNoParent);
     return true;
   };
-  const Goal& goal = context.view.goal;
-  if (!goal.states().empty()) {
-    for (const State& s : goal.states()) addRoot(s);
-  } else {
-    std::int64_t roots = 0;
-    for (std::int64_t draws = 0; roots < options_.goalSamples && draws < 100 * options_.goalSamples;
-         ++draws) {
-      goal.sample(rng, steered_);
-      if (addRoot(steered_)) ++roots;
-    }
-  }
+  addGoalRoots(context.view.goal, options_.goalSamples, rng, steered_, addRoot);
   if (goal_.size() == 0) return dropTrees();  // nothing to grow from: Extend (documented)
   phase_ = Phase::kBidirectional;
   a_ = &goal_;

@@ -49,8 +49,7 @@ struct AssimpLibrary {
     releaseImport = reinterpret_cast<ReleaseImport>(dlsym(handle, "aiReleaseImport"));
     if (!importFile || !errorString || !releaseImport) {
       error = std::string(LESPLAN_ASSIMP_SONAME) +
-              " lacks aiImportFile, aiGetErrorString or "
-              "aiReleaseImport";
+              " lacks aiImportFile, aiGetErrorString or aiReleaseImport";
     }
   }
 
