@@ -213,6 +213,7 @@ CounterList Planner::moduleCounters() const {
     out.emplace_back("refinement_deadline_hits", i64(r.deadlineHits));
     out.emplace_back("refinement_rejected", i64(r.rejected));
     out.emplace_back("refinement_inserted_vertices", i64(r.insertedVertices));
+    out.emplace_back("refinement_motion_checks", i64(r.motionChecks));
   }
   return out;
 }
@@ -222,26 +223,31 @@ CounterList Planner::moduleCounters() const {
 void Planner::refineNewBest() {
   RefinementStats& r = stats_.refinement;
   const double t0 = stopwatchSeconds();
-  // The first solution is refined in full (up to the run's own deadline); later ones share.
+  const std::uint64_t checks0 = modules_.collision->counters().motionChecks;
+  // The first solution is refined in full (up to the run's own deadline); later ones while the
+  // refinement's motion checks are below the share of the run's (a count, so that the schedule
+  // is the same in every run of the same seed and iteration budget).
   const bool first = r.calls == 0 && r.skipped == 0;
-  const double allowance = options_.refineShare * t0 - r.seconds;
+  const double allowance =
+      options_.refineShare * static_cast<double>(checks0) - static_cast<double>(r.motionChecks);
   if (!first && !(allowance > 0.0)) {
     ++r.skipped;
     return;
   }
-  const Deadline deadline = first ? modules_.collision->deadline() : Deadline::after(allowance);
   const std::vector<VertexId> vertices = solutionVertices();
   std::vector<State> path;
   for (VertexId v : vertices) path.emplace_back(graph_.state(v));
   if (path.size() >= 2) {
     const RefinementContext context{problem_.space, *problem_.objective, *modules_.collision};
-    const RefinedPath refined = modules_.refinement->refine(path, context, refineRng_, deadline);
+    const RefinedPath refined =
+        modules_.refinement->refine(path, context, refineRng_, modules_.collision->deadline());
     ++r.calls;
     if (refined.deadlineReached) ++r.deadlineHits;
     r.lastRefinedCost = refined.cost;
     if (refined.cost < refined.inputCost) insertRefinedPath(refined, vertices);
     r.lastBestCost = stats_.bestCost;
   }
+  r.motionChecks += modules_.collision->counters().motionChecks - checks0;
   r.seconds += stopwatchSeconds() - t0;
 }
 

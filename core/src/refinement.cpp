@@ -61,8 +61,9 @@ const ParamSet<RefinementSchedule>& RefinementSchedule::paramSet() {
   static const ParamSet<RefinementSchedule> set =
       ParamSet<RefinementSchedule>("refinement schedule")
           .add("refine_share", &RefinementSchedule::share, {0.0, 1.0, true, false},
-               "share of planning time that refinement may use (refinement runs on each new best "
-               "solution while its time so far is below share x planning time)");
+               "share of the run's motion checks that refinement may use after the first solution "
+               "(it runs on each new best solution while its motion checks so far are below "
+               "share x the run's)");
   return set;
 }
 

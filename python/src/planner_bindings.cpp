@@ -197,6 +197,7 @@ py::dict statsDict(const PyPlanner& p) {
   refinement["deadline_hits"] = r.deadlineHits;
   refinement["rejected"] = r.rejected;
   refinement["inserted_vertices"] = r.insertedVertices;
+  refinement["motion_checks"] = r.motionChecks;
   refinement["seconds"] = r.seconds;
   refinement["improvement"] = r.improvement;
   d["refinement"] = refinement;

@@ -16,6 +16,7 @@
 #include "lesplan/core/shortcut_refinement.h"
 #include "lesplan/lesplan.h"
 #include "lesplan/testing/test_problems.h"
+#include "lesplan/testing/tree_checks.h"
 
 namespace lesplan {
 namespace {
@@ -330,6 +331,44 @@ TEST(RefinementPlanner, PlanningWithRefinementIsNoWorse) {
       }
     }
   }
+}
+
+/// Two runs of one refined pipeline under an iteration budget, with a share small enough that some
+/// new best solutions are refined and some are skipped.
+void expectRefinedRunsAreReproducible(const std::string& envName, const std::string& growth,
+                                      const std::string& refinement, double share,
+                                      std::uint64_t iterations) {
+  const auto env = builtins().environments.create(envName, {});
+  PipelineSpec spec;
+  spec.sampler = {"informed", {}};
+  spec.growth = {growth, {}};
+  spec.refinement = {refinement, {}};
+  spec.refineShare = share;
+  spec.seed = 3;
+  Termination t;
+  t.iterations = iterations;
+  const auto a = buildPlanner(builtins(), *env, spec);
+  const auto b = buildPlanner(builtins(), *env, spec);
+  a->run(t);
+  b->run(t);
+  const RefinementStats& ra = a->stats().refinement;
+  const RefinementStats& rb = b->stats().refinement;
+  EXPECT_GT(ra.calls, 1u) << envName;
+  EXPECT_GT(ra.skipped, 0u) << envName;
+  EXPECT_EQ(ra.calls, rb.calls);
+  EXPECT_EQ(ra.skipped, rb.skipped);
+  EXPECT_EQ(ra.motionChecks, rb.motionChecks);
+  EXPECT_EQ(a->stats().bestCost, b->stats().bestCost);
+  EXPECT_EQ(a->stats().motionChecks, b->stats().motionChecks);
+  testing::expectSameGraph(a->graph(), b->graph());
+  // The share holds but for the first call (in full) and the last one (checked before it ran).
+  EXPECT_LT(ra.motionChecks, a->stats().motionChecks);
+}
+
+TEST(RefinementPlanner, RefinedRunsUnderAnIterationBudgetAreReproducedBitForBit) {
+  expectRefinedRunsAreReproducible("boxes-2d", "extend", "reduce+partial-shortcut", 0.05, 3000);
+  expectRefinedRunsAreReproducible("potential-2d", "extend", "shortcut+relax", 0.5, 3000);
+  expectRefinedRunsAreReproducible("boxes-2d", "lean-connect", "reduce+shortcut", 0.05, 3000);
 }
 
 }  // namespace

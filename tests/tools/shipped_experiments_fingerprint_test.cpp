@@ -135,6 +135,48 @@ std::vector<FingerprintRun> runExperiment(const std::string& file, const Registr
   return runs;
 }
 
+/// What no shipped experiment runs on a registered environment: the connect pipelines of the arm
+/// sets' experiments (whose problem sets are generated, not shipped), and the lean-connect
+/// pipeline the README races VAMP with, with the arm refinement (its schedule counts motion
+/// checks, so a refined run is reproducible too), on panda-shelf-spheres.
+std::vector<FingerprintRun> runArmPipelines(const Registries& registries) {
+  const ModuleSpec armRefinement{"reduce+partial-shortcut",
+                                 Params{{"partial-shortcut.attempts", std::int64_t{1000}},
+                                        {"partial-shortcut.joints", std::int64_t{0}}}};
+  const auto pipeline = [&](const std::string& sampler, const std::string& growth, bool refined) {
+    PipelineSpec spec;
+    spec.sampler = {sampler, sampler == "les" ? Params{{"p_les", 0.5}, {"delta", 1e-4}} : Params{}};
+    spec.growth = {growth, {}};
+    if (refined) spec.refinement = armRefinement;
+    spec.refineShare = 0.3;
+    spec.seed = 1;
+    return spec;
+  };
+  const std::vector<std::pair<std::string, PipelineSpec>> pipelines = {
+      {"arm-sets/informed-connect", pipeline("informed", "connect", false)},
+      {"arm-sets/les-connect", pipeline("les", "connect", false)},
+      {"arm-sets/informed-connect-refined", pipeline("informed", "connect", true)},
+      {"readme/lean-connect-refined", pipeline("informed", "lean-connect", true)}};
+  const std::string envName = "panda-shelf-spheres";
+  const auto env = registries.environments.create(envName, {});
+  std::vector<FingerprintRun> runs;
+  for (const auto& [name, pipelineSpec] : pipelines) {
+    PipelineSpec spec = pipelineSpec;
+    spec.eta = env->defaultEta;
+    const auto planner = buildPlanner(registries, *env, spec);
+    Termination t;
+    t.iterations = iterationsFor(envName);
+    planner->run(t);
+    const std::size_t slash = name.find('/');
+    const std::string key = name.substr(0, slash) + "/" + envName + name.substr(slash);
+    std::ostringstream line;
+    line << key << ' ' << t.iterations << ' ' << std::hex << fingerprint(*planner) << ' '
+         << std::hexfloat << planner->stats().bestCost;
+    runs.push_back({key, line.str()});
+  }
+  return runs;
+}
+
 std::map<std::string, std::string> recordedFingerprints() {
   std::ifstream in(LESPLAN_FINGERPRINTS_FILE);
   std::map<std::string, std::string> out;
@@ -185,10 +227,14 @@ TEST(ShippedExperiments, EveryPipelineGivesTheRecordedResultsBitForBit) {
                                                                     "potential-6d", "baxter-pillar"}
                                          : std::vector<std::string>{};
   std::vector<FingerprintRun> runs;
-  for (const char* file : {"quick.yaml", "les-paper.yaml", "ablation-les.yaml", "vs-ompl.yaml"}) {
+  for (const char* file : {"quick.yaml", "les-paper.yaml", "ablation-les.yaml", "vs-ompl.yaml",
+                           "refinement-maps.yaml"}) {
     for (FingerprintRun& r : runExperiment(file, registries, environments, {}, perEnvironment)) {
       runs.push_back(std::move(r));
     }
+  }
+  if (!testing::kSanitizedBuild || write) {
+    for (FingerprintRun& r : runArmPipelines(registries)) runs.push_back(std::move(r));
   }
   if (write) {
     std::ofstream file(out);

@@ -29,7 +29,7 @@
 ///     processing: rrt-sharp    # default rrt-sharp
 ///     collision: none          # default: the environment's backend
 ///     refinement: shortcut+relax   # default none; {name: relax, params: {sweeps: 20}}
-///     refine_share: 0.1        # share of planning time refinement may use, (0, 1]
+///     refine_share: 0.1        # share of the motion checks refinement may use, (0, 1]
 ///     goal_bias: 0.05
 ///     eta: 2.0
 ///     sweep: {sampler.p_les: [0.25, 0.5, 0.75], sampler.depth: [1, 2, 3, exact]}

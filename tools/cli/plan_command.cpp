@@ -155,6 +155,7 @@ void addRefinementJson(nlohmann::json& j, const Planner& planner, const Pipeline
                      {"deadline_hits", r.deadlineHits},
                      {"rejected", r.rejected},
                      {"inserted_vertices", r.insertedVertices},
+                     {"motion_checks", r.motionChecks},
                      {"time", r.seconds},
                      {"improvement", r.improvement}};
 }
@@ -409,7 +410,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--refinement-param", o->refinementParams,
                   "refinement parameter key=value (STAGE.key for a chain)");
   cmd->add_option("--refine-share", o->refineShare,
-                  "share of planning time refinement may use, in (0, 1]")
+                  "share of the run's motion checks refinement may use, in (0, 1]")
       ->capture_default_str()
       ->check(realIn(0.0, 1.0, true));
   cmd->add_option("--goal-bias", o->goalBias, "probability of sampling the goal")

@@ -29,7 +29,7 @@ struct PipelineSpec {
   /// Path refinement on each new best solution (makeRefinement(): a registered name or stages
   /// joined by '+'); "none" runs nothing and leaves the planner exactly as without refinement.
   ModuleSpec refinement{"none", {}};
-  /// The share of planning time refinement may use (RefinementSchedule: refine_share, (0, 1]).
+  /// The share of the run's motion checks refinement may use (RefinementSchedule: refine_share).
   double refineShare = RefinementSchedule{}.share;
   /// Probability of sampling the goal (wraps the sampler in GoalBiasSampler when > 0).
   double goalBias = 0.05;

@@ -42,7 +42,8 @@ struct PlannerOptions {
   /// The nearest-neighbour structure: every choice returns the same answers (the NearestNeighbors
   /// contract), so the choice changes speed only.
   NearestIndex nearestIndex = NearestIndex::kBucketKdTree;
-  /// With a refinement module: the share of planning time it may use (RefinementSchedule, (0, 1]).
+  /// With a refinement module: the share of the run's motion checks it may use after the first
+  /// solution (RefinementSchedule, (0, 1]).
   double refineShare = RefinementSchedule{}.share;
 };
 
@@ -66,12 +67,13 @@ struct TracePoint {
 struct RefinementStats {
   std::uint64_t calls = 0;         ///< refine() calls
   std::uint64_t improvements = 0;  ///< calls after which the best cost went down
-  std::uint64_t skipped = 0;       ///< new best solutions not refined: time share used up
+  std::uint64_t skipped = 0;       ///< new best solutions not refined: share used up
   std::uint64_t deadlineHits = 0;  ///< calls that ran into their deadline
   std::uint64_t rejected = 0;      ///< refined paths whose insertion failed a check
   std::uint64_t insertedVertices = 0;
-  double seconds = 0.0;      ///< time spent refining and inserting (planning time)
-  double improvement = 0.0;  ///< sum of the best-cost decreases refinement made
+  std::uint64_t motionChecks = 0;  ///< motion checks of refinement and insertion
+  double seconds = 0.0;            ///< time spent refining and inserting (planning time)
+  double improvement = 0.0;        ///< sum of the best-cost decreases refinement made
   /// The last call: the cost refine() returned and the best cost after insertion and processing.
   double lastRefinedCost = kInfinity;
   double lastBestCost = kInfinity;
@@ -111,14 +113,16 @@ struct PlannerStats {
 ///
 /// Refinement (optional module): the first solution is refined in full, with the run's own
 /// deadline (VAMP and OMPL simplify their first path the same way), so that a short budget returns
-/// a short path; then, when an iteration of run() finds a new best solution and the
-/// refinement time so far is below refineShare x planning time, the best path is refined with
-/// the rest of that allowance as deadline (and a generator of its own, seeded from the seed, so
-/// the sampler's stream is unchanged); a cheaper result is inserted into the graph (PathInsertion)
-/// and handed to the processing module like growth's vertices, so c_best, the informed set and
-/// the samplers' bookkeeping see it, and the reported cost stays that of a path in the graph.
-/// With refinement, runs under an iteration budget are reproducible only while no refinement
-/// call reaches its deadline (RefinementStats::deadlineHits).
+/// a short path; then, when an iteration of run() finds a new best solution and the motion checks
+/// refinement has made so far are below refineShare x the run's motion checks, the best path is
+/// refined again (each call bounded by its modules' own attempt budgets and the run's deadline,
+/// with a generator of its own, seeded from the seed, so the sampler's stream is unchanged); a
+/// cheaper result is inserted into the graph (PathInsertion) and handed to the processing module
+/// like growth's vertices, so c_best, the informed set and the samplers' bookkeeping see it, and
+/// the reported cost stays that of a path in the graph. The schedule counts motion checks, not
+/// time, so with refinement too the same problem, modules, seed and iteration budget give the
+/// same graph bit for bit (a time budget can cut a call at the run's deadline:
+/// RefinementStats::deadlineHits).
 class Planner final {
  public:
   using ProgressCallback = std::function<void(const PlannerStats&)>;

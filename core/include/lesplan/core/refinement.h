@@ -71,10 +71,10 @@ class NoRefinement final : public Refinement {
   void doRefine(std::vector<State>&, const RefinementContext&, Rng&, const Deadline&) override {}
 };
 
-/// When the planner refines: the share of planning time refinement may use. The planner refines
-/// the first solution in full (deadline: the run's), then each new best solution as long as the
-/// refinement time so far is below share x planning time so far; each later call's deadline is
-/// the rest of that allowance.
+/// When the planner refines: the first solution in full (deadline: the run's), then each new best
+/// solution while refinement's motion checks so far are below share x the run's motion checks so
+/// far. Counting checks rather than seconds keeps runs under an iteration budget reproducible;
+/// motion checks are most of what refinement costs, so the share is also about its share of time.
 struct RefinementSchedule {
   double share = 0.1;  ///< refine_share
 
