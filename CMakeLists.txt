@@ -69,8 +69,14 @@ if(BUILD_SHARED_LIBS)
     " -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/local-eigen.map")
 endif()
 
+# The project's warnings. Those that point at a bug are errors: a case that falls through to the
+# next without [[fallthrough]], a switch over an enum that misses an enumerator, a non-void
+# function that can end without a return, indentation that misleads about a branch
+# (tests/format/warnings_are_errors.cmake checks that each stops the build).
+set(LESPLAN_WARNING_FLAGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wimplicit-fallthrough
+  -Werror=implicit-fallthrough -Werror=switch -Werror=return-type -Werror=misleading-indentation)
 function(lesplan_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  target_compile_options(${target} PRIVATE ${LESPLAN_WARNING_FLAGS})
 endfunction()
 
 # lesplan_add_library(TARGET EXPORT_NAME sources...): a library of the framework with its

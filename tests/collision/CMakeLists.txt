@@ -17,7 +17,7 @@ lesplan_add_test(collision_robot_planning_test
   SOURCES robot_planning_test.cpp
   LIBS lesplan::lesplan)
 lesplan_add_test(collision_moveit_formats_test
-  SOURCES moveit_formats_test.cpp
+  SOURCES moveit_formats_test.cpp srdf_chain_test.cpp
   LIBS lesplan::robot lesplan::collision)
 target_compile_definitions(collision_moveit_formats_test PRIVATE
   LESPLAN_MOVEIT_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/moveit")

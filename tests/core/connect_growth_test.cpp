@@ -296,6 +296,81 @@ void expectSameSeedGivesTheSameGraph() {
                a->stats().bestCost == c->stats().bestCost);
 }
 
+/// One extend() of a bidirectional Connect: whether its first new main-graph vertex is the Extend
+/// step from the main graph's nearest vertex towards the sample (found by brute force), whether
+/// that step is free, and whether the goal tree grew.
+struct ConnectTurn {
+  bool mainSteppedTowardsSample = false;
+  bool stepFree = false;
+  bool goalTreeGrew = false;
+};
+
+/// Connect, recording each call made while the goal tree exists (the calls that must alternate).
+class TurnRecordingGrowth final : public Growth {
+ public:
+  explicit TurnRecordingGrowth(double eta) : eta_(eta) {}
+  std::vector<ConnectTurn> turns;
+
+ protected:
+  std::span<const NewVertex> doExtend(ConstStateRef sample, GraphContext& context,
+                                      Rng& rng) override {
+    const ConnectivityGraph& g = context.graph;
+    VertexId nearest(0);
+    for (std::uint32_t i = 1; i < g.numVertices(); ++i) {
+      if ((g.state(VertexId(i)) - sample).norm() < (g.state(nearest) - sample).norm()) {
+        nearest = VertexId(i);
+      }
+    }
+    const State from = g.state(nearest);
+    const double d = (sample - from).norm();
+    const State step = d <= eta_ ? State(sample) : State(from + (eta_ / d) * (sample - from));
+    const bool wasBidirectional = inner_.bidirectional() || turns.empty();
+    const std::size_t goalTree = inner_.goalTreeSize();
+    const std::span<const NewVertex> added = inner_.extend(sample, context, rng);
+    if (!wasBidirectional || !inner_.bidirectional()) return added;  // not a turn of both trees
+    ConnectTurn t;
+    t.mainSteppedTowardsSample =
+        !added.empty() && (g.state(added.front().id) - step).norm() <= 1e-9;
+    t.stepFree = context.collision.isValidMotion(from, step);
+    t.goalTreeGrew = inner_.goalTreeSize() > goalTree;
+    turns.push_back(t);
+    return added;
+  }
+
+ private:
+  double eta_;
+  ConnectGrowth inner_;
+};
+
+// RRT-Connect's trees take turns (Kuffner & LaValle 2000): on even calls the main graph steps
+// towards the sample (when that step is free), on odd calls the goal tree does, and the main
+// graph then steps towards the goal tree's new vertex, not towards the sample.
+TEST(ConnectGrowth, BothTreesTakeTurnsExtendingTowardsTheSamples) {
+  const auto env = twoRooms();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    auto growth = std::make_unique<TurnRecordingGrowth>(env->defaultEta);
+    const TurnRecordingGrowth& recorder = *growth;
+    auto planner = makePlanner(*env, std::move(growth), "uniform", "none", seed);
+    iterateToFirstSolution(*planner, 400);
+    const std::vector<ConnectTurn>& turns = recorder.turns;
+    ASSERT_GT(turns.size(), 20u) << "seed " << seed;
+    std::size_t mainFree = 0, goalGrew = 0;
+    for (std::size_t i = 0; i < turns.size(); ++i) {
+      if (i % 2 == 0) {
+        if (turns[i].stepFree) ++mainFree;
+        EXPECT_EQ(turns[i].mainSteppedTowardsSample, turns[i].stepFree)
+            << "seed " << seed << " call " << i << ": the main graph's turn";
+      } else {
+        EXPECT_FALSE(turns[i].mainSteppedTowardsSample)
+            << "seed " << seed << " call " << i << ": the goal tree's turn";
+        if (turns[i].goalTreeGrew) ++goalGrew;
+      }
+    }
+    EXPECT_GT(mainFree, turns.size() / 4) << "seed " << seed;
+    EXPECT_GT(goalGrew, turns.size() / 4) << "seed " << seed;
+  }
+}
+
 TEST(ConnectGrowth, SameSeedGivesTheSameGraph) { expectSameSeedGivesTheSameGraph<ConnectGrowth>(); }
 
 TEST(ConnectGrowth, RejectsAnOutOfRangeOption) {

@@ -2,7 +2,7 @@
 # plan --out`, `lesplan view` and `lesplan bench -o` end to end, and the page in headless
 # Chromium (skipped, exit status 77, when Chromium is missing; tools/install-deps installs it).
 lesplan_add_test(view_data_test
-  SOURCES view_data_test.cpp
+  SOURCES view_data_test.cpp view_page_escape_test.cpp
   LIBS lesplan_view)
 target_compile_definitions(view_data_test PRIVATE LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>")
 add_dependencies(view_data_test lesplan_cli)
