@@ -209,6 +209,74 @@ TEST(BenchmarkDatabaseSharing, Version0DatabasesAreMigratedKeepingOneRunPerTrial
   EXPECT_TRUE(again.migrationWarnings().empty());
 }
 
+/// `lesplan merge ARGS...` of the built binary, logging to `log`; its exit status.
+int merge(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> argv{LESPLAN_CLI_PATH, "merge"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return testing::run(argv, log);
+}
+
+/// A file's bytes and modification time, to tell that nothing wrote it.
+struct FileState {
+  std::string bytes;
+  std::filesystem::file_time_type mtime;
+  explicit FileState(const std::string& path)
+      : bytes(testing::readFile(path)), mtime(std::filesystem::last_write_time(path)) {}
+  bool operator==(const FileState&) const = default;
+};
+
+/// Sets the file's modification time an hour back (a write in this test then changes it).
+void backdate(const std::string& path) {
+  std::filesystem::last_write_time(
+      path, std::filesystem::file_time_type::clock::now() - std::chrono::hours(1));
+}
+
+// `merge` of a writable version-0 database deleted its duplicate runs and migrated it in place.
+// Inputs are read-only: the file keeps its bytes and mtime, and the output holds one run per
+// trial (the first that is not a crash) with their progress.
+TEST(BenchmarkDatabaseSharing, MergeLeavesAWritableOldInputAsItIs) {
+  TempDir dir("merge_old");
+  const std::string old = (dir / "old.db").string();
+  makeVersion0Database(old);
+  backdate(old);
+  const FileState before(old);
+  const std::string all = (dir / "all.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(merge({old, "-o", all}, log), 0) << testing::readFile(log);
+  EXPECT_TRUE(FileState(old) == before) << "merge wrote its input";
+  EXPECT_FALSE(std::filesystem::exists(old + "-journal"));
+  SqliteConnection c(old, SqliteConnection::Mode::kReadOnly);
+  EXPECT_EQ(count(c, "PRAGMA user_version"), 0);
+  EXPECT_EQ(count(c, "SELECT COUNT(*) FROM runs"), 5);
+  BenchmarkDatabase out(all, false);
+  EXPECT_EQ(count(out.connection(), "SELECT COUNT(*) FROM runs"), 3);
+  EXPECT_EQ(count(out.connection(), "SELECT COUNT(*) FROM progress"), 3);
+  EXPECT_EQ(count(out.connection(), "SELECT COUNT(*) FROM runs WHERE trial = 2 AND status = 6"), 1);
+  EXPECT_EQ(count(out.connection(), "SELECT COUNT(*) FROM runs WHERE trial = 0 AND best_cost = 5"),
+            1);
+  EXPECT_NE(testing::readFile(log).find("skipped 2 run(s)"), std::string::npos)
+      << testing::readFile(log);
+}
+
+// An input that is the output file (by its name, or through a hard link) is a usage error
+// before anything is written.
+TEST(BenchmarkDatabaseSharing, MergeRefusesAnInputThatIsTheOutput) {
+  TempDir dir("merge_self");
+  const std::string db = (dir / "a.db").string();
+  makeVersion0Database(db);
+  const std::string link = (dir / "link.db").string();
+  std::filesystem::create_hard_link(db, link);
+  backdate(db);
+  const FileState before(db);
+  const std::string log = (dir / "log.txt").string();
+  for (const std::string& output : {db, link}) {
+    EXPECT_EQ(merge({db, "-o", output}, log), 2) << testing::readFile(log);
+    EXPECT_NE(testing::readFile(log).find("is the output too"), std::string::npos)
+        << testing::readFile(log);
+    EXPECT_TRUE(FileState(db) == before) << output;
+  }
+}
+
 TEST(BenchmarkDatabaseSharing, ANewerSchemaVersionIsRefused) {
   TempDir dir("newer");
   const std::string path = (dir / "b.db").string();

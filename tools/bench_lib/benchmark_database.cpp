@@ -134,6 +134,10 @@ std::int64_t schemaVersion(SqliteConnection& db) {
   return s.step() ? s.columnInt(0) : 0;
 }
 
+Error notBenchmarkDatabase(const std::string& path) {
+  return Error("'" + path + "' is not a benchmark database (no runs table)");
+}
+
 }  // namespace
 
 BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create,
@@ -141,16 +145,8 @@ BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create,
     : db_(path, create),
       label_(copyOf.empty() ? "'" + path + "'" : "'" + copyOf + "' (the copy a dry run plans on)") {
   if (!copyOf.empty()) db_.copyFrom(copyOf);
-  const auto notBenchmark = [&path] {
-    return Error("'" + path + "' is not a benchmark database (no runs table)");
-  };
-  if (!create && db_.columns("runs").empty()) throw notBenchmark();
+  checkVersion(path, create);
   const std::int64_t version = schemaVersion(db_);
-  if (version > kSchemaVersion) {
-    throw Error("'" + path + "' has schema version " + std::to_string(version) +
-                "; this lesplan reads version " + std::to_string(kSchemaVersion) +
-                " and older (a newer lesplan made it)");
-  }
   if (create && db_.readOnly()) {
     throw Error("cannot write to database '" + path + "' (read-only file or directory)");
   }
@@ -159,9 +155,26 @@ BenchmarkDatabase::BenchmarkDatabase(const std::string& path, bool create,
   if (create) createSchema();
   if (schemaVersion(db_) < kSchemaVersion) migrate();
   transaction.commit();
-  if (db_.columns("runs").empty()) throw notBenchmark();
+  if (db_.columns("runs").empty()) throw notBenchmarkDatabase(path);
   // Every command opens the database here: none changes stored runs without saying so.
   for (const std::string& w : warnings_) std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
+}
+
+BenchmarkDatabase::BenchmarkDatabase(const std::string& path, ReadOnly)
+    : db_(path, SqliteConnection::Mode::kReadOnly), label_("'" + path + "'") {
+  checkVersion(path, false);
+}
+
+/// Throws Error unless the opened file is a benchmark database (`create`: or empty) of a schema
+/// version this code reads.
+void BenchmarkDatabase::checkVersion(const std::string& path, bool create) {
+  if (!create && db_.columns("runs").empty()) throw notBenchmarkDatabase(path);
+  const std::int64_t version = schemaVersion(db_);
+  if (version > kSchemaVersion) {
+    throw Error("'" + path + "' has schema version " + std::to_string(version) +
+                "; this lesplan reads version " + std::to_string(kSchemaVersion) +
+                " and older (a newer lesplan made it)");
+  }
 }
 
 void BenchmarkDatabase::createSchema() {

@@ -120,6 +120,14 @@ class BenchmarkDatabase final {
   /// not changed (a dry run plans on it).
   BenchmarkDatabase(const std::string& path, bool create, const std::string& copyOf = "");
 
+  /// The tag of the read-only constructor.
+  struct ReadOnly {};
+  /// Opens the database file for reading only (SQLITE_OPEN_READONLY): nothing done through this
+  /// object writes the file, whatever its permissions. A database of an older schema version is
+  /// read as it is (not migrated: duplicate runs of a trial stay, columns added since are
+  /// missing; experiments() reads them as empty). Throws Error as the other constructor does.
+  BenchmarkDatabase(const std::string& path, ReadOnly);
+
   /// The experiment named `record.name` with `record.configHash`, created when missing (its id
   /// is returned; runcount is raised to record.runCount, file_hash set to a non-empty
   /// record.fileHash, invalid set to record.invalid). Atomic: concurrent callers get one row.
@@ -163,6 +171,7 @@ class BenchmarkDatabase final {
   [[nodiscard]] SqliteConnection& connection() { return db_; }
 
  private:
+  void checkVersion(const std::string& path, bool create);
   void createSchema();
   void migrate();
   void ensureRunColumns(const TrialResult& result);

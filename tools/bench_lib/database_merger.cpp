@@ -18,6 +18,12 @@ std::map<std::string, std::string> fileHashes(BenchmarkDatabase& db) {
   return out;
 }
 
+/// True when `a` and `b` name one file (also through links), or would (`b` missing).
+bool sameFile(const std::string& a, const std::string& b) {
+  if (std::filesystem::exists(b)) return std::filesystem::equivalent(a, b);
+  return std::filesystem::weakly_canonical(a) == std::filesystem::weakly_canonical(b);
+}
+
 std::string quoted(const std::string& identifier) { return "\"" + identifier + "\""; }
 
 /// The column names of `table` in `db` without `skip`, and "?, ?, ..." for as many.
@@ -73,6 +79,8 @@ void copyProgress(SqliteConnection& in, SqliteConnection& out, std::int64_t from
 
 /// Copies the runs of `in` (and their progress) into `out` with the experiment and planner ids
 /// mapped; skips trials `out` holds and counts them in `duplicates` (`first`: the first one).
+/// Runs are read in id order, crashes last: of an input of an older schema that stores a trial
+/// more than once, the first run that is not a crash is the one copied (as its migration keeps).
 std::size_t copyRuns(SqliteConnection& in, SqliteConnection& out,
                      const std::map<std::int64_t, std::int64_t>& experiments,
                      const std::map<std::int64_t, std::int64_t>& planners, std::size_t& duplicates,
@@ -81,7 +89,8 @@ std::size_t copyRuns(SqliteConnection& in, SqliteConnection& out,
   const int e = c.indexOf("experimentid");
   const int p = c.indexOf("plannerid");
   const int t = c.indexOf("trial");
-  SqliteStatement read = in.prepare("SELECT id, " + c.joined + " FROM runs ORDER BY id");
+  SqliteStatement read = in.prepare("SELECT id, " + c.joined + " FROM runs ORDER BY status IS " +
+                                    std::to_string(static_cast<int>(RunStatus::kCrash)) + ", id");
   SqliteStatement held =
       out.prepare("SELECT 1 FROM runs WHERE experimentid = ? AND plannerid = ? AND trial = ?");
   SqliteStatement write =
@@ -126,28 +135,26 @@ void DatabaseMerger::checkInputs(const std::vector<std::string>& inputs) {
       }
     }
   };
-  const std::filesystem::path out = std::filesystem::weakly_canonical(output_);
   for (const std::string& in : inputs) {
     if (!std::filesystem::is_regular_file(in)) throw Error("merge: no database file '" + in + "'");
-    if (std::filesystem::weakly_canonical(in) == out)
-      throw Error("merge: '" + in + "' is the output too");
+    if (sameFile(in, output_)) throw Error("merge: '" + in + "' is the output too");
     std::optional<BenchmarkDatabase> db;
     try {
-      db.emplace(in, false);
+      db.emplace(in, BenchmarkDatabase::ReadOnly{});
     } catch (const Error& e) {
       throw Error("merge: '" + in + "' is not a lesplan benchmark database (" + e.what() + ")");
     }
     check(*db, in);
   }
   if (std::filesystem::exists(output_)) {
-    BenchmarkDatabase db(output_, false);
+    BenchmarkDatabase db(output_, BenchmarkDatabase::ReadOnly{});
     check(db, output_);
   }
 }
 
 void DatabaseMerger::mergeOne(BenchmarkDatabase& out, const std::string& input,
                               MergeSummary& summary) {
-  BenchmarkDatabase in(input, false);
+  BenchmarkDatabase in(input, BenchmarkDatabase::ReadOnly{});
   std::map<std::int64_t, std::int64_t> experiments;
   for (const ExperimentRecord& r : in.experiments()) {
     experiments[r.id] = out.findOrCreateExperiment(r);

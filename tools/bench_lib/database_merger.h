@@ -29,7 +29,10 @@ struct MergeSummary {
 /// Before anything is written, every input is checked: it must be a benchmark database, and an
 /// experiment it shares by name with another input (or the output) must come from the same
 /// experiment file (experiments.file_hash of its latest row, when both have one); otherwise
-/// Error names both files. The output is written in one transaction per input.
+/// Error names both files; so does an input that is the output file (also through a link). The
+/// output is written in one transaction per input. Inputs are opened read-only and never
+/// written: one of an older schema version is read as it is (not migrated), and of its runs of
+/// one trial the first that is not a crash is copied, the others are counted as duplicates.
 class DatabaseMerger final {
  public:
   explicit DatabaseMerger(std::string output) : output_(std::move(output)) {}

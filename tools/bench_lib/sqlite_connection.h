@@ -45,8 +45,15 @@ class SqliteStatement final {
 
 class SqliteConnection final {
  public:
-  /// Opens (creating when `create`) the database file; throws Error naming it on failure.
-  SqliteConnection(const std::string& path, bool create);
+  /// How a file is opened: for reading and writing (kCreate: created when missing), or for
+  /// reading only (SQLITE_OPEN_READONLY: nothing this connection does writes the file).
+  enum class Mode { kReadWrite, kCreate, kReadOnly };
+
+  /// Opens the database file in `mode`; throws Error naming it on failure.
+  SqliteConnection(const std::string& path, Mode mode);
+  /// Opens (creating when `create`) the database file for reading and writing.
+  SqliteConnection(const std::string& path, bool create)
+      : SqliteConnection(path, create ? Mode::kCreate : Mode::kReadWrite) {}
   ~SqliteConnection();
   SqliteConnection(const SqliteConnection&) = delete;
   SqliteConnection& operator=(const SqliteConnection&) = delete;
@@ -60,7 +67,8 @@ class SqliteConnection final {
   /// Names of the columns of `table` (PRAGMA table_info), in order, with their declared types.
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> columns(const std::string& table);
   [[nodiscard]] const std::string& path() const { return path_; }
-  /// True when the file could be opened for reading only (write-protected file or directory).
+  /// True when the file was opened for reading only (Mode::kReadOnly, or a write-protected file
+  /// or directory).
   [[nodiscard]] bool readOnly() const;
   /// How long a statement waits for another connection's lock before it fails with "database is
   /// locked" (kBusyTimeoutMs from open).
