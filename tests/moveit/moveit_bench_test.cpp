@@ -59,6 +59,36 @@ TEST(ProblemSet, RunsThroughBenchWithItsOwnTable) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(problems.begin(), problems.end(), '\n')), n + 1);
 }
 
+// `bench -o` re-runs the best trial of each pipeline for the views; on a problem set it looked
+// the problem up as a registered environment and exited 2 after the report. The problem is made
+// again from its problem set's files, as the trials were.
+TEST(ProblemSet, BenchOutWritesAViewOfEachProblem) {
+  if (!std::filesystem::exists("/usr/share/javascript/three/three.min.js"))
+    GTEST_SKIP() << "three.js (libjs-three) is not installed: bench -o skips the views";
+  testing::TempDir dir("problem-set-views");
+  testing::writeFile(dir / "set.yaml",
+                     "name: bookcases\ntime: 2.0\niterations: 300\ntrials: 1\nseed: 1\n"
+                     "environments:\n  - {name: bookcase, max_problems: 2, problem_set: " +
+                         kData + "/problems, moveit: " + kData +
+                         "/panda.yaml}\n"
+                         "pipelines:\n  - {name: informed, sampler: informed}\n");
+  const std::filesystem::path out = dir / "out";
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::run({LESPLAN_CLI_PATH, "bench", (dir / "set.yaml").string(), "--db",
+                          (dir / "set.db").string(), "-o", out.string(), "--quiet"},
+                         log),
+            0)
+      << testing::readFile(log);
+  for (const char* problem : {"0001", "0002"}) {
+    const std::string name = std::string("bookcases_bookcase_") + problem;
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / "views" / (name + ".html")))
+        << name << "\n"
+        << testing::readFile(log);
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / "views" / name / "informed/summary.json"))
+        << name;
+  }
+}
+
 TEST(ProblemSet, AMissingRequestIsAnError) {
   testing::TempDir dir("problem-set-bad");
   std::filesystem::create_directories(dir / "set");

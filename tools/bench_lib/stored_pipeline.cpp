@@ -147,6 +147,14 @@ std::vector<std::string> environmentArguments(const ExperimentRecord& e,
   return argv;
 }
 
+std::vector<std::string> configEnvironmentArguments(const EnvironmentConfig& env) {
+  std::vector<std::string> argv{"--env", env.registryName()};
+  for (const auto& [k, v] : env.params.values()) {
+    argv.insert(argv.end(), {"--env-param", k + "=" + formatParamValue(v)});
+  }
+  return argv;
+}
+
 std::string baseSeed(const ExperimentRecord& e) {
   const bool digits = !e.seed.empty() && std::all_of(e.seed.begin(), e.seed.end(),
                                                      [](char c) { return c >= '0' && c <= '9'; });

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bench_lib/benchmark_database.h"
+#include "bench_lib/experiment_config.h"
 #include "lesplan/lesplan.h"
 
 namespace lesplan::bench {
@@ -35,6 +36,13 @@ namespace lesplan::bench {
 /// experiment and what is refused.
 [[nodiscard]] std::vector<std::string> environmentArguments(const ExperimentRecord& experiment,
                                                             const Registries& registries);
+
+/// `lesplan plan` arguments creating environment `env` of an experiment file the way the trial
+/// runner creates it: --env MODULE (EnvironmentConfig::registryName(): `moveit-problem` for a
+/// problem of a problem set) and --env-param KEY=VALUE for each of its parameters. For the
+/// experiment file this process runs, whose parameters may name files (the problem's scene and
+/// request), unlike environmentArguments() of a database's row.
+[[nodiscard]] std::vector<std::string> configEnvironmentArguments(const EnvironmentConfig& env);
 
 /// The experiment's base seed (column `seed`); throws Error unless it is a decimal number.
 [[nodiscard]] std::string baseSeed(const ExperimentRecord& experiment);

@@ -8,6 +8,7 @@
 #include "bench_lib/benchmark_database.h"
 #include "bench_lib/plot_runner.h"
 #include "bench_lib/report_writer.h"
+#include "bench_lib/stored_pipeline.h"
 #include "cli_common.h"
 #include "view/bench_views.h"
 #include "view/view_page.h"
@@ -22,7 +23,19 @@ struct BenchCommandOptions {
   std::vector<std::string> plugins;
   std::string shard;  // --shard I/N, parsed by bench::Shard::parse
   bool views = true;
+  /// The environment arguments of the experiment's problems (view::BenchViewOptions).
+  std::map<std::string, std::vector<std::string>> problems;
 };
+
+/// configEnvironmentArguments() of each problem of a problem set of `config`.
+std::map<std::string, std::vector<std::string>> problemArguments(
+    const bench::ExperimentConfig& config) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const bench::EnvironmentConfig& e : config.environments) {
+    if (!e.problemSet.empty()) out[e.name] = bench::configEnvironmentArguments(e);
+  }
+  return out;
+}
 
 /// After the run: figures and the report in `out`.
 void plotAndReport(const BenchCommandOptions& o, const std::string& experimentName) {
@@ -54,6 +67,7 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
   views.experiment = experimentName;
   views.lesplan = plot.lesplan;
   views.plugins = o.plugins;
+  views.environments = o.problems;
   std::printf("views (the best trial of each pipeline, re-run):\n");
   for (const std::string& f : view::writeBenchViews(views, registries()))
     std::printf("  %s\n", f.c_str());
@@ -71,6 +85,7 @@ void runBench(BenchCommandOptions o) {
   if (!parent.empty() && writes) std::filesystem::create_directories(parent);
   if (!o.out.empty() && writes) prepareOutputDirectory(o.out, "--out");
   const std::string name = config.name;
+  o.problems = problemArguments(config);
   const bench::BenchSummary s = launch->run(std::move(config), registries(), o.bench);
   if (!writes) return;
   std::printf("%s: %zu trial(s) run now, %zu were already stored, ", name.c_str(), s.completed,

@@ -12,6 +12,7 @@
 #include "bench_lib/benchmark_database.h"
 #include "bench_lib/output_paths.h"
 #include "bench_lib/plot_runner.h"
+#include "bench_lib/problem_set_report.h"
 #include "bench_lib/stored_pipeline.h"
 #include "bench_lib/write_file_atomically.h"
 #include "view/view_page.h"
@@ -89,6 +90,14 @@ struct ExperimentReruns {
   std::vector<std::string> skipped;
 };
 
+/// The environment arguments of experiment `e`: the given ones of its environment, else the
+/// database's, checked.
+std::vector<std::string> environment(const bench::ExperimentRecord& e, const BenchViewOptions& o,
+                                     const Registries& registries) {
+  const auto given = o.environments.find(e.environment);
+  return given != o.environments.end() ? given->second : bench::environmentArguments(e, registries);
+}
+
 /// The re-runs of one experiment (one per lesplan pipeline with a trial); throws Error for a
 /// stored setting that is refused (bench_lib/stored_pipeline.h) or a directory outside
 /// o.directory.
@@ -107,9 +116,8 @@ ExperimentReruns reruns(bench::BenchmarkDatabase& db, const bench::ExperimentRec
             {o.lesplan, "plan", "--quiet"},
             p.name,
             *b};
-    for (const auto& part :
-         {bench::pluginArguments(o.plugins), bench::environmentArguments(e, registries),
-          bench::planArguments(p, registries)}) {
+    for (const auto& part : {bench::pluginArguments(o.plugins), environment(e, o, registries),
+                             bench::planArguments(p, registries)}) {
       r.argv.insert(r.argv.end(), part.begin(), part.end());
     }
     r.argv.insert(r.argv.end(), {"--seed", std::to_string(b->seed), "--time",
@@ -161,12 +169,27 @@ std::optional<std::string> experimentView(const bench::ExperimentRecord& e,
   return file.string();
 }
 
+/// Removes from `latest` the problems of problem sets without arguments in o.environments (their
+/// files are not taken from the database), saying how many.
+void skipUnknownProblems(std::map<std::string, bench::ExperimentRecord>& latest,
+                         const BenchViewOptions& o) {
+  const std::size_t skipped = std::erase_if(latest, [&o](const auto& entry) {
+    return !bench::problemSetOf(entry.second).empty() &&
+           !o.environments.contains(entry.second.environment);
+  });
+  if (skipped > 0) {
+    std::printf("views: %zu problem(s) of problem sets not in the experiment file skipped\n",
+                skipped);
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> writeBenchViews(const BenchViewOptions& o, const Registries& registries) {
   bench::BenchmarkDatabase db(o.database, false);
   std::map<std::string, bench::ExperimentRecord> latest;
   for (const bench::ExperimentRecord& e : db.experiments(o.experiment)) latest[e.name] = e;
+  skipUnknownProblems(latest, o);
   const auto checked = allReruns(db, latest, o, registries);
   std::vector<std::string> files;
   for (const auto& [name, e] : latest) {

@@ -13,6 +13,7 @@
 /// equals the stored one. OMPL pipelines (`ompl:*`) are not re-run: `lesplan plan` does not run
 /// them; the page lists them as not shown.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,14 +34,21 @@ struct BenchViewOptions {
   std::string threeDir;
   /// Plugins the re-runs load (`--plugin`, from the command line only).
   std::vector<std::string> plugins;
+  /// `lesplan plan` environment arguments by environment name (experiments.environment) that
+  /// replace the ones read from the database: those of the problems of a problem set, from the
+  /// experiment file that was just run (bench::configEnvironmentArguments()). A problem is not
+  /// a registered environment, and its parameters name files, which a database may not.
+  std::map<std::string, std::vector<std::string>> environments;
 };
 
 /// Writes the pages; returns their paths. Before the first re-run, every stored pipeline and
-/// environment it re-runs is checked against `registries` (bench_lib/stored_pipeline.h): a
-/// database naming a key that is not a pipeline setting (`plugin`, ...), an unregistered module
-/// or environment, or a free-text parameter is refused with an Error naming it, and nothing runs.
-/// Directories and pages are named by safePathComponent() and checked to lie inside
-/// options.directory. Throws Error when a re-run fails or three.js is missing.
+/// environment it re-runs (but those of options.environments) is checked against `registries`
+/// (bench_lib/stored_pipeline.h): a database naming a key that is not a pipeline setting (`plugin`,
+/// ...), an unregistered module or environment, or a free-text parameter is refused with an Error
+/// naming it, and nothing runs. Directories and pages are named by safePathComponent() and checked
+/// to lie inside options.directory. A problem of a problem set (bench::problemSetOf()) without
+/// arguments in options.environments has no page (a line on stdout counts them). Throws Error when
+/// a re-run fails or three.js is missing.
 std::vector<std::string> writeBenchViews(const BenchViewOptions& options,
                                          const Registries& registries);
 
