@@ -15,7 +15,8 @@ const ParamSet<ConnectOptions>& ConnectOptions::paramSet() {
                "length a greedy CONNECT covers at most before the trees meet (at least one eta "
                "step; inf: until blocked or reached)",
                "state units")
-          .add("goal_samples", &ConnectOptions::goalSamples, ParamRange::atLeast(1.0),
+          .add("goal_samples", &ConnectOptions::goalSamples,
+               ParamRange::closed(1.0, static_cast<double>(kMaxGoalSamples)),
                "goal-tree roots drawn from a goal region without explicit goal states");
   return set;
 }

@@ -25,7 +25,8 @@ const ParamSet<LeanConnectOptions>& LeanConnectOptions::paramSet() {
                "failure")
           .add("dd_min_radius", &O::minRadius, ParamRange::greaterThan(0.0),
                "dynamic domain: the smallest radius", "state units")
-          .add("goal_samples", &O::goalSamples, ParamRange::atLeast(1.0),
+          .add("goal_samples", &O::goalSamples,
+               ParamRange::closed(1.0, static_cast<double>(kMaxGoalSamples)),
                "goal-tree roots drawn from a goal region without explicit goal states");
   return set;
 }

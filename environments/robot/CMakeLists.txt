@@ -17,6 +17,7 @@ lesplan_add_library(lesplan_robot robot
   src/srdf.cpp
   src/moveit_yaml.cpp
   src/moveit_scene.cpp
+  src/moveit_scene_limits.cpp
   src/motion_plan_request.cpp
   src/robot_world.cpp
   src/point_world.cpp

@@ -10,10 +10,12 @@ target_compile_definitions(robot_description_test PRIVATE
   LESPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 add_dependencies(robot_description_test lesplan_cli)
 
-# Scene YAML: capsules and point clouds (inline, .xyz, ASCII and binary PLY) and their errors.
+# Scene YAML: capsules and point clouds (inline, .xyz, ASCII and binary PLY) and their errors;
+# the size caps of MoveIt scenes (src/moveit_scene_limits.h).
 lesplan_add_test(robot_scene_test
   SOURCES scene_test.cpp
-  LIBS lesplan::robot)
+  LIBS lesplan::robot lesplan::yaml)
+target_include_directories(robot_scene_test PRIVATE ${CMAKE_SOURCE_DIR}/environments/robot/src)
 
 # SphereModel: covers of every primitive, the spherized URDF, the volumes and `lesplan spherize`
 # (the internal convex hull of src/ is tested too).

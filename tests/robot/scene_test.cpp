@@ -10,6 +10,7 @@
 
 #include "../test_util.h"
 #include "lesplan/robot/point_cloud_file.h"
+#include "moveit_scene_limits.h"
 
 namespace lesplan {
 namespace {
@@ -237,6 +238,46 @@ TEST(PlyFile, AsciiErrors) {
         {"line 4", "unknown property type"});
   check("ply\nformat ascii 1.0\nelement vertex 1\n", {"no 'end_header'"});
   check("solid x\n", {"line 1", "not a PLY file"});
+}
+
+// A point cloud beyond kMaxCloudPoints is refused; a PLY file by its header, before its data.
+TEST(PlyFile, MoreThanTheCapOfPointsIsAnError) {
+  TempDir dir("scene_ply_cap");
+  writeFile(dir / "c.ply", "ply\nformat ascii 1.0\nelement vertex " +
+                               std::to_string(kMaxCloudPoints + 1) +
+                               "\nproperty float x\nproperty float y\nproperty float z\n"
+                               "end_header\n0 0 0\n");
+  expectError([&] { (void)readPointCloudFile((dir / "c.ply").string(), 0.1); },
+              {"c.ply", std::to_string(kMaxCloudPoints) + " points"});
+}
+
+// The caps of a MoveIt scene's collision objects, shapes and mesh vertices and triangles, under
+// small limits (the real ones are tested through `lesplan plan` in cli_errors_test).
+TEST(MoveItSceneLimits, EachCapIsCountedOverTheScene) {
+  const YAML::Node objects = YAML::Load(
+      "- {id: a, primitives: [{type: box}, {type: box}]}\n"
+      "- {id: b, meshes: [{vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "
+      "triangles: [[0, 1, 2], [0, 1, 2]]}]}\n"
+      "- {id: c, meshes: [{vertices: [[0, 0, 0], [1, 0, 0]], triangles: [[0, 1, 1]]}]}\n");
+  const YamlReader reader("s.yaml");
+  moveit_yaml::SceneLimits limits;
+  EXPECT_EQ(errorOf([&] { moveit_yaml::checkSceneSize(objects, reader, limits); }), "");
+  auto expectCap = [&](moveit_yaml::SceneLimits l, const std::string& what,
+                       const std::string& where) {
+    expectError([&] { moveit_yaml::checkSceneSize(objects, reader, l); }, {what, where});
+  };
+  limits.objects = 2;
+  expectCap(limits, "more than the 2 collision objects a scene may have",
+            "world.collision_objects[2]");
+  limits = {};
+  limits.shapes = 3;
+  expectCap(limits, "the 3 primitives and meshes", "world.collision_objects[2]");
+  limits = {};
+  limits.meshVertices = 4;
+  expectCap(limits, "the 4 mesh vertices", "world.collision_objects[2].meshes[0]");
+  limits = {};
+  limits.meshTriangles = 1;
+  expectCap(limits, "the 1 mesh triangles", "world.collision_objects[1].meshes[0]");
 }
 
 /// Little-endian bytes of a value.

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -116,8 +117,48 @@ class CliErrors : public ::testing::Test {
                           "goal: [0.5, 0, 0, -1.5, 0, 1.5, 0]\neta: 1.2\n" +
                           extra);
   }
+  /// expectUsageError() that also expects the refusal within a few seconds (before the work).
+  void expectQuickUsageError(const std::vector<std::string>& args,
+                             const std::vector<std::string>& parts) {
+    const auto begin = std::chrono::steady_clock::now();
+    expectUsageError(args, parts);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - begin;
+    EXPECT_LT(took.count(), 10.0) << args.front() << ": the refusal took " << took.count() << " s";
+  }
   TempDir tmp_{"cli_errors"};
 };
+
+/// "[0, 1, ..., n - 1]".
+std::string valueList(int n) {
+  std::string s = "[";
+  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + std::to_string(i);
+  return s + "]";
+}
+
+/// An experiment on potential-2d with the given pipelines entries (YAML flow maps, one a line).
+std::string experimentWith(const std::string& trials, const std::vector<std::string>& pipelines) {
+  std::string s =
+      "name: cap\ntime: 1\ntrials: " + trials + "\nenvironments: [potential-2d]\npipelines:\n";
+  for (const std::string& p : pipelines) s += "  - " + p + "\n";
+  return s;
+}
+
+/// A MoveIt planning scene of `objects` boxes far from the Panda, each with `primitives` boxes.
+std::string sceneOf(int objects, int primitives) {
+  std::string prims = "[";
+  std::string poses = "[";
+  for (int k = 0; k < primitives; ++k) {
+    prims += std::string(k ? ", " : "") + "{type: box, dimensions: [0.01, 0.01, 0.01]}";
+    poses += std::string(k ? ", " : "") + "{position: [3, 0, 0]}";
+  }
+  std::string s = "robot_model_name: panda\nworld:\n  collision_objects:\n";
+  for (int i = 0; i < objects; ++i) {
+    s += "    - {id: o" + std::to_string(i) +
+         ", header: {frame_id: panda_link0}, primitives: " + prims +
+         "], primitive_poses: " + poses + "]}\n";
+  }
+  return s;
+}
 
 // ---- exit statuses and parse errors ----
 
@@ -442,6 +483,101 @@ TEST_F(CliErrors, BadShardsAndMergeInputsExit2WithOneLine) {
                    {"missing.db", "no database file"});
   expectUsageError({"merge", "-o", out}, {"databases"});
   EXPECT_FALSE(fs::exists(out));
+}
+
+// ---- caps (README "Limits"): the value just beyond each is refused at once, naming the cap ----
+
+TEST_F(CliErrors, ExperimentSizeCapsExit2BeforeExpanding) {
+  const std::string sweep = "{sampler: uniform, sweep: {sampler.a: " + valueList(101) +
+                            ", sampler.b: " + valueList(100) + "}}";
+  expectQuickUsageError(
+      {"bench", file("sweep.yaml", experimentWith("1", {sweep})).string(), "--dry-run"},
+      {"sweep.yaml:6", "101 x 100 = 10100 pipelines", "at most 10000 pipelines per experiment"});
+  // 100 x 100 variants alone fit; after two pipelines they do not.
+  const std::string square = "{sampler: uniform, sweep: {sampler.a: " + valueList(100) +
+                             ", sampler.b: " + valueList(100) + "}}";
+  expectQuickUsageError(
+      {"bench",
+       file("after.yaml", experimentWith("1", {"{name: u, sampler: uniform}",
+                                               "{name: v, sampler: uniform}", square}))
+           .string(),
+       "--dry-run"},
+      {"with 2 before it", "at most 10000 pipelines"});
+  std::vector<std::string> eleven;
+  for (int i = 0; i < 11; ++i)
+    eleven.push_back("{name: p" + std::to_string(i) + ", sampler: uniform}");
+  expectQuickUsageError(
+      {"bench", file("trials.yaml", experimentWith("1000000", eleven)).string(), "--dry-run"},
+      {"trials.yaml", "1 environment(s) x 11 pipeline(s) x 1000000 trial(s) = 11000000 trials",
+       "at most 10000000"});
+  expectQuickUsageError({"bench", file("one.yaml", experimentWith("1", eleven)).string(),
+                         "--dry-run", "--trials", "1000000"},
+                        {"11000000 trials", "at most 10000000"});
+}
+
+TEST_F(CliErrors, JobsSpherizeAndGoalSamplesCapsExit2) {
+  const fs::path experiment = file("jobs.yaml", experimentWith("1", {"{sampler: uniform}"}));
+  expectQuickUsageError({"bench", experiment.string(), "--jobs", "257", "--dry-run"},
+                        {"--jobs", "[1, 256]"});
+  const std::string urdf = kRobotData + "/panda.urdf";
+  expectQuickUsageError({"spherize", urdf, "--budget", "1001"}, {"--budget", "[1, 1000]"});
+  expectQuickUsageError({"spherize", urdf, "--samples", "10000001"},
+                        {"--samples", "[1, 10000000]"});
+  for (const char* growth : {"connect", "lean-connect"}) {
+    expectQuickUsageError({"plan", "--env", "potential-2d", "--growth", growth, "--growth-param",
+                           "goal_samples=10001", "--iterations", "10"},
+                          {"goal_samples", "10000"});
+  }
+}
+
+// More jobs than the CPUs this process may use is a warning; the bench runs, on no more threads
+// than it has trials.
+TEST_F(CliErrors, MoreJobsThanCpusIsAWarning) {
+  const fs::path experiment =
+      file("warn.yaml",
+           "name: warn\ntime: 1\niterations: 50\ntrials: 2\n"
+           "environments: [potential-2d]\npipelines: [{sampler: uniform}]\n");
+  const CliRun r =
+      lesplan({"bench", experiment.string(), "--db", (tmp_ / "warn.db").string(), "--jobs", "256"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("2 to run on 2 thread(s)"), std::string::npos) << r.err;
+  const unsigned cpus = std::thread::hardware_concurrency();
+  if (cpus < 256) {
+    EXPECT_NE(r.err.find("warning: --jobs 256 is more than the"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(CliErrors, MoveItSceneCapsExit2BeforeReadingTheObjects) {
+  const std::string data = kRobotData + "/../../../tests/data/moveit";
+  auto plan = [&](const fs::path& scene) {
+    return std::vector<std::string>{"plan",
+                                    "--urdf",
+                                    kRobotData + "/panda.urdf",
+                                    "--srdf",
+                                    data + "/panda.srdf",
+                                    "--group",
+                                    "panda_arm",
+                                    "--scene",
+                                    scene.string(),
+                                    "--request",
+                                    data + "/problems/request0001.yaml",
+                                    "--iterations",
+                                    "10"};
+  };
+  expectQuickUsageError(plan(file("objects.yaml", sceneOf(10001, 1))),
+                        {"objects.yaml", "world.collision_objects[10000]",
+                         "more than the 10000 collision objects a scene may have"});
+  expectQuickUsageError(plan(file("shapes.yaml", sceneOf(1, 10001))),
+                        {"shapes.yaml", "world.collision_objects[0]",
+                         "more than the 10000 primitives and meshes a scene may have"});
+  const fs::path big = tmp_ / "big.yaml";
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << sceneOf(1, 1) << "#";
+    out << std::string((std::size_t{32} << 20) - static_cast<std::size_t>(out.tellp()) + 1, ' ');
+  }
+  ASSERT_EQ(fs::file_size(big), (std::uintmax_t{32} << 20) + 1);
+  expectQuickUsageError(plan(big), {"big.yaml", "33554433 bytes; at most 33554432"});
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "bench_lib/bench_runner.h"
 
+#include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -190,7 +192,7 @@ void printPlan(const ExperimentConfig& c, const BenchSummary& s, const BenchOpti
                "lesplan bench: %s: %zu environment(s) x %zu pipeline(s) x %d trial(s)%s; "
                "%zu already in the database, %zu to run on %u thread(s)%s\n",
                c.name.c_str(), c.environments.size(), c.pipelines.size(), c.trials, share.c_str(),
-               s.skipped, s.planned - s.skipped, jobsOf(o),
+               s.skipped, s.planned - s.skipped, workersFor(o, s.planned - s.skipped),
                o.ranks > 1 ? (" per rank, " + std::to_string(o.ranks) + " ranks").c_str() : "");
 }
 
@@ -389,7 +391,7 @@ void runTasks(const ExperimentConfig& config, const Registries& registries, Benc
   ProgressDisplay display(tasks.size(), options.quiet, gInterrupts);
   {
     const std::unique_ptr<TrialExecutor> executor =
-        factory(config, registries, jobsOf(options), gInterrupts);
+        factory(config, registries, workersFor(options, tasks.size()), gInterrupts);
     ResultWriter writer(config, db, *executor, display, owner, policy, summary);
     try {
       writer.run(std::move(tasks));
@@ -435,13 +437,28 @@ void filterExperiment(ExperimentConfig& config, const std::vector<std::string>& 
 }
 
 unsigned jobsOf(const BenchOptions& options) {
-  return options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  return options.jobs > 0 ? options.jobs
+                          : std::clamp(std::thread::hardware_concurrency(), 1u, kMaxJobs);
+}
+
+unsigned workersFor(const BenchOptions& options, std::size_t trials) {
+  return static_cast<unsigned>(std::clamp<std::size_t>(trials, 1, std::max(1u, jobsOf(options))));
+}
+
+unsigned availableCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) != 0) {
+    return std::max(1u, std::thread::hardware_concurrency());
+  }
+  return static_cast<unsigned>(std::max(1, CPU_COUNT(&set)));
 }
 
 void prepareExperiment(ExperimentConfig& config, const Registries& registries,
                        const BenchOptions& options) {
   filterExperiment(config, options.pipelines, options.environments);
   if (options.trials > 0) config.trials = options.trials;
+  checkTrialCount(config);
   if (options.strict) config.strict = true;
   checkExperiment(config, registries);
 }

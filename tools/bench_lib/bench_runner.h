@@ -76,8 +76,20 @@ BenchSummary runPreparedBenchmark(const ExperimentConfig& config, const Registri
 void prepareExperiment(ExperimentConfig& config, const Registries& registries,
                        const BenchOptions& options);
 
-/// The worker threads per process `options` ask for (--jobs, default the number of cores).
+/// The cap of --jobs (worker threads per process); a run never starts more workers than it has
+/// trials to run.
+inline constexpr unsigned kMaxJobs = 256;
+
+/// The worker threads per process `options` ask for (--jobs, default the number of cores, at
+/// most kMaxJobs).
 [[nodiscard]] unsigned jobsOf(const BenchOptions& options);
+
+/// The worker threads that run `trials` trials: jobsOf(options), but no more than the trials (and
+/// at least 1).
+[[nodiscard]] unsigned workersFor(const BenchOptions& options, std::size_t trials);
+
+/// The CPUs this process may run on (sched_getaffinity), at least 1.
+[[nodiscard]] unsigned availableCpus();
 
 /// Keeps only the named pipelines and environments; throws Error for a name that matches nothing.
 void filterExperiment(ExperimentConfig& config, const std::vector<std::string>& pipelines,

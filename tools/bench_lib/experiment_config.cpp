@@ -259,6 +259,30 @@ std::vector<SweepAxis> parseSweep(const YamlReader& ctx, const YAML::Node& node,
   return axes;
 }
 
+/// a x b, or UINT64_MAX when it overflows.
+std::uint64_t saturatingProduct(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t out = 0;
+  return __builtin_mul_overflow(a, b, &out) ? UINT64_MAX : out;
+}
+
+/// Throws (at the sweep) unless its variants (the product of its axes' sizes) and the `have`
+/// pipelines before it are at most kMaxPipelines; before any variant is made.
+void checkSweepSize(const YamlReader& ctx, const YAML::Node& sweep,
+                    const std::vector<SweepAxis>& axes, std::size_t have) {
+  std::uint64_t variants = 1;
+  std::string sizes;
+  for (const SweepAxis& axis : axes) {
+    variants = saturatingProduct(variants, axis.values.size());
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(axis.values.size());
+  }
+  if (variants <= kMaxPipelines - std::min<std::uint64_t>(have, kMaxPipelines)) return;
+  ctx.fail(sweep, "sweep",
+           "expands to " + sizes + " = " +
+               (variants == UINT64_MAX ? "2^64 or more" : std::to_string(variants)) + " pipelines" +
+               (have > 0 ? ", with " + std::to_string(have) + " before it" : "") + "; at most " +
+               std::to_string(kMaxPipelines) + " pipelines per experiment");
+}
+
 /// The cartesian product of the sweep axes over the base pipeline.
 std::vector<PipelineConfig> expandSweep(const PipelineConfig& base,
                                         const std::vector<SweepAxis>& axes) {
@@ -290,7 +314,7 @@ bool isOmplName(const std::string& name) { return name.rfind(kOmplPrefix, 0) == 
 
 /// `- name: ompl:PLANNER` with optional planner, params, collision, goal_bias, eta, sweep.
 std::vector<PipelineConfig> parseOmplPipeline(const YamlReader& ctx, const YAML::Node& node,
-                                              double goalBias) {
+                                              double goalBias, std::size_t have) {
   ctx.checkKeys(node, "pipelines[]",
                 {"name", "planner", "params", "collision", "goal_bias", "eta", "sweep"});
   PipelineConfig p;
@@ -314,14 +338,16 @@ std::vector<PipelineConfig> parseOmplPipeline(const YamlReader& ctx, const YAML:
     p.spec.goalBias = probability(ctx, node["goal_bias"], "pipelines[].goal_bias");
   if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
   if (!node["sweep"]) return {p};
-  return expandSweep(p, parseSweep(ctx, node["sweep"], true));
+  const std::vector<SweepAxis> axes = parseSweep(ctx, node["sweep"], true);
+  checkSweepSize(ctx, node["sweep"], axes, have);
+  return expandSweep(p, axes);
 }
 
 std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Node& node,
-                                          double goalBias) {
+                                          double goalBias, std::size_t have) {
   if (node.IsMap() && node["name"] && node["name"].IsScalar() &&
       isOmplName(node["name"].Scalar())) {
-    return parseOmplPipeline(ctx, node, goalBias);
+    return parseOmplPipeline(ctx, node, goalBias, have);
   }
   ctx.checkKeys(node, "pipelines[]",
                 {"name", "sampler", "growth", "processing", "collision", "refinement",
@@ -345,7 +371,9 @@ std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Nod
   if (node["refine_share"]) p.spec.refineShare = refineShare(ctx, node["refine_share"]);
   if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
   if (!node["sweep"]) return {p};
-  return expandSweep(p, parseSweep(ctx, node["sweep"], false));
+  const std::vector<SweepAxis> axes = parseSweep(ctx, node["sweep"], false);
+  checkSweepSize(ctx, node["sweep"], axes, have);
+  return expandSweep(p, axes);
 }
 
 /// Why `name` (of a pipeline or environment) cannot name the output files of `bench -o`: a '/', a
@@ -424,7 +452,10 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
     ctx.fail(pipes, "pipelines", "expected a non-empty list");
   std::set<std::string> names;
   for (const auto& p : pipes) {
-    for (PipelineConfig& q : parsePipeline(ctx, p, goalBias)) {
+    if (config.pipelines.size() >= kMaxPipelines) {
+      ctx.fail(p, "pipelines", "more than " + std::to_string(kMaxPipelines) + " pipelines");
+    }
+    for (PipelineConfig& q : parsePipeline(ctx, p, goalBias, config.pipelines.size())) {
       if (!names.insert(q.name).second)
         ctx.failAt(q.line, "pipelines[].name", "duplicate pipeline name '" + q.name + "'");
       config.pipelines.push_back(std::move(q));
@@ -436,7 +467,19 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
       ctx.failAt(e.line, "environments[].name", "duplicate environment '" + e.name + "'");
   }
   checkOutputNames(ctx, config);
+  checkTrialCount(config);
   return config;
+}
+
+void checkTrialCount(const ExperimentConfig& c) {
+  const std::uint64_t trials =
+      saturatingProduct(saturatingProduct(c.environments.size(), c.pipelines.size()),
+                        static_cast<std::uint64_t>(std::max(c.trials, 0)));
+  if (trials <= kMaxTotalTrials) return;
+  throw Error(c.file + ": " + std::to_string(c.environments.size()) + " environment(s) x " +
+              std::to_string(c.pipelines.size()) + " pipeline(s) x " + std::to_string(c.trials) +
+              " trial(s) = " + std::to_string(trials) + " trials; at most " +
+              std::to_string(kMaxTotalTrials) + " per experiment");
 }
 
 ExperimentConfig loadExperimentFile(const std::string& path) {

@@ -111,12 +111,22 @@ struct ExperimentConfig {
 /// trial, and as many progress rows per trial in the database); `trials` is at most kMaxTrials.
 constexpr double kMaxProgressSamples = 100000;
 constexpr std::int64_t kMaxTrials = 1000000;
+/// Caps of an experiment's size, far above a real study's (a few dozen pipelines, environments
+/// or problems, a hundred trials), checked before anything is expanded or run: the pipelines
+/// after sweep expansion (a sweep's size is the product of its value lists), and the trials
+/// (environments x pipelines x trials).
+constexpr std::uint64_t kMaxPipelines = 10000;
+constexpr std::uint64_t kMaxTotalTrials = 10000000;
 
 /// Reads and expands an experiment file; throws Error "FILE:LINE: key 'KEY': problem (valid
 /// keys: ...)" for unknown keys and bad values.
 [[nodiscard]] ExperimentConfig loadExperimentFile(const std::string& path);
 /// Same, from YAML text (`file` names it in messages).
 [[nodiscard]] ExperimentConfig parseExperiment(const std::string& yaml, const std::string& file);
+
+/// Throws Error naming the file unless environments x pipelines x trials of `config` is at most
+/// kMaxTotalTrials (parseExperiment() calls it; call it again after changing the trial count).
+void checkTrialCount(const ExperimentConfig& config);
 
 /// Checks every module name and parameter, and creates every environment once, through the
 /// registries; throws Error naming the file and line. Call before running any trial.

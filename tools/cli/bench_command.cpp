@@ -73,8 +73,19 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
     std::printf("  %s\n", f.c_str());
 }
 
+/// A warning line when --jobs asks for more workers than the CPUs this process may use.
+void warnAboutJobs(unsigned jobs) {
+  const unsigned cpus = bench::availableCpus();
+  if (jobs <= cpus) return;
+  std::fprintf(stderr,
+               "lesplan bench: warning: --jobs %u is more than the %u CPU(s) this process may "
+               "use: trials share CPUs and their times grow\n",
+               jobs, cpus);
+}
+
 void runBench(BenchCommandOptions o) {
   loadPlugins(o.plugins);
+  if (o.bench.jobs > 0) warnAboutJobs(o.bench.jobs);
   if (!o.shard.empty()) o.bench.shard = bench::Shard::parse(o.shard);
   bench::ExperimentConfig config = bench::loadExperimentFile(o.experiment);
   if (o.bench.database.empty()) o.bench.database = "results/" + config.name + ".db";
@@ -132,7 +143,7 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("experiment", o->experiment, "experiment file (YAML)")->required();
   cmd->add_option("--db", o->bench.database, "results database (default: results/NAME.db)");
   cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)")
-      ->check(integerIn(1, 4096));
+      ->check(integerIn(1, bench::kMaxJobs));
   cmd->add_option("--trials", o->bench.trials, "override the file's trial count (>= 1)")
       ->check(integerIn(1, 1000000));
   cmd->add_option("--pipeline", o->bench.pipelines,

@@ -100,7 +100,7 @@ void addSpherizeCommand(CLI::App& app) {
   cmd->add_option("-o,--out", o->out, "write the spherized URDF here");
   cmd->add_option("-b,--budget", o->generation.budget, "at most this many spheres per primitive")
       ->capture_default_str()
-      ->check(integerIn(1, 1000000));
+      ->check(integerIn(1, kMaxSphereBudget));
   cmd->add_option("-t,--tolerance", o->generation.tolerance,
                   "stop splitting once no sphere protrudes more than this (m)")
       ->capture_default_str()
@@ -110,7 +110,7 @@ void addSpherizeCommand(CLI::App& app) {
       ->allow_extra_args(false);  // one directory per -p: the URDF may follow
   cmd->add_option("--samples", o->volumes.samples, "Monte Carlo points per link")
       ->capture_default_str()
-      ->check(integerIn(1, 1000000000000LL));
+      ->check(integerIn(1, kMaxVolumeSamples));
   cmd->add_option("--seed", o->volumes.seed, "seed of the Monte Carlo volumes")
       ->capture_default_str()
       ->check(unsignedAtLeast(0));

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <optional>
 
+#include "moveit_scene_limits.h"
 #include "moveit_yaml.h"
 
 namespace lesplan {
@@ -379,6 +380,7 @@ Scene readWorld(const YAML::Node& world, const Frames& frames, const YamlReader&
   const YAML::Node list = world["collision_objects"];
   if (emptyList(list)) return scene;
   if (!list.IsSequence()) reader.fail(list, "world.collision_objects", "expected a list");
+  moveit_yaml::checkSceneSize(list, reader);
   std::vector<ObjectShapes> objects;
   for (std::size_t i = 0; i < list.size(); ++i) {
     readCollisionObject(list[i], YamlReader::element("world.collision_objects", i), frames, reader,
@@ -509,6 +511,7 @@ MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotMode
 }
 
 MoveItScene MoveItScene::fromYamlFile(const std::string& path, const RobotModel& robot) {
+  moveit_yaml::checkSceneFileSize(path);
   return fromYamlString(moveit_yaml::readFile(path, "MoveIt scene file"), robot, path);
 }
 

@@ -37,11 +37,16 @@ class CloudBuilder final {
     if (!r) fail(where(), "the point has no radius and the scene entry gives no 'radius'");
     if (!std::isfinite(*r)) fail(where(), "non-finite radius");
     if (!(*r > 0)) fail(where(), "radius must be > 0");
+    if (cloud_.points.size() >= kMaxCloudPoints) fail(where(), tooManyPoints());
     cloud_.points.push_back(p);
     cloud_.radii.push_back(*r);
   }
 
   PointCloud take() { return std::move(cloud_); }
+
+  [[nodiscard]] static std::string tooManyPoints() {
+    return "more than the " + std::to_string(kMaxCloudPoints) + " points a point cloud may have";
+  }
 
  private:
   std::string path_;
@@ -295,6 +300,7 @@ template <class Read, class Skip, class Where>
 void readPlyData(const PlyHeader& h, CloudBuilder& out, Read&& read, Skip&& skip, Where&& where) {
   for (const PlyElement& e : h.elements) {
     const bool vertex = e.name == "vertex";
+    if (vertex && e.count > kMaxCloudPoints) out.fail("", CloudBuilder::tooManyPoints());
     const VertexLayout layout = vertex ? vertexLayout(e, out) : VertexLayout{};
     for (std::uint64_t i = 0; i < e.count; ++i) {
       double values[4] = {0, 0, 0, 0};

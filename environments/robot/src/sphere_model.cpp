@@ -429,7 +429,7 @@ void requirePositive(bool ok, const char* what) {
 const ParamSet<SphereGenerationOptions>& SphereGenerationOptions::paramSet() {
   static const ParamSet<SphereGenerationOptions> set =
       ParamSet<SphereGenerationOptions>("sphere generation")
-          .add("budget", &SphereGenerationOptions::budget, ParamRange::atLeast(1),
+          .add("budget", &SphereGenerationOptions::budget, ParamRange::closed(1, kMaxSphereBudget),
                "at most this many spheres per collision primitive")
           .add("tolerance", &SphereGenerationOptions::tolerance, ParamRange::greaterThan(0.0),
                "splitting stops once no sphere reaches more than this far outside its primitive "

@@ -107,7 +107,10 @@ std::vector<LinkVolumes> estimateVolumes(const RobotModel& robot, const SphereMo
     throw Error("estimateVolumes: the sphere model has " + std::to_string(model.numLinks()) +
                 " links, the robot " + std::to_string(robot.numLinks()));
   }
-  if (options.samples < 1) throw Error("estimateVolumes: samples must be >= 1");
+  if (options.samples < 1 || options.samples > kMaxVolumeSamples) {
+    throw Error("estimateVolumes: samples must be in [1, " + std::to_string(kMaxVolumeSamples) +
+                "], got " + std::to_string(options.samples));
+  }
   std::vector<LinkVolumes> out;
   for (int i = 0; i < robot.numLinks(); ++i) {
     out.push_back(estimateLink(robot.links()[static_cast<std::size_t>(i)], model.spheres(i),

@@ -9,6 +9,10 @@
 
 namespace lesplan {
 
+/// The cap of the `goal_samples` parameter of connect and lean-connect (its declared range): the
+/// roots are drawn before the first iteration, up to 100 draws each (the default is 10).
+inline constexpr std::int64_t kMaxGoalSamples = 10000;
+
 /// Calls `add(x)` with each explicit state of the goal (Goal::states()), or, for a region without
 /// explicit states, with states drawn by Goal::sample from `rng` (written into `scratch`, resized
 /// to the goal's dimension) until `samples` calls have returned true or 100 x `samples` states

@@ -2,12 +2,17 @@
 /// @file point_cloud_file.h
 /// Reading point-cloud files (.xyz/.txt text and .ply) for scene point clouds.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 #include "lesplan/robot/scene.h"
 
 namespace lesplan {
+
+/// The most points a point-cloud file may have (a depth camera's frame has about 300,000; each
+/// point costs its collision index about 100 bytes).
+inline constexpr std::size_t kMaxCloudPoints = 10000000;
 
 /// The points of the point-cloud file at `path` (in the file's frame; the name is left empty),
 /// with one radius each: the point's own radius where the file gives one, `defaultRadius`
@@ -20,7 +25,8 @@ namespace lesplan {
 /// An empty cloud (no points) is valid. Throws Error, one line naming the file and the line (text)
 /// or vertex (binary PLY) at fault, when the file cannot be read, is malformed or truncated, has an
 /// unsupported format, a non-finite coordinate or radius, a radius <= 0, or a point without radius
-/// while `defaultRadius` is nullopt. `defaultRadius`, when given, must be finite and > 0.
+/// while `defaultRadius` is nullopt, or more than kMaxCloudPoints points (a PLY file's vertex count
+/// is checked before its data is read). `defaultRadius`, when given, must be finite and > 0.
 [[nodiscard]] PointCloud readPointCloudFile(const std::string& path,
                                             std::optional<double> defaultRadius);
 

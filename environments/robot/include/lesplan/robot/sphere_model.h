@@ -21,9 +21,16 @@ struct Sphere {
   double radius = 0.0;
 };
 
+/// The cap of SphereGenerationOptions::budget (its declared range): a robot needs tens of
+/// spheres per primitive; at 1000 and a fine tolerance, spherize runs seconds per primitive.
+inline constexpr int kMaxSphereBudget = 1000;
+/// The cap of VolumeEstimateOptions::samples: 10^7 points per link take about 10 s on the Panda
+/// (the standard error falls as 1 / sqrt(samples); the default gives 0.1 % of the box).
+inline constexpr std::int64_t kMaxVolumeSamples = 10000000;
+
 /// How spheres are generated for a collision primitive that is not a sphere.
 struct SphereGenerationOptions {
-  /// At most this many spheres per primitive (>= 1).
+  /// At most this many spheres per primitive (1 to kMaxSphereBudget).
   int budget = 16;
   /// Splitting stops once no sphere reaches more than this far outside its primitive (metres).
   double tolerance = 0.01;
@@ -137,7 +144,7 @@ struct LinkVolumes {
 };
 
 struct VolumeEstimateOptions {
-  /// Monte Carlo points per link (>= 1).
+  /// Monte Carlo points per link (1 to kMaxVolumeSamples).
   std::int64_t samples = 200000;
   std::uint64_t seed = 1;
 };
