@@ -89,6 +89,40 @@ TEST(ProblemSet, BenchOutWritesAViewOfEachProblem) {
   }
 }
 
+// A problem the database holds but the experiment file no longer has (fewer max_problems) gets
+// no view: its files are not taken from the database; a line counts it.
+TEST(ProblemSet, BenchOutSkipsTheViewsOfProblemsNotInTheFile) {
+  if (!std::filesystem::exists("/usr/share/javascript/three/three.min.js"))
+    GTEST_SKIP() << "three.js (libjs-three) is not installed: bench -o skips the views";
+  testing::TempDir dir("problem-set-views-skip");
+  auto experiment = [&](int problems) {
+    testing::writeFile(dir / "set.yaml",
+                       "name: bookcases\ntime: 2.0\niterations: 300\ntrials: 1\nseed: 1\n"
+                       "environments:\n  - {name: bookcase, max_problems: " +
+                           std::to_string(problems) + ", problem_set: " + kData +
+                           "/problems, moveit: " + kData +
+                           "/panda.yaml}\n"
+                           "pipelines:\n  - {name: informed, sampler: informed}\n");
+    return (dir / "set.yaml").string();
+  };
+  const std::string db = (dir / "set.db").string();
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::run({LESPLAN_CLI_PATH, "bench", experiment(2), "--db", db, "--quiet"}, log), 0)
+      << testing::readFile(log);
+  const std::filesystem::path out = dir / "out";
+  ASSERT_EQ(testing::run({LESPLAN_CLI_PATH, "bench", experiment(1), "--db", db, "-o", out.string(),
+                          "--quiet"},
+                         log),
+            0)
+      << testing::readFile(log);
+  EXPECT_TRUE(std::filesystem::is_regular_file(out / "views/bookcases_bookcase_0001.html"));
+  EXPECT_FALSE(std::filesystem::exists(out / "views/bookcases_bookcase_0002.html"));
+  EXPECT_NE(testing::readFile(log).find("views: 1 problem(s) of problem sets not in the "
+                                        "experiment file skipped"),
+            std::string::npos)
+      << testing::readFile(log);
+}
+
 TEST(ProblemSet, AMissingRequestIsAnError) {
   testing::TempDir dir("problem-set-bad");
   std::filesystem::create_directories(dir / "set");
