@@ -8,6 +8,7 @@
 #include "bench_lib/benchmark_database.h"
 #include "bench_lib/plot_runner.h"
 #include "bench_lib/report_writer.h"
+#include "bench_lib/stored_pipeline.h"
 #include "cli_common.h"
 #include "view/bench_views.h"
 #include "view/view_page.h"
@@ -22,7 +23,19 @@ struct BenchCommandOptions {
   std::vector<std::string> plugins;
   std::string shard;  // --shard I/N, parsed by bench::Shard::parse
   bool views = true;
+  /// The environment arguments of the experiment's problems (view::BenchViewOptions).
+  std::map<std::string, std::vector<std::string>> problems;
 };
+
+/// configEnvironmentArguments() of each problem of a problem set of `config`.
+std::map<std::string, std::vector<std::string>> problemArguments(
+    const bench::ExperimentConfig& config) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const bench::EnvironmentConfig& e : config.environments) {
+    if (!e.problemSet.empty()) out[e.name] = bench::configEnvironmentArguments(e);
+  }
+  return out;
+}
 
 /// After the run: figures and the report in `out`.
 void plotAndReport(const BenchCommandOptions& o, const std::string& experimentName) {
@@ -54,13 +67,25 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
   views.experiment = experimentName;
   views.lesplan = plot.lesplan;
   views.plugins = o.plugins;
+  views.environments = o.problems;
   std::printf("views (the best trial of each pipeline, re-run):\n");
   for (const std::string& f : view::writeBenchViews(views, registries()))
     std::printf("  %s\n", f.c_str());
 }
 
+/// A warning line when --jobs asks for more workers than the CPUs this process may use.
+void warnAboutJobs(unsigned jobs) {
+  const unsigned cpus = bench::availableCpus();
+  if (jobs <= cpus) return;
+  std::fprintf(stderr,
+               "lesplan bench: warning: --jobs %u is more than the %u CPU(s) this process may "
+               "use: trials share CPUs and their times grow\n",
+               jobs, cpus);
+}
+
 void runBench(BenchCommandOptions o) {
   loadPlugins(o.plugins);
+  if (o.bench.jobs > 0) warnAboutJobs(o.bench.jobs);
   if (!o.shard.empty()) o.bench.shard = bench::Shard::parse(o.shard);
   bench::ExperimentConfig config = bench::loadExperimentFile(o.experiment);
   if (o.bench.database.empty()) o.bench.database = "results/" + config.name + ".db";
@@ -71,6 +96,7 @@ void runBench(BenchCommandOptions o) {
   if (!parent.empty() && writes) std::filesystem::create_directories(parent);
   if (!o.out.empty() && writes) prepareOutputDirectory(o.out, "--out");
   const std::string name = config.name;
+  o.problems = problemArguments(config);
   const bench::BenchSummary s = launch->run(std::move(config), registries(), o.bench);
   if (!writes) return;
   std::printf("%s: %zu trial(s) run now, %zu were already stored, ", name.c_str(), s.completed,
@@ -117,7 +143,7 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("experiment", o->experiment, "experiment file (YAML)")->required();
   cmd->add_option("--db", o->bench.database, "results database (default: results/NAME.db)");
   cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)")
-      ->check(integerIn(1, 4096));
+      ->check(integerIn(1, bench::kMaxJobs));
   cmd->add_option("--trials", o->bench.trials, "override the file's trial count (>= 1)")
       ->check(integerIn(1, 1000000));
   cmd->add_option("--pipeline", o->bench.pipelines,
