@@ -480,10 +480,9 @@ int BulletCollisionChecker::updateBroadphase(ConstStateRef q) {
   return impl_->scene->countCandidates();
 }
 
-std::optional<std::pair<std::string, std::string>> BulletCollisionChecker::findContact(
-    ConstStateRef q) {
+std::optional<ContactPair> BulletCollisionChecker::findContact(ConstStateRef q) {
   impl_->scene->pose(q);
-  std::optional<std::pair<std::string, std::string>> out;
+  std::optional<ContactPair> out;
   impl_->scene->narrowphase([&](const std::string& a, const std::string& b, int, int) {
     out.emplace(a, b);
     return true;

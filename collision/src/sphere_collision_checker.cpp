@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <optional>
 
 #include "convex_hull_planes.h"
 #include "lesplan/collision/bullet_collision_checker.h"
@@ -403,6 +405,24 @@ void addCloud(const PointCloud& cloud, double pad, WorldData& w) {
   w.clouds.push_back(std::move(index));
 }
 
+/// Obstacles one by one, each a world of its own with its name, for contact().
+using ObstacleWorlds = std::vector<std::pair<std::string, std::unique_ptr<WorldData>>>;
+
+/// The obstacles and point clouds of a robot world, one world each, named as `bullet` names
+/// them (a cloud by its name: which point meets the robot is not resolved).
+ObstacleWorlds robotObstacleWorlds(const RobotWorld& world, const SphereGenerationOptions& cover) {
+  ObstacleWorlds out;
+  auto add = [&out](const std::string& name) {
+    out.emplace_back(name, std::make_unique<WorldData>());
+    return out.back().second.get();
+  };
+  for (const auto& o : world.scene().obstacles)
+    addObstacle(o.shape, world.padding(), cover, *add(o.name));
+  for (const auto& c : world.scene().pointClouds) addCloud(c, world.padding(), *add(c.name));
+  for (auto& [name, w] : out) w->buildBlocks();
+  return out;
+}
+
 /// Where a link frame sits: in which body, and its pose in that body's frame.
 struct LinkFrame {
   int body = 0;
@@ -541,6 +561,21 @@ void addPrism(const std::vector<Eigen::Vector2d>& poly, std::size_t index, World
   w.addPolytope(planes, corners, 0.0);
 }
 
+/// The boxes and polygons of a point world, one world each, named as `bullet` names them.
+ObstacleWorlds pointObstacleWorlds(const PointWorld& world) {
+  ObstacleWorlds out;
+  for (std::size_t i = 0; i < world.boxes().size(); ++i) {
+    out.emplace_back("box " + std::to_string(i), std::make_unique<WorldData>());
+    addAxisBox(world.boxes()[i], *out.back().second);
+  }
+  for (std::size_t i = 0; i < world.polygons().size(); ++i) {
+    out.emplace_back("polygon " + std::to_string(i), std::make_unique<WorldData>());
+    addPrism(world.polygons()[i], i, *out.back().second);
+  }
+  for (auto& [name, w] : out) w->buildBlocks();
+  return out;
+}
+
 }  // namespace
 
 const ParamSet<SphereCheckerOptions>& SphereCheckerOptions::paramSet() {
@@ -582,6 +617,8 @@ class SphereCollisionChecker::Impl {
         Block{});
     q_.assign(static_cast<std::size_t>(std::max(1, dof_)), Block{});
     step_.assign(q_.size(), 0.0);
+    fixedEnvLinks_ = fixed.envLinks;
+    fixedPairs_ = fixed.pairs;
     if (fixed.envLinks.empty() && fixed.pairs.empty()) return;
     std::swap(fixed.envLinks, robot_.envLinks);
     std::swap(fixed.pairs, robot_.pairs);
@@ -672,6 +709,61 @@ class SphereCollisionChecker::Impl {
   bool validState(ConstStateRef x) {
     if (alwaysCollides_) return false;
     return !kernel_->collidesOne(robotView_, worldView_, x.data(), scratch());
+  }
+
+  /// A colliding pair at x (robot link names; an obstacle's name), or nullopt when x is valid:
+  /// each world check (link) and self pair is tried alone, as orderChecks() does, then the
+  /// colliding link against each obstacle alone (obstacleWorlds_). The checks are restored.
+  std::optional<ContactPair> contact(ConstStateRef x) {
+    if (validState(x)) return std::nullopt;
+    const std::vector<int> envLinks = robot_.envLinks, pairs = robot_.pairs;
+    const bool pairsFirst = robot_.pairsFirst;
+    const int numLeadPairs = robot_.numLeadPairs;
+    robot_.pairsFirst = false;
+    robot_.numLeadPairs = 0;
+    std::optional<ContactPair> found = worldContact(x, envLinks);
+    if (!found) found = worldContact(x, fixedEnvLinks_);
+    if (!found) found = selfContact(x, pairs);
+    if (!found) found = selfContact(x, fixedPairs_);
+    robot_.envLinks = envLinks;
+    robot_.pairs = pairs;
+    robot_.pairsFirst = pairsFirst;
+    robot_.numLeadPairs = numLeadPairs;
+    robotView_ = robot_.view();
+    return found ? found : ContactPair{};
+  }
+
+  /// The first of `links` that meets the world at x, with the obstacle it meets.
+  std::optional<ContactPair> worldContact(ConstStateRef x, const std::vector<int>& links) {
+    robot_.pairs.clear();
+    for (const int l : links) {
+      robot_.envLinks = {l};
+      const spheres::RobotView v = robot_.view();
+      if (!kernel_->collidesOne(v, worldView_, x.data(), scratch())) continue;
+      for (const auto& [name, world] : obstacleWorlds_()) {
+        if (kernel_->collidesOne(v, world->view(), x.data(), scratch()))
+          return {{linkName(l), name}};
+      }
+      return ContactPair{linkName(l), ""};
+    }
+    return std::nullopt;
+  }
+
+  /// The first of the self pairs `pairs` (view links, two by two) that collides at x.
+  std::optional<ContactPair> selfContact(ConstStateRef x, const std::vector<int>& pairs) {
+    robot_.envLinks.clear();
+    for (std::size_t p = 0; p + 1 < pairs.size(); p += 2) {
+      robot_.pairs = {pairs[p], pairs[p + 1]};
+      if (kernel_->collidesOne(robot_.view(), worldView_, x.data(), scratch())) {
+        return ContactPair{linkName(pairs[p]), linkName(pairs[p + 1])};
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::string linkName(int viewLink) const {
+    const int model = robot_.robotLink[static_cast<std::size_t>(viewLink)];
+    return model < 0 ? "robot" : linkNames_[static_cast<std::size_t>(model)];
   }
 
   /// Batches of kLanes states between two polls of the deadline: the default motion check's
@@ -878,6 +970,10 @@ class SphereCollisionChecker::Impl {
   int dof_ = 0;
   int numPairs_ = 0;
   bool alwaysCollides_ = false;
+  std::vector<int> fixedEnvLinks_, fixedPairs_;  ///< the checks finish() answered once
+  std::vector<std::string> linkNames_;           ///< of the robot model's links
+  /// Each obstacle as a world of its own, with its name (built when contact() needs them).
+  std::function<ObstacleWorlds()> obstacleWorlds_;
 };
 
 namespace {
@@ -914,6 +1010,10 @@ SphereCollisionChecker::SphereCollisionChecker(const RobotWorld& world,
     addObstacle(o.shape, world.padding(), options.spheres, impl.world_);
   }
   for (const auto& c : world.scene().pointClouds) addCloud(c, world.padding(), impl.world_);
+  for (const RobotLink& l : robot.links()) impl.linkNames_.push_back(l.name);
+  impl.obstacleWorlds_ = [&world, cover = options.spheres] {
+    return robotObstacleWorlds(world, cover);
+  };
   impl.finish(std::move(fixed));
   impl.orderChecks(robot.lower(), robot.upper(), kOrderSamples);
   std::vector<double> travel(static_cast<std::size_t>(robot.dof()));
@@ -938,6 +1038,7 @@ SphereCollisionChecker::SphereCollisionChecker(const PointWorld& world,
   for (std::size_t i = 0; i < world.polygons().size(); ++i) {
     addPrism(world.polygons()[i], i, impl.world_);
   }
+  impl.obstacleWorlds_ = [&world] { return pointObstacleWorlds(world); };
   impl.finish(RobotData{});
   // The point robot has no revolute joint, so no joint's rate depends on a prismatic travel.
   impl.prepareMotions(std::vector<double>(static_cast<std::size_t>(impl.dof_), 0.0));
@@ -965,6 +1066,11 @@ double SphereCollisionChecker::motionSpeedBound(ConstStateRef a, ConstStateRef b
 }
 
 bool SphereCollisionChecker::doIsValid(ConstStateRef x) { return impl_->validState(x); }
+
+std::optional<ContactPair> SphereCollisionChecker::doContact(ConstStateRef x) {
+  requireFiniteState(x, impl_->dof_, "collision 'spheres': state");
+  return impl_->contact(x);
+}
 
 bool SphereCollisionChecker::doIsValidMotion(ConstStateRef a, ConstStateRef b) {
   std::uint64_t checked = 0;

@@ -37,6 +37,11 @@ void CollisionChecker::requireResolutionFor(double longestEdge) const {
   (void)statesFor(longestEdge);
 }
 
+std::optional<ContactPair> CollisionChecker::doContact(ConstStateRef x) {
+  if (doIsValid(x)) return std::nullopt;
+  return ContactPair{};
+}
+
 bool CollisionChecker::doIsValidMotion(ConstStateRef a, ConstStateRef b) {
   const long n = static_cast<long>(statesFor((b - a).norm()));
   if (scratch_.size() != a.size()) scratch_.resize(a.size());

@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <set>
+#include <string>
 
 #include "lesplan/collision/bullet_collision_checker.h"
 #include "lesplan/collision/sphere_collision_checker.h"
@@ -360,6 +363,76 @@ TEST(SphereBackend, AnExpiredDeadlineStopsAMotionAlongAFace) {
   before = c.counters().stateChecks;
   EXPECT_FALSE(c.isValidMotion(a, b));
   EXPECT_LE(c.counters().stateChecks - before, CollisionChecker::kDeadlinePollStates + 8);
+}
+
+/// The names a contact of `world` may hold: its links, obstacles and point clouds.
+std::set<std::string> bodyNames(const RobotWorld& world) {
+  std::set<std::string> names;
+  for (const RobotLink& l : world.robot().links()) names.insert(l.name);
+  for (const auto& o : world.scene().obstacles) names.insert(o.name);
+  for (const auto& c : world.scene().pointClouds) names.insert(c.name);
+  return names;
+}
+
+/// Checks contact() against isValid() on `samples` uniform states: a pair exactly when the
+/// state is invalid, both bodies named (a link, then a link or an obstacle of the world), no
+/// check counted. Returns how many states collided.
+int expectContactsNamed(CollisionChecker& c, const Environment& env, const RobotWorld& world,
+                        int samples, const std::string& what) {
+  const std::set<std::string> names = bodyNames(world);
+  Rng rng(5);
+  State q(env.problem.space.dimension());
+  int invalid = 0;
+  for (int s = 0; s < samples; ++s) {
+    env.problem.space.sampleUniform(rng, q);
+    const bool valid = c.isValid(q);
+    const CollisionCounters before = c.counters();
+    const std::optional<ContactPair> contact = c.contact(q);
+    EXPECT_EQ(c.counters().stateChecks, before.stateChecks) << what;
+    EXPECT_EQ(contact.has_value(), !valid) << what << " sample " << s;
+    if (!contact) continue;
+    ++invalid;
+    EXPECT_NO_THROW((void)world.robot().linkIndex(contact->first))
+        << what << ": " << contact->first;
+    EXPECT_EQ(names.count(contact->second), 1u) << what << ": " << contact->second;
+  }
+  return invalid;
+}
+
+// contact() names a colliding pair exactly when the state is invalid, for both backends, on
+// the arms, and among cones, meshes and a point cloud.
+TEST(SphereBackend, ContactNamesACollidingPairExactlyWhenInvalid) {
+  const int samples = static_cast<int>(testing::testBudget(2000, 50));
+  for (const char* name : {"panda-shelf", "baxter-pillar", "panda-shelf-spheres"}) {
+    const auto env = loadEnvironment(name);
+    const RobotWorld& world = robotWorld(*env);
+    SphereCollisionChecker spheres(world);
+    BulletCollisionChecker bullet(world, world.resolution());
+    EXPECT_GT(expectContactsNamed(spheres, *env, world, samples, name), samples / 20) << name;
+    EXPECT_GT(expectContactsNamed(bullet, *env, world, samples, name), samples / 20) << name;
+  }
+  const auto env = loadEnvironment("panda-shelf-spheres");
+  const RobotWorld cluttered = conesMeshesAndCloud(robotWorld(*env), 0.005);
+  SphereCollisionChecker spheres(cluttered);
+  EXPECT_GT(expectContactsNamed(spheres, *env, cluttered, samples, "cluttered"), samples / 20);
+}
+
+// A point robot's contact names the robot and the box or polygon, as `bullet` names them.
+TEST(SphereBackend, PointRobotContactNamesTheObstacle) {
+  const PointWorld world(2, {AxisBox{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)}},
+                         {std::vector<Eigen::Vector2d>{{2, 0}, {3, 0}, {3, 1}}}, 0.01);
+  SphereCheckerOptions o;
+  o.pointRadius = 0.1;
+  SphereCollisionChecker spheres(world, o);
+  BulletCollisionChecker bullet(world, 0.01, 0.1);
+  for (CollisionChecker* c :
+       {static_cast<CollisionChecker*>(&spheres), static_cast<CollisionChecker*>(&bullet)}) {
+    EXPECT_EQ(c->contact(Eigen::Vector2d(0.5, 0.5)), ContactPair("robot", "box 0"));
+    EXPECT_EQ(c->contact(Eigen::Vector2d(2.9, 0.5)), ContactPair("robot", "polygon 0"));
+    EXPECT_FALSE(c->contact(Eigen::Vector2d(1.5, 0.5)).has_value());
+  }
+  NoCollisionChecker none;
+  EXPECT_FALSE(none.contact(Eigen::Vector2d(0.5, 0.5)).has_value());
 }
 
 }  // namespace

@@ -86,3 +86,10 @@ target_compile_definitions(tools_database_safety_test PRIVATE
   LESPLAN_MARKER_PLUGIN="$<TARGET_FILE:lesplan_marker_plugin>"
   LESPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(tools_database_safety_test lesplan_cli lesplan_marker_plugin)
+
+# `lesplan validate` on planned and edited Panda paths, and on bad input.
+lesplan_add_test(validate_cli_test SOURCES validate_cli_test.cpp LIBS lesplan::core)
+target_compile_definitions(validate_cli_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(validate_cli_test lesplan_cli)

@@ -25,6 +25,7 @@ add_library(lesplan_benchtools STATIC
   output_paths.cpp
   ompl_trial.cpp
   write_file_atomically.cpp
+  csv_text.cpp
   reference_cost_search.cpp
   tool_module.cpp
 )

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -28,6 +29,66 @@ std::optional<T> parseInteger(const std::string& text) {
   const auto [end, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || end != last || first == last) return std::nullopt;
   return value;
+}
+
+/// 'a', 'b', ... of `names`.
+std::string quotedNames(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
+
+/// The environment's ignored joints (Environment::ignoredJoints): an error with --strict, else
+/// one warning line on stderr naming them and the file.
+void reportIgnoredJoints(const Environment& env, bool strict) {
+  if (env.ignoredJoints.empty()) return;
+  const std::string names = quotedNames(env.ignoredJoints);
+  const std::string file = env.source.empty() ? env.name : env.source;
+  if (strict) {
+    throw Error(file + ": the start state gives values of joints the URDF declares fixed: " +
+                names + " (--strict)");
+  }
+  std::fprintf(stderr,
+               "lesplan: warning: ignored the start state's values of fixed joints %s (%s)\n",
+               names.c_str(), file.c_str());
+}
+
+/// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would
+/// otherwise be dropped silently: the environment would be --env's or --env-file's).
+void requireNoMoveItFlags(const MoveItProblemSpec& m) {
+  std::string given;
+  const auto note = [&given](bool set, const char* flag) {
+    if (set) given += (given.empty() ? "" : ", ") + std::string(flag);
+  };
+  note(!m.srdf.empty(), "--srdf");
+  note(!m.group.empty(), "--group");
+  note(!m.scene.empty(), "--scene");
+  note(!m.request.empty(), "--request");
+  note(!m.packagePaths.empty(), "--package-path");
+  if (!given.empty()) {
+    throw Error(given + " describe" + (given.find(',') == std::string::npos ? "s" : "") +
+                " a MoveIt problem: give --urdf too (and not --env or --env-file)");
+  }
+}
+
+/// The environment: a MoveIt problem (--urdf), an environment file or a registered one.
+std::unique_ptr<Environment> namedEnvironment(const EnvironmentOptions& o) {
+  if (o.envGiven && !o.envFile.empty()) {
+    throw Error("--env and --env-file both name the environment: give one of them");
+  }
+  if (o.moveit.urdf.empty()) {
+    requireNoMoveItFlags(o.moveit);
+    return makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
+  }
+  if (o.envGiven || !o.envFile.empty() || !o.envParams.empty()) {
+    throw Error("--urdf describes the environment: not with --env, --env-file or --env-param");
+  }
+  if (o.moveit.srdf.empty()) throw Error("--urdf needs --srdf (the planning groups)");
+  MoveItProblemSpec spec = o.moveit;
+  spec.strict = o.strict;
+  std::unique_ptr<Environment> env = makeMoveItEnvironment(spec);
+  env->source = spec.request.empty() ? spec.urdf : spec.request;
+  return env;
 }
 
 }  // namespace
@@ -123,6 +184,32 @@ std::unique_ptr<Environment> makeEnvironment(const std::string& name, const std:
     return loadEnvironmentFile(file);
   }
   return registries().environments.create(name, params);
+}
+
+void addEnvironmentOptions(CLI::App& cmd, const std::shared_ptr<EnvironmentOptions>& o) {
+  cmd.add_option("--env", o->env, "registered environment (see `lesplan list`)")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->envGiven = true; });
+  cmd.add_option("--env-file", o->envFile, "environment defined in a YAML file");
+  cmd.add_option("--env-param", o->envParams, "environment parameter key=value (repeatable)");
+  cmd.add_option("--urdf", o->moveit.urdf,
+                 "a MoveIt problem: the robot's URDF (path or package://)");
+  cmd.add_option("--srdf", o->moveit.srdf, "a MoveIt problem: the robot's SRDF");
+  cmd.add_option("--group", o->moveit.group, "a MoveIt problem: the SRDF planning group");
+  cmd.add_option("--scene", o->moveit.scene, "a MoveIt problem: moveit_msgs/PlanningScene YAML");
+  cmd.add_option("--request", o->moveit.request,
+                 "a MoveIt problem: moveit_msgs/MotionPlanRequest YAML");
+  cmd.add_option("--package-path", o->moveit.packagePaths,
+                 "a MoveIt problem: directory searched for package:// URIs (repeatable)");
+  cmd.add_flag("--strict", o->strict,
+               "a start state or scene robot_state value of a joint the URDF declares fixed is "
+               "an error (default: ignored, with a warning)");
+}
+
+std::unique_ptr<Environment> commandEnvironment(const EnvironmentOptions& o) {
+  std::unique_ptr<Environment> env = namedEnvironment(o);
+  reportIgnoredJoints(*env, o.strict);
+  return env;
 }
 
 }  // namespace lesplan::cli

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lesplan/lesplan.h"
+#include "lesplan/robot/moveit_environment.h"
 
 namespace lesplan::cli {
 
@@ -50,6 +51,28 @@ void prepareOutputDirectory(const std::filesystem::path& dir, const std::string&
 std::unique_ptr<Environment> makeEnvironment(const std::string& name, const std::string& file,
                                              const Params& params);
 
+/// The options that name a command's environment: a registered one (--env, --env-param), an
+/// environment file (--env-file) or a MoveIt problem (--urdf, --srdf, --group, --scene,
+/// --request, --package-path; --strict).
+struct EnvironmentOptions {
+  std::string env = "potential-2d";
+  std::string envFile;
+  std::vector<std::string> envParams;
+  bool envGiven = false;
+  /// Values of URDF-fixed joints in a MoveIt problem's start state are an error (--strict).
+  bool strict = false;
+  /// A MoveIt problem from the command line (--urdf ... --request ...).
+  MoveItProblemSpec moveit;
+};
+
+/// Adds the options of EnvironmentOptions to `cmd`, stored in `*o`.
+void addEnvironmentOptions(CLI::App& cmd, const std::shared_ptr<EnvironmentOptions>& o);
+
+/// The environment the options name; throws Error for options that contradict each other or
+/// are dropped (MoveIt flags without --urdf). Values of URDF-fixed joints the problem gave are an
+/// error with --strict, else one warning line on stderr.
+std::unique_ptr<Environment> commandEnvironment(const EnvironmentOptions& o);
+
 void addPlanCommand(CLI::App& app);
 void addListCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
@@ -61,5 +84,6 @@ void addSpherizeCommand(CLI::App& app);
 void addGenerateProblemsCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addReferenceCostCommand(CLI::App& app);
+void addValidateCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

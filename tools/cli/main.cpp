@@ -1,6 +1,7 @@
 // lesplan: the command-line tool of the lesplan framework (liblesplan_cli.so's entry, which the
 // `lesplan` executable calls: launcher.cpp). Exit statuses (README.md, "Exit statuses"): 0 done
-// (plan: solved), 1 plan found no solution within its budget, 2 a usage or input error (one line
+// (plan: solved; validate: the path is valid), 1 plan found no solution within its budget or
+// validate found the path invalid, 2 a usage or input error (one line
 // on stderr), 130 interrupted.
 #include <algorithm>
 #include <cstdio>
@@ -79,6 +80,7 @@ extern "C" [[gnu::visibility("default")]] int lesplan_cli_main(
   lesplan::cli::addGenerateProblemsCommand(app);
   lesplan::cli::addViewCommand(app);
   lesplan::cli::addReferenceCostCommand(app);
+  lesplan::cli::addValidateCommand(app);
   try {
     requireKnownCommand(app, argc, argv);
     app.parse(argc, argv);

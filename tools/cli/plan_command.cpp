@@ -8,7 +8,6 @@
 
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
-#include "lesplan/robot/moveit_environment.h"
 #include "process_clock.h"
 #include "view/view_data.h"
 
@@ -18,9 +17,7 @@ namespace {
 using bench::writeFileAtomically;
 
 struct PlanOptions {
-  std::string env = "potential-2d";
-  std::string envFile;
-  std::vector<std::string> envParams;
+  EnvironmentOptions environment;
   std::string sampler = "informed";
   std::vector<std::string> samplerParams;
   std::string growth = "extend";
@@ -35,7 +32,6 @@ struct PlanOptions {
   double goalBias = 0.05;
   double eta = 0.0;  // used when --eta is given (etaGiven); otherwise the environment's default
   bool etaGiven = false;
-  bool envGiven = false;
   double seconds = 5.0;
   std::uint64_t iterations = 0;  // 0: no iteration budget
   double targetCost = -kInfinity;
@@ -43,71 +39,7 @@ struct PlanOptions {
   std::string out;
   std::vector<std::string> plugins;
   bool quiet = false;
-  /// Values of URDF-fixed joints in a MoveIt problem's start state are an error (--strict).
-  bool strict = false;
-  /// A MoveIt problem from the command line (--urdf ... --request ...).
-  MoveItProblemSpec moveit;
 };
-
-/// 'a', 'b', ... of `names`.
-std::string quotedNames(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
-  return s;
-}
-
-/// The environment's ignored joints (Environment::ignoredJoints): an error with --strict, else
-/// one warning line on stderr naming them and the file.
-void reportIgnoredJoints(const Environment& env, bool strict) {
-  if (env.ignoredJoints.empty()) return;
-  const std::string names = quotedNames(env.ignoredJoints);
-  const std::string file = env.source.empty() ? env.name : env.source;
-  if (strict) {
-    throw Error(file + ": the start state gives values of joints the URDF declares fixed: " +
-                names + " (--strict)");
-  }
-  std::fprintf(stderr,
-               "lesplan: warning: ignored the start state's values of fixed joints %s (%s)\n",
-               names.c_str(), file.c_str());
-}
-
-/// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would
-/// otherwise be dropped silently: the environment would be --env's or --env-file's).
-void requireNoMoveItFlags(const MoveItProblemSpec& m) {
-  std::string given;
-  const auto note = [&given](bool set, const char* flag) {
-    if (set) given += (given.empty() ? "" : ", ") + std::string(flag);
-  };
-  note(!m.srdf.empty(), "--srdf");
-  note(!m.group.empty(), "--group");
-  note(!m.scene.empty(), "--scene");
-  note(!m.request.empty(), "--request");
-  note(!m.packagePaths.empty(), "--package-path");
-  if (!given.empty()) {
-    throw Error(given + " describe" + (given.find(',') == std::string::npos ? "s" : "") +
-                " a MoveIt problem: give --urdf too (and not --env or --env-file)");
-  }
-}
-
-/// The environment: a MoveIt problem (--urdf), an environment file or a registered one.
-std::unique_ptr<Environment> planEnvironment(const PlanOptions& o) {
-  if (o.envGiven && !o.envFile.empty()) {
-    throw Error("--env and --env-file both name the environment: give one of them");
-  }
-  if (o.moveit.urdf.empty()) {
-    requireNoMoveItFlags(o.moveit);
-    return makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
-  }
-  if (o.envGiven || !o.envFile.empty() || !o.envParams.empty()) {
-    throw Error("--urdf describes the environment: not with --env, --env-file or --env-param");
-  }
-  if (o.moveit.srdf.empty()) throw Error("--urdf needs --srdf (the planning groups)");
-  MoveItProblemSpec spec = o.moveit;
-  spec.strict = o.strict;
-  std::unique_ptr<Environment> env = makeMoveItEnvironment(spec);
-  env->source = spec.request.empty() ? spec.urdf : spec.request;
-  return env;
-}
 
 /// True when the environment names its coordinates (a robot's joints).
 bool hasJointNames(const Environment& env) {
@@ -343,8 +275,7 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
 
 void runPlan(const PlanOptions& o) {
   loadPlugins(o.plugins);
-  const std::unique_ptr<Environment> env = planEnvironment(o);
-  reportIgnoredJoints(*env, o.strict);
+  const std::unique_ptr<Environment> env = commandEnvironment(o.environment);
   PipelineSpec spec;
   spec.sampler = {o.sampler, parseAssignments(o.samplerParams)};
   spec.growth = {o.growth, parseAssignments(o.growthParams)};
@@ -381,20 +312,7 @@ void runPlan(const PlanOptions& o) {
 void addPlanCommand(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   auto* cmd = app.add_subcommand("plan", "plan once on an environment and report the result");
-  cmd->add_option("--env", o->env, "registered environment (see `lesplan list`)")
-      ->capture_default_str()
-      ->each([o](const std::string&) { o->envGiven = true; });
-  cmd->add_option("--env-file", o->envFile, "environment defined in a YAML file");
-  cmd->add_option("--env-param", o->envParams, "environment parameter key=value (repeatable)");
-  cmd->add_option("--urdf", o->moveit.urdf,
-                  "a MoveIt problem: the robot's URDF (path or package://)");
-  cmd->add_option("--srdf", o->moveit.srdf, "a MoveIt problem: the robot's SRDF");
-  cmd->add_option("--group", o->moveit.group, "a MoveIt problem: the SRDF planning group");
-  cmd->add_option("--scene", o->moveit.scene, "a MoveIt problem: moveit_msgs/PlanningScene YAML");
-  cmd->add_option("--request", o->moveit.request,
-                  "a MoveIt problem: moveit_msgs/MotionPlanRequest YAML");
-  cmd->add_option("--package-path", o->moveit.packagePaths,
-                  "a MoveIt problem: directory searched for package:// URIs (repeatable)");
+  addEnvironmentOptions(*cmd, std::shared_ptr<EnvironmentOptions>(o, &o->environment));
   cmd->add_option("--sampler", o->sampler, "sampler")->capture_default_str();
   cmd->add_option("--sampler-param", o->samplerParams, "sampler parameter key=value");
   cmd->add_option("--growth", o->growth, "graph-growth module")->capture_default_str();
@@ -433,9 +351,6 @@ void addPlanCommand(CLI::App& app) {
                   "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing (warnings still go to stderr)");
-  cmd->add_flag("--strict", o->strict,
-                "a start state or scene robot_state value of a joint the URDF declares fixed is "
-                "an error (default: ignored, with a warning)");
   cmd->callback([o] { runPlan(*o); });
 }
 

@@ -41,8 +41,8 @@ class BulletCollisionChecker final : public CollisionChecker {
   ~BulletCollisionChecker() override;
 
   /// The names of a penetrating pair at q (link or obstacle names), or nullopt when q is valid.
-  /// Not counted in counters().
-  [[nodiscard]] std::optional<std::pair<std::string, std::string>> findContact(ConstStateRef q);
+  /// Not counted in counters(). The same as contact(q).
+  [[nodiscard]] std::optional<ContactPair> findContact(ConstStateRef q);
   /// Profiling aid: poses the robot at q (forward kinematics, AABB updates, broadphase pairs)
   /// without the narrowphase; returns the number of broadphase pairs. Not counted.
   int updateBroadphase(ConstStateRef q);
@@ -51,6 +51,7 @@ class BulletCollisionChecker final : public CollisionChecker {
 
  protected:
   bool doIsValid(ConstStateRef x) override;
+  std::optional<ContactPair> doContact(ConstStateRef x) override { return findContact(x); }
 
  private:
   class Impl;

@@ -94,6 +94,9 @@ class SphereCollisionChecker final : public CollisionChecker {
  protected:
   bool doIsValid(ConstStateRef x) override;
   bool doIsValidMotion(ConstStateRef a, ConstStateRef b) override;
+  /// The link meeting an obstacle (named as `bullet` names it; a point cloud by its name) or the
+  /// self pair, found by testing each check alone: the same answer as isValid.
+  std::optional<ContactPair> doContact(ConstStateRef x) override;
 
  private:
   class Impl;

@@ -3,6 +3,9 @@
 /// State and motion validity: the collision-checker interface and the `none` backend.
 
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "lesplan/core/deadline.h"
 #include "lesplan/core/types.h"
@@ -22,6 +25,11 @@ struct CollisionCounters {
   std::uint64_t motionChecks = 0;  ///< motions (edges) checked
 };
 
+/// The two bodies of a contact: robot link names, or a link and a scene obstacle (the obstacle's
+/// name; "<cloud>[i]" names point i of a point cloud when the backend can tell which). Empty
+/// names: the backend found the state invalid but cannot say which bodies meet.
+using ContactPair = std::pair<std::string, std::string>;
+
 /// State validity and straight-motion validity. Contract:
 /// - isValid(x): x is collision-free (bounds are the planner's business, not the checker's).
 /// - isValidMotion(a, b): every state of the segment is valid, checked at spacing <= resolution()
@@ -29,6 +37,8 @@ struct CollisionCounters {
 ///   the caller (b is checked too, a is not). The default orders the checks by bisection
 ///   (VAMP-style raking: midpoint first, then quarter points, ...) so that a collision is found
 ///   early. A motion needing more than kMaxStatesPerMotion states is an Error.
+/// - contact(x): why x is invalid, for reports (not the planner's hot path): nullopt exactly when
+///   isValid(x) would be true, else a colliding pair (ContactPair). Not counted in counters().
 /// - setDeadline(d): motion checks that use the resolution stop once d has passed (the default
 ///   polls it every kDeadlinePollStates states) and report the motion invalid, so an expired
 ///   planning budget never waits for a long check and never accepts an edge it did not check.
@@ -48,6 +58,8 @@ class CollisionChecker {
     ++counters_.motionChecks;
     return doIsValidMotion(a, b);
   }
+  /// A colliding pair at x, or nullopt when x is valid (see the contract above).
+  [[nodiscard]] std::optional<ContactPair> contact(ConstStateRef x) { return doContact(x); }
   [[nodiscard]] double resolution() const { return resolution_; }
   [[nodiscard]] const CollisionCounters& counters() const { return counters_; }
 
@@ -75,6 +87,8 @@ class CollisionChecker {
   virtual bool doIsValid(ConstStateRef x) = 0;
   /// Default: bisection order over ceil(||b - a|| / resolution) segments, b included.
   virtual bool doIsValidMotion(ConstStateRef a, ConstStateRef b);
+  /// Default: nullopt when doIsValid(x), else a pair of empty names (the backend names no bodies).
+  virtual std::optional<ContactPair> doContact(ConstStateRef x);
   /// For backends that count state checks done inside their own motion checks.
   void addStateChecks(std::uint64_t n) { counters_.stateChecks += n; }
 

@@ -1,0 +1,106 @@
+#include "csv_text.h"
+
+#include "lesplan/core/types.h"
+
+namespace lesplan::bench {
+namespace {
+
+/// Reads CSV records one at a time, counting lines.
+class CsvReader {
+ public:
+  CsvReader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+
+  /// The next record, or false at the end of the text.
+  bool next(CsvRecord& record) {
+    while (pos_ < text_.size() && atLineBreak()) skipLineBreak();
+    if (pos_ >= text_.size()) return false;
+    record.line = line_;
+    record.fields.clear();
+    for (;;) {
+      record.fields.push_back(field());
+      if (pos_ >= text_.size()) return true;
+      if (atLineBreak()) {
+        skipLineBreak();
+        return true;
+      }
+      ++pos_;  // the comma
+    }
+  }
+
+ private:
+  [[nodiscard]] bool atLineBreak() const { return text_[pos_] == '\n' || text_[pos_] == '\r'; }
+  void skipLineBreak() {
+    if (text_[pos_] == '\r' && pos_ + 1 < text_.size() && text_[pos_ + 1] == '\n') ++pos_;
+    ++pos_;
+    ++line_;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Error(file_ + ":" + std::to_string(line_) + ": " + what);
+  }
+
+  /// A field up to (not including) the comma or line break after it.
+  std::string field() {
+    if (pos_ < text_.size() && text_[pos_] == '"') return quotedField();
+    std::string out;
+    while (pos_ < text_.size() && text_[pos_] != ',' && !atLineBreak()) {
+      if (text_[pos_] == '"') fail("a double quote inside an unquoted field (quote the field)");
+      out += text_[pos_++];
+    }
+    return out;
+  }
+
+  std::string quotedField() {
+    const std::size_t startLine = line_;
+    std::string out;
+    ++pos_;
+    for (;;) {
+      if (pos_ >= text_.size()) {
+        line_ = startLine;
+        fail("a quoted field is not closed");
+      }
+      const char c = text_[pos_++];
+      if (c == '"') {
+        if (pos_ < text_.size() && text_[pos_] == '"') {
+          out += '"';
+          ++pos_;
+          continue;
+        }
+        break;
+      }
+      if (c == '\n') ++line_;
+      out += c;
+    }
+    if (pos_ < text_.size() && text_[pos_] != ',' && !atLineBreak()) {
+      fail("text after the closing quote of a field");
+    }
+    return out;
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 1;
+};
+
+}  // namespace
+
+std::string csvQuoted(std::string_view field) {
+  std::string out = "\"";
+  for (const char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csvField(std::string_view field) {
+  if (field.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(field);
+  return csvQuoted(field);
+}
+
+std::vector<CsvRecord> parseCsv(std::string_view text, const std::string& file) {
+  std::vector<CsvRecord> records;
+  CsvReader reader(text, file);
+  CsvRecord r;
+  while (reader.next(r)) records.push_back(r);
+  return records;
+}
+
+}  // namespace lesplan::bench
