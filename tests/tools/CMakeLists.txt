@@ -93,3 +93,12 @@ target_compile_definitions(validate_cli_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
   LESPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(validate_cli_test lesplan_cli)
+
+# Names with commas, quotes and line breaks in the files `plan --out` writes (CSV quoting, YAML
+# scalars) and refused at URDF load; the CSV and YAML writers and reader on their own.
+lesplan_add_test(output_names_test SOURCES output_names_test.cpp
+  LIBS lesplan_benchtools yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(output_names_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(output_names_test lesplan_cli)

@@ -1,6 +1,7 @@
 #include "csv_text.h"
 
-#include "lesplan/core/types.h"
+#include <cctype>
+#include <cstdio>
 
 namespace lesplan::bench {
 namespace {
@@ -82,6 +83,26 @@ class CsvReader {
   std::size_t line_ = 1;
 };
 
+/// Whether `text` reads back as itself as a plain YAML scalar (yamlScalar's rule).
+bool isPlainWord(std::string_view text) {
+  if (text.empty() ||
+      !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_' || text[0] == '/')) {
+    return false;
+  }
+  for (const char c : text) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) &&
+        std::string_view("_./-").find(c) == std::string_view::npos) {
+      return false;
+    }
+  }
+  std::string lower;
+  for (const char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* word : {"null", "true", "false", "yes", "no", "on", "off", "y", "n"}) {
+    if (lower == word) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string csvQuoted(std::string_view field) {
@@ -93,6 +114,63 @@ std::string csvQuoted(std::string_view field) {
 std::string csvField(std::string_view field) {
   if (field.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(field);
   return csvQuoted(field);
+}
+
+std::string csvRecord(const std::vector<std::string>& fields) {
+  std::string out;
+  for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + csvField(fields[i]);
+  return out + "\n";
+}
+
+void appendCoordinates(std::string& s, ConstStateRef x, const char* separator) {
+  char buf[32];
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? separator : "", x[i]);
+    s += buf;
+  }
+}
+
+std::string pathCsv(const std::vector<std::string>& names, const std::vector<State>& path) {
+  std::string csv = csvRecord(names);
+  for (const State& x : path) {
+    appendCoordinates(csv, x);
+    csv += "\n";
+  }
+  return csv;
+}
+
+std::string yamlQuoted(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string yamlScalar(std::string_view text) {
+  return isPlainWord(text) ? std::string(text) : yamlQuoted(text);
+}
+
+std::string yamlList(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + yamlScalar(names[i]);
+  return out + "]";
 }
 
 std::vector<CsvRecord> parseCsv(std::string_view text, const std::string& file) {

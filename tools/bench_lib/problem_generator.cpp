@@ -12,6 +12,7 @@
 #include <numbers>
 #include <optional>
 
+#include "bench_lib/csv_text.h"
 #include "bench_lib/write_file_atomically.h"
 #include "lesplan/collision/bullet_collision_checker.h"
 #include "lesplan/collision/sphere_collision_checker.h"
@@ -269,12 +270,6 @@ std::string list(const std::vector<double>& values) {
   return s + "]";
 }
 
-std::string names(const std::vector<std::string>& values) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + values[i];
-  return s + "]";
-}
-
 std::string pose(const Eigen::Vector3d& p, double yaw) {
   return "{position: " + list({p.x(), p.y(), p.z()}) +
          ", orientation: " + list({0.0, 0.0, std::sin(0.5 * yaw), std::cos(0.5 * yaw)}) + "}";
@@ -284,7 +279,7 @@ std::vector<double> values(const State& q) { return {q.data(), q.data() + q.size
 
 std::string jointState(const std::vector<std::string>& joints, const State& q,
                        const std::string& indent) {
-  return indent + "joint_state:\n" + indent + "  name: " + names(joints) + "\n" + indent +
+  return indent + "joint_state:\n" + indent + "  name: " + bench::yamlList(joints) + "\n" + indent +
          "  position: " + list(values(q)) + "\n";
 }
 
@@ -292,11 +287,12 @@ std::string jointState(const std::vector<std::string>& joints, const State& q,
 std::string sceneText(const std::string& header, const std::string& name,
                       const std::string& robotName, const ScenarioDraw& scene,
                       const std::vector<std::string>& joints, const State* robotState) {
-  std::string s = header + "name: " + name + "\nrobot_model_name: " + robotName + "\n";
+  std::string s = header + "name: " + bench::yamlScalar(name) +
+                  "\nrobot_model_name: " + bench::yamlScalar(robotName) + "\n";
   if (robotState) s += "robot_state:\n" + jointState(joints, *robotState, "  ");
   s += "world:\n  collision_objects:\n";
   for (const SceneObject& o : scene.objects) {
-    s += "    - id: " + o.id + "\n      header: {frame_id: world}\n";
+    s += "    - id: " + bench::yamlScalar(o.id) + "\n      header: {frame_id: world}\n";
     s += "      pose: " + pose(o.pose.translation(), o.yaw) + "\n      primitives:\n";
     for (const Shape& p : o.shapes) {
       s += "        - {type: " + p.type + ", dimensions: " + list(p.dimensions) + "}\n";
@@ -311,11 +307,11 @@ std::string sceneText(const std::string& header, const std::string& name,
 std::string requestText(const std::string& header, const std::string& group,
                         const std::vector<std::string>& joints, const State& start,
                         const State& goal) {
-  std::string s = header + "group_name: " + group +
+  std::string s = header + "group_name: " + bench::yamlScalar(group) +
                   "\nallowed_planning_time: 10\nnum_planning_attempts: 1\nstart_state:\n" +
                   jointState(joints, start, "  ") + "goal_constraints:\n  - joint_constraints:\n";
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    s += "      - {joint_name: " + joints[i] +
+    s += "      - {joint_name: " + bench::yamlScalar(joints[i]) +
          ", position: " + num(goal[static_cast<Eigen::Index>(i)]) +
          ", tolerance_above: " + num(kTolerance) + ", tolerance_below: " + num(kTolerance) +
          ", weight: 1}\n";

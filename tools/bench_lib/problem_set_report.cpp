@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "bench_lib/csv_text.h"
 #include "bench_lib/statistics.h"
 
 namespace lesplan::bench {
@@ -96,12 +97,6 @@ SetSummary summarise(const PipelineRuns& p) {
   if (!initial.empty()) s.initialCost = median(initial);
   if (!final.empty()) s.finalCost = median(final);
   return s;
-}
-
-std::string csvQuoted(const std::string& field) {
-  std::string out = "\"";
-  for (char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 }  // namespace

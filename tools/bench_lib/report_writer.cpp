@@ -6,6 +6,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "bench_lib/csv_text.h"
 #include "bench_lib/problem_set_report.h"
 #include "bench_lib/statistics.h"
 #include "bench_lib/write_file_atomically.h"
@@ -84,13 +85,6 @@ std::string num(double v, const char* fmt = "%.4g") {
   return buf;
 }
 
-std::string quoted(const std::string& field) {
-  if (field.find_first_of(",\"\n") == std::string::npos) return field;
-  std::string q = "\"";
-  for (char c : field) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 std::vector<double> costsAt(const PlannerData& p, const Checkpoint& c, const ExperimentRecord& e) {
   std::vector<double> out;
   for (const RunRecord& r : p.runs) out.push_back(costAt(r, c.time, e.period, e.timeLimit));
@@ -160,8 +154,8 @@ void summarise(const ExperimentRecord& e, const std::vector<PlannerData>& planne
       const double q2 = median(costs);
       const double q3 = quantile(costs, 0.75);
       md += " " + num(q2, "%.5g") + " [" + num(q1, "%.5g") + ", " + num(q3, "%.5g") + "] |";
-      csv += quoted(e.name) + "," + quoted(e.environment) + "," + quoted(p.planner.name) + "," +
-             std::to_string(p.runs.size()) + "," + num(success, "%.6g") + "," +
+      csv += csvField(e.name) + "," + csvField(e.environment) + "," + csvField(p.planner.name) +
+             "," + std::to_string(p.runs.size()) + "," + num(success, "%.6g") + "," +
              num(firstMedian, "%.6g") + "," + num(rate, "%.6g") + "," + num(c.fraction, "%.6g") +
              "," + num(c.time, "%.6g") + "," + num(q2, "%.8g") + "," + num(q1, "%.8g") + "," +
              num(q3, "%.8g") + "," + (withReference ? num(q2 / reference, "%.8g") : "") + "\n";
@@ -192,9 +186,9 @@ void compare(const ExperimentRecord& e, const std::vector<PlannerData>& planners
               std::to_string(b.size()) + " | " + num(t.u1, "%.1f") + " | " +
               (t.exact ? std::string("exact") : num(t.z, "%.3f")) + " | " + num(t.p, "%.3g") +
               " |\n";
-        csv += quoted(e.name) + "," + quoted(e.environment) + "," + num(c.fraction, "%.6g") + "," +
-               num(c.time, "%.6g") + "," + quoted(planners[i].planner.name) + "," +
-               quoted(planners[j].planner.name) + "," + std::to_string(a.size()) + "," +
+        csv += csvField(e.name) + "," + csvField(e.environment) + "," + num(c.fraction, "%.6g") +
+               "," + num(c.time, "%.6g") + "," + csvField(planners[i].planner.name) + "," +
+               csvField(planners[j].planner.name) + "," + std::to_string(a.size()) + "," +
                std::to_string(b.size()) + "," + num(t.u1, "%.6g") + "," + num(t.z, "%.6g") + "," +
                num(t.p, "%.6g") + "," + (t.exact ? "1" : "0") + "," + num(median(a), "%.8g") + "," +
                num(median(b), "%.8g") + "\n";

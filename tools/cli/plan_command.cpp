@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench_lib/csv_text.h"
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
 #include "process_clock.h"
@@ -45,21 +46,6 @@ struct PlanOptions {
 bool hasJointNames(const Environment& env) {
   return env.geometry &&
          static_cast<int>(env.geometry->coordinateNames().size()) == env.problem.space.dimension();
-}
-
-std::string stateHeader(const std::vector<std::string>& names) {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? "," : "") + names[i];
-  return s;
-}
-
-/// Appends the coordinates of x with 17 significant digits, separated by `separator`.
-void appendState(std::string& s, ConstStateRef x, const char* separator = ",") {
-  char buf[32];
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%s%.17g", i ? separator : "", x[i]);
-    s += buf;
-  }
 }
 
 nlohmann::json jsonNumber(double v) {
@@ -140,19 +126,11 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   return j;
 }
 
-/// path.csv: the solution path, one state per line, columns named by the coordinates.
-std::string pathCsv(const Planner& planner, const std::vector<std::string>& names) {
-  std::string path = stateHeader(names) + "\n";
-  for (const State& x : planner.solutionPath()) {
-    appendState(path, x);
-    path += "\n";
-  }
-  return path;
-}
-
 /// tree.csv: every vertex with its parent (-1 for none), cost-to-come g, lmc and state.
 std::string treeCsv(const ConnectivityGraph& g, const std::vector<std::string>& names) {
-  std::string tree = "id,parent,g,lmc," + stateHeader(names) + "\n";
+  std::vector<std::string> header{"id", "parent", "g", "lmc"};
+  header.insert(header.end(), names.begin(), names.end());
+  std::string tree = bench::csvRecord(header);
   char buf[96];
   for (std::uint32_t i = 0; i < g.numVertices(); ++i) {
     const VertexId v(i);
@@ -160,7 +138,7 @@ std::string treeCsv(const ConnectivityGraph& g, const std::vector<std::string>& 
     std::snprintf(buf, sizeof buf, "%u,%lld,%.17g,%.17g,", i,
                   p.valid() ? static_cast<long long>(p.value()) : -1LL, g.g(v), g.lmc(v));
     tree += buf;
-    appendState(tree, g.state(v));
+    bench::appendCoordinates(tree, g.state(v));
     tree += "\n";
   }
   return tree;
@@ -189,15 +167,15 @@ std::string costmapCsv(const Environment& env) {
 /// trajectory.yaml: the path as a moveit_msgs/RobotTrajectory (joint_trajectory: joint_names and
 /// points[].positions; no timing), which MoveIt tools load.
 std::string trajectoryYaml(const Planner& planner, const std::vector<std::string>& names) {
-  std::string y = "joint_trajectory:\n  header: {frame_id: \"\"}\n  joint_names: [";
-  for (std::size_t i = 0; i < names.size(); ++i) y += (i ? ", " : "") + names[i];
-  y += "]\n  points:";
+  std::string y =
+      "joint_trajectory:\n  header: {frame_id: \"\"}\n  joint_names: " + bench::yamlList(names) +
+      "\n  points:";
   const std::vector<State> path = planner.solutionPath();
   if (path.empty()) y += " []";
   y += "\n";
   for (const State& x : path) {
     y += "    - positions: [";
-    appendState(y, x, ", ");
+    bench::appendCoordinates(y, x, ", ");
     y += "]\n";
   }
   y += "multi_dof_joint_trajectory: {joint_names: [], points: []}\n";
@@ -224,7 +202,7 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
   const std::vector<std::string> names = env.coordinateNames();
   writeFileAtomically(dir / "summary.json",
                       summaryJson(o, env, planner, spec, processSeconds).dump(2) + "\n");
-  writeFileAtomically(dir / "path.csv", pathCsv(planner, names));
+  writeFileAtomically(dir / "path.csv", bench::pathCsv(names, planner.solutionPath()));
   writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));
   if (hasJointNames(env))
     writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(planner, names));

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numeric>
 
+#include "bench_lib/csv_text.h"
 #include "bench_lib/reference_cost_search.h"
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
@@ -20,22 +21,6 @@ struct ReferenceCostOptions {
   std::string out;
   bool iterationsGiven = false;
 };
-
-std::string pathCsv(const Environment& env, const std::vector<State>& path) {
-  std::string csv;
-  const std::vector<std::string> names = env.coordinateNames();
-  for (std::size_t i = 0; i < names.size(); ++i) csv += (i ? "," : "") + names[i];
-  csv += "\n";
-  char buf[32];
-  for (const State& x : path) {
-    for (Eigen::Index i = 0; i < x.size(); ++i) {
-      std::snprintf(buf, sizeof buf, "%s%.17g", i ? "," : "", x[i]);
-      csv += buf;
-    }
-    csv += "\n";
-  }
-  return csv;
-}
 
 void runReferenceCost(ReferenceCostOptions o) {
   if (o.seeds == 0) throw Error("--seeds must be at least 1");
@@ -62,7 +47,7 @@ void runReferenceCost(ReferenceCostOptions o) {
               env->name.c_str(), result.bestCost, best.sampler.c_str(), best.rule.c_str(),
               static_cast<unsigned long long>(best.seed), best.waypoints);
   if (!o.out.empty()) {
-    bench::writeFileAtomically(o.out, pathCsv(*env, result.bestPath));
+    bench::writeFileAtomically(o.out, bench::pathCsv(env->coordinateNames(), result.bestPath));
     std::printf("wrote %s\n", o.out.c_str());
   }
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -247,6 +248,37 @@ void checkTree(const urdf::ModelInterface& model) {
   }
 }
 
+/// `name` with each control character as \xNN, so that a message naming it stays one line.
+std::string printableName(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+      continue;
+    }
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "\\x%02x", u);
+    out += buf;
+  }
+  return out;
+}
+
+/// Throws for a link or joint name holding a control character (a newline, a tab, ...): names
+/// become CSV columns, YAML scalars and one-line messages, and no robot needs them.
+void checkNames(const urdf::ModelInterface& model) {
+  const auto check = [](const std::string& kind, const std::string& name) {
+    for (const char c : name) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u == 0x7f) {
+        throw Error(kind + " name '" + printableName(name) + "' holds a control character");
+      }
+    }
+  };
+  for (const auto& [name, link] : model.links_) check("link", name);
+  for (const auto& [name, joint] : model.joints_) check("joint", name);
+}
+
 /// Active joint name -> its index in the state; throws for a name listed twice.
 std::map<std::string, int> variableIndices(const std::vector<std::string>& activeJoints) {
   std::map<std::string, int> variableOf;
@@ -357,6 +389,7 @@ RobotModel RobotModel::loadUrdfString(const std::string& xml, const std::string&
   const urdf::ModelInterfaceSharedPtr model = parseUrdf(xml);
   const LinkCycleBreaker breaker(*model);
   checkTree(*model);
+  checkNames(*model);
   const PackageResolver resolver(options.packagePaths);
   RobotModel robot;
   robot.name_ = model->getName();
