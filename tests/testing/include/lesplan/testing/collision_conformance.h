@@ -20,8 +20,8 @@
 /// >= 0.01 clearance from obstacle boundaries except where it crosses them, so exact and sampling
 /// backends agree. Checked: free and colliding states, motions (also through a wall thinner than
 /// a segment's length, found at the stated resolution; every state at the resolution checked),
-/// zero-length motions, counters and a positive resolution(), and an expired deadline stopping a
-/// long motion check.
+/// zero-length motions, counters and a positive resolution(), an expired deadline stopping a
+/// long motion check, and contact() answering exactly when isValid() does not, uncounted.
 ///
 /// Backends that handle robot worlds (CollisionCase::robotWorlds) are also checked on
 /// sphereArmScene(), a 4-joint arm of spheres among a box, a rotated box, a sphere, a cylinder and
@@ -52,6 +52,18 @@ TEST_P(CollisionConformance, FreeAndCollidingStates2d) {
   for (const State& x :
        {state2(0, 1.5), state2(-0.99, 1.01), state2(2.01, 0), state2(-3, -3.5), state2(-3, -2.1)}) {
     EXPECT_FALSE(c->isValid(x)) << x.transpose();
+  }
+}
+
+TEST_P(CollisionConformance, ContactExactlyForInvalidStates) {
+  const auto env = pointScene2d();
+  auto c = GetParam().make(*env, 0.01);
+  for (const State& x : {state2(0, 0), state2(-3, 0), state2(1.5, 1.5), state2(0, 1.5),
+                         state2(-0.99, 1.01), state2(2.01, 0), state2(-3, -3.5)}) {
+    const bool valid = c->isValid(x);
+    const CollisionCounters before = c->counters();
+    EXPECT_EQ(c->contact(x).has_value(), !valid) << x.transpose();
+    EXPECT_EQ(c->counters().stateChecks, before.stateChecks) << x.transpose();
   }
 }
 
