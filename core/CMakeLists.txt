@@ -14,6 +14,7 @@ lesplan_add_library(lesplan_core core
   src/registry.cpp
   src/collision_checker.cpp
   src/text_file.cpp
+  src/nearest_name.cpp
   src/sampler.cpp
   src/processing.cpp
   src/extend_growth.cpp

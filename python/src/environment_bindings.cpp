@@ -53,6 +53,8 @@ void bindEnvironment(py::module_& m) {
       .def_readonly("default_collision", &E::defaultCollision)
       .def_readonly("ignored_joints", &E::ignoredJoints,
                     "joints the URDF declares fixed whose values the files gave (ignored)")
+      .def_readonly("warnings", &E::warnings,
+                    "one line each for what the files give that was ignored (file:line: field)")
       .def_property_readonly("dimension", [](const E& e) { return e.problem.space.dimension(); })
       .def_property_readonly("coordinates", &Environment::coordinateNames)
       .def_property_readonly("lower", [](const E& e) { return toArray(e.problem.space.lower()); })

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
+#include <regex>
 #include <sstream>
 
 #include "lesplan/collision/bullet_collision_checker.h"
@@ -361,6 +363,100 @@ TEST(MoveItScene, Errors) {
             std::string::npos);
 }
 
+// Every key at every level is a field of its message: a misspelt or repeated one is an error
+// naming the file, the line and the key, with the nearest field.
+TEST(MoveItScene, UnknownAndRepeatedKeysAreErrors) {
+  EXPECT_EQ(sceneError("name: a\nwrold:\n  collision_objects: []\n").substr(0, 76),
+            "s.yaml:2: unknown key 'wrold' in planning scene; did you mean 'world'? (know");
+  const std::string twice = sceneError(withObject("{id: a}") + "world: {}\n");
+  EXPECT_NE(twice.find("s.yaml:4: duplicate key 'world' (first on line 1)"), std::string::npos)
+      << twice;
+  const std::string nested = sceneError("robot_state:\n  joint_sate: {name: [a], position: [1]}\n");
+  EXPECT_NE(nested.find("s.yaml:2: robot_state: unknown key 'joint_sate' in robot state; did you "
+                        "mean 'joint_state'?"),
+            std::string::npos)
+      << nested;
+  EXPECT_NE(sceneError("object_colors: [{id: a, colour: {r: 1}}]\n").find("unknown key 'colour'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("object_colors: [{id: a, color: {r: red}}]\n")
+                .find("object_colors[0].color.r: expected a number, got 'red'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("link_padding: [{link_name: panda_link1, pading: 0.1}]\n")
+                .find("did you mean 'padding'?"),
+            std::string::npos);
+  EXPECT_NE(sceneError("world: {octomap: {octomap: {dat: []}}}\n").find("unknown key 'dat'"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: a, type: {key: '', dbb: ''}}")).find("unknown key 'dbb'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("robot_state: {joint_state: {header: {stamp: {secs: 0, nsec: 0}}}}\n")
+                .find("unknown key 'nsec' in time stamp"),
+            std::string::npos);
+  EXPECT_NE(sceneError("robot_state: {joint_state: {name: [a], position: [1], velocity: [fast]}}\n")
+                .find("velocity[0]: expected a number"),
+            std::string::npos);
+}
+
+// The virtual joint's pose (multi_dof_joint_state) would move the robot against the obstacles:
+// the identity loads, any other pose is an error naming the joint.
+TEST(MoveItScene, MultiDofJointStateMustBeTheIdentity) {
+  const std::string state =
+      "robot_state:\n  multi_dof_joint_state:\n    joint_names: [virtual_joint]\n"
+      "    transforms: [{translation: {x: X}, rotation: {w: 1}}]\n";
+  auto with = [&](const std::string& x) { return std::regex_replace(state, std::regex("X"), x); };
+  EXPECT_TRUE(sceneError(with("0")).empty());
+  const std::string moved = sceneError(with("0.5"));
+  EXPECT_NE(moved.find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0]: joint "
+                       "'virtual_joint' has a pose other than the identity"),
+            std::string::npos)
+      << moved;
+  EXPECT_NE(sceneError("robot_state: {multi_dof_joint_state: {joint_names: [v], transforms: []}}")
+                .find("0 transforms for 1 joint names"),
+            std::string::npos);
+}
+
+// Fields that change the problem but are ignored (link padding, link scale) are one warning line
+// each naming the field and the links; the defaults MoveIt writes give none.
+TEST(MoveItScene, IgnoredPaddingAndScaleAreWarnings) {
+  const MoveItScene quiet = MoveItScene::fromYamlString(
+      "link_padding: [{link_name: panda_link1, padding: 0}]\n"
+      "link_scale: [{link_name: panda_link1, scale: 1}]\n",
+      panda(), "s.yaml");
+  EXPECT_TRUE(quiet.warnings.empty());
+  const MoveItScene padded = MoveItScene::fromYamlString(
+      "name: x\nlink_padding:\n  - {link_name: panda_link1, padding: 0.05}\n"
+      "link_scale: [{link_name: panda_link2, scale: 1.5}]\n",
+      panda(), "s.yaml");
+  ASSERT_EQ(padded.warnings.size(), 2u);
+  EXPECT_EQ(padded.warnings[0],
+            "s.yaml:3: link_padding: ignored: lesplan does not apply a padding to robot links "
+            "('panda_link1' 0.05)");
+  EXPECT_NE(padded.warnings[1].find("s.yaml:4: link_scale: ignored"), std::string::npos);
+  EXPECT_NE(padded.warnings[1].find("'panda_link2' 1.5"), std::string::npos);
+}
+
+// Every scene and request shipped in tests/data/moveit, as MotionBenchMaker or `lesplan
+// generate-problems` writes them, loads without warnings.
+TEST(MoveItScene, ShippedScenesAndRequestsLoadWithoutWarnings) {
+  std::size_t scenes = 0, requests = 0;
+  for (const auto& f :
+       std::filesystem::recursive_directory_iterator(LESPLAN_MOVEIT_TEST_DATA_DIR)) {
+    const std::string name = f.path().filename().string();
+    const std::string path = f.path().string();
+    if (f.path().extension() != ".yaml" || name.find("lesplan") != std::string::npos) continue;
+    std::vector<std::string> warnings;
+    if (name.rfind("scene", 0) == 0) {
+      warnings = MoveItScene::fromYamlFile(path, panda()).warnings;
+      ++scenes;
+    } else if (name.rfind("request", 0) == 0) {
+      warnings = MotionPlanRequest::fromYamlFile(path).warnings;
+      ++requests;
+    }
+    EXPECT_TRUE(warnings.empty()) << path << ": " << warnings.front();
+  }
+  EXPECT_GT(scenes, 10u);
+  EXPECT_GT(requests, 10u);
+}
+
 // The same obstacle from MoveIt YAML and from lesplan's scene YAML: identical primitives.
 TEST(MoveItScene, AgreesWithLesplanSceneFiles) {
   const double r = 0.3, p = -0.5, y = 1.2;
@@ -518,6 +614,45 @@ TEST(MotionPlanRequest, Errors) {
               (void)MotionPlanRequest::fromYamlString("goal_constraints: []\n");
             }).find("group_name: missing key"),
             std::string::npos);
+}
+
+// A request's keys at every level are fields of its message; numeric fields must be numbers even
+// when lesplan does not use them.
+TEST(MotionPlanRequest, UnknownKeysAndNonNumbersAreErrors) {
+  const std::string one = "  - joint_constraints: [{joint_name: panda_joint1, position: 0}]\n";
+  const std::string start = requestError(one, "start_sate: {joint_state: {}}\n");
+  EXPECT_NE(start.find("r.yaml:4: unknown key 'start_sate' in motion plan request; did you mean "
+                       "'start_state'?"),
+            std::string::npos)
+      << start;
+  const std::string heavy = requestError(
+      "  - joint_constraints: [{joint_name: panda_joint1, position: 0, weight: heavy}]\n");
+  EXPECT_NE(heavy.find("r.yaml:3: goal_constraints[0].joint_constraints[0].weight: expected a "
+                       "number, got 'heavy'"),
+            std::string::npos)
+      << heavy;
+  EXPECT_NE(requestError("  - joint_constraints: [{joint_name: a, position: 0, tolerance_above: "
+                         "wide}]\n")
+                .find("tolerance_above: expected a number"),
+            std::string::npos);
+  EXPECT_NE(requestError(one, "max_velocity_scaling_factor: fast\n")
+                .find("r.yaml:4: max_velocity_scaling_factor: expected a number"),
+            std::string::npos);
+  EXPECT_NE(requestError(one, "workspace_parameters: {min_corner: {x: 0, w: 1}}\n")
+                .find("unknown key 'w' in point"),
+            std::string::npos);
+  EXPECT_NE(requestError("  - joint_constraints: [{joint_name: a, positon: 0}]\n")
+                .find("did you mean 'position'?"),
+            std::string::npos);
+  EXPECT_NE(requestError(one, "group_name: other\n").find("duplicate key 'group_name'"),
+            std::string::npos);
+  const MotionPlanRequest withReference = MotionPlanRequest::fromYamlString(
+      "group_name: panda_arm\ngoal_constraints:\n" + one + "reference_trajectories: [{}]\n",
+      "r.yaml");
+  ASSERT_EQ(withReference.warnings.size(), 1u);
+  EXPECT_NE(withReference.warnings[0].find("r.yaml:4: reference_trajectories: ignored"),
+            std::string::npos)
+      << withReference.warnings[0];
 }
 
 // ---------------------------------------------------------------- the cone in Bullet

@@ -29,10 +29,10 @@ TEST(YamlReader, UnknownKeyListsTheValidKeys) {
             "f.yaml:2: colour: unknown key (valid keys: width, height)");
   const YAML::Node nested = YAML::Load("cost:\n  widht: 1\n");
   EXPECT_EQ(messageOf([&] { reader.checkKeys(nested["cost"], "cost", {"width"}); }),
-            "f.yaml:2: cost.widht: unknown key (valid keys: width)");
+            "f.yaml:2: cost.widht: unknown key (valid keys: width); did you mean 'width'?");
   EXPECT_NO_THROW(reader.checkKeys(root, "", {"colour", "width"}));
   EXPECT_EQ(messageOf([&] { reader.checkKeys(YAML::Load("a: 1\na: 2\n"), "", {"a"}); }),
-            "f.yaml:2: a: duplicate key");
+            "f.yaml:2: a: duplicate key (first on line 1)");
 }
 
 TEST(YamlReader, WrongTypeNamesKeyAndLine) {

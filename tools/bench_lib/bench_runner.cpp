@@ -207,21 +207,38 @@ struct ProblemSetNotes {
   std::vector<const EnvironmentConfig*> invalid;
   std::set<std::string> ignoredJoints;
   std::size_t withIgnoredJoints = 0;
+  std::size_t withWarnings = 0;
+  std::string firstWarning;
 };
 
+/// One warning line for a problem set whose problems have warnings (how many, and the first).
+void warnAboutFiles(const std::string& set, const ProblemSetNotes& n) {
+  if (n.withWarnings == 0) return;
+  std::fprintf(stderr, "lesplan: warning: problem set '%s': %zu of %zu problems: %s%s\n",
+               set.c_str(), n.withWarnings, n.problems, n.firstWarning.c_str(),
+               n.withWarnings > 1 ? " (and similar)" : "");
+}
+
 /// One warning line per problem set with invalid problems (their ids and the first reason), and
-/// one per problem set whose problems' start states gave values of URDF-fixed joints.
+/// one per problem set whose problems' start states gave values of URDF-fixed joints, one per
+/// problem set with warnings and one per warning of an environment outside a problem set.
 void warnAboutProblems(const ExperimentConfig& c) {
   std::map<std::string, ProblemSetNotes> sets;
   for (const EnvironmentConfig& e : c.environments) {
-    if (e.problemSet.empty()) continue;
+    if (e.problemSet.empty()) {
+      for (const std::string& w : e.warnings)
+        std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
+      continue;
+    }
     ProblemSetNotes& n = sets[e.problemSet];
+    if (!e.warnings.empty() && n.withWarnings++ == 0) n.firstWarning = e.warnings.front();
     ++n.problems;
     if (!e.invalid.empty()) n.invalid.push_back(&e);
     n.ignoredJoints.insert(e.ignoredJoints.begin(), e.ignoredJoints.end());
     n.withIgnoredJoints += !e.ignoredJoints.empty();
   }
   for (const auto& [set, n] : sets) {
+    warnAboutFiles(set, n);
     if (n.withIgnoredJoints > 0) {
       std::fprintf(stderr,
                    "lesplan: warning: problem set '%s': ignored the start state's values of fixed "

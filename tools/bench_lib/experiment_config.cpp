@@ -479,6 +479,7 @@ std::string checkEnvironment(const YamlReader& ctx, const ExperimentConfig& conf
     ctx.failAt(e.line, key, err.what());
   }
   e.ignoredJoints = env->ignoredJoints;
+  e.warnings = env->warnings;
   if (config.strict && !e.ignoredJoints.empty()) {
     ctx.failAt(e.line, key,
                "the start state gives values of joints the URDF declares fixed: " +

@@ -71,6 +71,8 @@ struct EnvironmentConfig {
   /// URDF-fixed joints whose start-state values it ignored (Environment::ignoredJoints).
   std::string invalid;
   std::vector<std::string> ignoredJoints;
+  /// Set by checkExperiment(): the environment's warnings (Environment::warnings).
+  std::vector<std::string> warnings;
   [[nodiscard]] const std::string& registryName() const { return module.empty() ? name : module; }
 };
 

@@ -10,6 +10,7 @@
 
 #include "cli_common.h"
 #include "cli_entry.h"
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/core/process_memory.h"
 
 #ifndef LESPLAN_VERSION
@@ -18,36 +19,20 @@
 
 namespace {
 
-/// Levenshtein distance between a and b.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 /// Throws Error when the first argument is neither an option nor a sub-command: it names the
 /// word, the nearest sub-command by edit distance and the list of sub-commands.
 void requireKnownCommand(CLI::App& app, int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return;
   const std::string word = argv[1];
-  std::string nearest, all;
-  std::size_t best = std::string::npos;
+  std::vector<std::string> names;
+  std::string all;
   for (const CLI::App* sub : app.get_subcommands({})) {
     const std::string& name = sub->get_name();
     if (name == word) return;
     all += (all.empty() ? "" : ", ") + name;
-    const std::size_t d = editDistance(word, name);
-    if (d < best) best = d, nearest = name;
+    names.push_back(name);
   }
+  const std::string nearest = lesplan::nearestName(word, names, std::string::npos).value_or("");
   throw lesplan::Error("unknown command '" + word + "'; did you mean '" + nearest +
                        "'? (commands: " + all + ")");
 }

@@ -71,6 +71,12 @@ void reportIgnoredJoints(const Environment& env, bool strict) {
                names.c_str(), file.c_str());
 }
 
+/// The environment's warnings (Environment::warnings), one line each on stderr.
+void reportWarnings(const Environment& env) {
+  for (const std::string& w : env.warnings)
+    std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
+}
+
 /// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would
 /// otherwise be dropped silently: the environment would be --env's or --env-file's).
 void requireNoMoveItFlags(const MoveItProblemSpec& m) {
@@ -169,6 +175,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   j["dimension"] = env.problem.space.dimension();
   j["coordinates"] = env.coordinateNames();
   j["ignored_joints"] = env.ignoredJoints;
+  j["warnings"] = env.warnings;
   j["sampler"] = o.sampler;
   j["growth"] = o.growth;
   j["processing"] = o.processing;
@@ -345,6 +352,7 @@ void runPlan(const PlanOptions& o) {
   loadPlugins(o.plugins);
   const std::unique_ptr<Environment> env = planEnvironment(o);
   reportIgnoredJoints(*env, o.strict);
+  reportWarnings(*env);
   PipelineSpec spec;
   spec.sampler = {o.sampler, parseAssignments(o.samplerParams)};
   spec.growth = {o.growth, parseAssignments(o.growthParams)};

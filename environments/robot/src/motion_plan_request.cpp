@@ -7,16 +7,17 @@
 namespace lesplan {
 namespace {
 
+using moveit_yaml::checkFields;
 using moveit_yaml::emptyList;
+namespace messages = moveit_yaml::messages;
 
 /// Fails when the moveit_msgs/Constraints map `c` (at `key`) holds a constraint of a kind other
 /// than joint constraints, or (with `jointsToo`) any constraint at all.
 void rejectUnsupported(const YAML::Node& c, const std::string& key, const YamlReader& reader,
                        bool jointsToo) {
   if (!c.IsDefined() || c.IsNull()) return;
-  reader.checkKeys(c, key,
-                   {"name", "joint_constraints", "position_constraints", "orientation_constraints",
-                    "visibility_constraints"});
+  checkFields(c, key, reader, messages::kConstraints);
+  moveit_yaml::checkScalar(c, key, "name", reader);
   std::vector<std::string> kinds = {"position_constraints", "orientation_constraints",
                                     "visibility_constraints"};
   if (jointsToo) kinds.insert(kinds.begin(), "joint_constraints");
@@ -58,8 +59,8 @@ std::vector<JointGoal> readGoal(const YAML::Node& root, const YamlReader& reader
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const std::string k = YamlReader::element(jk, i);
     const YAML::Node jc = joints[i];
-    reader.checkKeys(jc, k,
-                     {"joint_name", "position", "tolerance_above", "tolerance_below", "weight"});
+    checkFields(jc, k, reader, messages::kJointConstraint);
+    moveit_yaml::checkNumber(jc, k, "weight", reader);
     JointGoal g;
     g.joint =
         reader.readString(reader.require(jc, k, "joint_name"), YamlReader::child(k, "joint_name"));
@@ -80,20 +81,8 @@ std::vector<JointGoal> readGoal(const YAML::Node& root, const YamlReader& reader
   return goal;
 }
 
-bool contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-}  // namespace
-
-MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
-                                                    const std::string& source) {
-  const YamlReader reader(source);
-  const YAML::Node root = moveit_yaml::load(text, reader);
-  if (!root.IsMap()) reader.fail(root, "", "a motion plan request must be a map");
-  MotionPlanRequest r;
-  r.source = source;
-  r.groupName = reader.readString(reader.require(root, "", "group_name"), "group_name");
+/// allowed_planning_time, num_planning_attempts and planner_id (kept for reporting).
+void readPlanningLimits(const YAML::Node& root, const YamlReader& reader, MotionPlanRequest& r) {
   if (YamlReader::has(root, "allowed_planning_time")) {
     const double t = reader.readDouble(root["allowed_planning_time"], "allowed_planning_time");
     if (!(t > 0)) {
@@ -111,17 +100,75 @@ MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
   if (YamlReader::has(root, "planner_id")) {
     r.plannerId = reader.readScalar(root["planner_id"], "planner_id");
   }
+}
+
+/// moveit_msgs/WorkspaceParameters {header, min_corner, max_corner}: checked, not used (the
+/// bounds of floating and planar joints, which a joint-space problem of an arm does not have).
+void checkWorkspace(const YAML::Node& root, const YamlReader& reader) {
+  const std::string key = "workspace_parameters";
+  const YAML::Node w = root[key];
+  if (!w.IsDefined() || w.IsNull()) return;
+  checkFields(w, key, reader, messages::kWorkspaceParameters);
+  (void)moveit_yaml::readFrameId(w["header"], YamlReader::child(key, "header"), reader);
+  for (const char* corner : {"min_corner", "max_corner"}) {
+    if (YamlReader::has(w, corner)) {
+      (void)moveit_yaml::readPoint(w[corner], YamlReader::child(key, corner), reader);
+    }
+  }
+}
+
+/// The top-level fields lesplan does not use: numbers must be numbers and names scalars;
+/// reference_trajectories (hints for some planners) give a warning when non-empty.
+void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
+                       std::vector<std::string>& warnings) {
+  checkWorkspace(root, reader);
+  for (const char* number :
+       {"max_velocity_scaling_factor", "max_acceleration_scaling_factor", "max_cartesian_speed"}) {
+    moveit_yaml::checkNumber(root, "", number, reader);
+  }
+  for (const char* name :
+       {"pipeline_id", "cartesian_speed_end_effector_link", "cartesian_speed_limited_link"}) {
+    moveit_yaml::checkScalar(root, "", name, reader);
+  }
+  const YAML::Node references = root["reference_trajectories"];
+  if (!emptyList(references)) {
+    if (!references.IsSequence()) {
+      reader.fail(references, "reference_trajectories", "expected a list");
+    }
+    warnings.push_back(reader.message(references, "reference_trajectories",
+                                      "ignored: " + std::to_string(references.size()) +
+                                          " reference trajectories (lesplan plans without them)"));
+  }
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
+                                                    const std::string& source) {
+  const YamlReader reader(source);
+  const YAML::Node root = moveit_yaml::load(text, reader);
+  if (!root.IsMap()) reader.fail(root, "", "a motion plan request must be a map");
+  checkFields(root, "", reader, messages::kMotionPlanRequest);
+  MotionPlanRequest r;
+  r.source = source;
+  r.groupName = reader.readString(reader.require(root, "", "group_name"), "group_name");
+  readPlanningLimits(root, reader, r);
   r.startJoints = moveit_yaml::readRobotState(root["start_state"], "start_state", reader);
   r.goal = readGoal(root, reader);
   rejectUnsupported(root["path_constraints"], "path_constraints", reader, true);
   const YAML::Node trajectory = root["trajectory_constraints"];
   if (trajectory.IsDefined() && !trajectory.IsNull()) {
-    reader.checkKeys(trajectory, "trajectory_constraints", {"constraints"});
+    checkFields(trajectory, "trajectory_constraints", reader, messages::kTrajectoryConstraints);
     if (!emptyList(trajectory["constraints"])) {
       reader.fail(trajectory["constraints"], "trajectory_constraints.constraints",
                   "trajectory_constraints are not supported");
     }
   }
+  checkUnusedFields(root, reader, r.warnings);
   return r;
 }
 

@@ -29,6 +29,8 @@ struct MoveItInputs {
   std::vector<std::string> joints;
   MoveItScene scene;
   std::optional<MotionPlanRequest> request;
+  /// The SRDF's warnings (Srdf::validate).
+  std::vector<std::string> warnings = {};
 };
 
 std::string groupOf(const MoveItProblemSpec& spec, const std::optional<MotionPlanRequest>& req) {
@@ -199,6 +201,11 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
   const State start = startState(spec, in, group);
   std::unique_ptr<Goal> goal = goalOf(spec, in, group);
   const HeldJoints held = heldJoints(spec, in);
+  std::vector<std::string> warnings = in.warnings;
+  warnings.insert(warnings.end(), in.scene.warnings.begin(), in.scene.warnings.end());
+  if (in.request) {
+    warnings.insert(warnings.end(), in.request->warnings.begin(), in.request->warnings.end());
+  }
   RobotModel robot = in.robot.withHeldPositions(held.held);
   AllowedCollisionMatrix acm = allowedCollisions(in, robot);
   const double eta = spec.eta.value_or(defaultEta(robot));
@@ -216,6 +223,7 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
       Problem{std::move(space), start, std::move(goal), std::make_unique<PathLengthObjective>(d)},
       eta, spec.collision, std::move(world)});
   env->ignoredJoints.assign(held.ignored.begin(), held.ignored.end());
+  env->warnings = std::move(warnings);
   env->problem.validate();
   return env;
 }

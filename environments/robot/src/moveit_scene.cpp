@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cctype>
 #include <optional>
+#include <sstream>
 
 #include "moveit_yaml.h"
 
 namespace lesplan {
 namespace {
 
+using moveit_yaml::checkFields;
 using moveit_yaml::emptyList;
+namespace messages = moveit_yaml::messages;
 
 /// The frames an obstacle header may name, each posed in the robot root frame.
 class Frames final {
@@ -78,7 +81,7 @@ class Frames final {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string k = YamlReader::element(key, i);
       const YAML::Node n = list[i];
-      reader_.checkKeys(n, k, {"header", "child_frame_id", "transform"});
+      checkFields(n, k, reader_, messages::kTransformStamped);
       Entry e;
       e.parent = moveit_yaml::readFrameId(n["header"], YamlReader::child(k, "header"), reader_);
       e.child = reader_.readScalar(reader_.require(n, k, "child_frame_id"),
@@ -197,7 +200,7 @@ std::vector<Eigen::Isometry3d> readPoses(const YAML::Node& object, const std::st
 /// A shape_msgs/SolidPrimitive.
 CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
                                  const YamlReader& reader) {
-  reader.checkKeys(node, key, {"type", "dimensions"});
+  checkFields(node, key, reader, messages::kSolidPrimitive);
   const YAML::Node typeNode = reader.require(node, key, "type");
   const std::string typeKey = YamlReader::child(key, "type");
   std::string type;
@@ -241,7 +244,7 @@ CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
 /// A shape_msgs/Mesh as a convex-mesh primitive over the vertices its triangles use.
 CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
                             const YamlReader& reader) {
-  reader.checkKeys(node, key, {"vertices", "triangles"});
+  checkFields(node, key, reader, messages::kMesh);
   const std::string vKey = YamlReader::child(key, "vertices");
   const std::string tKey = YamlReader::child(key, "triangles");
   const YAML::Node vertices = reader.require(node, key, "vertices");
@@ -259,7 +262,7 @@ CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
     YAML::Node indices = triangles[t];  // shape_msgs/MeshTriangle, or a bare list
     std::string indicesKey = k;
     if (indices.IsMap()) {
-      reader.checkKeys(indices, k, {"vertex_indices"});
+      reader.checkKeys(indices, k, {"vertex_indices"}, "mesh triangle");
       indicesKey = YamlReader::child(k, "vertex_indices");
       indices = reader.require(triangles[t], k, "vertex_indices");
     }
@@ -291,6 +294,16 @@ CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
   return p;
 }
 
+/// The object_recognition_msgs/ObjectType `type` of a collision object: not used.
+void checkObjectType(const YAML::Node& object, const std::string& key, const YamlReader& reader) {
+  const YAML::Node type = object["type"];
+  if (!type.IsDefined() || type.IsNull()) return;
+  const std::string k = YamlReader::child(key, "type");
+  checkFields(type, k, reader, messages::kObjectType);
+  moveit_yaml::checkScalar(type, k, "key", reader);
+  moveit_yaml::checkScalar(type, k, "db", reader);
+}
+
 /// One object's shapes, in the root frame.
 struct ObjectShapes {
   std::string id;
@@ -299,10 +312,8 @@ struct ObjectShapes {
 
 void readCollisionObject(const YAML::Node& n, const std::string& key, const Frames& frames,
                          const YamlReader& reader, std::vector<ObjectShapes>& objects) {
-  reader.checkKeys(
-      n, key,
-      {"header", "pose", "id", "type", "primitives", "primitive_poses", "meshes", "mesh_poses",
-       "planes", "plane_poses", "subframe_names", "subframe_poses", "operation"});
+  checkFields(n, key, reader, messages::kCollisionObject);
+  checkObjectType(n, key, reader);
   const std::string id =
       YamlReader::has(n, "id") ? reader.readScalar(n["id"], YamlReader::child(key, "id")) : "";
   const Operation op = readOperation(n["operation"], YamlReader::child(key, "operation"), reader);
@@ -367,15 +378,23 @@ void readCollisionObject(const YAML::Node& n, const std::string& key, const Fram
   for (auto& s : shapes) existing->shapes.push_back(std::move(s));
 }
 
+/// octomap_msgs/OctomapWithPose: an octomap with data is an error ("not supported").
+void checkOctomap(const YAML::Node& octomap, const YamlReader& reader) {
+  const std::string key = "world.octomap";
+  if (!octomap.IsDefined() || octomap.IsNull()) return;
+  checkFields(octomap, key, reader, messages::kOctomapWithPose);
+  const YAML::Node inner = octomap["octomap"];
+  if (!inner.IsDefined() || inner.IsNull()) return;
+  checkFields(inner, YamlReader::child(key, "octomap"), reader, messages::kOctomap);
+  if (!emptyList(inner["data"])) reader.fail(octomap, key, "octomaps are not supported");
+}
+
 /// moveit_msgs/PlanningSceneWorld.
 Scene readWorld(const YAML::Node& world, const Frames& frames, const YamlReader& reader) {
   Scene scene;
   if (!world.IsDefined() || world.IsNull()) return scene;
-  reader.checkKeys(world, "world", {"collision_objects", "octomap"});
-  const YAML::Node octomap = world["octomap"];
-  if (moveit_yaml::has(octomap, "octomap") && !emptyList(octomap["octomap"]["data"])) {
-    reader.fail(octomap, "world.octomap", "octomaps are not supported");
-  }
+  checkFields(world, "world", reader, messages::kPlanningSceneWorld);
+  checkOctomap(world["octomap"], reader);
   const YAML::Node list = world["collision_objects"];
   if (emptyList(list)) return scene;
   if (!list.IsSequence()) reader.fail(list, "world.collision_objects", "expected a list");
@@ -397,7 +416,7 @@ Scene readWorld(const YAML::Node& world, const Frames& frames, const YamlReader&
 /// AllowedCollisionEntry).
 YAML::Node acmRow(const YAML::Node& row, const std::string& key, const YamlReader& reader) {
   if (row.IsMap()) {
-    reader.checkKeys(row, key, {"enabled"});
+    reader.checkKeys(row, key, {"enabled"}, "allowed collision entry");
     return reader.require(row, key, "enabled");
   }
   return row;
@@ -409,8 +428,7 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
   std::vector<std::pair<std::string, std::string>> pairs;
   const std::string key = "allowed_collision_matrix";
   if (!acm.IsDefined() || acm.IsNull()) return pairs;
-  reader.checkKeys(acm, key,
-                   {"entry_names", "entry_values", "default_entry_names", "default_entry_values"});
+  checkFields(acm, key, reader, messages::kAllowedCollisionMatrix);
   auto readNames = [&](const char* field) {
     std::vector<std::string> names;
     const std::string k = YamlReader::child(key, field);
@@ -490,6 +508,73 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
   return unique;
 }
 
+/// The list field `name` of the scene (absent, null or a list); its entries, checked by `entry`.
+template <class EntryCheck>
+void forEachEntry(const YAML::Node& root, const std::string& name, const YamlReader& reader,
+                  EntryCheck entry) {
+  const YAML::Node list = root[name];
+  if (emptyList(list)) return;
+  if (!list.IsSequence()) reader.fail(list, name, "expected a list");
+  for (std::size_t i = 0; i < list.size(); ++i) entry(list[i], YamlReader::element(name, i));
+}
+
+/// link_padding (moveit_msgs/LinkPadding) or link_scale (LinkScale): lists of {link_name,
+/// <field>}. lesplan neither pads nor scales robot links: entries whose value is not `neutral`
+/// (0 padding, scale 1) are named in one warning line; the others are the defaults MoveIt writes.
+void checkLinkValues(const YAML::Node& root, const std::string& name, const std::string& field,
+                     double neutral, const YamlReader& reader, std::vector<std::string>& warnings) {
+  const moveit_yaml::MessageType& type =
+      field == "padding" ? messages::kLinkPadding : messages::kLinkScale;
+  std::string changed;
+  forEachEntry(root, name, reader, [&](const YAML::Node& e, const std::string& k) {
+    checkFields(e, k, reader, type);
+    const std::string link =
+        YamlReader::has(e, "link_name")
+            ? reader.readScalar(e["link_name"], YamlReader::child(k, "link_name"))
+            : "";
+    const double value = YamlReader::has(e, field)
+                             ? reader.readDouble(e[field], YamlReader::child(k, field))
+                             : neutral;
+    if (value != neutral) {
+      std::ostringstream v;
+      v << value;
+      changed += (changed.empty() ? "'" : ", '") + link + "' " + v.str();
+    }
+  });
+  if (!changed.empty()) {
+    warnings.push_back(reader.message(
+        root[name], name,
+        "ignored: lesplan does not apply a " + field + " to robot links (" + changed + ")"));
+  }
+}
+
+/// object_colors (moveit_msgs/ObjectColor {id, color: std_msgs/ColorRGBA}): display only, checked
+/// and not used.
+void checkObjectColors(const YAML::Node& root, const YamlReader& reader) {
+  forEachEntry(root, "object_colors", reader, [&](const YAML::Node& e, const std::string& k) {
+    checkFields(e, k, reader, messages::kObjectColor);
+    moveit_yaml::checkScalar(e, k, "id", reader);
+    const YAML::Node color = e["color"];
+    if (!color.IsDefined() || color.IsNull()) return;
+    const std::string ck = YamlReader::child(k, "color");
+    checkFields(color, ck, reader, messages::kColorRgba);
+    for (const std::string& c : messages::kColorRgba.fields) {
+      moveit_yaml::checkNumber(color, ck, c, reader);
+    }
+  });
+}
+
+/// The top-level fields lesplan does not use: checked, with warnings for those that would
+/// change the problem.
+void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
+                       std::vector<std::string>& warnings) {
+  moveit_yaml::checkScalar(root, "", "name", reader);
+  if (YamlReader::has(root, "is_diff")) (void)reader.readBool(root["is_diff"], "is_diff");
+  checkLinkValues(root, "link_padding", "padding", 0.0, reader, warnings);
+  checkLinkValues(root, "link_scale", "scale", 1.0, reader, warnings);
+  checkObjectColors(root, reader);
+}
+
 }  // namespace
 
 MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotModel& robot,
@@ -497,7 +582,9 @@ MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotMode
   const YamlReader reader(source);
   const YAML::Node root = moveit_yaml::load(text, reader);
   if (!root.IsMap()) reader.fail(root, "", "a planning scene must be a map");
+  checkFields(root, "", reader, messages::kPlanningScene);
   MoveItScene out;
+  checkUnusedFields(root, reader, out.warnings);
   if (YamlReader::has(root, "robot_model_name")) {
     out.robotModelName = reader.readScalar(root["robot_model_name"], "robot_model_name");
   }

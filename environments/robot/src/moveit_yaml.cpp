@@ -7,7 +7,102 @@
 #include "lesplan/core/text_file.h"
 
 namespace lesplan::moveit_yaml {
+
+namespace messages {
+const MessageType kPlanningScene{
+    "planning scene",
+    {"name", "robot_state", "robot_model_name", "fixed_frame_transforms",
+     "allowed_collision_matrix", "link_padding", "link_scale", "object_colors", "world",
+     "is_diff"}};
+const MessageType kPlanningSceneWorld{"planning scene world", {"collision_objects", "octomap"}};
+const MessageType kCollisionObject{
+    "collision object",
+    {"header", "pose", "id", "type", "primitives", "primitive_poses", "meshes", "mesh_poses",
+     "planes", "plane_poses", "subframe_names", "subframe_poses", "operation"}};
+const MessageType kRobotState{
+    "robot state",
+    {"joint_state", "multi_dof_joint_state", "attached_collision_objects", "is_diff"}};
+const MessageType kJointState{"joint state", {"header", "name", "position", "velocity", "effort"}};
+const MessageType kMultiDofJointState{"multi-DOF joint state",
+                                      {"header", "joint_names", "transforms", "twist", "wrench"}};
+const MessageType kAllowedCollisionMatrix{
+    "allowed collision matrix",
+    {"entry_names", "entry_values", "default_entry_names", "default_entry_values"}};
+const MessageType kObjectColor{"object color", {"id", "color"}};
+const MessageType kColorRgba{"color", {"r", "g", "b", "a"}};
+const MessageType kLinkPadding{"link padding", {"link_name", "padding"}};
+const MessageType kLinkScale{"link scale", {"link_name", "scale"}};
+const MessageType kOctomapWithPose{"octomap with pose", {"header", "origin", "octomap"}};
+const MessageType kOctomap{"octomap", {"header", "binary", "id", "resolution", "data"}};
+const MessageType kObjectType{"object type", {"key", "db"}};
+const MessageType kSolidPrimitive{"solid primitive", {"type", "dimensions", "polygon"}};
+const MessageType kMesh{"mesh", {"vertices", "triangles"}};
+const MessageType kMotionPlanRequest{
+    "motion plan request",
+    {"workspace_parameters", "start_state", "goal_constraints", "path_constraints",
+     "trajectory_constraints", "reference_trajectories", "pipeline_id", "planner_id", "group_name",
+     "num_planning_attempts", "allowed_planning_time", "max_velocity_scaling_factor",
+     "max_acceleration_scaling_factor", "cartesian_speed_end_effector_link",
+     "cartesian_speed_limited_link", "max_cartesian_speed"}};
+const MessageType kConstraints{"constraints",
+                               {"name", "joint_constraints", "position_constraints",
+                                "orientation_constraints", "visibility_constraints"}};
+const MessageType kJointConstraint{
+    "joint constraint", {"joint_name", "position", "tolerance_above", "tolerance_below", "weight"}};
+const MessageType kWorkspaceParameters{"workspace parameters",
+                                       {"header", "min_corner", "max_corner"}};
+const MessageType kTrajectoryConstraints{"trajectory constraints", {"constraints"}};
+const MessageType kHeader{"header", {"seq", "stamp", "frame_id"}};
+const MessageType kStamp{"time stamp", {"secs", "nsecs", "sec", "nanosec"}};
+const MessageType kTransformStamped{"transform", {"header", "child_frame_id", "transform"}};
+}  // namespace messages
+
 namespace {
+
+/// The time stamp of a header ({secs, nsecs} in ROS 1, {sec, nanosec} in ROS 2): integers, not
+/// used.
+void checkStamp(const YAML::Node& header, const std::string& key, const YamlReader& reader) {
+  const YAML::Node stamp = header["stamp"];
+  if (stamp.IsNull()) return;
+  checkFields(stamp, key, reader, messages::kStamp);
+  for (const std::string& f : messages::kStamp.fields) {
+    if (has(stamp, f)) (void)reader.readInt(stamp[f], YamlReader::child(key, f));
+  }
+}
+
+/// The optional list `name` of `node`, which when non-empty must hold numbers (not used).
+void checkNumbers(const YAML::Node& node, const std::string& key, const std::string& name,
+                  const YamlReader& reader) {
+  if (!emptyList(node[name])) (void)reader.readVector(node[name], YamlReader::child(key, name));
+}
+
+/// The transforms of a multi_dof_joint_state, which must all be the identity.
+void checkIdentityTransforms(const YAML::Node& node, const std::string& key,
+                             const YamlReader& reader) {
+  const YAML::Node names = node["joint_names"];
+  const YAML::Node transforms = node["transforms"];
+  const std::string namesKey = YamlReader::child(key, "joint_names");
+  const std::string tKey = YamlReader::child(key, "transforms");
+  const std::size_t n = emptyList(names) ? 0 : names.size();
+  if (n > 0 && !names.IsSequence()) reader.fail(names, namesKey, "expected a list of joint names");
+  const std::size_t m = emptyList(transforms) ? 0 : transforms.size();
+  if (m > 0 && !transforms.IsSequence()) reader.fail(transforms, tKey, "expected a list");
+  if (m != n) {
+    reader.fail(emptyList(transforms) ? node : transforms, tKey,
+                std::to_string(m) + " transforms for " + std::to_string(n) + " joint names");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string joint = reader.readString(names[i], YamlReader::element(namesKey, i));
+    const std::string k = YamlReader::element(tKey, i);
+    const Eigen::Isometry3d t = readTransform(transforms[i], k, reader);
+    if (!t.isApprox(Eigen::Isometry3d::Identity(), 1e-9)) {
+      reader.fail(transforms[i], k,
+                  "joint '" + joint +
+                      "' has a pose other than the identity: lesplan does not move the robot's "
+                      "root (pose the obstacles relative to it, e.g. with fixed_frame_transforms)");
+    }
+  }
+}
 
 /// The components `names` of a list (exactly names.size() numbers) or of a map (missing ones
 /// are `missing`; other keys are an error).
@@ -30,7 +125,7 @@ std::vector<double> components(const YAML::Node& node, const std::string& key,
                 "expected a list or a map of " + std::to_string(names.size()) + " numbers, got " +
                     YamlReader::describe(node));
   }
-  reader.checkKeys(node, key, names);
+  reader.checkKeys(node, key, names, names.size() == 3 ? "point" : "quaternion");
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (YamlReader::has(node, names[i])) {
       out[i] = reader.readDouble(node[names[i]], YamlReader::child(key, names[i]));
@@ -40,6 +135,23 @@ std::vector<double> components(const YAML::Node& node, const std::string& key,
 }
 
 }  // namespace
+
+void checkFields(const YAML::Node& node, const std::string& key, const YamlReader& reader,
+                 const MessageType& type) {
+  reader.checkKeys(node, key, type.fields, type.name);
+}
+
+void checkNumber(const YAML::Node& node, const std::string& key, const std::string& name,
+                 const YamlReader& reader) {
+  if (has(node, name) && !node[name].IsNull()) {
+    (void)reader.readDouble(node[name], YamlReader::child(key, name));
+  }
+}
+
+void checkScalar(const YAML::Node& node, const std::string& key, const std::string& name,
+                 const YamlReader& reader) {
+  if (has(node, name)) (void)reader.readScalar(node[name], YamlReader::child(key, name));
+}
 
 YAML::Node load(const std::string& text, const YamlReader& reader) { return reader.load(text); }
 
@@ -77,7 +189,7 @@ Eigen::Quaterniond readQuaternion(const YAML::Node& node, const std::string& key
 
 Eigen::Isometry3d readPose(const YAML::Node& node, const std::string& key,
                            const YamlReader& reader) {
-  reader.checkKeys(node, key, {"position", "orientation"});
+  reader.checkKeys(node, key, {"position", "orientation"}, "pose");
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (YamlReader::has(node, "position")) {
     pose.translation() = readPoint(node["position"], YamlReader::child(key, "position"), reader);
@@ -92,7 +204,7 @@ Eigen::Isometry3d readPose(const YAML::Node& node, const std::string& key,
 
 Eigen::Isometry3d readTransform(const YAML::Node& node, const std::string& key,
                                 const YamlReader& reader) {
-  reader.checkKeys(node, key, {"translation", "rotation"});
+  reader.checkKeys(node, key, {"translation", "rotation"}, "transform");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   if (YamlReader::has(node, "translation")) {
     t.translation() = readPoint(node["translation"], YamlReader::child(key, "translation"), reader);
@@ -107,7 +219,9 @@ Eigen::Isometry3d readTransform(const YAML::Node& node, const std::string& key,
 std::string readFrameId(const YAML::Node& header, const std::string& key,
                         const YamlReader& reader) {
   if (!header.IsDefined() || header.IsNull()) return "";
-  reader.checkKeys(header, key, {"seq", "stamp", "frame_id"});
+  checkFields(header, key, reader, messages::kHeader);
+  checkNumber(header, key, "seq", reader);
+  if (has(header, "stamp")) checkStamp(header, YamlReader::child(key, "stamp"), reader);
   if (!has(header, "frame_id")) return "";
   std::string frame = reader.readScalar(header["frame_id"], YamlReader::child(key, "frame_id"));
   if (!frame.empty() && frame.front() == '/') frame.erase(0, 1);  // tf1's global prefix
@@ -118,7 +232,10 @@ std::map<std::string, double> readJointState(const YAML::Node& node, const std::
                                              const YamlReader& reader) {
   std::map<std::string, double> out;
   if (!node.IsDefined() || node.IsNull()) return out;
-  reader.checkKeys(node, key, {"header", "name", "position", "velocity", "effort"});
+  checkFields(node, key, reader, messages::kJointState);
+  (void)readFrameId(node["header"], YamlReader::child(key, "header"), reader);
+  checkNumbers(node, key, "velocity", reader);
+  checkNumbers(node, key, "effort", reader);
   const std::string namesKey = YamlReader::child(key, "name");
   const std::string positionsKey = YamlReader::child(key, "position");
   const YAML::Node names = node["name"];
@@ -142,11 +259,22 @@ std::map<std::string, double> readJointState(const YAML::Node& node, const std::
   return out;
 }
 
+void readMultiDofJointState(const YAML::Node& node, const std::string& key,
+                            const YamlReader& reader) {
+  if (!node.IsDefined() || node.IsNull()) return;
+  checkFields(node, key, reader, messages::kMultiDofJointState);
+  (void)readFrameId(node["header"], YamlReader::child(key, "header"), reader);
+  checkIdentityTransforms(node, key, reader);
+}
+
 std::map<std::string, double> readRobotState(const YAML::Node& node, const std::string& key,
                                              const YamlReader& reader) {
   if (!node.IsDefined() || node.IsNull()) return {};
-  reader.checkKeys(
-      node, key, {"joint_state", "multi_dof_joint_state", "attached_collision_objects", "is_diff"});
+  checkFields(node, key, reader, messages::kRobotState);
+  if (has(node, "is_diff"))
+    (void)reader.readBool(node["is_diff"], YamlReader::child(key, "is_diff"));
+  readMultiDofJointState(node["multi_dof_joint_state"],
+                         YamlReader::child(key, "multi_dof_joint_state"), reader);
   if (!emptyList(node["attached_collision_objects"])) {
     reader.fail(node["attached_collision_objects"],
                 YamlReader::child(key, "attached_collision_objects"),

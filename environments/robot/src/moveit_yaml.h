@@ -7,10 +7,44 @@
 #include <Eigen/Geometry>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "lesplan/environments/yaml_reader.h"
 
 namespace lesplan::moveit_yaml {
+
+/// The fields of a ROS message as YAML keys: `name` names the message type in messages
+/// ("planning scene").
+struct MessageType {
+  std::string name;
+  std::vector<std::string> fields;
+};
+
+/// The field lists of the moveit_msgs, shape_msgs, geometry_msgs and std_msgs messages the
+/// MoveIt readers accept (the union over ROS 1 Noetic and ROS 2 revisions, so a file as MoveIt
+/// or MotionBenchMaker writes it loads).
+namespace messages {
+extern const MessageType kPlanningScene, kPlanningSceneWorld, kCollisionObject, kRobotState,
+    kJointState, kMultiDofJointState, kAllowedCollisionMatrix, kObjectColor, kColorRgba,
+    kLinkPadding, kLinkScale, kOctomapWithPose, kOctomap, kObjectType, kSolidPrimitive, kMesh,
+    kMotionPlanRequest, kConstraints, kJointConstraint, kWorkspaceParameters,
+    kTrajectoryConstraints, kHeader, kStamp, kTransformStamped;
+}  // namespace messages
+
+/// The unknown-key check for a message (YamlReader::checkKeys with the message's name): `node`
+/// must be a map of its fields, each once; otherwise "<source>:<line>: <key>: unknown key 'x' in
+/// <message>; did you mean 'y'? (known: ...)".
+void checkFields(const YAML::Node& node, const std::string& key, const YamlReader& reader,
+                 const MessageType& type);
+
+/// Checks that the optional field `name` of `node`, when present and not null, is a number
+/// (the value is not used).
+void checkNumber(const YAML::Node& node, const std::string& key, const std::string& name,
+                 const YamlReader& reader);
+/// Checks that the optional field `name` of `node`, when present, is a scalar (the value is not
+/// used).
+void checkScalar(const YAML::Node& node, const std::string& key, const std::string& name,
+                 const YamlReader& reader);
 
 /// Loads YAML text; malformed YAML throws "<source>:<line>: malformed YAML: ...".
 [[nodiscard]] YAML::Node load(const std::string& text, const YamlReader& reader);
@@ -38,14 +72,23 @@ namespace lesplan::moveit_yaml {
                                       const YamlReader& reader);
 
 /// sensor_msgs/JointState: name[i] -> position[i]. A length mismatch or a repeated name is an
-/// error; velocity, effort and header are ignored. An absent node gives an empty map.
+/// error; velocity and effort (lists of numbers) and header are not used. An absent node gives an
+/// empty map.
 [[nodiscard]] std::map<std::string, double> readJointState(const YAML::Node& node,
                                                            const std::string& key,
                                                            const YamlReader& reader);
 
-/// moveit_msgs/RobotState: its joint_state (readJointState). multi_dof_joint_state and is_diff
-/// are ignored; non-empty attached_collision_objects are an error (lesplan does not attach
-/// objects to links).
+/// sensor_msgs/MultiDOFJointState: every transform must be the identity (see readRobotState); a
+/// length mismatch between joint_names and transforms is an error. An absent node is accepted.
+void readMultiDofJointState(const YAML::Node& node, const std::string& key,
+                            const YamlReader& reader);
+
+/// moveit_msgs/RobotState: its joint_state (readJointState). multi_dof_joint_state
+/// (sensor_msgs/MultiDOFJointState: the pose of a virtual joint placing the robot in the world)
+/// must give identity transforms: another pose would move the robot against the obstacles, which
+/// lesplan does not do, so it is an error naming the joint (twist and wrench are not used).
+/// is_diff is not used (a file's state is a difference to nothing); non-empty
+/// attached_collision_objects are an error (lesplan does not attach objects to links).
 [[nodiscard]] std::map<std::string, double> readRobotState(const YAML::Node& node,
                                                            const std::string& key,
                                                            const YamlReader& reader);

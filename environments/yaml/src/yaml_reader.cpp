@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <set>
+#include <map>
+
+#include "lesplan/core/nearest_name.h"
 
 namespace lesplan {
 namespace {
@@ -48,12 +50,22 @@ void YamlReader::fail(const YAML::Node& at, const std::string& key,
   failAt(line(at), key, message);
 }
 
-void YamlReader::failAt(int line, const std::string& key, const std::string& message) const {
+std::string YamlReader::message(const YAML::Node& at, const std::string& key,
+                                const std::string& message) const {
+  return formatted(line(at), key, message);
+}
+
+std::string YamlReader::formatted(int line, const std::string& key,
+                                  const std::string& message) const {
   std::string where = source_;
   if (!where.empty() && line > 0) where += ":" + std::to_string(line);
   if (!where.empty()) where += ": ";
   if (!key.empty()) where += style_ == KeyStyle::kQuoted ? "key '" + key + "': " : key + ": ";
-  throw Error(where + message);
+  return where + message;
+}
+
+void YamlReader::failAt(int line, const std::string& key, const std::string& message) const {
+  throw Error(formatted(line, key, message));
 }
 
 std::string YamlReader::describe(const YAML::Node& node) {
@@ -72,18 +84,27 @@ std::string YamlReader::describe(const YAML::Node& node) {
 }
 
 void YamlReader::checkKeys(const YAML::Node& node, const std::string& key,
-                           const std::vector<std::string>& valid) const {
+                           const std::vector<std::string>& valid, const std::string& what) const {
   if (!node.IsMap()) fail(node, key, "expected a map, got " + describe(node));
   const std::string validList = joined(valid);
-  std::set<std::string> seen;
+  std::map<std::string, int> seen;  // name -> line of its first occurrence
   for (auto it = node.begin(); it != node.end(); ++it) {
     const YAML::Node k = it->first;  // a copy: operator-> returns a temporary proxy
     if (!k.IsScalar()) fail(k, key, "map keys must be plain names (valid: " + validList + ")");
     const std::string& name = k.Scalar();
     if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
-      fail(k, child(key, name), "unknown key (valid keys: " + validList + ")");
+      const std::optional<std::string> near = nearestName(name, valid, typoDistance(name));
+      const std::string hint = near ? "; did you mean '" + *near + "'?" : "";
+      if (what.empty())
+        fail(k, child(key, name), "unknown key (valid keys: " + validList + ")" + hint);
+      fail(k, key, "unknown key '" + name + "' in " + what + hint + " (known: " + validList + ")");
     }
-    if (!seen.insert(name).second) fail(k, child(key, name), "duplicate key");
+    const auto [first, inserted] = seen.emplace(name, line(k));
+    if (!inserted) {
+      const std::string firstLine = " (first on line " + std::to_string(first->second) + ")";
+      if (what.empty()) fail(k, child(key, name), "duplicate key" + firstLine);
+      fail(k, key, "duplicate key '" + name + "'" + firstLine);
+    }
   }
 }
 

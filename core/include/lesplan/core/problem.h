@@ -54,6 +54,11 @@ struct Environment {
   /// MotionBenchMaker's Panda problems do for the fingers): ignored when the environment was made,
   /// sorted, each once; empty when none. The library does not print them; programs may warn.
   std::vector<std::string> ignoredJoints = {};
+  /// One line each (naming the file, line and field) for what the problem's files give that the
+  /// environment ignored although it changes the problem (a MoveIt scene's non-zero
+  /// link_padding, an SRDF written for another robot, ...); empty when none. The library does not
+  /// print them; programs warn.
+  std::vector<std::string> warnings = {};
 
   /// The names of the state's coordinates: the geometry's (a robot's joints) when it names every
   /// coordinate, x0, x1, ... otherwise.

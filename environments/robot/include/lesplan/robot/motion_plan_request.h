@@ -27,14 +27,20 @@ struct JointGoal {
 /// - `group_name` (required), `allowed_planning_time` (optional, > 0), `num_planning_attempts`
 ///   and `planner_id` (optional; kept for reporting);
 /// - `start_state.joint_state` name[i] -> position[i] (moveit_msgs/RobotState; a length
-///   mismatch or a repeated name is an error; multi_dof_joint_state is ignored, non-empty
-///   attached_collision_objects are an error);
+///   mismatch or a repeated name is an error; non-empty attached_collision_objects are an
+///   error);
 /// - `goal_constraints`: exactly one moveit_msgs/Constraints entry (more: "only one goal
 ///   constraint set is supported") whose `joint_constraints` are the goal (non-empty; each
 ///   joint once; tolerances >= 0, a missing one is kDefaultJointTolerance). Non-empty
 ///   position_constraints, orientation_constraints or visibility_constraints are errors naming
 ///   the kind, as are any constraint in `path_constraints` or `trajectory_constraints`.
-/// workspace_parameters, scaling factors and other fields are ignored. Errors are
+/// Known and not used: workspace_parameters, pipeline_id, max_velocity_scaling_factor,
+/// max_acceleration_scaling_factor, cartesian_speed_end_effector_link,
+/// cartesian_speed_limited_link, max_cartesian_speed, a constraint set's name and a joint
+/// constraint's weight (numbers must still be numbers); reference_trajectories with a warning
+/// (MotionPlanRequest::warnings) when non-empty; multi_dof_joint_state must pose its joints at
+/// the identity. Any other key, at any level, is an error "<source>:<line>: <key>: unknown key
+/// 'x' in <message>; did you mean 'y'? (known: ...)", as is a repeated key. Errors are
 /// lesplan::Error, one line: "<source>:<line>: <key>: <message>".
 struct MotionPlanRequest {
   /// Tolerance of a JointConstraint that gives none (either side): 1e-3, the scale of MoveIt's
@@ -50,6 +56,9 @@ struct MotionPlanRequest {
   std::string plannerId;
   std::map<std::string, double> startJoints;
   std::vector<JointGoal> goal;
+  /// One line per field read but ignored although it could matter (non-empty
+  /// reference_trajectories), "<source>:<line>: <key>: ignored: ...".
+  std::vector<std::string> warnings;
 
   /// Reads the request file at `path`; messages start with the path.
   static MotionPlanRequest fromYamlFile(const std::string& path);

@@ -38,13 +38,19 @@ namespace lesplan {
 /// - `robot_state` (moveit_msgs/RobotState): `joint_state` name[i] -> position[i]
 ///   (sensor_msgs/JointState); a length mismatch or a repeated name is an error. Names are not
 ///   checked against the robot (a scene lists every joint, fingers included).
-///   multi_dof_joint_state is ignored; attached_collision_objects are an error.
+///   multi_dof_joint_state must pose its joints (a virtual joint) at the identity, otherwise an
+///   error; attached_collision_objects are an error.
 /// - `allowed_collision_matrix` (moveit_msgs/AllowedCollisionMatrix): `entry_names` and the
 ///   square, symmetric `entry_values` (rows as lists of booleans or as {enabled: [...]}, the
 ///   ROS form); each true entry off the diagonal is an allowed link pair. `default_entry_values`
 ///   true allows the name with every other link. Every name must be a link of the robot.
-/// - `name`, `robot_model_name`, `is_diff`, `link_padding`, `link_scale`, `object_colors` are
-///   read or ignored; other top-level keys are ignored too (later message revisions add fields).
+/// - known and not used: `name`, `robot_model_name`, `is_diff`, `object_colors`, a collision
+///   object's `type`, `subframe_names` and `subframe_poses`, headers' `seq` and `stamp`, joint
+///   states' `velocity` and `effort`; `link_padding` and `link_scale` too, with a warning
+///   (MoveItScene::warnings) naming the links whose padding is not 0 or scale not 1.
+/// Every key at every level is a field of its message (moveit_yaml.h, messages::); any other is
+/// an error "<source>:<line>: <key>: unknown key 'x' in <message>; did you mean 'y'? (known:
+/// ...)", as is a repeated key. Numeric fields must be numbers even when not used.
 /// Errors are lesplan::Error, one line: "<source>:<line>: <key>: <message>".
 struct MoveItScene {
   /// `robot_model_name` as written (not checked against the robot's name).
@@ -53,6 +59,9 @@ struct MoveItScene {
   std::map<std::string, double> jointPositions;
   /// Allowed pairs of robot link names, each once, in matrix order (row < column).
   std::vector<std::pair<std::string, std::string>> allowedPairs;
+  /// One line per field read but ignored although it changes the problem (non-zero link_padding,
+  /// link_scale other than 1), "<source>:<line>: <key>: ignored: ...".
+  std::vector<std::string> warnings;
 
   /// Reads the scene file at `path`; messages start with the path.
   static MoveItScene fromYamlFile(const std::string& path, const RobotModel& robot);

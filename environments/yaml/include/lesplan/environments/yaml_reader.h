@@ -49,6 +49,10 @@ class YamlReader final {
   /// The 1-based line of `node`, or 0 when it has none (undefined node).
   [[nodiscard]] static int line(const YAML::Node& node);
 
+  /// The one-line message `message` about `key` at the line of `at`, formatted as the errors are
+  /// (for warnings).
+  [[nodiscard]] std::string message(const YAML::Node& at, const std::string& key,
+                                    const std::string& message) const;
   /// Throws the message `message` about `key` at the line of `at`.
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& message) const;
@@ -57,9 +61,13 @@ class YamlReader final {
 
   /// The unknown-key check: requires `node` (at key path `key`, "" for the top level) to be a map
   /// whose keys are unique plain names among `valid`. An unknown key is reported at its own line
-  /// as "<key>.<name>: unknown key (valid keys: a, b, c)"; a repeated one as "duplicate key".
+  /// as "<key>.<name>: unknown key (valid keys: a, b, c); did you mean 'b'?" (the suggestion
+  /// when a valid key is within typoDistance() edits); a repeated one as "<key>.<name>:
+  /// duplicate key (first on line N)". With `what` (a message type such as "planning scene") the
+  /// unknown key is "<key>: unknown key '<name>' in <what>; did you mean 'b'? (known: a, b, c)"
+  /// and the repeated one "<key>: duplicate key '<name>' (first on line N)".
   void checkKeys(const YAML::Node& node, const std::string& key,
-                 const std::vector<std::string>& valid) const;
+                 const std::vector<std::string>& valid, const std::string& what = "") const;
   /// The value of the required key `name` of the map `node` (at key path `key`); otherwise throws
   /// "<key>.<name>: missing key[ in <key>]" at the map's line.
   [[nodiscard]] YAML::Node require(const YAML::Node& node, const std::string& key,
@@ -92,6 +100,8 @@ class YamlReader final {
   [[nodiscard]] static std::string describe(const YAML::Node& node);
 
  private:
+  [[nodiscard]] std::string formatted(int line, const std::string& key,
+                                      const std::string& message) const;
   void requireDefined(const YAML::Node& node, const std::string& key) const;
 
   std::string source_;

@@ -1,0 +1,89 @@
+// `lesplan plan` on MoveIt files with mistakes: a misspelt scene or request key exits 2 with one
+// line naming the file, the line, the key and the nearest field; a field that changes the
+// problem but is ignored (link_padding) is one warning line and listed in summary.json.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "bench_test_util.h"
+
+namespace lesplan::bench {
+namespace {
+
+const std::string kFixture = std::string(LESPLAN_MOVEIT_DATA) + "/fixed-fingers";
+
+/// `lesplan plan` on the fixture's robot with `scene` and `request`.
+std::vector<std::string> planCommand(const std::string& scene, const std::string& request) {
+  return {LESPLAN_CLI_PATH, "plan",
+          "--urdf",         kFixture + "/arm.urdf",
+          "--srdf",         kFixture + "/arm.srdf",
+          "--group",        "panda_arm",
+          "--scene",        scene,
+          "--request",      request,
+          "--time",         "0.5",
+          "--seed",         "1",
+          "--quiet"};
+}
+
+/// The fixture's file `name` of the set with the first `from` replaced by `to`, written to `dir`.
+std::string edited(const testing::TempDir& dir, const std::string& name, const std::string& from,
+                   const std::string& to) {
+  std::string text = testing::readFile(kFixture + "/set/" + name);
+  const std::size_t at = text.find(from);
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string path = (dir / name).string();
+  testing::writeFile(path, text);
+  return path;
+}
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(MoveItFilesCli, MisspeltKeysExitTwoWithOneLine) {
+  testing::TempDir dir("moveit-keys");
+  const std::string scene = edited(dir, "scene0001.yaml", "\nworld:", "\nwrold:");
+  const std::string request = kFixture + "/set/request0001.yaml";
+  const std::string log = (dir / "log.txt").string();
+  EXPECT_EQ(testing::run(planCommand(scene, request), log), 2) << testing::readFile(log);
+  std::string out = testing::readFile(log);
+  EXPECT_EQ(lines(out), 1u) << out;
+  EXPECT_NE(out.find(scene + ":"), std::string::npos) << out;
+  EXPECT_NE(out.find("unknown key 'wrold' in planning scene; did you mean 'world'?"),
+            std::string::npos)
+      << out;
+
+  const std::string badRequest = edited(dir, "request0001.yaml", "\nstart_state:", "\nstart_sate:");
+  const std::string log2 = (dir / "log2.txt").string();
+  EXPECT_EQ(testing::run(planCommand(kFixture + "/set/scene0001.yaml", badRequest), log2), 2);
+  out = testing::readFile(log2);
+  EXPECT_EQ(lines(out), 1u) << out;
+  EXPECT_NE(out.find("unknown key 'start_sate' in motion plan request; did you mean "
+                     "'start_state'?"),
+            std::string::npos)
+      << out;
+}
+
+TEST(MoveItFilesCli, IgnoredLinkPaddingWarnsAndSummaryListsIt) {
+  testing::TempDir dir("moveit-padding");
+  const std::string scene =
+      edited(dir, "scene0001.yaml",
+             "\nworld:", "\nlink_padding: [{link_name: panda_link3, padding: 0.02}]\nworld:");
+  std::vector<std::string> cmd = planCommand(scene, kFixture + "/set/request0001.yaml");
+  cmd.insert(cmd.end(), {"--out", (dir / "out").string()});
+  const std::string log = (dir / "log.txt").string();
+  const int status = testing::run(cmd, log);
+  EXPECT_TRUE(status == 0 || status == 1) << testing::readFile(log);  // 1: no path in 0.5 s
+  const std::string out = testing::readFile(log);
+  EXPECT_NE(out.find("lesplan: warning: " + scene), std::string::npos) << out;
+  EXPECT_NE(out.find("link_padding: ignored"), std::string::npos) << out;
+  const nlohmann::json summary = nlohmann::json::parse(testing::readFile(dir / "out/summary.json"));
+  ASSERT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
+  EXPECT_NE(summary.at("warnings")[0].get<std::string>().find("'panda_link3' 0.02"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace lesplan::bench
