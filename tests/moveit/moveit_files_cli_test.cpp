@@ -14,23 +14,19 @@ namespace {
 
 const std::string kFixture = std::string(LESPLAN_MOVEIT_DATA) + "/fixed-fingers";
 
-/// `lesplan plan` on the fixture's robot with `scene` and `request`.
-std::vector<std::string> planCommand(const std::string& scene, const std::string& request) {
-  return {LESPLAN_CLI_PATH, "plan",
-          "--urdf",         kFixture + "/arm.urdf",
-          "--srdf",         kFixture + "/arm.srdf",
-          "--group",        "panda_arm",
-          "--scene",        scene,
-          "--request",      request,
-          "--time",         "0.5",
-          "--seed",         "1",
-          "--quiet"};
+/// `lesplan plan` on the fixture's robot (or `urdf`) with `scene` and `request`.
+std::vector<std::string> planCommand(const std::string& scene, const std::string& request,
+                                     const std::string& urdf = kFixture + "/arm.urdf") {
+  return {LESPLAN_CLI_PATH, "plan",      "--urdf",  urdf,  "--srdf",    kFixture + "/arm.srdf",
+          "--group",        "panda_arm", "--scene", scene, "--request", request,
+          "--time",         "0.5",       "--seed",  "1",   "--quiet"};
 }
 
-/// The fixture's file `name` of the set with the first `from` replaced by `to`, written to `dir`.
+/// The fixture's file `name` (of the set, or `file` under the fixture) with the first `from`
+/// replaced by `to`, written to `dir`.
 std::string edited(const testing::TempDir& dir, const std::string& name, const std::string& from,
-                   const std::string& to) {
-  std::string text = testing::readFile(kFixture + "/set/" + name);
+                   const std::string& to, const std::string& file = "") {
+  std::string text = testing::readFile(kFixture + (file.empty() ? "/set/" + name : "/" + file));
   const std::size_t at = text.find(from);
   if (at != std::string::npos) text.replace(at, from.size(), to);
   const std::string path = (dir / name).string();
@@ -64,6 +60,24 @@ TEST(MoveItFilesCli, MisspeltKeysExitTwoWithOneLine) {
                      "'start_state'?"),
             std::string::npos)
       << out;
+}
+
+// Limits of +-1e300 once gave "eta must be positive and finite" (the default range overflowed).
+TEST(MoveItFilesCli, HugeJointLimitsNameTheJointAndTheUrdf) {
+  testing::TempDir dir("moveit-limits");
+  const std::string urdf = edited(dir, "huge.urdf", "lower=\"-2.9\" upper=\"2.9\"",
+                                  "lower=\"-1e300\" upper=\"1e300\"", "arm.urdf");
+  const std::string log = (dir / "log.txt").string();
+  EXPECT_EQ(testing::run(planCommand(kFixture + "/set/scene0001.yaml",
+                                     kFixture + "/set/request0001.yaml", urdf),
+                         log),
+            2);
+  const std::string out = testing::readFile(log);
+  EXPECT_EQ(lines(out), 1u) << out;
+  EXPECT_NE(out.find("URDF '" + urdf + "': joint 'panda_joint1': limits [-1e+300, 1e+300]"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("eta"), std::string::npos) << out;
 }
 
 TEST(MoveItFilesCli, IgnoredLinkPaddingWarnsAndSummaryListsIt) {

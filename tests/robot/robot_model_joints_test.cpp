@@ -150,6 +150,36 @@ TEST(RobotModelJoints, ContinuousAndMimicJointsCannotBeActive) {
   EXPECT_DOUBLE_EQ(held.links()[2].heldPosition, -0.25);
 }
 
+/// A one-joint robot whose revolute joint `j` has the limits `lower` and `upper` (as written).
+std::string oneJointUrdf(const std::string& lower, const std::string& upper) {
+  return R"(<?xml version="1.0"?>
+<robot name="one"><link name="base"/><link name="a"/>
+  <joint name="j" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+    <limit lower=")" +
+         lower + R"(" upper=")" + upper + R"(" effort="1" velocity="1"/></joint>
+</robot>)";
+}
+
+// Limits of +-1e300 are finite, but the joint-limit box's diagonal (the default range) is not:
+// such limits, and lower > upper, are errors naming the joint when the URDF loads.
+TEST(RobotModelJoints, HugeOrInvertedLimitsAreErrorsNamingTheJoint) {
+  EXPECT_NO_THROW((void)RobotModel::loadUrdfString(oneJointUrdf("-1e6", "1e6")));
+  const std::string huge =
+      errorOf([] { (void)RobotModel::loadUrdfString(oneJointUrdf("-1e300", "1e300")); });
+  EXPECT_NE(huge.find("joint 'j': limits [-1e+300, 1e+300] exceed +-1e+06"), std::string::npos)
+      << huge;
+  const std::string inverted =
+      errorOf([] { (void)RobotModel::loadUrdfString(oneJointUrdf("1", "-1")); });
+  EXPECT_NE(inverted.find("joint 'j': lower limit 1 > upper limit -1"), std::string::npos)
+      << inverted;
+  TempDir dir("huge-limits");
+  const fs::path urdf = dir / "huge.urdf";
+  testing::writeFile(urdf, oneJointUrdf("-1e300", "1e300"));
+  const std::string named = errorOf([&] { (void)RobotModel::loadUrdfFile(urdf.string()); });
+  EXPECT_NE(named.find("URDF '" + urdf.string() + "': joint 'j': limits"), std::string::npos)
+      << named;
+}
+
 TEST(RobotModelJoints, HeldPositionsPoseInactiveJoints) {
   const RobotModel arm = RobotModel::loadUrdfFile(fixtureUrdf(), fixtureOptions());
   const RobotModel all = arm.withActiveJoints({"joint1", "joint2", "joint3"});

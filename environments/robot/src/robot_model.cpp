@@ -30,6 +30,13 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return t;
 }
 
+/// `v` as the shortest of %g-style text ("1e+300", "0.5").
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 /// Throws "<what>: <field> = <value> ..." unless every coefficient of `m` is finite and of
 /// magnitude <= kMaxGeometryMagnitude.
 template <class M>
@@ -302,6 +309,18 @@ void requireFiniteJoint(const urdf::Joint& j) {
   requireBounded(Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z), what, "axis");
   if (j.limits && !(std::isfinite(j.limits->lower) && std::isfinite(j.limits->upper))) {
     throw Error(what + ": limits are not finite");
+  }
+  const bool bounded = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::PRISMATIC;
+  if (!j.limits || !bounded) return;
+  const double lower = j.limits->lower, upper = j.limits->upper;
+  if (!(std::abs(lower) <= kMaxJointLimit && std::abs(upper) <= kMaxJointLimit)) {
+    throw Error(what + ": limits [" + formatNumber(lower) + ", " + formatNumber(upper) +
+                "] exceed +-" + formatNumber(kMaxJointLimit) +
+                " (the planner's step size and distances would overflow)");
+  }
+  if (lower > upper) {
+    throw Error(what + ": lower limit " + formatNumber(lower) + " > upper limit " +
+                formatNumber(upper));
   }
 }
 

@@ -38,6 +38,11 @@ inline constexpr double kMaxGeometryMagnitude = 1e4;
 /// finite and of magnitude <= kMaxGeometryMagnitude.
 void requireValidGeometry(const CollisionPrimitive& p, const std::string& what);
 
+/// The largest magnitude of a revolute or prismatic joint's limit (radians or metres): beyond it
+/// the joint-limit box's diagonal, and with it the default range eta, would overflow (limits of
+/// +-1e300 are finite, their squares are not).
+inline constexpr double kMaxJointLimit = 1e6;
+
 enum class JointType { kFixed, kRevolute, kPrismatic };
 
 /// A link with the joint that connects it to its parent.
@@ -85,7 +90,9 @@ class RobotModel final {
   /// `options.packagePaths` (package://, file://, or relative to the URDF's directory) and read
   /// by readMeshParts: each part becomes its own convex-mesh primitive. Visual geometry is never
   /// read. Throws Error naming the file for an unreadable or malformed URDF, an unsupported joint
-  /// type, an unresolvable package, or a missing or unreadable collision mesh.
+  /// type, an unresolvable package, a missing or unreadable collision mesh, or a revolute or
+  /// prismatic joint (named) whose limits are not finite, exceed +-kMaxJointLimit or have
+  /// lower > upper.
   static RobotModel loadUrdfFile(const std::string& path, const UrdfLoadOptions& options = {});
   /// As loadUrdfFile, from the XML text; relative mesh paths are resolved against `baseDir`.
   static RobotModel loadUrdfString(const std::string& xml, const std::string& baseDir = ".",
