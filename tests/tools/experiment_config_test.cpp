@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -139,6 +140,20 @@ TEST(ExperimentConfig, NumericKeysAreRangeChecked) {
        {"period: -1", "period: .inf", "eta: .inf", "goal_bias: .nan", "seed: -1", "trials: 0"}) {
     EXPECT_NE(errorOf("name: x\ntime: 1\n" + std::string(bad) + "\n" + tail), "no error") << bad;
   }
+}
+
+// The base seed takes the full uint64 range, as `plan --seed` does.
+TEST(ExperimentConfig, SeedTakesTheFullUint64Range) {
+  const std::string tail = "environments: [potential-2d]\npipelines: [{name: a}]\n";
+  const ExperimentConfig c =
+      parseExperiment("name: x\ntime: 1\nseed: 18446744073709551615\n" + tail, "good.yaml");
+  EXPECT_EQ(c.seed, std::numeric_limits<std::uint64_t>::max());
+  const std::string over = errorOf("name: x\ntime: 1\nseed: 18446744073709551616\n" + tail);
+  EXPECT_NE(over.find("bad.yaml:3: key 'seed': expected an integer in [0, 18446744073709551615], "
+                      "got '18446744073709551616'"),
+            std::string::npos)
+      << over;
+  EXPECT_NE(errorOf("name: x\ntime: 1\nseed: 1.5\n" + tail).find("key 'seed'"), std::string::npos);
 }
 
 TEST(ExperimentConfig, ModulesAndParamsAreValidatedThroughTheRegistries) {

@@ -388,7 +388,7 @@ void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConf
   config.seconds = positiveDouble(ctx, root["time"], "time");
   if (root["trials"])
     config.trials = static_cast<int>(integer(ctx, root["trials"], "trials", 1, kMaxTrials));
-  if (root["seed"]) config.seed = static_cast<std::uint64_t>(integer(ctx, root["seed"], "seed", 0));
+  if (root["seed"]) config.seed = ctx.readUnsigned(root["seed"], "seed");  // as plan --seed
   if (root["period"]) config.period = positiveDouble(ctx, root["period"], "period");
   if (root["iterations"])
     config.iterations = iterationBudget(ctx, root["iterations"], "iterations");

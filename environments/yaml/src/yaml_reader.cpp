@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "lesplan/core/nearest_name.h"
@@ -132,16 +133,31 @@ std::optional<double> YamlReader::toNumber(const YAML::Node& node) {
   return value;
 }
 
-std::optional<std::int64_t> YamlReader::toInteger(const YAML::Node& node) {
+namespace {
+
+/// The whole of the scalar `node` as a decimal integer of type T (optional leading '+'), or
+/// nullopt.
+template <class T>
+std::optional<T> parseInteger(const YAML::Node& node) {
   if (!node.IsScalar()) return std::nullopt;
   const std::string& s = node.Scalar();
   const char* first = s.data();
   const char* last = s.data() + s.size();
   if (first != last && *first == '+') ++first;
-  std::int64_t value = 0;
+  T value = 0;
   const auto [end, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || end != last || first == last) return std::nullopt;
   return value;
+}
+
+}  // namespace
+
+std::optional<std::int64_t> YamlReader::toInteger(const YAML::Node& node) {
+  return parseInteger<std::int64_t>(node);
+}
+
+std::optional<std::uint64_t> YamlReader::toUnsigned(const YAML::Node& node) {
+  return parseInteger<std::uint64_t>(node);
 }
 
 double YamlReader::readDouble(const YAML::Node& node, const std::string& key) const {
@@ -158,6 +174,17 @@ std::int64_t YamlReader::readInt(const YAML::Node& node, const std::string& key)
   requireDefined(node, key);
   const std::optional<std::int64_t> value = toInteger(node);
   if (!value) fail(node, key, "expected an integer, got " + describe(node));
+  return *value;
+}
+
+std::uint64_t YamlReader::readUnsigned(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
+  const std::optional<std::uint64_t> value = toUnsigned(node);
+  if (!value) {
+    fail(node, key,
+         "expected an integer in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+             "], got " + describe(node));
+  }
   return *value;
 }
 

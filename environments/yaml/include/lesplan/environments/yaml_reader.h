@@ -81,6 +81,9 @@ class YamlReader final {
   [[nodiscard]] double readDouble(const YAML::Node& node, const std::string& key) const;
   /// A decimal integer.
   [[nodiscard]] std::int64_t readInt(const YAML::Node& node, const std::string& key) const;
+  /// A decimal integer in [0, 2^64 - 1] (optional leading '+'); otherwise "expected an integer
+  /// in [0, 18446744073709551615], got <the value>".
+  [[nodiscard]] std::uint64_t readUnsigned(const YAML::Node& node, const std::string& key) const;
   [[nodiscard]] bool readBool(const YAML::Node& node, const std::string& key) const;
   /// Any scalar, as written (possibly empty).
   [[nodiscard]] std::string readScalar(const YAML::Node& node, const std::string& key) const;
@@ -96,6 +99,8 @@ class YamlReader final {
   [[nodiscard]] static std::optional<double> toNumber(const YAML::Node& node);
   /// The decimal integer (optional leading sign) a scalar node holds, or nullopt.
   [[nodiscard]] static std::optional<std::int64_t> toInteger(const YAML::Node& node);
+  /// The decimal integer in [0, 2^64 - 1] (optional leading '+') a scalar node holds, or nullopt.
+  [[nodiscard]] static std::optional<std::uint64_t> toUnsigned(const YAML::Node& node);
   /// The value for messages: "'text'" for a scalar, "a list", "a map", "nothing (null)".
   [[nodiscard]] static std::string describe(const YAML::Node& node);
 
