@@ -87,7 +87,7 @@ TEST(Srdf, ReadsGroupsStatesAndDisabledCollisions) {
   EXPECT_EQ(srdf.disabledCollisions()[2].link1, "panda_link0");
   EXPECT_EQ(srdf.disabledCollisions()[2].link2, "panda_link3");
   EXPECT_EQ(srdf.disabledCollisions()[2].reason, "Never");
-  EXPECT_NO_THROW(srdf.validate(panda()));
+  EXPECT_TRUE(srdf.validate(panda()).empty());
 }
 
 TEST(Srdf, GroupJointsInTreeOrder) {
@@ -151,7 +151,7 @@ TEST(Srdf, PassiveJointInsideAGroupIsSkipped) {
       "tip_link=\"panda_link8\"/><passive_joint name=\"panda_joint7\"/></group></robot>",
       "passive.srdf");
   EXPECT_EQ(srdf.groupJoints("arm", panda()), kArm);
-  EXPECT_NO_THROW(srdf.validate(panda()));
+  EXPECT_TRUE(srdf.validate(panda()).empty());
   EXPECT_NE(errorOf([] {
               (void)Srdf::fromString(
                   "<robot name=\"p\"><group name=\"a\"><elbow name=\"x\"/></group></robot>",
@@ -164,20 +164,17 @@ TEST(Srdf, Errors) {
   const auto srdf = [](const std::string& body) {
     return Srdf::fromString("<robot name=\"panda\">" + body + "</robot>", "bad.srdf");
   };
-  const std::string unknownLink = errorOf([&] {
-    srdf("<disable_collisions link1=\"panda_link0\" link2=\"panda_link9\" reason=\"Never\"/>")
-        .validate(panda());
-  });
-  EXPECT_NE(unknownLink.find("bad.srdf"), std::string::npos) << unknownLink;
-  EXPECT_NE(unknownLink.find("'panda_link9'"), std::string::npos) << unknownLink;
-  const std::string unknownJoint =
-      errorOf([&] { srdf("<group name=\"a\"><joint name=\"elbow\"/></group>").validate(panda()); });
-  EXPECT_NE(unknownJoint.find("joint 'elbow'"), std::string::npos) << unknownJoint;
+  const std::string unknownJoint = errorOf(
+      [&] { (void)srdf("<group name=\"a\"><joint name=\"elbow\"/></group>").validate(panda()); });
+  EXPECT_NE(unknownJoint.find("bad.srdf: group 'a' names joints 'elbow' that robot 'panda' does "
+                              "not have"),
+            std::string::npos)
+      << unknownJoint;
   const std::string chainLink = errorOf([&] {
-    srdf("<group name=\"a\"><chain base_link=\"panda_link0\" tip_link=\"tool\"/></group>")
+    (void)srdf("<group name=\"a\"><chain base_link=\"panda_link0\" tip_link=\"tool\"/></group>")
         .validate(panda());
   });
-  EXPECT_NE(chainLink.find("link 'tool'"), std::string::npos) << chainLink;
+  EXPECT_NE(chainLink.find("links 'tool'"), std::string::npos) << chainLink;
   const std::string cycle = errorOf([&] {
     (void)srdf(
         "<group name=\"a\"><group name=\"b\"/></group><group name=\"b\"><group "
@@ -204,6 +201,40 @@ TEST(Srdf, Errors) {
             std::string::npos);
   EXPECT_NE(errorOf([] { (void)Srdf::fromFile("/nonexistent.srdf"); }).find("/nonexistent.srdf"),
             std::string::npos);
+}
+
+// An SRDF written for another robot: a group naming joints or links the URDF lacks is an error
+// naming all of them; another <robot name> and disable_collisions of unknown links are warnings
+// (MoveIt warns and goes on), and those pairs are not added.
+TEST(Srdf, AnotherRobotsSrdf) {
+  const Srdf other = Srdf::fromString(
+      "<robot name=\"ur5\"><group name=\"arm\"><joint name=\"panda_joint1\"/></group>"
+      "<disable_collisions link1=\"panda_link0\" link2=\"base_link\" reason=\"Adjacent\"/>"
+      "<disable_collisions link1=\"wrist_1_link\" link2=\"panda_link1\"/>"
+      "<disable_collisions link1=\"panda_link0\" link2=\"panda_link2\"/></robot>",
+      "ur5.srdf");
+  const std::vector<std::string> warnings = other.validate(panda());
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0], "ur5.srdf: written for robot 'ur5', the URDF is of 'panda'");
+  EXPECT_EQ(warnings[1],
+            "ur5.srdf: disable_collisions: ignored the pairs naming links robot 'panda' does not "
+            "have: 'base_link', 'wrist_1_link'");
+  AllowedCollisionMatrix acm(panda().numLinks());
+  other.addDisabledCollisions(acm, panda());
+  EXPECT_EQ(acm.entries().size(), 1u);
+  EXPECT_TRUE(acm.allowed(panda().linkIndex("panda_link0"), panda().linkIndex("panda_link2")));
+
+  const std::string groups = errorOf([] {
+    (void)Srdf::fromString(
+        "<robot name=\"ur5\"><group name=\"manipulator\"><chain base_link=\"base_link\" "
+        "tip_link=\"tool0\"/><joint name=\"shoulder_pan_joint\"/><joint name=\"elbow_joint\"/>"
+        "</group></robot>",
+        "ur5.srdf")
+        .validate(panda());
+  });
+  EXPECT_EQ(groups,
+            "ur5.srdf: group 'manipulator' names joints 'shoulder_pan_joint', 'elbow_joint' and "
+            "links 'base_link', 'tool0' that robot 'panda' does not have");
 }
 
 // ---------------------------------------------------------------- planning scenes

@@ -14,10 +14,11 @@ namespace {
 
 const std::string kFixture = std::string(LESPLAN_MOVEIT_DATA) + "/fixed-fingers";
 
-/// `lesplan plan` on the fixture's robot (or `urdf`) with `scene` and `request`.
+/// `lesplan plan` on the fixture's robot (or `urdf` and `srdf`) with `scene` and `request`.
 std::vector<std::string> planCommand(const std::string& scene, const std::string& request,
-                                     const std::string& urdf = kFixture + "/arm.urdf") {
-  return {LESPLAN_CLI_PATH, "plan",      "--urdf",  urdf,  "--srdf",    kFixture + "/arm.srdf",
+                                     const std::string& urdf = kFixture + "/arm.urdf",
+                                     const std::string& srdf = kFixture + "/arm.srdf") {
+  return {LESPLAN_CLI_PATH, "plan",      "--urdf",  urdf,  "--srdf",    srdf,
           "--group",        "panda_arm", "--scene", scene, "--request", request,
           "--time",         "0.5",       "--seed",  "1",   "--quiet"};
 }
@@ -78,6 +79,27 @@ TEST(MoveItFilesCli, HugeJointLimitsNameTheJointAndTheUrdf) {
             std::string::npos)
       << out;
   EXPECT_EQ(out.find("eta"), std::string::npos) << out;
+}
+
+// An SRDF of another robot's name loads with one warning line naming both robots.
+TEST(MoveItFilesCli, SrdfOfAnotherRobotWarns) {
+  testing::TempDir dir("moveit-srdf");
+  const std::string srdf =
+      edited(dir, "ur5.srdf", "<robot name=\"panda\">", "<robot name=\"ur5\">", "arm.srdf");
+  std::vector<std::string> cmd =
+      planCommand(kFixture + "/set/scene0001.yaml", kFixture + "/set/request0001.yaml",
+                  kFixture + "/arm.urdf", srdf);
+  cmd.insert(cmd.end(), {"--out", (dir / "out").string()});
+  const std::string log = (dir / "log.txt").string();
+  const int status = testing::run(cmd, log);
+  EXPECT_TRUE(status == 0 || status == 1) << testing::readFile(log);
+  const std::string out = testing::readFile(log);
+  EXPECT_NE(
+      out.find("lesplan: warning: " + srdf + ": written for robot 'ur5', the URDF is of 'panda'\n"),
+      std::string::npos)
+      << out;
+  const nlohmann::json summary = nlohmann::json::parse(testing::readFile(dir / "out/summary.json"));
+  EXPECT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
 }
 
 TEST(MoveItFilesCli, IgnoredLinkPaddingWarnsAndSummaryListsIt) {

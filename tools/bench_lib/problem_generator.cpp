@@ -358,7 +358,9 @@ RobotInfo robotInfo(const ProblemGeneratorOptions& o) {
   const RobotModel full =
       RobotModel::loadUrdfFile(resolver.resolve(o.urdf, "."), UrdfLoadOptions{o.packagePaths});
   const Srdf srdf = Srdf::fromFile(resolver.resolve(o.srdf, "."));
-  srdf.validate(full);
+  for (const std::string& w : srdf.validate(full)) {
+    std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
+  }
   RobotInfo info;
   info.joints = srdf.groupJoints(o.group, full);
   const RobotModel robot = full.withActiveJoints(info.joints);

@@ -44,7 +44,7 @@ MoveItInputs readInputs(const MoveItProblemSpec& spec) {
   const std::string urdf = resolver.resolve(spec.urdf, ".");
   const RobotModel full = RobotModel::loadUrdfFile(urdf, UrdfLoadOptions{spec.packagePaths});
   Srdf srdf = Srdf::fromFile(resolver.resolve(spec.srdf, "."));
-  srdf.validate(full);
+  std::vector<std::string> warnings = srdf.validate(full);
   std::optional<MotionPlanRequest> request;
   if (!spec.request.empty()) request = MotionPlanRequest::fromYamlFile(spec.request);
   const std::string group = groupOf(spec, request);
@@ -52,8 +52,8 @@ MoveItInputs readInputs(const MoveItProblemSpec& spec) {
   RobotModel robot = full.withActiveJoints(joints);
   MoveItScene scene =
       spec.scene.empty() ? MoveItScene{} : MoveItScene::fromYamlFile(spec.scene, robot);
-  return {std::move(robot), std::move(srdf), std::move(joints), std::move(scene),
-          std::move(request)};
+  return {std::move(robot), std::move(srdf),    std::move(joints),
+          std::move(scene), std::move(request), std::move(warnings)};
 }
 
 /// The joints the scene's robot_state and the request's start_state give values for that the

@@ -39,6 +39,25 @@ bool isAncestorOrSelf(const RobotModel& robot, int a, int b) {
   return false;
 }
 
+bool hasLink(const RobotModel& robot, const std::string& name) {
+  const auto& links = robot.links();
+  return std::any_of(links.begin(), links.end(),
+                     [&](const RobotLink& l) { return l.name == name; });
+}
+
+bool hasJoint(const RobotModel& robot, const std::string& name) {
+  const auto& links = robot.links();
+  return std::any_of(links.begin(), links.end(),
+                     [&](const RobotLink& l) { return l.parent >= 0 && l.jointName == name; });
+}
+
+/// "'a', 'b'".
+std::string quoted(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "'" : ", '") + n + "'";
+  return s;
+}
+
 }  // namespace
 
 void Srdf::fail(const std::string& message) const { throw Error(source_ + ": " + message); }
@@ -240,24 +259,48 @@ void Srdf::addDisabledCollisions(AllowedCollisionMatrix& acm, const RobotModel& 
          robot.name() + "' " + std::to_string(robot.numLinks()));
   }
   for (const DisabledCollision& d : disabled_) {
+    if (!hasLink(robot, d.link1) || !hasLink(robot, d.link2)) continue;  // validate() warns
     const std::string where = "disable_collisions";
     acm.allow(link(d.link1, robot, where), link(d.link2, robot, where),
               d.reason.empty() ? "srdf" : lowerCased(d.reason));
   }
 }
 
-void Srdf::validate(const RobotModel& robot) const {
-  std::vector<std::string> stack;
-  for (const Group& g : groups_) {
-    const std::string where = "group '" + g.name + "'";
-    for (const auto& [base, tip] : g.chains) {
-      (void)link(base, robot, where + " chain");
-      (void)link(tip, robot, where + " chain");
+void Srdf::validateGroup(const Group& g, const RobotModel& robot) const {
+  std::vector<std::string> joints, links;
+  const auto missingLink = [&](const std::string& l) {
+    if (!hasLink(robot, l) && std::find(links.begin(), links.end(), l) == links.end()) {
+      links.push_back(l);
     }
-    for (const std::string& j : g.joints) (void)jointLink(j, robot, where);
-    for (const std::string& l : g.links) (void)link(l, robot, where);
-    for (const std::string& s : g.subgroups) (void)group(s);
+  };
+  for (const auto& [base, tip] : g.chains) {
+    missingLink(base);
+    missingLink(tip);
   }
+  for (const std::string& l : g.links) missingLink(l);
+  for (const std::string& j : g.joints) {
+    if (!hasJoint(robot, j) && std::find(joints.begin(), joints.end(), j) == joints.end()) {
+      joints.push_back(j);
+    }
+  }
+  if (!joints.empty() || !links.empty()) {
+    const std::string jointPart = joints.empty() ? "" : "joints " + quoted(joints);
+    const std::string linkPart = links.empty() ? "" : "links " + quoted(links);
+    fail("group '" + g.name + "' names " + jointPart +
+         (joints.empty() || links.empty() ? "" : " and ") + linkPart + " that robot '" +
+         robot.name() + "' does not have");
+  }
+  for (const std::string& sub : g.subgroups) (void)group(sub);
+}
+
+std::vector<std::string> Srdf::validate(const RobotModel& robot) const {
+  std::vector<std::string> warnings;
+  if (!robotName_.empty() && robotName_ != robot.name()) {
+    warnings.push_back(source_ + ": written for robot '" + robotName_ + "', the URDF is of '" +
+                       robot.name() + "'");
+  }
+  std::vector<std::string> stack;
+  for (const Group& g : groups_) validateGroup(g, robot);
   for (const Group& g : groups_) {
     std::vector<char> inGroup(robot.links().size(), 0);
     collectJoints(g, robot, inGroup, stack);  // chain ancestry and subgroup cycles
@@ -267,10 +310,19 @@ void Srdf::validate(const RobotModel& robot) const {
     (void)group(s.group);
     for (const auto& [joint, value] : s.values) (void)jointLink(joint, robot, where);
   }
+  std::vector<std::string> unknown;
   for (const DisabledCollision& d : disabled_) {
-    (void)link(d.link1, robot, "disable_collisions");
-    (void)link(d.link2, robot, "disable_collisions");
+    for (const std::string* l : {&d.link1, &d.link2}) {
+      if (!hasLink(robot, *l) && std::find(unknown.begin(), unknown.end(), *l) == unknown.end()) {
+        unknown.push_back(*l);
+      }
+    }
   }
+  if (!unknown.empty()) {
+    warnings.push_back(source_ + ": disable_collisions: ignored the pairs naming links robot '" +
+                       robot.name() + "' does not have: " + quoted(unknown));
+  }
+  return warnings;
 }
 
 }  // namespace lesplan

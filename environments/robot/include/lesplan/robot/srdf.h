@@ -90,19 +90,25 @@ class Srdf final {
                                                          const RobotModel& robot) const;
 
   /// Allows every `<disable_collisions>` pair in `acm` (sized for `robot`), with its reason
-  /// lower-cased ("Adjacent" -> "adjacent"; "srdf" when none is given). Throws Error naming an
-  /// unknown link.
+  /// lower-cased ("Adjacent" -> "adjacent"; "srdf" when none is given). A pair naming a link
+  /// `robot` does not have is skipped (validate() warns about it, as MoveIt does).
   void addDisabledCollisions(AllowedCollisionMatrix& acm, const RobotModel& robot) const;
 
-  /// Checks that every link and joint named anywhere in the document (chains, group members,
-  /// group-state joints, disabled-collision links) exists in `robot`, that subgroups and
-  /// group-state groups name groups of this document, and that there is no subgroup cycle.
-  /// Throws Error "<source>: ... '<name>' ..." for the first problem.
-  void validate(const RobotModel& robot) const;
+  /// Checks the document against `robot`: every link and joint a group names (chains, members)
+  /// must exist — otherwise Error "<source>: group 'g' names joints 'a', 'b' and links 'c' that
+  /// robot 'r' does not have" — as must group-state joints; subgroups and group-state groups
+  /// must name groups of this document, without a subgroup cycle. Returns the warnings, one line
+  /// each starting with the source (MoveIt warns about these and goes on): a `<robot name>`
+  /// other than the URDF's, and disable_collisions naming links `robot` lacks (those pairs are
+  /// ignored).
+  [[nodiscard]] std::vector<std::string> validate(const RobotModel& robot) const;
 
  private:
   Srdf() = default;
   [[noreturn]] void fail(const std::string& message) const;
+  /// Throws unless every link and joint `g` names exists in `robot` (naming all that do not) and
+  /// its subgroups are groups of this document.
+  void validateGroup(const Group& g, const RobotModel& robot) const;
   void collectJoints(const Group& g, const RobotModel& robot, std::vector<char>& inGroup,
                      std::vector<std::string>& stack) const;
   [[nodiscard]] int jointLink(const std::string& joint, const RobotModel& robot,
