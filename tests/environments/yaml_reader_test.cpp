@@ -35,6 +35,22 @@ TEST(YamlReader, UnknownKeyListsTheValidKeys) {
             "f.yaml:2: a: duplicate key (first on line 1)");
 }
 
+// Values echoed in messages are safe for a terminal: control and non-ASCII bytes become '?',
+// long text is cut; a document that is not a map is named without its text.
+TEST(YamlReader, EchoedValuesArePrintableAndShort) {
+  EXPECT_EQ(YamlReader::describe(YAML::Load("\"a\\x1b[31mb\\u00e9\"")), "'a?[31mb??'");
+  const std::string longText(200, 'x');
+  EXPECT_EQ(YamlReader::describe(YAML::Load(longText)), "'" + std::string(60, 'x') + "...'");
+  const YamlReader reader("f.txt");
+  EXPECT_EQ(messageOf([&] {
+              reader.requireDocumentMap(YAML::Load("some text\nof a file\n"), "planning scene");
+            }),
+            "f.txt: not a planning scene: the file is not a YAML mapping (it holds a scalar)");
+  EXPECT_EQ(messageOf([&] { reader.requireDocumentMap(YAML::Load("[1, 2]"), "scene"); }),
+            "f.txt: not a scene: the file is not a YAML mapping (it holds a list)");
+  EXPECT_NO_THROW(reader.requireDocumentMap(YAML::Load("a: 1"), "scene"));
+}
+
 TEST(YamlReader, WrongTypeNamesKeyAndLine) {
   const YAML::Node root = YAML::Load("eta: 0.5\nstart: fast\nflag: maybe\nn: 2.5\n");
   const YamlReader reader("dir/f.yaml");

@@ -63,6 +63,28 @@ TEST(MoveItFilesCli, MisspeltKeysExitTwoWithOneLine) {
       << out;
 }
 
+// A scene or request path naming a file that is not YAML (text, binary): one line naming the file
+// and saying it is not a YAML mapping, without echoing its content.
+TEST(MoveItFilesCli, NonYamlFilesAreNamedWithoutTheirContent) {
+  testing::TempDir dir("moveit-not-yaml");
+  const std::string text = (dir / "notes.txt").string();
+  testing::writeFile(text, "SECRET first line of some notes\nsecond line\n");
+  const std::string request = kFixture + "/set/request0001.yaml";
+  const std::string log = (dir / "log.txt").string();
+  EXPECT_EQ(testing::run(planCommand(text, request), log), 2);
+  std::string out = testing::readFile(log);
+  EXPECT_EQ(lines(out), 1u) << out;
+  EXPECT_NE(out.find(text + ": not a planning scene: the file is not a YAML mapping"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("SECRET"), std::string::npos) << out;
+  const std::string log2 = (dir / "log2.txt").string();
+  EXPECT_EQ(testing::run(planCommand(kFixture + "/set/scene0001.yaml", text), log2), 2);
+  out = testing::readFile(log2);
+  EXPECT_NE(out.find(text + ": not a motion plan request"), std::string::npos) << out;
+  EXPECT_EQ(out.find("SECRET"), std::string::npos) << out;
+}
+
 // Limits of +-1e300 once gave "eta must be positive and finite" (the default range overflowed).
 TEST(MoveItFilesCli, HugeJointLimitsNameTheJointAndTheUrdf) {
   testing::TempDir dir("moveit-limits");

@@ -302,6 +302,22 @@ eta: 0.5
                    {"obstacle", "unknown key"});
 }
 
+// A scene path naming a text or binary file: one line naming the file and saying it is not a
+// YAML mapping; the file's content is not echoed (binary bytes would garble the terminal).
+TEST_F(CliErrors, SceneFileThatIsNotYamlIsNamedWithoutItsContent) {
+  const fs::path notes = file("notes.txt", "SECRET first line\nsecond line\n");
+  const std::vector<std::string> args = {"plan", "--env-file",
+                                         pandaFile("e.yaml", "", notes.string()).string()};
+  expectUsageError(args, {"notes.txt", "not a scene: the file is not a YAML mapping"});
+  EXPECT_EQ(lesplan(args).err.find("SECRET"), std::string::npos);
+  const fs::path binary = file("blob.bin", std::string("\x1b[31m\x01\x02 garbage \xff", 16));
+  const CliRun r =
+      lesplan({"plan", "--env-file", pandaFile("b.yaml", "", binary.string()).string()});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\xff'), std::string::npos) << r.err;
+}
+
 TEST_F(CliErrors, AbsurdSceneNumbersAreErrors) {
   for (const std::string box :
        {"size: [1, .nan, 1], centre: [2, 2, 2]", "size: [1, 1e300, 1], centre: [2, 2, 2]",

@@ -151,7 +151,7 @@ MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
                                                     const std::string& source) {
   const YamlReader reader(source);
   const YAML::Node root = moveit_yaml::load(text, reader);
-  if (!root.IsMap()) reader.fail(root, "", "a motion plan request must be a map");
+  reader.requireDocumentMap(root, "motion plan request");
   checkFields(root, "", reader, messages::kMotionPlanRequest);
   MotionPlanRequest r;
   r.source = source;

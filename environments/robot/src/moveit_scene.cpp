@@ -581,7 +581,7 @@ MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotMode
                                         const std::string& source) {
   const YamlReader reader(source);
   const YAML::Node root = moveit_yaml::load(text, reader);
-  if (!root.IsMap()) reader.fail(root, "", "a planning scene must be a map");
+  reader.requireDocumentMap(root, "planning scene");
   checkFields(root, "", reader, messages::kPlanningScene);
   MoveItScene out;
   checkUnusedFields(root, reader, out.warnings);

@@ -188,6 +188,7 @@ Scene Scene::fromYamlString(const std::string& text, const std::string& baseDir)
   const YAML::Node root = YamlReader("scene").load(text);
   Scene scene;
   if (root.IsNull()) return scene;  // an empty file: no obstacles
+  kYaml.requireDocumentMap(root, "scene");
   kYaml.checkKeys(root, "", {"obstacles"});
   const YAML::Node list = root["obstacles"];
   if (!list) return scene;

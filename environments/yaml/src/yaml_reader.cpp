@@ -19,6 +19,16 @@ std::string joined(const std::vector<std::string>& names) {
   return s;
 }
 
+/// `text` with bytes outside printable ASCII as '?', cut to YamlReader::kMaxEchoed characters.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (out.size() == YamlReader::kMaxEchoed) return out + "...";
+    out += c >= 0x20 && c < 0x7f ? c : '?';
+  }
+  return out;
+}
+
 }  // namespace
 
 YAML::Node YamlReader::load(const std::string& text) const {
@@ -78,9 +88,20 @@ std::string YamlReader::describe(const YAML::Node& node) {
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return "'" + printable(node.Scalar()) + "'";
     default:
       return "an undefined value";
+  }
+}
+
+std::string YamlReader::kindOf(const YAML::Node& node) {
+  return node.IsScalar() ? "a scalar" : describe(node);
+}
+
+void YamlReader::requireDocumentMap(const YAML::Node& root, const std::string& what) const {
+  if (!root.IsMap()) {
+    failAt(0, "",
+           "not a " + what + ": the file is not a YAML mapping (it holds " + kindOf(root) + ")");
   }
 }
 

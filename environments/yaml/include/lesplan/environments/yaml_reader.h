@@ -101,8 +101,17 @@ class YamlReader final {
   [[nodiscard]] static std::optional<std::int64_t> toInteger(const YAML::Node& node);
   /// The decimal integer in [0, 2^64 - 1] (optional leading '+') a scalar node holds, or nullopt.
   [[nodiscard]] static std::optional<std::uint64_t> toUnsigned(const YAML::Node& node);
-  /// The value for messages: "'text'" for a scalar, "a list", "a map", "nothing (null)".
+  /// The value for messages: "'text'" for a scalar, "a list", "a map", "nothing (null)". The text
+  /// is made safe for a terminal: bytes outside printable ASCII become '?', and text longer than
+  /// kMaxEchoed characters is cut ("...").
   [[nodiscard]] static std::string describe(const YAML::Node& node);
+  static constexpr std::size_t kMaxEchoed = 60;
+  /// What `node` holds, without its text: "a scalar", "a list", "a map", "nothing (null)".
+  [[nodiscard]] static std::string kindOf(const YAML::Node& node);
+  /// Throws "<source>: not a <what>: the file is not a YAML mapping (it holds <kindOf(root)>)"
+  /// unless the document `root` is a map. The document's text is not echoed: it may be any
+  /// file's (binary content would garble the terminal).
+  void requireDocumentMap(const YAML::Node& root, const std::string& what) const;
 
  private:
   [[nodiscard]] std::string formatted(int line, const std::string& key,
