@@ -340,6 +340,36 @@ TEST(ViewPage, ErrorsNameTheProblem) {
             std::string::npos);
 }
 
+// A corrupt `plan --out` directory: a file that is not JSON is named with the line and column,
+// without nlohmann's exception prefix or an echo of the file's text; JSON of another form (not
+// an object, a field of the wrong type) names the file too.
+TEST(ViewPage, CorruptRunFilesNameTheFileAndLine) {
+  TempDir dir("view_page_corrupt");
+  const std::filesystem::path run = dir / "run";
+  writeFile(run / "summary.json", "{\"env\": garbage\n");
+  writeFile(run / "scene.json", "{\"kind\": \"points\", \"dimension\": 2}");
+  const std::string summary = (run / "summary.json").string();
+  const std::string bad = errorOf([&] { (void)runJson({run, "", ""}); });
+  EXPECT_EQ(bad.rfind(summary + ": not valid JSON at line 1, column 9: syntax error", 0), 0u)
+      << bad;
+  EXPECT_EQ(bad.find("json.exception"), std::string::npos) << bad;
+  EXPECT_EQ(bad.find("garbage"), std::string::npos) << bad;
+  writeFile(run / "summary.json", "[1, 2]");
+  EXPECT_EQ(errorOf([&] {
+              (void)runJson({run, "", ""});
+            }),
+            summary + ": not a JSON object (it holds array)");
+  writeFile(run / "summary.json", "{\"sampler\": 3}");
+  const std::string type = errorOf([&] { (void)runJson({run, "", ""}); });
+  EXPECT_EQ(type.rfind(summary + ": unexpected content: type must be string", 0), 0u) << type;
+  writeFile(run / "summary.json", "{}");
+  writeFile(run / "scene.json", "{\"kind\": \"robot\"}");
+  writeFile(run / "robot.json", "");
+  const std::string robot = errorOf([&] { (void)runJson({run, "", ""}); });
+  EXPECT_EQ(robot.rfind((run / "robot.json").string() + ": not valid JSON at line 1", 0), 0u)
+      << robot;
+}
+
 const std::string kCli = LESPLAN_CLI_PATH;
 
 /// The data JSON of a page (std::regex overflows its stack on pages this long).
@@ -382,6 +412,12 @@ TEST(ViewCli, PlanOutThenViewWritesOnePageWithTheData) {
   r = runCommand("LESPLAN_THREE_DIR=" + (dir / "none").string() + " " + kCli + " view " + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("libjs-three"), std::string::npos) << r.output;
+  writeFile(dir / "run" / "summary.json", "{\"env\": ");
+  r = runCommand(kCli + " view " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find(out + "/summary.json: not valid JSON at line 1"), std::string::npos)
+      << r.output;
 }
 
 TEST(ViewCli, BenchOutWritesAViewOfTheBestTrialOfEachPipeline) {

@@ -61,7 +61,7 @@ std::string rerunNote(const BestTrial& b, const fs::path& runDir) {
                 : "): no trial solved; the first trial is shown");
   std::ifstream in(runDir / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  if (summary.is_discarded()) return note;
+  if (!summary.is_object() || !summary.contains("best_cost")) return note;
   const double rerun =
       summary["best_cost"].is_number() ? summary["best_cost"].get<double>() : kInfinity;
   note += "; re-run " + std::string(b.iterations

@@ -29,11 +29,45 @@ std::string readText(const fs::path& path, const std::string& what) {
   return s.str();
 }
 
+/// nlohmann's message without its "[json.exception.<kind>.<id>] " prefix, its "parse error "
+/// and the "; last read: '...'" echo of the file's text.
+std::string jsonReason(const json::exception& e) {
+  std::string s = e.what();
+  if (s.rfind("[json.exception.", 0) == 0 && s.find("] ") != std::string::npos) {
+    s.erase(0, s.find("] ") + 2);
+  }
+  if (s.rfind("parse error ", 0) == 0) s.erase(0, 12);
+  if (const auto at = s.find("; last read: '"); at != std::string::npos) {
+    const auto end = s.find("'; ", at + 14);
+    s.erase(at, end == std::string::npos ? std::string::npos : end + 1 - at);
+  }
+  return s;
+}
+
+/// The JSON object in the file `path`; Error "<path>: not valid JSON at line L, column C: ..."
+/// or "<path>: not a JSON object" otherwise.
 json readJson(const fs::path& path) {
+  json j;
   try {
-    return json::parse(readText(path, "file"));
+    j = json::parse(readText(path, "file"));
+  } catch (const json::parse_error& e) {
+    throw Error(path.string() + ": not valid JSON " + jsonReason(e));
+  }
+  if (!j.is_object()) {
+    throw Error(path.string() + ": not a JSON object (it holds " + std::string(j.type_name()) +
+                ")");
+  }
+  return j;
+}
+
+/// `read()`, which reads fields of the JSON of file `path`; a field of the wrong type is Error
+/// "<path>: unexpected content: <reason>".
+template <class F>
+auto fieldsOf(const fs::path& path, F&& read) -> decltype(read()) {
+  try {
+    return read();
   } catch (const json::exception& e) {
-    throw Error(path.string() + ": malformed JSON: " + e.what());
+    throw Error(path.string() + ": unexpected content: " + jsonReason(e));
   }
 }
 
@@ -223,16 +257,20 @@ json runJson(const ViewRun& run, const ViewPageOptions& options) {
   json j;
   j["summary"] = readJson(dir / "summary.json");
   j["scene"] = readJson(dir / "scene.json");
-  j["label"] = run.label.empty() ? defaultLabel(j["summary"]) : run.label;
+  j["label"] = run.label.empty()
+                   ? fieldsOf(dir / "summary.json", [&] { return defaultLabel(j["summary"]); })
+                   : run.label;
   j["note"] = run.note;
-  if (j["scene"].value("kind", "") == "robot") {
+  const auto [kind, dimension] = fieldsOf(dir / "scene.json", [&] {
+    return std::pair{j["scene"].value("kind", std::string()), j["scene"].value("dimension", 0)};
+  });
+  if (kind == "robot") {
     if (!fs::is_regular_file(dir / "robot.json")) {
       throw Error("'" + dir.string() + "' has a robot scene but no robot.json");
     }
     j["robot"] = readJson(dir / "robot.json");
     return j;
   }
-  const int dimension = j["scene"].value("dimension", 0);
   json path = json::array();
   for (const auto& row : readCsv(dir / "path.csv")) {
     json point = json::array();
