@@ -143,5 +143,40 @@ TEST(MoveItFilesCli, IgnoredLinkPaddingWarnsAndSummaryListsIt) {
             std::string::npos);
 }
 
+// `lesplan bench` over a problem set whose scenes give link_padding: one warning line for the set
+// (how many problems, the first warning).
+TEST(MoveItFilesCli, BenchWarnsOncePerProblemSet) {
+  testing::TempDir dir("moveit-bench-warnings");
+  namespace fs = std::filesystem;
+  fs::create_directories(dir / "set");
+  for (const char* f : {"arm.urdf", "arm.srdf", "arm.yaml"}) {
+    fs::copy_file(kFixture + "/" + f, dir / f);
+  }
+  for (const char* id : {"0001", "0002", "0003"}) {
+    fs::copy_file(kFixture + "/set/request" + std::string(id) + ".yaml",
+                  dir / "set" / ("request" + std::string(id) + ".yaml"));
+  }
+  const std::string padding = "\nlink_padding: [{link_name: panda_link3, padding: 0.02}]\nworld:";
+  (void)edited(dir, "set/scene0001.yaml", "\nworld:", padding, "set/scene0001.yaml");
+  (void)edited(dir, "set/scene0002.yaml", "\nworld:", "\nworld:", "set/scene0002.yaml");
+  (void)edited(dir, "set/scene0003.yaml", "\nworld:", padding, "set/scene0003.yaml");
+  const fs::path experiment = dir / "e.yaml";
+  testing::writeFile(experiment,
+                     "name: pad\ntime: 0.2\ntrials: 1\nenvironments:\n  - {name: box, "
+                     "problem_set: set, moveit: arm.yaml}\npipelines:\n  - {name: u}\n");
+  const std::string log = (dir / "log.txt").string();
+  ASSERT_EQ(testing::run({LESPLAN_CLI_PATH, "bench", experiment.string(), "--db",
+                          (dir / "e.db").string(), "--quiet"},
+                         log),
+            0)
+      << testing::readFile(log);
+  const std::string out = testing::readFile(log);
+  const std::string line = "lesplan: warning: problem set 'box': 2 of 3 problems: ";
+  EXPECT_NE(out.find(line), std::string::npos) << out;
+  EXPECT_EQ(out.find(line), out.rfind(line)) << out;
+  EXPECT_NE(out.find("link_padding: ignored"), std::string::npos) << out;
+  EXPECT_NE(out.find("(and similar)"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace lesplan::bench
