@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
+#include <regex>
 #include <sstream>
 
 #include "lesplan/collision/bullet_collision_checker.h"
@@ -85,7 +87,7 @@ TEST(Srdf, ReadsGroupsStatesAndDisabledCollisions) {
   EXPECT_EQ(srdf.disabledCollisions()[2].link1, "panda_link0");
   EXPECT_EQ(srdf.disabledCollisions()[2].link2, "panda_link3");
   EXPECT_EQ(srdf.disabledCollisions()[2].reason, "Never");
-  EXPECT_NO_THROW(srdf.validate(panda()));
+  EXPECT_TRUE(srdf.validate(panda()).empty());
 }
 
 TEST(Srdf, GroupJointsInTreeOrder) {
@@ -149,7 +151,7 @@ TEST(Srdf, PassiveJointInsideAGroupIsSkipped) {
       "tip_link=\"panda_link8\"/><passive_joint name=\"panda_joint7\"/></group></robot>",
       "passive.srdf");
   EXPECT_EQ(srdf.groupJoints("arm", panda()), kArm);
-  EXPECT_NO_THROW(srdf.validate(panda()));
+  EXPECT_TRUE(srdf.validate(panda()).empty());
   EXPECT_NE(errorOf([] {
               (void)Srdf::fromString(
                   "<robot name=\"p\"><group name=\"a\"><elbow name=\"x\"/></group></robot>",
@@ -162,20 +164,17 @@ TEST(Srdf, Errors) {
   const auto srdf = [](const std::string& body) {
     return Srdf::fromString("<robot name=\"panda\">" + body + "</robot>", "bad.srdf");
   };
-  const std::string unknownLink = errorOf([&] {
-    srdf("<disable_collisions link1=\"panda_link0\" link2=\"panda_link9\" reason=\"Never\"/>")
-        .validate(panda());
-  });
-  EXPECT_NE(unknownLink.find("bad.srdf"), std::string::npos) << unknownLink;
-  EXPECT_NE(unknownLink.find("'panda_link9'"), std::string::npos) << unknownLink;
-  const std::string unknownJoint =
-      errorOf([&] { srdf("<group name=\"a\"><joint name=\"elbow\"/></group>").validate(panda()); });
-  EXPECT_NE(unknownJoint.find("joint 'elbow'"), std::string::npos) << unknownJoint;
+  const std::string unknownJoint = errorOf(
+      [&] { (void)srdf("<group name=\"a\"><joint name=\"elbow\"/></group>").validate(panda()); });
+  EXPECT_NE(unknownJoint.find("bad.srdf: group 'a' names joints 'elbow' that robot 'panda' does "
+                              "not have"),
+            std::string::npos)
+      << unknownJoint;
   const std::string chainLink = errorOf([&] {
-    srdf("<group name=\"a\"><chain base_link=\"panda_link0\" tip_link=\"tool\"/></group>")
+    (void)srdf("<group name=\"a\"><chain base_link=\"panda_link0\" tip_link=\"tool\"/></group>")
         .validate(panda());
   });
-  EXPECT_NE(chainLink.find("link 'tool'"), std::string::npos) << chainLink;
+  EXPECT_NE(chainLink.find("links 'tool'"), std::string::npos) << chainLink;
   const std::string cycle = errorOf([&] {
     (void)srdf(
         "<group name=\"a\"><group name=\"b\"/></group><group name=\"b\"><group "
@@ -202,6 +201,40 @@ TEST(Srdf, Errors) {
             std::string::npos);
   EXPECT_NE(errorOf([] { (void)Srdf::fromFile("/nonexistent.srdf"); }).find("/nonexistent.srdf"),
             std::string::npos);
+}
+
+// An SRDF written for another robot: a group naming joints or links the URDF lacks is an error
+// naming all of them; another <robot name> and disable_collisions of unknown links are warnings
+// (MoveIt warns and goes on), and those pairs are not added.
+TEST(Srdf, AnotherRobotsSrdf) {
+  const Srdf other = Srdf::fromString(
+      "<robot name=\"ur5\"><group name=\"arm\"><joint name=\"panda_joint1\"/></group>"
+      "<disable_collisions link1=\"panda_link0\" link2=\"base_link\" reason=\"Adjacent\"/>"
+      "<disable_collisions link1=\"wrist_1_link\" link2=\"panda_link1\"/>"
+      "<disable_collisions link1=\"panda_link0\" link2=\"panda_link2\"/></robot>",
+      "ur5.srdf");
+  const std::vector<std::string> warnings = other.validate(panda());
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_EQ(warnings[0], "ur5.srdf: written for robot 'ur5', the URDF is of 'panda'");
+  EXPECT_EQ(warnings[1],
+            "ur5.srdf: disable_collisions: ignored the pairs naming links robot 'panda' does not "
+            "have: 'base_link', 'wrist_1_link'");
+  AllowedCollisionMatrix acm(panda().numLinks());
+  other.addDisabledCollisions(acm, panda());
+  EXPECT_EQ(acm.entries().size(), 1u);
+  EXPECT_TRUE(acm.allowed(panda().linkIndex("panda_link0"), panda().linkIndex("panda_link2")));
+
+  const std::string groups = errorOf([] {
+    (void)Srdf::fromString(
+        "<robot name=\"ur5\"><group name=\"manipulator\"><chain base_link=\"base_link\" "
+        "tip_link=\"tool0\"/><joint name=\"shoulder_pan_joint\"/><joint name=\"elbow_joint\"/>"
+        "</group></robot>",
+        "ur5.srdf")
+        .validate(panda());
+  });
+  EXPECT_EQ(groups,
+            "ur5.srdf: group 'manipulator' names joints 'shoulder_pan_joint', 'elbow_joint' and "
+            "links 'base_link', 'tool0' that robot 'panda' does not have");
 }
 
 // ---------------------------------------------------------------- planning scenes
@@ -361,6 +394,100 @@ TEST(MoveItScene, Errors) {
             std::string::npos);
 }
 
+// Every key at every level is a field of its message: a misspelt or repeated one is an error
+// naming the file, the line and the key, with the nearest field.
+TEST(MoveItScene, UnknownAndRepeatedKeysAreErrors) {
+  EXPECT_EQ(sceneError("name: a\nwrold:\n  collision_objects: []\n").substr(0, 76),
+            "s.yaml:2: unknown key 'wrold' in planning scene; did you mean 'world'? (know");
+  const std::string twice = sceneError(withObject("{id: a}") + "world: {}\n");
+  EXPECT_NE(twice.find("s.yaml:4: duplicate key 'world' (first on line 1)"), std::string::npos)
+      << twice;
+  const std::string nested = sceneError("robot_state:\n  joint_sate: {name: [a], position: [1]}\n");
+  EXPECT_NE(nested.find("s.yaml:2: robot_state: unknown key 'joint_sate' in robot state; did you "
+                        "mean 'joint_state'?"),
+            std::string::npos)
+      << nested;
+  EXPECT_NE(sceneError("object_colors: [{id: a, colour: {r: 1}}]\n").find("unknown key 'colour'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("object_colors: [{id: a, color: {r: red}}]\n")
+                .find("object_colors[0].color.r: expected a number, got 'red'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("link_padding: [{link_name: panda_link1, pading: 0.1}]\n")
+                .find("did you mean 'padding'?"),
+            std::string::npos);
+  EXPECT_NE(sceneError("world: {octomap: {octomap: {dat: []}}}\n").find("unknown key 'dat'"),
+            std::string::npos);
+  EXPECT_NE(sceneError(withObject("{id: a, type: {key: '', dbb: ''}}")).find("unknown key 'dbb'"),
+            std::string::npos);
+  EXPECT_NE(sceneError("robot_state: {joint_state: {header: {stamp: {secs: 0, nsec: 0}}}}\n")
+                .find("unknown key 'nsec' in time stamp"),
+            std::string::npos);
+  EXPECT_NE(sceneError("robot_state: {joint_state: {name: [a], position: [1], velocity: [fast]}}\n")
+                .find("velocity[0]: expected a number"),
+            std::string::npos);
+}
+
+// The virtual joint's pose (multi_dof_joint_state) would move the robot against the obstacles:
+// the identity loads, any other pose is an error naming the joint.
+TEST(MoveItScene, MultiDofJointStateMustBeTheIdentity) {
+  const std::string state =
+      "robot_state:\n  multi_dof_joint_state:\n    joint_names: [virtual_joint]\n"
+      "    transforms: [{translation: {x: X}, rotation: {w: 1}}]\n";
+  auto with = [&](const std::string& x) { return std::regex_replace(state, std::regex("X"), x); };
+  EXPECT_TRUE(sceneError(with("0")).empty());
+  const std::string moved = sceneError(with("0.5"));
+  EXPECT_NE(moved.find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0]: joint "
+                       "'virtual_joint' has a pose other than the identity"),
+            std::string::npos)
+      << moved;
+  EXPECT_NE(sceneError("robot_state: {multi_dof_joint_state: {joint_names: [v], transforms: []}}")
+                .find("0 transforms for 1 joint names"),
+            std::string::npos);
+}
+
+// Fields that change the problem but are ignored (link padding, link scale) are one warning line
+// each naming the field and the links; the defaults MoveIt writes give none.
+TEST(MoveItScene, IgnoredPaddingAndScaleAreWarnings) {
+  const MoveItScene quiet = MoveItScene::fromYamlString(
+      "link_padding: [{link_name: panda_link1, padding: 0}]\n"
+      "link_scale: [{link_name: panda_link1, scale: 1}]\n",
+      panda(), "s.yaml");
+  EXPECT_TRUE(quiet.warnings.empty());
+  const MoveItScene padded = MoveItScene::fromYamlString(
+      "name: x\nlink_padding:\n  - {link_name: panda_link1, padding: 0.05}\n"
+      "link_scale: [{link_name: panda_link2, scale: 1.5}]\n",
+      panda(), "s.yaml");
+  ASSERT_EQ(padded.warnings.size(), 2u);
+  EXPECT_EQ(padded.warnings[0],
+            "s.yaml:3: link_padding: ignored: lesplan does not apply a padding to robot links "
+            "('panda_link1' 0.05)");
+  EXPECT_NE(padded.warnings[1].find("s.yaml:4: link_scale: ignored"), std::string::npos);
+  EXPECT_NE(padded.warnings[1].find("'panda_link2' 1.5"), std::string::npos);
+}
+
+// Every scene and request shipped in tests/data/moveit, as MotionBenchMaker or `lesplan
+// generate-problems` writes them, loads without warnings.
+TEST(MoveItScene, ShippedScenesAndRequestsLoadWithoutWarnings) {
+  std::size_t scenes = 0, requests = 0;
+  for (const auto& f :
+       std::filesystem::recursive_directory_iterator(LESPLAN_MOVEIT_TEST_DATA_DIR)) {
+    const std::string name = f.path().filename().string();
+    const std::string path = f.path().string();
+    if (f.path().extension() != ".yaml" || name.find("lesplan") != std::string::npos) continue;
+    std::vector<std::string> warnings;
+    if (name.rfind("scene", 0) == 0) {
+      warnings = MoveItScene::fromYamlFile(path, panda()).warnings;
+      ++scenes;
+    } else if (name.rfind("request", 0) == 0) {
+      warnings = MotionPlanRequest::fromYamlFile(path).warnings;
+      ++requests;
+    }
+    EXPECT_TRUE(warnings.empty()) << path << ": " << warnings.front();
+  }
+  EXPECT_GT(scenes, 10u);
+  EXPECT_GT(requests, 10u);
+}
+
 // The same obstacle from MoveIt YAML and from lesplan's scene YAML: identical primitives.
 TEST(MoveItScene, AgreesWithLesplanSceneFiles) {
   const double r = 0.3, p = -0.5, y = 1.2;
@@ -518,6 +645,45 @@ TEST(MotionPlanRequest, Errors) {
               (void)MotionPlanRequest::fromYamlString("goal_constraints: []\n");
             }).find("group_name: missing key"),
             std::string::npos);
+}
+
+// A request's keys at every level are fields of its message; numeric fields must be numbers even
+// when lesplan does not use them.
+TEST(MotionPlanRequest, UnknownKeysAndNonNumbersAreErrors) {
+  const std::string one = "  - joint_constraints: [{joint_name: panda_joint1, position: 0}]\n";
+  const std::string start = requestError(one, "start_sate: {joint_state: {}}\n");
+  EXPECT_NE(start.find("r.yaml:4: unknown key 'start_sate' in motion plan request; did you mean "
+                       "'start_state'?"),
+            std::string::npos)
+      << start;
+  const std::string heavy = requestError(
+      "  - joint_constraints: [{joint_name: panda_joint1, position: 0, weight: heavy}]\n");
+  EXPECT_NE(heavy.find("r.yaml:3: goal_constraints[0].joint_constraints[0].weight: expected a "
+                       "number, got 'heavy'"),
+            std::string::npos)
+      << heavy;
+  EXPECT_NE(requestError("  - joint_constraints: [{joint_name: a, position: 0, tolerance_above: "
+                         "wide}]\n")
+                .find("tolerance_above: expected a number"),
+            std::string::npos);
+  EXPECT_NE(requestError(one, "max_velocity_scaling_factor: fast\n")
+                .find("r.yaml:4: max_velocity_scaling_factor: expected a number"),
+            std::string::npos);
+  EXPECT_NE(requestError(one, "workspace_parameters: {min_corner: {x: 0, w: 1}}\n")
+                .find("unknown key 'w' in point"),
+            std::string::npos);
+  EXPECT_NE(requestError("  - joint_constraints: [{joint_name: a, positon: 0}]\n")
+                .find("did you mean 'position'?"),
+            std::string::npos);
+  EXPECT_NE(requestError(one, "group_name: other\n").find("duplicate key 'group_name'"),
+            std::string::npos);
+  const MotionPlanRequest withReference = MotionPlanRequest::fromYamlString(
+      "group_name: panda_arm\ngoal_constraints:\n" + one + "reference_trajectories: [{}]\n",
+      "r.yaml");
+  ASSERT_EQ(withReference.warnings.size(), 1u);
+  EXPECT_NE(withReference.warnings[0].find("r.yaml:4: reference_trajectories: ignored"),
+            std::string::npos)
+      << withReference.warnings[0];
 }
 
 // ---------------------------------------------------------------- the cone in Bullet

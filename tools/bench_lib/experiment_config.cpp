@@ -416,7 +416,7 @@ void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConf
   config.seconds = positiveDouble(ctx, root["time"], "time");
   if (root["trials"])
     config.trials = static_cast<int>(integer(ctx, root["trials"], "trials", 1, kMaxTrials));
-  if (root["seed"]) config.seed = static_cast<std::uint64_t>(integer(ctx, root["seed"], "seed", 0));
+  if (root["seed"]) config.seed = ctx.readUnsigned(root["seed"], "seed");  // as plan --seed
   if (root["period"]) config.period = positiveDouble(ctx, root["period"], "period");
   if (root["iterations"])
     config.iterations = iterationBudget(ctx, root["iterations"], "iterations");
@@ -522,6 +522,7 @@ std::string checkEnvironment(const YamlReader& ctx, const ExperimentConfig& conf
     ctx.failAt(e.line, key, err.what());
   }
   e.ignoredJoints = env->ignoredJoints;
+  e.warnings = env->warnings;
   if (config.strict && !e.ignoredJoints.empty()) {
     ctx.failAt(e.line, key,
                "the start state gives values of joints the URDF declares fixed: " +

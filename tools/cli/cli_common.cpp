@@ -53,6 +53,13 @@ void reportIgnoredJoints(const Environment& env, bool strict) {
                names.c_str(), file.c_str());
 }
 
+/// The environment's warnings (Environment::warnings), one line each on stderr.
+void reportWarnings(const Environment& env) {
+  for (const std::string& w : env.warnings) {
+    std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
+  }
+}
+
 /// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would
 /// otherwise be dropped silently: the environment would be --env's or --env-file's).
 void requireNoMoveItFlags(const MoveItProblemSpec& m) {
@@ -209,6 +216,7 @@ void addEnvironmentOptions(CLI::App& cmd, const std::shared_ptr<EnvironmentOptio
 std::unique_ptr<Environment> commandEnvironment(const EnvironmentOptions& o) {
   std::unique_ptr<Environment> env = namedEnvironment(o);
   reportIgnoredJoints(*env, o.strict);
+  reportWarnings(*env);
   return env;
 }
 

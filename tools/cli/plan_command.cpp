@@ -88,6 +88,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   j["dimension"] = env.problem.space.dimension();
   j["coordinates"] = env.coordinateNames();
   j["ignored_joints"] = env.ignoredJoints;
+  j["warnings"] = env.warnings;
   j["sampler"] = o.sampler;
   j["growth"] = o.growth;
   j["processing"] = o.processing;

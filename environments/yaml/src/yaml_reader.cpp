@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <set>
+#include <limits>
+#include <map>
+
+#include "lesplan/core/nearest_name.h"
 
 namespace lesplan {
 namespace {
@@ -14,6 +17,16 @@ std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
+}
+
+/// `text` with bytes outside printable ASCII as '?', cut to YamlReader::kMaxEchoed characters.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (out.size() == YamlReader::kMaxEchoed) return out + "...";
+    out += c >= 0x20 && c < 0x7f ? c : '?';
+  }
+  return out;
 }
 
 }  // namespace
@@ -48,12 +61,22 @@ void YamlReader::fail(const YAML::Node& at, const std::string& key,
   failAt(line(at), key, message);
 }
 
-void YamlReader::failAt(int line, const std::string& key, const std::string& message) const {
+std::string YamlReader::message(const YAML::Node& at, const std::string& key,
+                                const std::string& message) const {
+  return formatted(line(at), key, message);
+}
+
+std::string YamlReader::formatted(int line, const std::string& key,
+                                  const std::string& message) const {
   std::string where = source_;
   if (!where.empty() && line > 0) where += ":" + std::to_string(line);
   if (!where.empty()) where += ": ";
   if (!key.empty()) where += style_ == KeyStyle::kQuoted ? "key '" + key + "': " : key + ": ";
-  throw Error(where + message);
+  return where + message;
+}
+
+void YamlReader::failAt(int line, const std::string& key, const std::string& message) const {
+  throw Error(formatted(line, key, message));
 }
 
 std::string YamlReader::describe(const YAML::Node& node) {
@@ -65,25 +88,45 @@ std::string YamlReader::describe(const YAML::Node& node) {
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+      return "'" + printable(node.Scalar()) + "'";
     default:
       return "an undefined value";
   }
 }
 
+std::string YamlReader::kindOf(const YAML::Node& node) {
+  return node.IsScalar() ? "a scalar" : describe(node);
+}
+
+void YamlReader::requireDocumentMap(const YAML::Node& root, const std::string& what) const {
+  if (!root.IsMap()) {
+    failAt(0, "",
+           "not a " + what + ": the file is not a YAML mapping (it holds " + kindOf(root) + ")");
+  }
+}
+
 void YamlReader::checkKeys(const YAML::Node& node, const std::string& key,
-                           const std::vector<std::string>& valid) const {
+                           const std::vector<std::string>& valid, const std::string& what) const {
   if (!node.IsMap()) fail(node, key, "expected a map, got " + describe(node));
   const std::string validList = joined(valid);
-  std::set<std::string> seen;
+  std::map<std::string, int> seen;  // name -> line of its first occurrence
   for (auto it = node.begin(); it != node.end(); ++it) {
     const YAML::Node k = it->first;  // a copy: operator-> returns a temporary proxy
     if (!k.IsScalar()) fail(k, key, "map keys must be plain names (valid: " + validList + ")");
     const std::string& name = k.Scalar();
     if (std::find(valid.begin(), valid.end(), name) == valid.end()) {
-      fail(k, child(key, name), "unknown key (valid keys: " + validList + ")");
+      const std::optional<std::string> near = nearestName(name, valid, typoDistance(name));
+      const std::string hint = near ? "; did you mean '" + *near + "'?" : "";
+      if (what.empty())
+        fail(k, child(key, name), "unknown key (valid keys: " + validList + ")" + hint);
+      fail(k, key, "unknown key '" + name + "' in " + what + hint + " (known: " + validList + ")");
     }
-    if (!seen.insert(name).second) fail(k, child(key, name), "duplicate key");
+    const auto [first, inserted] = seen.emplace(name, line(k));
+    if (!inserted) {
+      const std::string firstLine = " (first on line " + std::to_string(first->second) + ")";
+      if (what.empty()) fail(k, child(key, name), "duplicate key" + firstLine);
+      fail(k, key, "duplicate key '" + name + "'" + firstLine);
+    }
   }
 }
 
@@ -111,16 +154,31 @@ std::optional<double> YamlReader::toNumber(const YAML::Node& node) {
   return value;
 }
 
-std::optional<std::int64_t> YamlReader::toInteger(const YAML::Node& node) {
+namespace {
+
+/// The whole of the scalar `node` as a decimal integer of type T (optional leading '+'), or
+/// nullopt.
+template <class T>
+std::optional<T> parseInteger(const YAML::Node& node) {
   if (!node.IsScalar()) return std::nullopt;
   const std::string& s = node.Scalar();
   const char* first = s.data();
   const char* last = s.data() + s.size();
   if (first != last && *first == '+') ++first;
-  std::int64_t value = 0;
+  T value = 0;
   const auto [end, ec] = std::from_chars(first, last, value);
   if (ec != std::errc() || end != last || first == last) return std::nullopt;
   return value;
+}
+
+}  // namespace
+
+std::optional<std::int64_t> YamlReader::toInteger(const YAML::Node& node) {
+  return parseInteger<std::int64_t>(node);
+}
+
+std::optional<std::uint64_t> YamlReader::toUnsigned(const YAML::Node& node) {
+  return parseInteger<std::uint64_t>(node);
 }
 
 double YamlReader::readDouble(const YAML::Node& node, const std::string& key) const {
@@ -137,6 +195,17 @@ std::int64_t YamlReader::readInt(const YAML::Node& node, const std::string& key)
   requireDefined(node, key);
   const std::optional<std::int64_t> value = toInteger(node);
   if (!value) fail(node, key, "expected an integer, got " + describe(node));
+  return *value;
+}
+
+std::uint64_t YamlReader::readUnsigned(const YAML::Node& node, const std::string& key) const {
+  requireDefined(node, key);
+  const std::optional<std::uint64_t> value = toUnsigned(node);
+  if (!value) {
+    fail(node, key,
+         "expected an integer in [0, " + std::to_string(std::numeric_limits<std::uint64_t>::max()) +
+             "], got " + describe(node));
+  }
   return *value;
 }
 
