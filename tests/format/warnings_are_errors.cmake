@@ -7,7 +7,7 @@ file(MAKE_DIRECTORY "${WORK}")
 function(expect_error name code)
   set(source "${WORK}/${name}.cpp")
   file(WRITE "${source}" "${code}\n")
-  execute_process(COMMAND ${CXX} -std=c++20 ${flags} -fsyntax-only "${source}"
+  execute_process(COMMAND ${CXX} -std=c++20 ${flags} -c "${source}" -o "${WORK}/${name}.o"
     RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_VARIABLE out)
   if(status EQUAL 0)
     message(FATAL_ERROR "${name}: compiled without an error")

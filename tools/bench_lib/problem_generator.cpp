@@ -3,9 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -323,22 +326,43 @@ std::string requestText(const std::string& header, const std::string& group,
 
 // ---- checking ----------------------------------------------------------------------------------
 
-/// A scratch file for the scene being checked, removed on destruction.
-struct ScratchFile {
-  fs::path path = fs::temp_directory_path() /
-                  ("lesplan-generate-problems-" + std::to_string(::getpid()) + "-scene.yaml");
-  ScratchFile() = default;
+/// A scratch file for the scene being checked: created exclusively (mkstemps: a unique name, mode
+/// 0600, never an existing file or a symlink planted there) and written through its descriptor;
+/// removed on destruction.
+class ScratchFile {
+ public:
+  ScratchFile() {
+    std::string name =
+        (fs::temp_directory_path() / "lesplan-generate-problems-XXXXXX-scene.yaml").string();
+    fd_ = ::mkstemps(name.data(), static_cast<int>(std::strlen("-scene.yaml")));
+    if (fd_ < 0) {
+      throw Error("cannot create a scratch scene in '" + fs::temp_directory_path().string() +
+                  "': " + std::strerror(errno));
+    }
+    path_ = name;
+  }
   ScratchFile(const ScratchFile&) = delete;
   ScratchFile& operator=(const ScratchFile&) = delete;
   ~ScratchFile() {
+    ::close(fd_);
     std::error_code ignored;
-    fs::remove(path, ignored);
+    fs::remove(path_, ignored);
   }
+  [[nodiscard]] const fs::path& path() const { return path_; }
   void write(const std::string& text) const {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) throw Error("cannot write the scratch scene '" + path.string() + "'");
+    bool ok = ::ftruncate(fd_, 0) == 0;
+    for (std::size_t done = 0; ok && done < text.size();) {
+      const ssize_t n =
+          ::pwrite(fd_, text.data() + done, text.size() - done, static_cast<off_t>(done));
+      ok = n > 0;
+      if (ok) done += static_cast<std::size_t>(n);
+    }
+    if (!ok) throw Error("cannot write the scratch scene '" + path_.string() + "'");
   }
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
 };
 
 /// The robot as the problems see it: the group's joints, limits and the hand link.
@@ -456,7 +480,7 @@ GeneratedProblem generateOne(const ProblemGeneratorOptions& o, const RobotInfo& 
   for (int draw = 1; draw <= o.maxSceneDraws; ++draw) {
     const ScenarioDraw scene = drawScenario(o.scenario, rng);
     scratch.write(sceneText("", o.scenario + "_" + id, info.name, scene, info.joints, nullptr));
-    CheckedWorld world(o, info, scratch.path.string());
+    CheckedWorld world(o, info, scratch.path().string());
     const std::optional<State> start = sampleState(rng, info, world, scene.start, o.maxStateDraws);
     if (!start) continue;
     for (int g = 0; g < o.maxGoalDraws; ++g) {
