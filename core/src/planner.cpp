@@ -224,13 +224,12 @@ void Planner::refineNewBest() {
   RefinementStats& r = stats_.refinement;
   const double t0 = stopwatchSeconds();
   const std::uint64_t checks0 = modules_.collision->counters().motionChecks;
-  // The first solution is refined in full (up to the run's own deadline); later ones while the
-  // refinement's motion checks are below the share of the run's (a count, so that the schedule
-  // is the same in every run of the same seed and iteration budget).
-  const bool first = r.calls == 0 && r.skipped == 0;
+  // Refined while refinement's motion checks are below the share of the run's (a count, so that
+  // the schedule is the same in every run of the same seed and iteration budget); the first
+  // solution always is (nothing spent yet), in full: every call runs to the run's deadline.
   const double allowance =
       options_.refineShare * static_cast<double>(checks0) - static_cast<double>(r.motionChecks);
-  if (!first && !(allowance > 0.0)) {
+  if (!(allowance > 0.0)) {
     ++r.skipped;
     return;
   }

@@ -466,6 +466,47 @@ TEST(LeanConnectGrowth, EachOfSeveralGoalStatesAndAGoalRegionCanBeReached) {
   expectValidConnectedGraph(*planner, *env);
 }
 
+/// The start (0.1, 0.5) shut in a closed box [0.04, 0.16] x [0.44, 0.56] (no solution), the goal
+/// (0.9, 0.5) in the open; eta 0.05. The start's tree can grow only inside the box and most of its
+/// steps are blocked; the goal's grows nearly every time.
+std::unique_ptr<Environment> startInAClosedBox() {
+  std::vector<AxisBox> boxes;
+  addBoxWithOpening(boxes, 0.04, 0.44, 0.16, 0.56, 0.0);
+  return pointWorld(std::move(boxes), std::make_unique<GoalState>(state2(0.9, 0.5), 0.0), 0.05);
+}
+
+/// The sizes of the start and goal trees after `iterations` with the options.
+std::pair<std::size_t, std::size_t> leanTreeSizes(const Environment& env,
+                                                  LeanConnectOptions options, std::uint64_t seed,
+                                                  std::uint64_t iterations) {
+  auto growth = std::make_unique<LeanConnectGrowth>(options);
+  const LeanConnectGrowth& lean = *growth;
+  auto planner = makePlanner(env, std::move(growth), "uniform", "none", seed);
+  for (std::uint64_t i = 0; i < iterations; ++i) planner->iterate();
+  EXPECT_TRUE(lean.bidirectional());
+  return {lean.startTreeSize(), lean.goalTreeSize()};
+}
+
+// Balanced trees (VAMP's RRTC `balance`, `tree_ratio`): the smaller tree keeps extending while
+// the other is more than tree_ratio larger, so a tree that rarely grows holds the other back; the
+// goal tree's CONNECT steps towards the start tree's new vertices are the only slack. Without
+// balance the trees alternate and the free tree outgrows the boxed one many times over.
+TEST(LeanConnectGrowth, BalanceKeepsTheFreeTreeWithinTheRatioOfTheBlockedOne) {
+  const auto env = startInAClosedBox();
+  for (std::uint64_t seed : {1, 2, 3}) {
+    LeanConnectOptions options;
+    const auto [start, goal] = leanTreeSizes(*env, options, seed, 600);
+    options.balance = false;
+    const auto [startAlone, goalAlone] = leanTreeSizes(*env, options, seed, 600);
+    RecordProperty("balanced_" + std::to_string(seed),
+                   std::to_string(start) + "/" + std::to_string(goal));
+    RecordProperty("alternating_" + std::to_string(seed),
+                   std::to_string(startAlone) + "/" + std::to_string(goalAlone));
+    EXPECT_LE(goal, 3 * start) << "seed " << seed;
+    EXPECT_GT(goalAlone, 5 * startAlone) << "seed " << seed;
+  }
+}
+
 TEST(LeanConnectGrowth, SameSeedGivesTheSameGraph) {
   expectSameSeedGivesTheSameGraph<LeanConnectGrowth>();
 }
