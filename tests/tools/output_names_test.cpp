@@ -113,6 +113,43 @@ fs::path armWithJoint2Named(const TempDir& tmp, const std::string& xmlName,
 
 // A joint named a,"b: plan --out writes path.csv, tree.csv, trajectory.yaml, summary.json and
 // robot.json that read back with the name; validate reads path.csv back.
+/// The cells of one Markdown table row "| a | b |": split at each '|' not preceded by '\\',
+/// each unescaped and trimmed.
+std::vector<std::string> markdownRowCells(const std::string& row) {
+  std::vector<std::string> cells;
+  std::string cell;
+  for (std::size_t i = 1; i < row.size(); ++i) {
+    if (row[i] == '\\' && i + 1 < row.size() && row[i + 1] == '|') {
+      cell += '|';
+      ++i;
+    } else if (row[i] == '|') {
+      cells.push_back(cell.substr(1, cell.size() - 2));
+      cell.clear();
+    } else {
+      cell += row[i];
+    }
+  }
+  return cells;
+}
+
+// Reports (report.md) and OMPL's benchmark logs (`lesplan export`) are read by line and by cell:
+// a name keeps its cell, and its line, whatever it holds.
+TEST(MarkdownAndLogText, NamesKeepTheirCellAndTheirLine) {
+  for (const std::string& name : kAwkward) {
+    using bench::markdownCell, bench::oneLine;
+    const std::string row = "| " + markdownCell(name) + " | " + markdownCell("x|y") + " |";
+    EXPECT_EQ(row.find_first_of("\r\n"), std::string::npos) << name;
+    const std::vector<std::string> cells = markdownRowCells(row);
+    ASSERT_EQ(cells.size(), 2u) << row;
+    EXPECT_EQ(cells[0], oneLine(name)) << name;
+    EXPECT_EQ(cells[1], "x|y");
+    const std::string line = oneLine(name);
+    EXPECT_EQ(line.size(), name.size()) << name;
+    for (const char c : line) EXPECT_GE(static_cast<unsigned char>(c), 0x20) << name;
+  }
+  EXPECT_EQ(bench::oneLine("a\nb\rc\td"), "a b c d");
+}
+
 TEST(OutputNames, JointNameWithCommaAndQuoteReadsBack) {
   TempDir tmp("output_names");
   const std::string name = "a,\"b";

@@ -105,6 +105,23 @@ bool isPlainWord(std::string_view text) {
 
 }  // namespace
 
+std::string oneLine(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == '\x7f') c = ' ';
+  }
+  return out;
+}
+
+std::string markdownCell(std::string_view text) {
+  std::string out;
+  for (const char c : oneLine(text)) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 std::string csvQuoted(std::string_view field) {
   std::string out = "\"";
   for (const char c : field) out += c == '"' ? std::string("\"\"") : std::string(1, c);

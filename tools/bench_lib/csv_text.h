@@ -45,6 +45,14 @@ void appendCoordinates(std::string& s, ConstStateRef x, const char* separator = 
 /// A YAML flow sequence of the yamlScalar of each name: [a, b, "c,d"].
 [[nodiscard]] std::string yamlList(const std::vector<std::string>& names);
 
+/// `text` as the text of one Markdown table cell: each '|' escaped ("\\|"), each CR, LF or other
+/// control character a space, so that a name cannot end the cell or the row.
+[[nodiscard]] std::string markdownCell(std::string_view text);
+
+/// `text` on one line, for line-based formats (OMPL's benchmark log): each CR, LF or other
+/// control character a space.
+[[nodiscard]] std::string oneLine(std::string_view text);
+
 /// One record of a CSV text: its fields and the line it starts on (1-based).
 struct CsvRecord {
   std::size_t line = 0;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_lib/csv_text.h"
 #include "bench_lib/output_paths.h"
 #include "bench_lib/write_file_atomically.h"
 
@@ -63,13 +64,13 @@ void appendHeader(std::string& out, const ExperimentRecord& e) {
   char buf[128];
   const std::string version = e.version.rfind("lesplan ", 0) == 0 ? e.version.substr(8) : "0.1.0";
   out += "lesplan version " + version + "\n";
-  out += "Experiment " + e.name + "\n";
+  out += "Experiment " + oneLine(e.name) + "\n";
   out += "3 experiment properties\n";
-  out += "environment TEXT = " + e.environment + "\n";
+  out += "environment TEXT = " + oneLine(e.environment) + "\n";
   out += "config_hash TEXT = " + e.configHash + "\n";
   std::snprintf(buf, sizeof buf, "progress_period REAL = %.10g\n", e.period);
   out += buf;
-  out += "Running on " + (e.hostname.empty() ? std::string("unknown") : e.hostname) + "\n";
+  out += "Running on " + (e.hostname.empty() ? std::string("unknown") : oneLine(e.hostname)) + "\n";
   out += "Starting at " + e.date + "\n";
   out += "<<<|\n" + e.setup + "\n|>>>\n";
   out += "<<<|\n" + e.cpuinfo + "\n|>>>\n";
@@ -141,8 +142,8 @@ std::string omplLogText(BenchmarkDatabase& db, const ExperimentRecord& experimen
   out += std::to_string(planners.size()) + " planners\n";
   for (const PlannerRecord& p : planners) {
     const auto settings = parsePlannerSettings(p.settings);
-    out += p.name + "\n" + std::to_string(settings.size()) + " common properties\n";
-    for (const auto& [k, v] : settings) out += k + " = " + v + "\n";
+    out += oneLine(p.name) + "\n" + std::to_string(settings.size()) + " common properties\n";
+    for (const auto& [k, v] : settings) out += oneLine(k) + " = " + oneLine(v) + "\n";
     appendRuns(out, c, experiment.id, p, runProps, progressProps);
   }
   return out;

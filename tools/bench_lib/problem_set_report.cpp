@@ -123,11 +123,8 @@ std::string invalidProblemsMd(const std::vector<const ExperimentRecord*>& invali
   std::string md = "\nInvalid problems (recorded, not run; not in the table): " +
                    std::to_string(invalid.size()) + "\n\n| problem | reason |\n|---|---|\n";
   for (const ExperimentRecord* e : invalid) {
-    std::string reason = e->invalid;  // a '|' would end the table's cell
-    for (std::size_t at = 0; (at = reason.find('|', at)) != std::string::npos; at += 2) {
-      reason.replace(at, 1, "\\|");
-    }
-    md += "| " + text(configOf(*e), "problem") + " | " + reason + " |\n";
+    md += "| " + markdownCell(text(configOf(*e), "problem")) + " | " + markdownCell(e->invalid) +
+          " |\n";
   }
   return md;
 }
@@ -157,7 +154,7 @@ void summariseProblemSets(BenchmarkDatabase& db, const std::vector<ExperimentRec
           "(s) | initial cost | final cost |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& [name, runs] : pipelines) {
       const SetSummary s = summarise(runs);
-      md += "| " + name + " | " + std::to_string(s.problems) + " | " +
+      md += "| " + markdownCell(name) + " | " + std::to_string(s.problems) + " | " +
             std::to_string(runs.runs.size()) + " | " + num(100.0 * s.solved) + " % | " +
             num(s.ttfsMedian) + " | " + num(s.ttfsP95) + " | " + num(s.initialCost) + " | " +
             num(s.finalCost) + " |\n";

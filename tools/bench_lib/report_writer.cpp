@@ -144,7 +144,7 @@ void summarise(const ExperimentRecord& e, const std::vector<PlannerData>& planne
     const double success = n > 0 ? solved / n : 0.0;
     const double rate = meanIterationRate(p);
     const double firstMedian = median(first);
-    md += "| " + p.planner.name + " | " + std::to_string(p.runs.size()) + " | " +
+    md += "| " + markdownCell(p.planner.name) + " | " + std::to_string(p.runs.size()) + " | " +
           num(100.0 * success, "%.0f") + " % | " + num(firstMedian) + " | " + num(rate, "%.0f") +
           " |";
     if (withRatio) md += " " + ratio(rate, referenceRate) + " |";
@@ -181,8 +181,8 @@ void compare(const ExperimentRecord& e, const std::vector<PlannerData>& planners
       for (std::size_t j = i + 1; j < planners.size(); ++j) {
         const std::vector<double> b = costsAt(planners[j], c, e);
         const MannWhitneyResult t = mannWhitneyU(a, b);
-        md += "| " + num(c.time) + " | " + planners[i].planner.name + " | " +
-              planners[j].planner.name + " | " + std::to_string(a.size()) + " | " +
+        md += "| " + num(c.time) + " | " + markdownCell(planners[i].planner.name) + " | " +
+              markdownCell(planners[j].planner.name) + " | " + std::to_string(a.size()) + " | " +
               std::to_string(b.size()) + " | " + num(t.u1, "%.1f") + " | " +
               (t.exact ? std::string("exact") : num(t.z, "%.3f")) + " | " + num(t.p, "%.3g") +
               " |\n";
