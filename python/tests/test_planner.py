@@ -306,3 +306,18 @@ def test_ctrl_c_stops_run_between_iterations_and_the_planner_goes_on():
     n = planner.stats.iterations
     assert n > 0
     assert planner.run(iterations=10).iterations == n + 10
+
+
+def test_scene_fields_that_are_ignored_are_listed_as_warnings(source, tmp_path):
+    data = source / "tests/data/moveit"
+    problems = data / "arm-sets/shelf"
+    scene = (problems / "scene0001.yaml").read_text()
+    padded = tmp_path / "scene.yaml"
+    padded.write_text(scene.replace(
+        "\nworld:", "\nlink_padding: [{link_name: panda_link3, padding: 0.02}]\nworld:", 1))
+    files = dict(urdf=str(source / "environments/robot/data/panda.urdf"),
+                 srdf=str(data / "panda.srdf"), group="panda_arm",
+                 request=str(problems / "request0001.yaml"))
+    env = lesplan.Environment.from_moveit(**files, scene=str(padded))
+    assert len(env.warnings) == 1 and "link_padding" in env.warnings[0]
+    assert lesplan.Environment.from_moveit(**files, scene=str(problems / "scene0001.yaml")).warnings == []
