@@ -124,6 +124,25 @@ TEST(MoveItFilesCli, SrdfOfAnotherRobotWarns) {
   EXPECT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
 }
 
+// MoveIt warns when a scene's robot_model_name is not the loaded robot's and uses the scene.
+TEST(MoveItFilesCli, SceneOfAnotherRobotModelWarns) {
+  testing::TempDir dir("moveit-model-name");
+  const std::string scene =
+      edited(dir, "scene0001.yaml", "robot_model_name: panda", "robot_model_name: ur5");
+  std::vector<std::string> cmd = planCommand(scene, kFixture + "/set/request0001.yaml");
+  cmd.insert(cmd.end(), {"--out", (dir / "out").string()});
+  const std::string log = (dir / "log.txt").string();
+  const int status = testing::run(cmd, log);
+  EXPECT_TRUE(status == 0 || status == 1) << testing::readFile(log);  // 1: no path in 0.5 s
+  const std::string out = testing::readFile(log);
+  EXPECT_NE(out.find("lesplan: warning: " + scene +
+                     ": robot_model_name 'ur5' is not the URDF's robot 'panda'"),
+            std::string::npos)
+      << out;
+  const nlohmann::json summary = nlohmann::json::parse(testing::readFile(dir / "out/summary.json"));
+  EXPECT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
+}
+
 TEST(MoveItFilesCli, IgnoredLinkPaddingWarnsAndSummaryListsIt) {
   testing::TempDir dir("moveit-padding");
   const std::string scene =

@@ -52,6 +52,12 @@ MoveItInputs readInputs(const MoveItProblemSpec& spec) {
   RobotModel robot = full.withActiveJoints(joints);
   MoveItScene scene =
       spec.scene.empty() ? MoveItScene{} : MoveItScene::fromYamlFile(spec.scene, robot);
+  if (!scene.robotModelName.empty() && scene.robotModelName != full.name()) {
+    // MoveIt warns the same way and uses the scene with the loaded robot.
+    warnings.push_back(spec.scene + ": robot_model_name '" + scene.robotModelName +
+                       "' is not the URDF's robot '" + full.name() +
+                       "'; the scene is used with the URDF's robot");
+  }
   return {std::move(robot), std::move(srdf),    std::move(joints),
           std::move(scene), std::move(request), std::move(warnings)};
 }

@@ -53,7 +53,7 @@ namespace lesplan {
 /// ...)", as is a repeated key. Numeric fields must be numbers even when not used.
 /// Errors are lesplan::Error, one line: "<source>:<line>: <key>: <message>".
 struct MoveItScene {
-  /// `robot_model_name` as written (not checked against the robot's name).
+  /// `robot_model_name` as written (makeMoveItEnvironment warns when it is not the URDF's robot).
   std::string robotModelName;
   Scene scene;
   std::map<std::string, double> jointPositions;
