@@ -48,6 +48,19 @@ inline void writeFile(const std::filesystem::path& path, const std::string& text
   std::ofstream(path) << text;
 }
 
+/// The whole text of the file at `path` ("" when it cannot be read).
+inline std::string readTextFile(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+/// `text` as one word of a POSIX shell command line (single-quoted).
+inline std::string shellWord(const std::string& text) {
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 /// What a command printed (stdout and stderr together) and its exit status (-1 when it did not
 /// exit normally or could not be started).
 struct CommandResult {

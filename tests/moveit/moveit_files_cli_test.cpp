@@ -124,22 +124,29 @@ TEST(MoveItFilesCli, SrdfOfAnotherRobotWarns) {
   EXPECT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
 }
 
-// MoveIt warns when a scene's robot_model_name is not the loaded robot's and uses the scene.
-TEST(MoveItFilesCli, SceneOfAnotherRobotModelWarns) {
-  testing::TempDir dir("moveit-model-name");
-  const std::string scene =
-      edited(dir, "scene0001.yaml", "robot_model_name: panda", "robot_model_name: ur5");
+/// `lesplan plan --out` on the fixture's first request with `scene`: what it printed and its
+/// summary.json.
+std::pair<std::string, nlohmann::json> planWithScene(const testing::TempDir& dir,
+                                                     const std::string& scene) {
   std::vector<std::string> cmd = planCommand(scene, kFixture + "/set/request0001.yaml");
   cmd.insert(cmd.end(), {"--out", (dir / "out").string()});
   const std::string log = (dir / "log.txt").string();
   const int status = testing::run(cmd, log);
   EXPECT_TRUE(status == 0 || status == 1) << testing::readFile(log);  // 1: no path in 0.5 s
-  const std::string out = testing::readFile(log);
+  return {testing::readFile(log),
+          nlohmann::json::parse(testing::readFile(dir / "out/summary.json"))};
+}
+
+// MoveIt warns when a scene's robot_model_name is not the loaded robot's and uses the scene.
+TEST(MoveItFilesCli, SceneOfAnotherRobotModelWarns) {
+  testing::TempDir dir("moveit-model-name");
+  const std::string scene =
+      edited(dir, "scene0001.yaml", "robot_model_name: panda", "robot_model_name: ur5");
+  const auto [out, summary] = planWithScene(dir, scene);
   EXPECT_NE(out.find("lesplan: warning: " + scene +
                      ": robot_model_name 'ur5' is not the URDF's robot 'panda'"),
             std::string::npos)
       << out;
-  const nlohmann::json summary = nlohmann::json::parse(testing::readFile(dir / "out/summary.json"));
   EXPECT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
 }
 
@@ -148,15 +155,9 @@ TEST(MoveItFilesCli, IgnoredLinkPaddingWarnsAndSummaryListsIt) {
   const std::string scene =
       edited(dir, "scene0001.yaml",
              "\nworld:", "\nlink_padding: [{link_name: panda_link3, padding: 0.02}]\nworld:");
-  std::vector<std::string> cmd = planCommand(scene, kFixture + "/set/request0001.yaml");
-  cmd.insert(cmd.end(), {"--out", (dir / "out").string()});
-  const std::string log = (dir / "log.txt").string();
-  const int status = testing::run(cmd, log);
-  EXPECT_TRUE(status == 0 || status == 1) << testing::readFile(log);  // 1: no path in 0.5 s
-  const std::string out = testing::readFile(log);
+  const auto [out, summary] = planWithScene(dir, scene);
   EXPECT_NE(out.find("lesplan: warning: " + scene), std::string::npos) << out;
   EXPECT_NE(out.find("link_padding: ignored"), std::string::npos) << out;
-  const nlohmann::json summary = nlohmann::json::parse(testing::readFile(dir / "out/summary.json"));
   ASSERT_EQ(summary.at("warnings").size(), 1u) << summary.dump();
   EXPECT_NE(summary.at("warnings")[0].get<std::string>().find("'panda_link3' 0.02"),
             std::string::npos);

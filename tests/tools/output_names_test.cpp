@@ -19,6 +19,8 @@ namespace lesplan {
 namespace {
 
 namespace fs = std::filesystem;
+using lesplan::testing::readTextFile;
+using lesplan::testing::shellWord;
 using testing::TempDir;
 using testing::writeFile;
 
@@ -32,17 +34,6 @@ const std::vector<std::string> kAwkward = {
     "null",  "True",  "no",  "~",    "1",    "-1.5", "0x1f", "a: b",        "#c",
     "- x",   "[a]",   "{a}", "&a",   "*a",   "!a",   "|",    ">",           "%a",
     "@a",    "`a",    " a ", "a\tb", "\x01", "a\\b", "'a'",  "caf\xc3\xa9", "x-y/z.w_1"};
-
-std::string readFile(const fs::path& path) {
-  std::ifstream f(path);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-std::string shellWord(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 /// The first record of the CSV file at `path` as Python's csv module (RFC 4180) reads it.
 std::vector<std::string> pythonCsvHeader(const fs::path& path) {
@@ -96,13 +87,13 @@ TEST(YamlText, ScalarsReadBackAsTheString) {
 fs::path armWithJoint2Named(const TempDir& tmp, const std::string& xmlName,
                             const std::string& yamlName) {
   const std::string data = kSource + "/tests/data";
-  std::string urdf = readFile(data + "/lesplan_test_description/urdf/lesplan_test_arm.urdf");
+  std::string urdf = readTextFile(data + "/lesplan_test_description/urdf/lesplan_test_arm.urdf");
   const std::string from = "<joint name=\"joint2\"";
   const std::size_t at = urdf.find(from);
   EXPECT_NE(at, std::string::npos);
   urdf.replace(at, from.size(), "<joint name=\"" + xmlName + "\"");
   writeFile(tmp / "arm.urdf", urdf);
-  std::string env = readFile(data + "/lesplan_test_arm_env.yaml");
+  std::string env = readTextFile(data + "/lesplan_test_arm_env.yaml");
   const std::string oldUrdf = "package://lesplan_test_description/urdf/lesplan_test_arm.urdf";
   env.replace(env.find(oldUrdf), oldUrdf.size(), (tmp / "arm.urdf").string());
   env.replace(env.find("package_paths: [.]"), 18, "package_paths: [" + data + "]");
@@ -167,9 +158,9 @@ TEST(OutputNames, JointNameWithCommaAndQuoteReadsBack) {
   const YAML::Node trajectory = YAML::LoadFile((out / "trajectory.yaml").string());
   EXPECT_EQ(trajectory["joint_trajectory"]["joint_names"].as<std::vector<std::string>>(), joints);
   EXPECT_EQ(trajectory["joint_trajectory"]["points"][0]["positions"].size(), 3u);
-  const auto summary = nlohmann::json::parse(readFile(out / "summary.json"));
+  const auto summary = nlohmann::json::parse(readTextFile(out / "summary.json"));
   EXPECT_EQ(summary["coordinates"].get<std::vector<std::string>>(), joints);
-  const auto robot = nlohmann::json::parse(readFile(out / "robot.json"));
+  const auto robot = nlohmann::json::parse(readTextFile(out / "robot.json"));
   EXPECT_EQ(robot["joint_names"].get<std::vector<std::string>>(), joints);
   const testing::CommandResult validate =
       testing::runCommand(shellWord(kCli) + " validate " + shellWord((out / "path.csv").string()) +

@@ -17,6 +17,8 @@
 namespace {
 
 namespace fs = std::filesystem;
+using lesplan::testing::readTextFile;
+using lesplan::testing::shellWord;
 using lesplan::testing::TempDir;
 using lesplan::testing::writeFile;
 
@@ -28,18 +30,6 @@ struct CliRun {
   std::string out;  ///< stdout
   std::string err;  ///< stderr
 };
-
-std::string readFile(const fs::path& path) {
-  std::ifstream f(path);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
-/// `text` as one word of a POSIX shell command line.
-std::string shellWord(const std::string& text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -67,7 +57,7 @@ class ValidateCli : public ::testing::Test {
     const fs::path err = tmp_ / "stderr";
     const lesplan::testing::CommandResult r =
         lesplan::testing::runCommand("{ " + command + " 2>" + shellWord(err.string()) + "; }");
-    return {r.status, r.output, readFile(err)};
+    return {r.status, r.output, readTextFile(err)};
   }
   CliRun validate(const fs::path& path, const std::string& collision,
                   const std::vector<std::string>& extra = {}, const std::string& urdf = "panda") {
@@ -122,7 +112,7 @@ TEST_F(ValidateCli, PlannedPathIsValidUnderBothBackends) {
       EXPECT_EQ(r.status, 0) << urdf << " planned with " << planned << ", checked with " << checked
                              << ":\n"
                              << r.out << r.err;
-      const std::size_t states = lines(readFile(path)).size() - 1;
+      const std::size_t states = lines(readTextFile(path)).size() - 1;
       EXPECT_EQ(r.out, "valid: " + std::to_string(states) + " states, " +
                            std::to_string(states - 1) + " edges at resolution 0.01 (backend " +
                            checked + ")\n");
@@ -137,7 +127,7 @@ TEST_F(ValidateCli, PlannedPathIsValidUnderBothBackends) {
 // configuration reported collides on its own, with the same pair named; the spheres, which
 // cover the links, meet the shelf no later along the edge than the links do.
 TEST_F(ValidateCli, EdgeThroughAnObstacleIsInvalidAndNamesTheContact) {
-  const std::vector<std::string> rows = lines(readFile(plannedPath("spheres")));
+  const std::vector<std::string> rows = lines(readTextFile(plannedPath("spheres")));
   ASSERT_GE(rows.size(), 4u);
   const fs::path edited =
       file("edited.csv", rows.front() + "\n" + rows[1] + "\n" + rows.back() + "\n");
