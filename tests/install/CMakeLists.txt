@@ -23,3 +23,17 @@ add_test(NAME install.ConsumerProjectBuildsAndPlans
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install.ConsumerProjectBuildsAndPlans PROPERTIES TIMEOUT 900
   PASS_REGULAR_EXPRESSION "consumer: best cost [0-9.]+")
+set_tests_properties(install.ConsumerProjectBuildsAndPlans PROPERTIES FIXTURES_SETUP installed)
+
+# The security cases against the installed `lesplan` (after the test above installed it).
+if(TARGET tools_database_safety_test AND TARGET cli_errors_test AND TARGET tools_bench_tests)
+  set(security_runs
+    "$<TARGET_FILE:tools_database_safety_test>|DatabaseSafety.*"
+    "$<TARGET_FILE:cli_errors_test>|CliErrors.OutputsAreNeverWrittenThroughPlantedSymbolicLinks"
+    "$<TARGET_FILE:tools_bench_tests>|BenchmarkDatabaseSharing.Merge*")
+  add_test(NAME install.SecurityCasesOnTheInstalledCli
+    COMMAND ${CMAKE_COMMAND} -DCLI=${CMAKE_CURRENT_BINARY_DIR}/prefix/bin/lesplan
+      "-DRUNS=${security_runs}" -P ${CMAKE_CURRENT_SOURCE_DIR}/security_on_installed.cmake)
+  set_tests_properties(install.SecurityCasesOnTheInstalledCli PROPERTIES
+    FIXTURES_REQUIRED installed TIMEOUT 900)
+endif()

@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include "bench_lib/benchmark_database.h"
 #include "bench_lib/report_writer.h"
 #include "bench_test_util.h"
@@ -211,7 +213,9 @@ TEST(BenchmarkDatabaseSharing, Version0DatabasesAreMigratedKeepingOneRunPerTrial
 
 /// `lesplan merge ARGS...` of the built binary, logging to `log`; its exit status.
 int merge(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv{LESPLAN_CLI_PATH, "merge"};
+  // LESPLAN_CLI overrides the binary (the installed one: tests/install).
+  std::vector<std::string> argv{
+      std::getenv("LESPLAN_CLI") ? std::getenv("LESPLAN_CLI") : LESPLAN_CLI_PATH, "merge"};
   argv.insert(argv.end(), args.begin(), args.end());
   return testing::run(argv, log);
 }

@@ -596,4 +596,29 @@ TEST_F(CliErrors, MoveItSceneCapsExit2BeforeReadingTheObjects) {
   expectQuickUsageError(plan(big), {"big.yaml", "33554433 bytes; at most 33554432"});
 }
 
+// Outputs are written to a temporary file created exclusively beside the destination
+// (O_CREAT | O_EXCL | O_NOFOLLOW, a unique name) and renamed over it: symbolic links planted at
+// the names a writer might use (OUT.tmp) and at the destination itself are never written
+// through; the destination's link is replaced by the file.
+TEST_F(CliErrors, OutputsAreNeverWrittenThroughPlantedSymbolicLinks) {
+  const fs::path victim = file("victim.txt", "precious\n");
+  const fs::path out = tmp_ / "out";
+  fs::create_directories(out);
+  for (const char* name : {"summary.json", "path.csv", "tree.csv", "costmap.csv"}) {
+    fs::create_symlink(victim, out / (std::string(name) + ".tmp"));
+  }
+  fs::create_symlink(victim, out / "path.csv");
+  const CliRun plan = lesplan(
+      {"plan", "--env", "potential-2d", "--iterations", "300", "--quiet", "--out", out.string()});
+  EXPECT_EQ(plan.status, 0) << plan.err;
+  const fs::path page = tmp_ / "page.html";
+  fs::create_symlink(victim, tmp_ / "page.html.tmp");
+  const CliRun view = lesplan({"view", out.string(), "-o", page.string()});
+  EXPECT_EQ(view.status, 0) << view.err;
+  EXPECT_EQ(readFile(victim), "precious\n");
+  EXPECT_FALSE(fs::is_symlink(out / "path.csv"));
+  EXPECT_NE(readFile(out / "path.csv").find(','), std::string::npos);
+  EXPECT_TRUE(fs::is_regular_file(page));
+}
+
 }  // namespace

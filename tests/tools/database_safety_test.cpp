@@ -17,7 +17,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-const std::string kCli = LESPLAN_CLI_PATH;
+/// The binary under test; LESPLAN_CLI overrides it (the installed one: tests/install).
+const std::string kCli = std::getenv("LESPLAN_CLI") ? std::getenv("LESPLAN_CLI") : LESPLAN_CLI_PATH;
 
 constexpr const char* kTiny = R"(name: tiny
 time: 0.2
