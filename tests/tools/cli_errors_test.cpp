@@ -563,6 +563,21 @@ TEST_F(CliErrors, MoreJobsThanCpusIsAWarning) {
   }
 }
 
+// Without --jobs, bench runs as many threads as the CPUs the process may use (its affinity, as
+// taskset or a Slurm binding sets it; its cgroup's quota), not the machine's cores.
+TEST_F(CliErrors, JobsDefaultToTheCpusTheProcessMayUse) {
+  const fs::path experiment =
+      file("cpus.yaml",
+           "name: cpus\ntime: 1\niterations: 50\ntrials: 4\n"
+           "environments: [potential-2d]\npipelines: [{sampler: uniform}]\n");
+  const auto r =
+      lesplan::testing::runCommand("/usr/bin/taskset -c 0 " + kCli + " bench " +
+                                   experiment.string() + " --db " + (tmp_ / "cpus.db").string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("4 to run on 1 thread(s)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+}
+
 TEST_F(CliErrors, MoveItSceneCapsExit2BeforeReadingTheObjects) {
   const std::string data = kRobotData + "/../../../tests/data/moveit";
   auto plan = [&](const fs::path& scene) {

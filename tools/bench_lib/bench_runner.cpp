@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -454,21 +456,58 @@ void filterExperiment(ExperimentConfig& config, const std::vector<std::string>& 
 }
 
 unsigned jobsOf(const BenchOptions& options) {
-  return options.jobs > 0 ? options.jobs
-                          : std::clamp(std::thread::hardware_concurrency(), 1u, kMaxJobs);
+  return options.jobs > 0 ? options.jobs : std::clamp(availableCpus(), 1u, kMaxJobs);
 }
 
 unsigned workersFor(const BenchOptions& options, std::size_t trials) {
   return static_cast<unsigned>(std::clamp<std::size_t>(trials, 1, std::max(1u, jobsOf(options))));
 }
 
+namespace {
+
+/// The CPUs of a cgroup v2 `cpu.max` line ("QUOTA PERIOD", or "max PERIOD": no limit),
+/// rounded up; 0 for no limit or an unreadable file.
+unsigned cgroupQuotaCpus(const std::filesystem::path& cpuMax) {
+  std::ifstream in(cpuMax);
+  std::string quota;
+  double period = 0.0;
+  if (!(in >> quota >> period) || quota == "max" || !(period > 0.0)) return 0;
+  char* end = nullptr;
+  const double q = std::strtod(quota.c_str(), &end);
+  if (end == quota.c_str() || !(q > 0.0)) return 0;
+  return static_cast<unsigned>(std::max(1.0, std::ceil(q / period)));
+}
+
+/// The smallest CPU quota of this process's cgroup v2 and its ancestors (/proc/self/cgroup's
+/// "0::PATH" under /sys/fs/cgroup); 0 when none is set or the files are missing.
+unsigned cgroupCpuLimit() {
+  std::ifstream in("/proc/self/cgroup");
+  std::string line, path;
+  while (std::getline(in, line)) {
+    if (line.rfind("0::", 0) == 0) path = line.substr(3);
+  }
+  if (path.empty()) return 0;
+  unsigned limit = 0;
+  for (std::filesystem::path dir = std::filesystem::path("/sys/fs/cgroup") / path.substr(1);;
+       dir = dir.parent_path()) {
+    const unsigned cpus = cgroupQuotaCpus(dir / "cpu.max");
+    if (cpus > 0 && (limit == 0 || cpus < limit)) limit = cpus;
+    if (dir == "/sys/fs/cgroup" || !dir.has_parent_path() || dir == dir.parent_path()) break;
+  }
+  return limit;
+}
+
+}  // namespace
+
 unsigned availableCpus() {
   cpu_set_t set;
   CPU_ZERO(&set);
-  if (::sched_getaffinity(0, sizeof set, &set) != 0) {
-    return std::max(1u, std::thread::hardware_concurrency());
-  }
-  return static_cast<unsigned>(std::max(1, CPU_COUNT(&set)));
+  unsigned cpus = ::sched_getaffinity(0, sizeof set, &set) == 0
+                      ? static_cast<unsigned>(std::max(1, CPU_COUNT(&set)))
+                      : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned quota = cgroupCpuLimit();
+  if (quota > 0) cpus = std::min(cpus, quota);
+  return cpus;
 }
 
 void prepareExperiment(ExperimentConfig& config, const Registries& registries,

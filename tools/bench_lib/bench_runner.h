@@ -17,7 +17,7 @@ namespace lesplan::bench {
 
 struct BenchOptions {
   std::string database;
-  unsigned jobs = 0;  // 0: std::thread::hardware_concurrency()
+  unsigned jobs = 0;  // 0: availableCpus()
   /// Only these pipelines / environments (by name; empty: all).
   std::vector<std::string> pipelines;
   std::vector<std::string> environments;
@@ -80,7 +80,7 @@ void prepareExperiment(ExperimentConfig& config, const Registries& registries,
 /// trials to run.
 inline constexpr unsigned kMaxJobs = 256;
 
-/// The worker threads per process `options` ask for (--jobs, default the number of cores, at
+/// The worker threads per process `options` ask for (--jobs, default availableCpus(), at
 /// most kMaxJobs).
 [[nodiscard]] unsigned jobsOf(const BenchOptions& options);
 
@@ -88,7 +88,9 @@ inline constexpr unsigned kMaxJobs = 256;
 /// at least 1).
 [[nodiscard]] unsigned workersFor(const BenchOptions& options, std::size_t trials);
 
-/// The CPUs this process may run on (sched_getaffinity), at least 1.
+/// The CPUs this process may use, at least 1: those sched_getaffinity allows (taskset, Slurm's
+/// binding), and no more than its cgroup v2 CPU quota (cpu.max of its cgroup and the ancestors,
+/// rounded up) when one is set.
 [[nodiscard]] unsigned availableCpus();
 
 /// Keeps only the named pipelines and environments; throws Error for a name that matches nothing.

@@ -142,7 +142,9 @@ void addBenchCommand(CLI::App& app) {
                                  "error (trials committed before it are kept)");
   cmd->add_option("experiment", o->experiment, "experiment file (YAML)")->required();
   cmd->add_option("--db", o->bench.database, "results database (default: results/NAME.db)");
-  cmd->add_option("-j,--jobs", o->bench.jobs, "parallel trials (default: the number of cores)")
+  cmd->add_option(
+         "-j,--jobs", o->bench.jobs,
+         "parallel trials (default: the CPUs this process may use: affinity, cgroup quota)")
       ->check(integerIn(1, bench::kMaxJobs));
   cmd->add_option("--trials", o->bench.trials, "override the file's trial count (>= 1)")
       ->check(integerIn(1, 1000000));
