@@ -150,9 +150,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
                                                     const std::string& source) {
   const YamlReader reader(source);
-  const YAML::Node root = moveit_yaml::load(text, reader);
-  reader.requireDocumentMap(root, "motion plan request");
-  checkFields(root, "", reader, messages::kMotionPlanRequest);
+  const YAML::Node root = moveit_yaml::loadMessage(text, reader, messages::kMotionPlanRequest);
   MotionPlanRequest r;
   r.source = source;
   r.groupName = reader.readString(reader.require(root, "", "group_name"), "group_name");

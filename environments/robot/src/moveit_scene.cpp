@@ -582,9 +582,7 @@ void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
 MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotModel& robot,
                                         const std::string& source) {
   const YamlReader reader(source);
-  const YAML::Node root = moveit_yaml::load(text, reader);
-  reader.requireDocumentMap(root, "planning scene");
-  checkFields(root, "", reader, messages::kPlanningScene);
+  const YAML::Node root = moveit_yaml::loadMessage(text, reader, messages::kPlanningScene);
   MoveItScene out;
   checkUnusedFields(root, reader, out.warnings);
   if (YamlReader::has(root, "robot_model_name")) {

@@ -153,7 +153,12 @@ void checkScalar(const YAML::Node& node, const std::string& key, const std::stri
   if (has(node, name)) (void)reader.readScalar(node[name], YamlReader::child(key, name));
 }
 
-YAML::Node load(const std::string& text, const YamlReader& reader) { return reader.load(text); }
+YAML::Node loadMessage(const std::string& text, const YamlReader& reader, const MessageType& type) {
+  const YAML::Node root = reader.load(text);
+  reader.requireDocumentMap(root, type.name);
+  checkFields(root, "", reader, type);
+  return root;
+}
 
 std::string readFile(const std::string& path, const std::string& what) {
   return readTextFile(path, what);

@@ -46,8 +46,11 @@ void checkNumber(const YAML::Node& node, const std::string& key, const std::stri
 void checkScalar(const YAML::Node& node, const std::string& key, const std::string& name,
                  const YamlReader& reader);
 
-/// Loads YAML text; malformed YAML throws "<source>:<line>: malformed YAML: ...".
-[[nodiscard]] YAML::Node load(const std::string& text, const YamlReader& reader);
+/// Loads YAML text holding one message of `type` (a scene, a request): throws
+/// "<source>:<line>: malformed YAML: ..." for malformed YAML, and an error naming the message
+/// when the document is not a mapping or holds a key that is not a field of `type`.
+[[nodiscard]] YAML::Node loadMessage(const std::string& text, const YamlReader& reader,
+                                     const MessageType& type);
 /// The text of the file at `path`; throws "cannot read <what> '<path>'".
 [[nodiscard]] std::string readFile(const std::string& path, const std::string& what);
 
