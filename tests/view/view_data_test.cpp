@@ -98,12 +98,14 @@ TEST(ViewData, PandaPosesAreTheForwardKinematicsAtEveryFrame) {
     }
     robot.forwardKinematics(q, fk);
     ASSERT_EQ(f["poses"].size(), fk.size());
-    for (std::size_t k = 0; k < fk.size(); ++k) expectSamePose(poseOf(f["poses"][k]), fk[k], 1e-12);
+    for (std::size_t k = 0; k < fk.size(); ++k) {
+      expectSamePose(poseOf(f["poses"][k]), fk[k], 4 * kPoseResolution);
+    }
     const std::vector<double> trace = j["ee_traces"][0][i];
     EXPECT_LT((Eigen::Vector3d(trace[0], trace[1], trace[2]) -
                fk[static_cast<std::size_t>(ee)].translation())
                   .norm(),
-              1e-12);
+              kPoseResolution);
   }
   EXPECT_EQ(waypoint, pt.path.size());
   EXPECT_EQ(frames.back()["s"].get<double>(), 1.0);
@@ -116,7 +118,7 @@ TEST(ViewData, PandaPosesAreTheForwardKinematicsAtEveryFrame) {
     EXPECT_LT((Eigen::Vector3d(points[3 * v], points[3 * v + 1], points[3 * v + 2]) -
                fk[static_cast<std::size_t>(ee)].translation())
                   .norm(),
-              1e-12);
+              kPoseResolution);
   }
   // Link geometry: the links' collision primitives in the link frame.
   for (int k = 0; k < robot.numLinks(); ++k) {

@@ -1,7 +1,10 @@
 #include "view/view_data.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 #include "bench_lib/write_file_atomically.h"
 #include "convex_hull.h"
@@ -238,9 +241,123 @@ PathFrames pathFrames(const std::vector<State>& path, const ViewDataLimits& limi
   return f;
 }
 
-json robotJson(const RobotWorld& world, const RobotGeometryChoice& choice,
-               const std::vector<State>& path, const ConnectivityGraph& tree,
-               const ViewDataLimits& limits) {
+namespace {
+
+/// Appends `x` in its shortest round-trip form (std::to_chars); `x` is finite.
+void appendNumber(std::string& out, double x) {
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+}
+
+/// Appends `x` rounded to a multiple of kPoseResolution (so that its shortest form has at most
+/// six decimals; -0 is written as 0).
+void appendRounded(std::string& out, double x) {
+  constexpr double kScale = 1e6;  // 1 / kPoseResolution, exact
+  static_assert(kPoseResolution == 1.0 / kScale);
+  appendNumber(out, std::round(x * kScale) / kScale + 0.0);
+}
+
+/// Appends "[a,b,...]" of `xs`, rounded (appendRounded).
+void appendRoundedArray(std::string& out, std::initializer_list<double> xs) {
+  out += '[';
+  for (const double x : xs) {
+    appendRounded(out, x);
+    out += ',';
+  }
+  out.back() = ']';
+}
+
+void appendPose(std::string& out, const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d p = pose.translation();
+  const Eigen::Quaterniond q(pose.rotation());
+  appendRoundedArray(out, {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()});
+}
+
+/// Appends the members "frames" and "ee_traces" of robot.json, with a trailing comma, to
+/// `frames`.
+void appendFrameMembers(std::string& frames, const RobotModel& robot, const std::vector<int>& ees,
+                        const std::vector<State>& path, const ViewDataLimits& limits) {
+  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(robot.numLinks()));
+  const PathFrames f = pathFrames(path, limits);
+  frames.reserve(frames.size() + f.q.size() * (poses.size() * 64 + 160));
+  frames += "\"frames\":[";
+  std::vector<std::string> traces(ees.size(), "[");
+  for (std::size_t i = 0; i < f.q.size(); ++i) {
+    robot.forwardKinematics(f.q[i], poses);
+    frames += "{\"s\":";
+    appendNumber(frames, f.s[i]);
+    frames += ",\"waypoint\":";
+    frames += std::to_string(f.waypoint[i]);
+    frames += ",\"q\":[";
+    for (const double x : f.q[i]) {
+      appendNumber(frames, x);
+      frames += ',';
+    }
+    frames.back() = ']';
+    frames += ",\"poses\":[";
+    for (const Eigen::Isometry3d& p : poses) {
+      appendPose(frames, p);
+      frames += ',';
+    }
+    frames.back() = ']';
+    frames += "},";
+    for (std::size_t e = 0; e < ees.size(); ++e) {
+      const Eigen::Vector3d p = poses[static_cast<std::size_t>(ees[e])].translation();
+      appendRoundedArray(traces[e], {p.x(), p.y(), p.z()});
+      traces[e] += ',';
+    }
+  }
+  if (f.q.empty()) {
+    frames += ']';
+  } else {
+    frames.back() = ']';
+  }
+  frames += ",\"ee_traces\":[";
+  for (std::string& t : traces) {
+    if (t.size() > 1) t.pop_back();
+    frames += t;
+    frames += "],";
+  }
+  if (!traces.empty()) frames.pop_back();
+  frames += "],";
+}
+
+/// Appends the members "tree_points", "tree_vertices" and "tree_points_kept" of robot.json to
+/// `out`.
+void appendTreeMembers(std::string& out, const RobotModel& robot, const std::vector<int>& ees,
+                       const ConnectivityGraph& tree, const ViewDataLimits& limits) {
+  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(robot.numLinks()));
+  const std::size_t n = tree.numVertices();
+  const std::size_t stride = strideFor(n, limits.maxTreePoints);
+  std::vector<std::string> points(ees.size());
+  std::size_t kept = 0;
+  for (std::size_t v = 0; v < n; v += stride, ++kept) {
+    robot.forwardKinematics(tree.state(VertexId(static_cast<std::uint32_t>(v))), poses);
+    for (std::size_t e = 0; e < ees.size(); ++e) {
+      const Eigen::Vector3d p = poses[static_cast<std::size_t>(ees[e])].translation();
+      for (const double x : {p.x(), p.y(), p.z()}) {
+        appendRounded(points[e], x);
+        points[e] += ',';
+      }
+    }
+  }
+  out += "\"tree_points\":[";
+  for (std::string& p : points) {
+    if (!p.empty()) p.pop_back();
+    out += '[';
+    out += p;
+    out += "],";
+  }
+  if (!points.empty()) out.pop_back();
+  out +=
+      "],\"tree_points_kept\":" + std::to_string(kept) + ",\"tree_vertices\":" + std::to_string(n);
+}
+
+}  // namespace
+
+std::string robotJsonText(const RobotWorld& world, const RobotGeometryChoice& choice,
+                          const std::vector<State>& path, const ConnectivityGraph& tree,
+                          const ViewDataLimits& limits, bool solved) {
   const RobotModel& robot = world.robot();
   std::optional<SphereModel> spheres;
   if (choice.spheres) spheres = SphereModel::fromRobot(robot, *choice.spheres);
@@ -259,43 +376,21 @@ json robotJson(const RobotWorld& world, const RobotGeometryChoice& choice,
   j["links"] = std::move(links);
   const std::vector<int> ees = endEffectorLinks(robot);
   j["end_effectors"] = ees;
-  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(robot.numLinks()));
-  const PathFrames f = pathFrames(path, limits);
-  json frames = json::array();
-  json traces = json::array();
-  for (std::size_t e = 0; e < ees.size(); ++e) traces.push_back(json::array());
-  for (std::size_t i = 0; i < f.q.size(); ++i) {
-    robot.forwardKinematics(f.q[i], poses);
-    json framePoses = json::array();
-    for (const Eigen::Isometry3d& p : poses) framePoses.push_back(poseJson(p));
-    frames.push_back({{"s", f.s[i]},
-                      {"waypoint", f.waypoint[i]},
-                      {"q", vectorJson(f.q[i])},
-                      {"poses", std::move(framePoses)}});
-    for (std::size_t e = 0; e < ees.size(); ++e) {
-      const Eigen::Vector3d p = poses[static_cast<std::size_t>(ees[e])].translation();
-      traces[e].push_back({p.x(), p.y(), p.z()});
-    }
-  }
-  j["frames"] = std::move(frames);
   j["waypoints"] = path.size();
-  j["ee_traces"] = std::move(traces);
-  const std::size_t n = tree.numVertices();
-  const std::size_t stride = strideFor(n, limits.maxTreePoints);
-  json points = json::array();
-  for (std::size_t e = 0; e < ees.size(); ++e) points.push_back(json::array());
-  std::size_t kept = 0;
-  for (std::size_t v = 0; v < n; v += stride, ++kept) {
-    robot.forwardKinematics(tree.state(VertexId(static_cast<std::uint32_t>(v))), poses);
-    for (std::size_t e = 0; e < ees.size(); ++e) {
-      const Eigen::Vector3d p = poses[static_cast<std::size_t>(ees[e])].translation();
-      points[e].insert(points[e].end(), {p.x(), p.y(), p.z()});
-    }
-  }
-  j["tree_points"] = std::move(points);
-  j["tree_vertices"] = n;
-  j["tree_points_kept"] = kept;
-  return j;
+  j["solved"] = solved;
+  // The motion (thousands of poses) is written directly, the rest through nlohmann::json.
+  std::string text = j.dump();
+  text.back() = ',';
+  appendFrameMembers(text, robot, ees, path, limits);
+  appendTreeMembers(text, robot, ees, tree, limits);
+  text += '}';
+  return text;
+}
+
+json robotJson(const RobotWorld& world, const RobotGeometryChoice& choice,
+               const std::vector<State>& path, const ConnectivityGraph& tree,
+               const ViewDataLimits& limits) {
+  return json::parse(robotJsonText(world, choice, path, tree, limits));
 }
 
 std::vector<std::string> writeViewData(const std::filesystem::path& dir, const Environment& env,
@@ -315,9 +410,9 @@ std::vector<std::string> writeViewData(const std::filesystem::path& dir, const E
     std::vector<State> path = planner.solutionPath();
     const bool solved = !path.empty();
     if (!solved) path.push_back(env.problem.start);
-    json j = robotJson(*robot, choice, path, planner.graph());
-    j["solved"] = solved;
-    bench::writeFileAtomically(dir / "robot.json", j.dump() + "\n");
+    bench::writeFileAtomically(
+        dir / "robot.json",
+        robotJsonText(*robot, choice, path, planner.graph(), {}, solved) + "\n");
     written.push_back("robot.json");
   }
   return written;

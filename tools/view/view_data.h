@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "lesplan/lesplan.h"
@@ -80,12 +81,25 @@ struct PathFrames {
 };
 [[nodiscard]] PathFrames pathFrames(const std::vector<State>& path, const ViewDataLimits& limits);
 
+/// The resolution of robot.json's link poses, end-effector traces and tree points: each number
+/// is rounded to a multiple of 1e-6 (a micrometre; 1e-6 of a unit quaternion's component), far
+/// below what a picture resolves, which keeps the file and its writing small. Joint values (q)
+/// are written exactly.
+inline constexpr double kPoseResolution = 1e-6;
+
 /// robot.json of a robot world: {"format", "robot", "joint_names", "geometry" ("primitives" or
 /// "spheres"), "links": [{"name", "parent", "shapes"}], "end_effectors" (link indices),
 /// "frames": [{"s", "waypoint", "q", "poses": one pose per link}], "waypoints",
 /// "ee_traces" (per end effector, [x, y, z] per frame), "tree_points" (per end effector,
-/// [x, y, z, ...] at the kept tree vertices), "tree_vertices" (total) and "tree_points_kept"}.
-/// Poses are the world-frame link poses of RobotModel::forwardKinematics at each frame's q.
+/// [x, y, z, ...] at the kept tree vertices), "tree_vertices" (total), "tree_points_kept" and
+/// "solved"}. Poses are the world-frame link poses of RobotModel::forwardKinematics at each
+/// frame's q, rounded to kPoseResolution. The text is compact JSON; the path's thousands of
+/// poses are written directly (std::to_chars), not through a JSON document.
+[[nodiscard]] std::string robotJsonText(const RobotWorld& world, const RobotGeometryChoice& choice,
+                                        const std::vector<State>& path,
+                                        const ConnectivityGraph& tree,
+                                        const ViewDataLimits& limits = {}, bool solved = true);
+/// robotJsonText parsed.
 [[nodiscard]] nlohmann::json robotJson(const RobotWorld& world, const RobotGeometryChoice& choice,
                                        const std::vector<State>& path,
                                        const ConnectivityGraph& tree,
