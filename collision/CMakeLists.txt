@@ -11,6 +11,9 @@ lesplan_add_library(lesplan_collision collision
   src/convex_hull_planes.cpp
   src/sphere_collision_checker.cpp
   src/sphere_motion_rates.cpp
+  src/sphere_motion_screen.cpp
+  src/sphere_robot_data.cpp
+  src/sphere_world_data.cpp
   src/sphere_kernel_scalar.cpp
   src/sphere_kernel_avx2.cpp
   src/point_cloud_index.cpp

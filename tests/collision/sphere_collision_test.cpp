@@ -435,5 +435,38 @@ TEST(SphereBackend, PointRobotContactNamesTheObstacle) {
   EXPECT_FALSE(none.contact(Eigen::Vector2d(0.5, 0.5)).has_value());
 }
 
+// The kernel's data keeps its stated invariants (SphereCollisionChecker::validateViews) on the
+// arms with their spheres, a world of cones, meshes and a cloud, and a point world, with each
+// kernel; and after contact(), which rebuilds the views, and motions.
+TEST(SphereBackend, KernelDataKeepsItsInvariants) {
+  const auto shelf = loadEnvironment("panda-shelf");
+  const auto spheresShelf = loadEnvironment("panda-shelf-spheres");
+  const RobotWorld mixed = conesMeshesAndCloud(robotWorld(*spheresShelf), 0.005);
+  const PointWorld point(2, {AxisBox{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)}},
+                         {std::vector<Eigen::Vector2d>{{2, 0}, {3, 0}, {3, 1}}}, 0.01);
+  for (const SphereIsa isa : isas()) {
+    SphereCheckerOptions o;
+    o.isa = isa;
+    for (const RobotWorld* world : {&robotWorld(*shelf), &robotWorld(*spheresShelf), &mixed}) {
+      SphereCollisionChecker checker(*world, o);
+      EXPECT_NO_THROW(checker.validateViews());
+      Rng rng(3);
+      State a(world->robot().dof()), b(world->robot().dof());
+      for (int i = 0; i < 20; ++i) {
+        shelf->problem.space.sampleUniform(rng, a);
+        shelf->problem.space.sampleUniform(rng, b);
+        (void)checker.contact(a);
+        (void)checker.isValidMotion(a, b);
+      }
+      EXPECT_NO_THROW(checker.validateViews());
+    }
+    o.pointRadius = 0.1;
+    SphereCollisionChecker checker(point, o);
+    EXPECT_NO_THROW(checker.validateViews());
+    (void)checker.contact(Eigen::Vector2d(0.5, 0.5));
+    EXPECT_NO_THROW(checker.validateViews());
+  }
+}
+
 }  // namespace
 }  // namespace lesplan

@@ -82,6 +82,11 @@ class SphereCollisionChecker final : public CollisionChecker {
   [[nodiscard]] int numSpheres() const;
   [[nodiscard]] int numObstacles() const;
   [[nodiscard]] int numSelfPairs() const;
+  /// Checks the invariants of the kernel's data (the robot's bodies, links, sphere blocks and
+  /// their padding, bounds, pairs and lead pairs; the world's obstacle blocks, boxes, polytopes
+  /// and clouds; the scratch's 32-byte alignment) and throws Error naming the first one broken.
+  /// Debug builds check the views each time they are built; tests call this.
+  void validateViews();
   /// Test aid: the world-frame centres of link `link`'s spheres at q, as the kernel poses them
   /// (float32). Not counted in counters().
   [[nodiscard]] std::vector<Eigen::Vector3d> posedSpheres(ConstStateRef q, int link);

@@ -1,0 +1,128 @@
+#include "sphere_motion_screen.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lesplan::spheres {
+
+void MotionScreen::prepare(const Kernel& kernel, const RobotView& robot, const WorldView& world,
+                           int dof, const std::vector<double>& travel,
+                           const std::vector<float>& worldAabbs) {
+  kernel_ = &kernel;
+  robot_ = &robot;
+  world_ = &world;
+  dof_ = dof;
+  q_.assign(static_cast<std::size_t>(std::max(1, dof_)), LaneBlock{});
+  step_.assign(q_.size(), 0.0);
+  rates_ = SphereMotionRates(robot, dof_, travel);
+  double extent = 0.0;
+  for (const float x : worldAabbs) extent = std::max(extent, std::abs(double(x)));
+  screenMargin_ = static_cast<float>(kScreenMargin + kScreenRelativeMargin *
+                                                         (extent + std::min(rates_.reach(), 1e4)));
+  absDelta_.assign(q_.size(), 0.0);
+  queue_.reserve(kQueueReserve);
+  // Speeds of the links, then of the pairs (one slot even without pairs).
+  speed_.assign(static_cast<std::size_t>(rates_.numLinks() + std::max(1, rates_.numPairs())), 0.0f);
+}
+
+bool MotionScreen::valid(ConstStateRef a, ConstStateRef b, long n, const Deadline& deadline,
+                         std::uint64_t& checked, float* scratch) {
+  checked = 0;
+  for (int v = 0; v < dof_; ++v) {
+    const double delta = b[v] - a[v];
+    absDelta_[v] = std::abs(delta);
+    step_[v] = delta / static_cast<double>(n);
+  }
+  rates_.speeds(absDelta_.data(), speed_.data());
+  const Growth growth{speed_.data(), speed_.data() + rates_.numLinks(), half_.f, laneMargin_.f};
+  if (n >= kLanes && probeCollides(a, n, growth, checked, scratch)) return false;
+  queue_.clear();
+  queue_.push_back({1, n});
+  std::size_t head = 0;
+  const bool polling = !deadline.isNever();
+  int untilPoll = kDeadlinePollBatches;
+  Stretch lane[kLanes];
+  while (head < queue_.size()) {
+    if (polling && --untilPoll == 0) {
+      if (deadline.expired()) return false;
+      untilPoll = kDeadlinePollBatches;
+    }
+    const int lanes = takeBatch(head, lane);
+    fillBatch(a, n, lane, lanes);
+    checked += static_cast<std::uint64_t>(lanes);
+    unsigned bits = kernel_->screen(*robot_, *world_, q_.front().f, growth, scratch);
+    for (bits &= (1u << lanes) - 1u; bits != 0; bits &= bits - 1) {
+      const Stretch& s = lane[__builtin_ctz(bits)];
+      if (s.lo == s.hi) return false;  // a state collides
+      const long mid = s.lo + (s.hi - s.lo) / 2;
+      queue_.push_back({s.lo, mid});
+      queue_.push_back({mid + 1, s.hi});
+    }
+    if (head > 256 && 2 * head > queue_.size()) {
+      queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(head));
+      head = 0;
+    }
+  }
+  return true;
+}
+
+/// Whether one of kLanes states spread evenly over the motion, the last b, collides (checked
+/// exactly, as single states): most motions that collide do so at one of them (VAMP's rake),
+/// and are then refused by one kernel call instead of a descent through stretches.
+bool MotionScreen::probeCollides(ConstStateRef a, long n, const Growth& growth,
+                                 std::uint64_t& checked, float* scratch) {
+  Stretch lane[kLanes];
+  for (int k = 0; k < kLanes; ++k) {
+    const long i = (static_cast<long>(k) + 1) * n / kLanes;
+    lane[k] = {i, i};
+  }
+  fillBatch(a, n, lane, kLanes);
+  checked += kLanes;
+  const unsigned bits = kernel_->screen(*robot_, *world_, q_.front().f, growth, scratch);
+  return (bits & ((1u << kLanes) - 1u)) != 0;
+}
+
+/// Up to kLanes stretches from the queue's head; while lanes are left, the widest of them is
+/// halved. Returns how many.
+int MotionScreen::takeBatch(std::size_t& head, Stretch* lane) {
+  int count = 0;
+  while (count < kLanes && head < queue_.size()) lane[count++] = queue_[head++];
+  while (count < kLanes) {
+    int widest = 0;
+    for (int k = 1; k < count; ++k) {
+      if (lane[k].hi - lane[k].lo > lane[widest].hi - lane[widest].lo) widest = k;
+    }
+    const Stretch s = lane[widest];
+    if (s.hi == s.lo) break;
+    const long mid = s.lo + (s.hi - s.lo) / 2;
+    lane[widest] = {s.lo, mid};
+    lane[count++] = {mid + 1, s.hi};
+  }
+  return count;
+}
+
+/// The lanes' configurations (each stretch's middle) and the half-widths (in t) and margins
+/// of their growths (0 for a single state). Lanes beyond `lanes` repeat the first.
+void MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes) {
+  double middle[kLanes];
+  for (int k = 0; k < kLanes; ++k) {
+    const Stretch& s = lane[k < lanes ? k : 0];
+    middle[k] = 0.5 * static_cast<double>(s.lo + s.hi);
+    half_.f[k] =
+        static_cast<float>(0.5 * static_cast<double>(s.hi - s.lo) / static_cast<double>(n));
+    laneMargin_.f[k] = s.hi == s.lo ? 0.0f : screenMargin_;
+  }
+  for (int v = 0; v < dof_; ++v) {
+    const double from = a[v], step = step_[v];
+    float* out = q_[v].f;
+    for (int k = 0; k < kLanes; ++k) out[k] = static_cast<float>(from + step * middle[k]);
+  }
+}
+
+const float* MotionScreen::speeds(ConstStateRef a, ConstStateRef b) {
+  for (int v = 0; v < dof_; ++v) absDelta_[v] = std::abs(b[v] - a[v]);
+  rates_.speeds(absDelta_.data(), speed_.data());
+  return speed_.data();
+}
+
+}  // namespace lesplan::spheres
