@@ -3,7 +3,7 @@
 lesplan_add_test(tools_bench_tests
   SOURCES statistics_test.cpp experiment_config_test.cpp benchmark_database_test.cpp
           benchmark_database_sharing_test.cpp bench_cli_test.cpp bench_sharing_test.cpp
-          bench_distributed_test.cpp
+          bench_distributed_test.cpp planner_arena_export_test.cpp
           write_file_atomically_test.cpp list_command_test.cpp reference_cost_search_test.cpp
   LIBS lesplan_benchtools)
 target_compile_definitions(tools_bench_tests PRIVATE

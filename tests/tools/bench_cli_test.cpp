@@ -168,6 +168,24 @@ TEST(BenchCli, ExportLoadsWithOmplBenchmarkStatistics) {
       EXPECT_EQ(mine[n], t) << table << "." << n;
     }
   }
+  // Planner Arena's problem parameters (the experiments columns after OMPL's twelve): the
+  // dimension only, in the script's database and in `export --planner-arena`'s copy.
+  const auto parameters = [](SqliteConnection& c) {
+    std::vector<std::string> names;
+    for (const auto& [n, t] : c.columns("experiments")) names.push_back(n);
+    return std::vector<std::string>(names.begin() + std::min<std::size_t>(12, names.size()),
+                                    names.end());
+  };
+  EXPECT_EQ(parameters(theirs), std::vector<std::string>{"dimension"});
+  const std::string arena = (dir / "arena.db").string();
+  ASSERT_EQ(testing::run({kCli, "export", db, "--planner-arena", arena}, log), 0)
+      << testing::readFile(log);
+  SqliteConnection copy(arena, false);
+  EXPECT_EQ(parameters(copy), std::vector<std::string>{"dimension"});
+  EXPECT_EQ(count(copy, "SELECT COUNT(*) FROM runs"), 4);
+  EXPECT_EQ(testing::run({kCli, "export", db, "--planner-arena", arena}, log), 2)
+      << "an existing file is refused";
+  EXPECT_EQ(testing::run({kCli, "export", db}, log), 2) << "nothing to write";
 }
 
 TEST(BenchCli, ResumesAfterKill) {

@@ -16,6 +16,7 @@ add_library(lesplan_benchtools STATIC
   bench_launch.cpp
   progress_display.cpp
   ompl_log_writer.cpp
+  planner_arena_export.cpp
   statistics.cpp
   report_writer.cpp
   problem_set_report.cpp

@@ -65,11 +65,10 @@ void appendHeader(std::string& out, const ExperimentRecord& e) {
   const std::string version = e.version.rfind("lesplan ", 0) == 0 ? e.version.substr(8) : "0.1.0";
   out += "lesplan version " + version + "\n";
   out += "Experiment " + oneLine(e.name) + "\n";
-  out += "3 experiment properties\n";
-  out += "environment TEXT = " + oneLine(e.environment) + "\n";
-  out += "config_hash TEXT = " + e.configHash + "\n";
-  std::snprintf(buf, sizeof buf, "progress_period REAL = %.10g\n", e.period);
-  out += buf;
+  // ompl_benchmark_statistics makes each experiment property a column of `experiments`, which
+  // Planner Arena lists as a problem parameter: the dimension only, not lesplan's bookkeeping.
+  out += "1 experiment properties\n";
+  out += "dimension INTEGER = " + std::to_string(e.dimension) + "\n";
   out += "Running on " + (e.hostname.empty() ? std::string("unknown") : oneLine(e.hostname)) + "\n";
   out += "Starting at " + e.date + "\n";
   out += "<<<|\n" + e.setup + "\n|>>>\n";
