@@ -11,7 +11,8 @@ one colour per pipeline, the legend between the title and the panels:
   trials that have a solution by time t.
 Each run is a step function of time: its first solution (runs.first_solution_time and _cost) and
 its progress samples (taken just after each multiple of the experiment's progress period); between
-the first solution and the next sample it keeps the first solution's cost. The curves are taken on
+the first solution and the next sample it keeps the first solution's cost (an upper bound of the
+cost then; the median is dotted before the first progress sample). The curves are taken on
 a grid of times evenly spaced in log time from a bit before the earliest first solution of the
 experiment to the budget, with the checkpoints k * period added; so the cost and solved panels
 start where the first solutions are (~1e-4 s for the small problems), not at the first checkpoint.
@@ -288,11 +289,16 @@ def median_series(runs, grid):
     return out
 
 
-def draw_median(ax, grid, s, key, colour, label, bands):
-    """The median where it is finite; the band of the confidence interval is drawn by
-    fill_bands."""
+def draw_median(ax, grid, s, key, colour, label, bands, sampled_from=0.0):
+    """The median where it is finite, dotted before `sampled_from` (the first progress sample:
+    before it the values come from the first solutions only); the band of the confidence
+    interval is drawn by fill_bands."""
     med = [m if math.isfinite(m) else math.nan for m in s[f"{key}_med"]]
-    ax.plot(grid, med, color=colour, label=label, linewidth=1.5)
+    split = next((i for i, t in enumerate(grid) if t >= sampled_from), len(grid))
+    solid = [math.nan if i < split else m for i, m in enumerate(med)]
+    dotted = [m if i <= split else math.nan for i, m in enumerate(med)]
+    ax.plot(grid, dotted, color=colour, linewidth=1.2, linestyle=":")
+    ax.plot(grid, solid, color=colour, label=label, linewidth=1.5)
     bands.append((ax, grid, s[f"{key}_lo"], s[f"{key}_hi"], colour))
 
 
@@ -364,7 +370,8 @@ def log_panels(log_time, grid):
 def caption(name, stat, n_min):
     if stat == "median":
         text = (f"{name}: median over trials; band: 95 % confidence interval of the median\n"
-                "(order statistics, binomial; unsolved runs count as +inf cost, as in report.md)")
+                "(order statistics, binomial; unsolved runs count as +inf cost, as in report.md;\n"
+                "dotted: before the first progress sample, each trial's first-solution cost)")
         if n_min < 6:
             text += "\nno band: fewer than 6 trials give no 95 % interval"
         return text
@@ -385,7 +392,7 @@ def plot_experiment(conn, exp, output, stat="median", log_time="cost"):
         label = f"{pname} ({len(runs)} trials)"
         if stat == "median":
             s = median_series(runs, grid)
-            draw_median(axes[0], grid, s, "cost", c, label, bands)
+            draw_median(axes[0], grid, s, "cost", c, label, bands, sampled_from=period)
             draw_median(axes[1], grid, s, "rew", c, pname, bands)
             draw_median(axes[2], grid, s, "it", c, pname, bands)
         else:
@@ -412,11 +419,11 @@ def plot_experiment(conn, exp, output, stat="median", log_time="cost"):
     fig.suptitle(caption(name, stat, n_min), fontsize=9)
     handles, labels = axes[0].get_legend_handles_labels()
     # The legend sits between the title and the panels: it never hides a curve.
-    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.945),
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.935),
                ncol=min(3, max(1, len(labels))), fontsize=8, frameon=False)
     rows = (len(labels) + 2) // 3
     fig.tight_layout()
-    fig.subplots_adjust(top=0.925 - 0.02 * rows)
+    fig.subplots_adjust(top=0.915 - 0.02 * rows)
     base = os.path.join(output, safe_path_component(name))
     files = []
     for ext in ("png", "svg"):

@@ -42,10 +42,11 @@ def plot_costs(runs, output, log_time=True):
         ax.set_xlabel("planning time [s], log scale")
     else:
         ax.set_xlabel("planning time [s]")
-    ax.set_ylabel("best solution cost")
+    ax.set_ylabel("best solution cost [objective units]")
     ax.set_title(runs[0][1]["env"])
     ax.grid(True, alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    # Below the axes: the legend never hides a curve.
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), frameon=False)
     fig.tight_layout()
     for ext in ("png", "svg"):
         fig.savefig(os.path.join(output, f"cost_vs_time.{ext}"), dpi=120)
@@ -53,7 +54,7 @@ def plot_costs(runs, output, log_time=True):
 
 
 def plot_tree(run_dir, summary):
-    fig, ax = plt.subplots(figsize=(6, 6))
+    fig, ax = plt.subplots(figsize=(6, 6.4))
     costmap = os.path.join(run_dir, "costmap.csv")
     if os.path.exists(costmap):
         rows = read_csv(costmap)
@@ -73,9 +74,13 @@ def plot_tree(run_dir, summary):
     if path:
         ax.plot([float(p["x0"]) for p in path], [float(p["x1"]) for p in path], "r-", lw=2,
                 label=f'best path, cost {summary["best_cost"]:.3f}')
-        ax.legend(loc="upper left", fontsize=8)
-    ax.plot(*summary["start"][:2], "go", ms=8)
-    ax.plot(*summary["goal"][:2], "m*", ms=12)
+    ax.plot(*summary["start"][:2], "go", ms=8, label="start")
+    ax.plot(*summary["goal"][:2], "m*", ms=12, label="goal")
+    # Below the axes: the legend never hides the tree or the path.
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, fontsize=8,
+              frameon=False)
+    ax.set_xlabel("x0 (state coordinate, environment units)", fontsize=9)
+    ax.set_ylabel("x1 (state coordinate, environment units)", fontsize=9)
     ax.set_title(f'{summary["env"]}: {summary["sampler"]} + {summary["processing"]}, '
                  f'{summary["vertices"]} vertices')
     ax.set_xlim(summary["lower"][0], summary["upper"][0])
