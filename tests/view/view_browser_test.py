@@ -10,7 +10,10 @@ in headless Chromium (software WebGL, SwiftShader):
     has no "Uncaught");
   - a screenshot at #t=0 has robot pixels (orange, hue 20-40 degrees) and obstacle pixels (blue,
     hue 205-230) and end-effector trace pixels (magenta, hue 285-315);
-  - scrubbing to the end (#t=1) changes the picture: the robot's pixels move.
+  - scrubbing to the end (#t=1) changes the picture: the robot's pixels move;
+  - the tree is hidden at first (body data-tree="hidden") in the robot scene and in a 6-D
+    potential-6d run (its path pixels, red, are on the screen), shown with #tree=1, and shown at
+    first in a 2-D potential-2d run.
 Exit status 77 (skipped, with a message) when Chromium is not installed.
 """
 import os
@@ -53,6 +56,46 @@ def masks(png):
         "obstacle": (hue >= 205) & (hue <= 230) & (sat > 0.25) & (val > 0.3),
         "trace": (hue >= 285) & (hue <= 315) & (sat > 0.4) & (val > 0.4),
     }
+
+
+def tree_state(dom):
+    """The body's data-tree attribute in a dumped DOM ("shown", "hidden" or None)."""
+    key = 'data-tree="'
+    at = dom.find(key, dom.find("<body"))
+    return dom[at + len(key):dom.find('"', at + len(key))] if at >= 0 else None
+
+
+def point_page(lesplan, work, env):
+    run = os.path.join(work, env)
+    subprocess.run([lesplan, "plan", "--env", env, "--seed", "1", "--iterations", "3000",
+                    "--time", "600", "--quiet", "--out", run], check=True)
+    page = os.path.join(work, env + ".html")
+    subprocess.run([lesplan, "view", run, "-o", page], check=True)
+    return "file://" + os.path.abspath(page)
+
+
+def tree_defaults(exe, lesplan, work, log, robot_dom, failures):
+    """The tree's default: hidden for the robot and above 3 dimensions, shown in 2-D."""
+    if tree_state(robot_dom) != "hidden":
+        failures.append(f"panda-shelf: the tree is {tree_state(robot_dom)}, not hidden, at first")
+    url6 = point_page(lesplan, work, "potential-6d")
+    for hash_, want in (("#t=0", "hidden"), ("#t=0&tree=1", "shown")):
+        got = tree_state(browser(exe, ["--dump-dom"], url6 + hash_, log).stdout)
+        if got != want:
+            failures.append(f"potential-6d{hash_}: the tree is {got}, not {want}")
+    png = os.path.join(work, "potential-6d.png")
+    browser(exe, [f"--screenshot={png}"], url6 + "#t=0", log)
+    rgb = image.imread(png)[:, :, :3].astype(float)
+    hsv = colors.rgb_to_hsv(rgb)
+    hue = hsv[:, :, 0] * 360
+    red = int((((hue <= 8) | (hue >= 352)) & (hsv[:, :, 1] > 0.6) & (hsv[:, :, 2] > 0.5)).sum())
+    print(f"potential-6d path pixels at first: {red}")
+    if red < 200:
+        failures.append(f"potential-6d: only {red} path pixels at first (expected >= 200)")
+    url2 = point_page(lesplan, work, "potential-2d")
+    got = tree_state(browser(exe, ["--dump-dom"], url2 + "#t=0", log).stdout)
+    if got != "shown":
+        failures.append(f"potential-2d: the tree is {got}, not shown, at first")
 
 
 def main():
@@ -99,6 +142,7 @@ def main():
     print(f"robot pixels that differ between t=0 and t=1: {moved}")
     if moved < 500:
         failures.append(f"scrubbing to the end changed only {moved} robot pixels")
+    tree_defaults(exe, lesplan, work, log, dom, failures)
     if failures:
         print("FAIL:\n  " + "\n  ".join(failures))
         return 1

@@ -1,6 +1,8 @@
 // The lesplan viewer: draws the runs of the page's data (see view_page.h) with three.js.
 // URL hash parameters: t=0..1 (position along the path; the page then starts paused),
-// run=K (the K-th run), tree=1 (show the tree), play=0|1.
+// run=K (the K-th run), tree=0|1 (hide or show the tree), play=0|1. The tree is hidden at first
+// in robot scenes and in spaces of more than 3 dimensions, where its edges (projected to three
+// coordinates) would hide the path; its edges are translucent, so the path shows through them.
 (function () {
   'use strict';
   var COLOURS = {
@@ -34,6 +36,7 @@
   controls.screenSpacePanning = true;
 
   var twoD = scene.dimension === 2 && scene.kind !== 'robot';
+  var treeShownAtFirst = scene.kind !== 'robot' && scene.dimension <= 3;
   var extent = (function () {
     var d = 0;
     for (var i = 0; i < Math.min(3, scene.lower.length); ++i) d = Math.max(d, scene.upper[i] - scene.lower[i]);
@@ -208,7 +211,9 @@
     if (run.tree) {
       var edges = new THREE.BufferGeometry();
       edges.setAttribute('position', new THREE.Float32BufferAttribute(run.tree.edges, 3));
-      trees.add(new THREE.LineSegments(edges, new THREE.LineBasicMaterial({ color: COLOURS.treeEdge })));
+      // Translucent and without depth writes, so that the path drawn after it stays visible.
+      trees.add(new THREE.LineSegments(edges, new THREE.LineBasicMaterial({
+        color: COLOURS.treeEdge, transparent: true, opacity: 0.45, depthWrite: false })));
     }
     var traces = new THREE.Group();
     if (path.length > 0) {
@@ -262,6 +267,7 @@
     }
     if (run.tree && run.tree.kept < run.tree.total) lines.push('tree: ' + run.tree.kept + ' of ' + run.tree.total + ' edges drawn (every k-th)');
     if (scene.kind === 'none' && scene.dimension > 3) lines.push('drawn: the first three of ' + scene.dimension + ' coordinates');
+    if (run.tree && !treeShownAtFirst) lines.push('tree hidden at first above 3 dimensions (the tree box shows it)');
     if (scene.kind === 'robot' && scene.padding > 0) lines.push('obstacles drawn without the padding ' + scene.padding);
     (scene.point_clouds || []).forEach(function (c) {
       if (c.radii.length < c.total) lines.push('point cloud ' + c.name + ': ' + c.radii.length + ' of ' + c.total + ' points drawn');
@@ -322,6 +328,7 @@
   function applyToggles() {
     if (!current) return;
     current.trees.visible = el('show-tree').checked;
+    document.body.setAttribute('data-tree', current.trees.visible ? 'shown' : 'hidden');
     current.traces.visible = el('show-trace').checked;
     obstacles.visible = el('show-obstacles').checked;
   }
@@ -374,7 +381,7 @@
   window.addEventListener('hashchange', applyHash);
 
   buildObstacles();
-  el('show-tree').checked = scene.kind !== 'robot';
+  el('show-tree').checked = treeShownAtFirst;
   showRun(0);
   resize();
   frameCamera();
