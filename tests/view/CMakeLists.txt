@@ -12,7 +12,15 @@ add_test(NAME view_browser_test
           $<TARGET_FILE:lesplan_cli> ${CMAKE_CURRENT_BINARY_DIR}/browser)
 set_tests_properties(view_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
-# The plots' statistics: median and quartiles with unsolved runs as +inf, as the report's.
+# The plots' statistics: medians and quartiles with unsolved runs as +inf, as the report's, and
+# the 95 % confidence interval of the median against brute force.
 add_test(NAME plot_bench_statistics_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_bench_statistics_test.py
           ${CMAKE_SOURCE_DIR}/tools)
+
+# plot_bench.py on the database of a small `lesplan bench`: the figure files, and the time grid
+# from before the first solutions to the budget.
+add_test(NAME plot_bench_database_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_bench_database_test.py
+          $<TARGET_FILE:lesplan_cli> ${CMAKE_SOURCE_DIR}/tools ${CMAKE_CURRENT_BINARY_DIR}/plot_db)
+set_tests_properties(plot_bench_database_test PROPERTIES TIMEOUT 300)
