@@ -1,7 +1,7 @@
 // `lesplan export --planner-arena`: the copy's tables as Planner Arena reads them. Planner Arena
-// (ompl/plannerarena, database.py; the R app of OMPL 1.5/1.6, server.R) takes the columns of
-// `experiments` after the first twelve as problem parameters, those of `runs` after the third
-// as benchmark attributes and those of `progress` after the second as progress attributes.
+// (ompl/plannerarena, database.py; the R app OMPL shipped, scripts/plannerarena/server.R) takes the
+// columns of `experiments` after the first twelve as problem parameters, those of `runs` after the
+// third as benchmark attributes and those of `progress` after the second as progress attributes.
 #include "bench_lib/planner_arena_export.h"
 
 #include <gtest/gtest.h>

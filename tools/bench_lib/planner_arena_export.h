@@ -2,15 +2,16 @@
 /// @file planner_arena_export.h
 /// `lesplan export --planner-arena FILE`: a copy of a benchmark database for Planner Arena.
 ///
-/// Planner Arena (OMPL's plannerarena, the R app of OMPL 1.5/1.6 and the Python package) lists
-/// every column of `experiments` after OMPL's twelve (id, name, totaltime, timelimit,
-/// memorylimit, runcount, version, hostname, cpuinfo, date, seed, setup) as a "problem
-/// parameter" of a parametrized benchmark (a selector that filters and groups the runs), every
-/// column of `runs` after the third as a benchmark attribute and every column of `progress` after
-/// the second as a progress attribute; `plannerConfigs` is shown as its name and settings. lesplan
-/// keeps its bookkeeping (bench_name, environment, config, config_hash, progress_period,
-/// file_hash, invalid) in `experiments`, where report, merge and resume read it; the copy keeps
-/// only OMPL's columns and the problem's dimension there.
+/// Planner Arena (the Python package ompl/plannerarena, database.py, and the R app that OMPL
+/// shipped as scripts/plannerarena/server.R) lists every column of `experiments` after OMPL's
+/// twelve (id, name, totaltime, timelimit, memorylimit, runcount, version, hostname, cpuinfo,
+/// date, seed, setup) as a "problem parameter" of a parametrized benchmark (a selector that
+/// filters and groups the runs), every column of `runs` after the third as a benchmark attribute
+/// and every column of `progress` after the second as a progress attribute; `plannerConfigs` is
+/// shown as its name and settings. lesplan keeps its bookkeeping (bench_name, environment,
+/// config, config_hash, progress_period, file_hash, invalid) in `experiments`, where report,
+/// merge and resume read it; the copy keeps only OMPL's columns and the problem's dimension
+/// there.
 
 #include <string>
 
