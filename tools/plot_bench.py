@@ -8,7 +8,9 @@ For each experiment (one environment of an experiment file; the latest database 
 writes DIR/<name>.{png,svg} (the name as one safe file name: safe_path_component) with four panels,
 one colour per pipeline, the legend between the title and the panels:
   best solution cost vs planning time, rewirings vs time, iterations vs time, and the fraction of
-  trials that have a solution by time t.
+  trials that have a solution by time t;
+and DIR/<name>_paper.{png,svg}: the cost and solved panels alone, one column (3.5 in) wide, with
+one time axis and the legend below.
 Each run is a step function of time: its first solution (runs.first_solution_time and _cost) and
 its progress samples (taken just after each multiple of the experiment's progress period); between
 the first solution and the next sample it keeps the first solution's cost (an upper bound of the
@@ -387,16 +389,19 @@ def plot_experiment(conn, exp, output, stat="median", log_time="cost"):
     fig, axes = plt.subplots(4, 1, figsize=(7, 10.5), gridspec_kw={"height_ratios": [3, 2, 2, 2]})
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     bands = []
+    drawn = []
     for idx, (pname, runs) in enumerate(data):
         c = colours[idx % len(colours)]
         label = f"{pname} ({len(runs)} trials)"
         if stat == "median":
             s = median_series(runs, grid)
+            drawn.append((label, c, s))
             draw_median(axes[0], grid, s, "cost", c, label, bands, sampled_from=period)
             draw_median(axes[1], grid, s, "rew", c, pname, bands)
             draw_median(axes[2], grid, s, "it", c, pname, bands)
         else:
             s = series(runs, grid)
+            drawn.append((label, c, s))
             draw(axes[0], grid, s["cost"], s["cost_sd"], c, label, logs[0],
                  mask=s["all_solved"], dashed_mask=s["some_solved"])
             draw(axes[1], grid, s["rew"], s["rew_sd"], c, pname, logs[1])
@@ -429,6 +434,46 @@ def plot_experiment(conn, exp, output, stat="median", log_time="cost"):
     for ext in ("png", "svg"):
         fig.savefig(inside(output, f"{base}.{ext}"), dpi=120)
         files.append(f"{base}.{ext}")
+    plt.close(fig)
+    return files + plot_paper(output, base, stat, grid, logs[0], period, drawn)
+
+
+def plot_paper(output, base, stat, grid, log, period, drawn):
+    """BASE_paper.{png,svg}: the cost and solved panels alone, one column wide (3.5 in), with
+    a shared time axis and the legend below them; returns the paths."""
+    fig, axes = plt.subplots(2, 1, figsize=(3.5, 4.6), sharex=True,
+                             gridspec_kw={"height_ratios": [3, 2]})
+    bands = []
+    for label, c, s in drawn:
+        if stat == "median":
+            draw_median(axes[0], grid, s, "cost", c, label, bands, sampled_from=period)
+        else:
+            draw(axes[0], grid, s["cost"], s["cost_sd"], c, label, log, mask=s["all_solved"],
+                 dashed_mask=s["some_solved"])
+        axes[1].step(grid, s["solved"], where="post", color=c)
+    if log:
+        axes[1].set_xscale("log")
+    axes[1].set_xlim(grid[0], grid[-1])
+    fill_bands(bands)
+    axes[0].set_ylabel("best solution cost [objective units]", fontsize=8)
+    axes[1].set_ylabel("trials solved [fraction]", fontsize=8)
+    axes[1].set_ylim(-0.03, 1.03)
+    axes[1].set_xlabel("planning time [s]" + (", log scale" if log else ""), fontsize=8)
+    for ax in axes:
+        ax.tick_params(labelsize=7)
+        ax.grid(True, alpha=0.3, which="both" if log else "major")
+    what = ("median over trials (dotted: first solutions only)\nband: 95 % CI of the median"
+            if stat == "median"
+            else "mean $\\pm$ 1 std (dashed: solved trials only)")
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=1, fontsize=7, frameon=False,
+               title=what, title_fontsize=7)
+    fig.tight_layout()
+    fig.subplots_adjust(bottom=0.15 + 0.035 * len(labels), hspace=0.08)
+    files = []
+    for ext in ("png", "svg"):
+        fig.savefig(inside(output, f"{base}_paper.{ext}"), dpi=200)
+        files.append(f"{base}_paper.{ext}")
     plt.close(fig)
     return files
 

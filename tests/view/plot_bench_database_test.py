@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """plot_bench.py on a real database: `lesplan bench` of a small experiment (potential-2d, two
 pipelines, 6 trials of 0.2 s), then the figures:
-  - `lesplan plot` writes the experiment's PNG and SVG, and the PNG is a picture of the expected
-    size that is not blank;
+  - `lesplan plot` writes the experiment's PNG and SVG (and the one-column _paper ones), and the
+    PNG is a picture of the expected size that is not blank;
   - the curves' time grid starts before the earliest first solution stored in `runs` (so the
     cost and solved panels show the first solutions) and ends at the budget;
   - the solved fraction at the budget equals the share of runs with a first solution, and each
@@ -48,7 +48,9 @@ def main():
     subprocess.run([lesplan, "plot", db, "-o", out, "--no-trees"], check=True)
     failures = []
     png = os.path.join(out, "figs_potential-2d.png")
-    for path in (png, os.path.join(out, "figs_potential-2d.svg")):
+    for path in (png, os.path.join(out, "figs_potential-2d.svg"),
+                 os.path.join(out, "figs_potential-2d_paper.png"),
+                 os.path.join(out, "figs_potential-2d_paper.svg")):
         if not os.path.isfile(path):
             failures.append(f"no {path}")
     if not failures:
