@@ -7,6 +7,7 @@ find_package(CGAL REQUIRED)
 lesplan_add_library(lesplan_collision collision
   src/register_collision.cpp
   src/bullet_collision_checker.cpp
+  src/bullet_shapes.cpp
   src/cgal_collision_checker.cpp
   src/convex_hull_planes.cpp
   src/sphere_collision_checker.cpp
