@@ -249,12 +249,27 @@ void appendNumber(std::string& out, double x) {
   out.append(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
-/// Appends `x` rounded to a multiple of kPoseResolution (so that its shortest form has at most
-/// six decimals; -0 is written as 0).
+/// Appends `x` rounded to a multiple of kPoseResolution, with at most six decimals and no
+/// trailing zeros (-0 is written as 0), from its integer count of micro-units; beyond 1e12 in
+/// magnitude, which no pose reaches, in its shortest round-trip form instead.
 void appendRounded(std::string& out, double x) {
-  constexpr double kScale = 1e6;  // 1 / kPoseResolution, exact
-  static_assert(kPoseResolution == 1.0 / kScale);
-  appendNumber(out, std::round(x * kScale) / kScale + 0.0);
+  static_assert(kPoseResolution == 1e-6);
+  if (!(std::abs(x) < 1e12)) return appendNumber(out, x);
+  long long micro = std::llround(x * 1e6);
+  if (micro < 0) {
+    out += '-';
+    micro = -micro;
+  }
+  char buf[24];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, micro / 1000000).ptr);
+  long long fraction = micro % 1000000;
+  if (fraction == 0) return;
+  char digits[6];
+  for (int i = 5; i >= 0; --i, fraction /= 10) digits[i] = static_cast<char>('0' + fraction % 10);
+  int length = 6;
+  while (digits[length - 1] == '0') --length;
+  out += '.';
+  out.append(digits, static_cast<std::size_t>(length));
 }
 
 /// Appends "[a,b,...]" of `xs`, rounded (appendRounded).
