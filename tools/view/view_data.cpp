@@ -294,7 +294,8 @@ void appendFrameMembers(std::string& frames, const RobotModel& robot, const std:
                         const std::vector<State>& path, const ViewDataLimits& limits) {
   std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(robot.numLinks()));
   const PathFrames f = pathFrames(path, limits);
-  frames.reserve(frames.size() + f.q.size() * (poses.size() * 64 + 160));
+  frames.reserve(frames.size() + f.q.size() * (poses.size() * 80 + 200) +
+                 ees.size() * f.q.size() * 32);
   frames += "\"frames\":[";
   std::vector<std::string> traces(ees.size(), "[");
   for (std::size_t i = 0; i < f.q.size(); ++i) {
