@@ -328,6 +328,7 @@ void readParentJoint(const urdf::Joint& j, RobotLink& out) {
     out.hasLimits = true;
     out.lower = j.limits->lower;
     out.upper = j.limits->upper;
+    out.maxVelocity = j.limits->velocity;
   }
 }
 
@@ -341,6 +342,10 @@ void requireFiniteJoint(const urdf::Joint& j) {
   requireBounded(Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z), what, "axis");
   if (j.limits && !(std::isfinite(j.limits->lower) && std::isfinite(j.limits->upper))) {
     throw Error(what + ": limits are not finite");
+  }
+  if (j.limits && !(std::isfinite(j.limits->velocity) && j.limits->velocity >= 0)) {
+    throw Error(what + ": velocity limit " + formatNumber(j.limits->velocity) +
+                " is not a finite number >= 0");
   }
   const bool bounded = j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::PRISMATIC;
   if (!j.limits || !bounded) return;
@@ -453,6 +458,7 @@ RobotModel RobotModel::withActiveJoints(const std::vector<std::string>& joints) 
   robot.jointNames_ = joints;
   robot.lower_ = State::Zero(static_cast<Eigen::Index>(joints.size()));
   robot.upper_ = robot.lower_;
+  robot.maxVelocity_ = robot.lower_;
   std::set<std::string> seen;
   for (RobotLink& l : robot.links_) {
     l.variable = -1;
@@ -462,6 +468,7 @@ RobotModel RobotModel::withActiveJoints(const std::vector<std::string>& joints) 
     l.variable = it->second;
     robot.lower_[l.variable] = l.lower;
     robot.upper_[l.variable] = l.upper;
+    robot.maxVelocity_[l.variable] = l.maxVelocity;
     seen.insert(l.jointName);
   }
   for (const auto& name : joints) {

@@ -64,6 +64,9 @@ struct RobotLink {
   bool hasLimits = false;
   double lower = 0.0;
   double upper = 0.0;
+  /// Movable joint: the URDF's `<limit velocity>` (rad/s or m/s); 0 when it gives none (urdfdom
+  /// reads an absent attribute as 0, and MoveIt reads 0 as "no velocity limit").
+  double maxVelocity = 0.0;
   /// Movable joint: whether the URDF declares it continuous, or a mimic of another joint (such
   /// joints cannot be active; a mimic joint does not follow its master, it is held like any
   /// inactive joint).
@@ -92,7 +95,7 @@ class RobotModel final {
   /// read. Throws Error naming the file for an unreadable or malformed URDF, an unsupported joint
   /// type, an unresolvable package, a missing or unreadable collision mesh, or a revolute or
   /// prismatic joint (named) whose limits are not finite, exceed +-kMaxJointLimit or have
-  /// lower > upper.
+  /// lower > upper, or whose velocity limit is not a finite number >= 0.
   static RobotModel loadUrdfFile(const std::string& path, const UrdfLoadOptions& options = {});
   /// As loadUrdfFile, from the XML text; relative mesh paths are resolved against `baseDir`.
   static RobotModel loadUrdfString(const std::string& xml, const std::string& baseDir = ".",
@@ -127,6 +130,9 @@ class RobotModel final {
   /// Joint limits of the active joints, in configuration order.
   [[nodiscard]] const State& lower() const { return lower_; }
   [[nodiscard]] const State& upper() const { return upper_; }
+  /// The URDF velocity limits of the active joints, in configuration order; 0 where the URDF
+  /// gives none.
+  [[nodiscard]] const State& maxVelocity() const { return maxVelocity_; }
   [[nodiscard]] const std::vector<RobotLink>& links() const { return links_; }
   [[nodiscard]] int numLinks() const { return static_cast<int>(links_.size()); }
   /// Index of the link named `name`; throws Error naming it when there is none.
@@ -144,7 +150,7 @@ class RobotModel final {
   std::string name_;
   std::vector<RobotLink> links_;
   std::vector<std::string> jointNames_;
-  State lower_, upper_;
+  State lower_, upper_, maxVelocity_;
 };
 
 }  // namespace lesplan
