@@ -34,6 +34,7 @@ install(TARGETS lesplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_library(lesplan_cli_library SHARED
   cli/main.cpp
   cli/plan_command.cpp
+  cli/trajectory_output.cpp
   cli/list_command.cpp
   cli/cli_common.cpp
   cli/bench_command.cpp

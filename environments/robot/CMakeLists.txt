@@ -19,6 +19,7 @@ lesplan_add_library(lesplan_robot robot
   src/moveit_scene.cpp
   src/moveit_scene_limits.cpp
   src/motion_plan_request.cpp
+  src/joint_limits_file.cpp
   src/robot_world.cpp
   src/point_world.cpp
   src/register_robot_environments.cpp

@@ -23,3 +23,15 @@ target_compile_definitions(problem_generator_test PRIVATE
   LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
 target_include_directories(problem_generator_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tools)
 add_dependencies(problem_generator_test lesplan_cli)
+
+# `lesplan plan --out` on a MoveIt Panda problem: the time-parameterised trajectory.yaml (limits,
+# waypoints, planning frame, scaling from flags and request, joint_limits.yaml and its errors).
+lesplan_add_test(trajectory_cli_test
+  SOURCES trajectory_cli_test.cpp
+  LIBS lesplan_benchtools yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(trajectory_cli_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_MOVEIT_DATA="${CMAKE_SOURCE_DIR}/tests/data/moveit"
+  LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
+target_include_directories(trajectory_cli_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tools)
+add_dependencies(trajectory_cli_test lesplan_cli)

@@ -99,7 +99,7 @@ TEST(FixedJointsCli, PlanWarnsOnceAndSummaryListsThem) {
   const int status = testing::run(cmd, log);
   EXPECT_TRUE(status == 0 || status == 1) << testing::readFile(log);  // 1: no path in 0.5 s
   const std::string out = testing::readFile(log);
-  EXPECT_EQ(linesWith(out, "warning"), 1u) << out;
+  EXPECT_EQ(linesWith(out, "fixed joints"), 1u) << out;  // besides the trajectory's warnings
   EXPECT_NE(out.find("lesplan: warning: ignored the start state's values of fixed joints "
                      "'panda_finger_joint1', 'panda_finger_joint2' (" +
                      kFixture + "/set/request0001.yaml)"),

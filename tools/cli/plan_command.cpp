@@ -10,6 +10,7 @@
 #include "bench_lib/write_file_atomically.h"
 #include "cli_common.h"
 #include "process_clock.h"
+#include "trajectory_output.h"
 #include "view/view_data.h"
 
 namespace lesplan::cli {
@@ -40,13 +41,8 @@ struct PlanOptions {
   std::string out;
   std::vector<std::string> plugins;
   bool quiet = false;
+  TrajectoryOptions trajectory;
 };
-
-/// True when the environment names its coordinates (a robot's joints).
-bool hasJointNames(const Environment& env) {
-  return env.geometry &&
-         static_cast<int>(env.geometry->coordinateNames().size()) == env.problem.space.dimension();
-}
 
 nlohmann::json jsonNumber(double v) {
   if (std::isfinite(v)) return v;
@@ -81,7 +77,9 @@ void addRefinementJson(nlohmann::json& j, const Planner& planner, const Pipeline
 /// summary.json: the run's settings, statistics, module counters and best-cost trace, and the
 /// process's wall time up to the end of planning (`processSeconds`, start-up included).
 nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const Planner& planner,
-                           const PipelineSpec& spec, double processSeconds) {
+                           const PipelineSpec& spec, double processSeconds,
+                           const std::optional<TrajectorySetup>& setup,
+                           const std::optional<Trajectory>& trajectory) {
   const PlannerStats& s = planner.stats();
   nlohmann::json j;
   j["env"] = env.name;
@@ -125,6 +123,7 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   }
   j["trace"] = trace;
   if (spec.refinement.name != "none") addRefinementJson(j, planner, spec);
+  if (setup) j["trajectory"] = trajectoryJson(*setup, trajectory);
   return j;
 }
 
@@ -166,24 +165,6 @@ std::string costmapCsv(const Environment& env) {
   return grid;
 }
 
-/// trajectory.yaml: the path as a moveit_msgs/RobotTrajectory (joint_trajectory: joint_names and
-/// points[].positions; no timing), which MoveIt tools load.
-std::string trajectoryYaml(const Planner& planner, const std::vector<std::string>& names) {
-  std::string y =
-      "joint_trajectory:\n  header: {frame_id: \"\"}\n  joint_names: " + bench::yamlList(names) +
-      "\n  points:";
-  const std::vector<State> path = planner.solutionPath();
-  if (path.empty()) y += " []";
-  y += "\n";
-  for (const State& x : path) {
-    y += "    - positions: [";
-    bench::appendCoordinates(y, x, ", ");
-    y += "]\n";
-  }
-  y += "multi_dof_joint_trajectory: {joint_names: [], points: []}\n";
-  return y;
-}
-
 /// The files `plan --out` may write (a run writes some of them).
 const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",    "tree.csv",
                                                "trajectory.yaml", "costmap.csv", "scene.json",
@@ -193,21 +174,24 @@ const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",   
 /// names) or costmap.csv in 2-D, into `dir`; removes the other files of kOutputFiles an earlier
 /// run left there, so that the directory describes this run only.
 void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
-                  const Planner& planner, const PipelineSpec& spec, double processSeconds) {
+                  const Planner& planner, const PipelineSpec& spec, double processSeconds,
+                  const std::optional<TrajectorySetup>& setup) {
   std::filesystem::create_directories(dir);
   for (const std::string& f : kOutputFiles) {
-    if (f == "trajectory.yaml" && hasJointNames(env)) continue;
+    if (f == "trajectory.yaml" && setup) continue;
     if (f == "costmap.csv" && env.problem.space.dimension() == 2) continue;
     if (f == "robot.json" && dynamic_cast<const RobotWorld*>(env.geometry.get())) continue;
     std::filesystem::remove(dir / f);
   }
   const std::vector<std::string> names = env.coordinateNames();
-  writeFileAtomically(dir / "summary.json",
-                      summaryJson(o, env, planner, spec, processSeconds).dump(2) + "\n");
+  const std::optional<Trajectory> trajectory =
+      setup ? parameterizePath(*setup, planner.solutionPath()) : std::nullopt;
+  writeFileAtomically(
+      dir / "summary.json",
+      summaryJson(o, env, planner, spec, processSeconds, setup, trajectory).dump(2) + "\n");
   writeFileAtomically(dir / "path.csv", bench::pathCsv(names, planner.solutionPath()));
   writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));
-  if (hasJointNames(env))
-    writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(planner, names));
+  if (setup) writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(*setup, trajectory));
   if (env.problem.space.dimension() == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
   // What `lesplan view` draws: scene.json, and robot.json for robots.
   view::writeViewData(dir, env, planner, registries(), spec.collision);
@@ -253,6 +237,25 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
   }
 }
 
+/// --velocity-scaling, --acceleration-scaling, --joint-limits and --resample-dt.
+void addTrajectoryOptions(CLI::App& cmd, TrajectoryOptions& t) {
+  cmd.add_option("--velocity-scaling", t.velocityScaling,
+                 "trajectory: fraction of the joints' velocity limits, in (0, 1] (default: the "
+                 "request's max_velocity_scaling_factor, else 1)")
+      ->check(realIn(0.0, 1.0, true));
+  cmd.add_option("--acceleration-scaling", t.accelerationScaling,
+                 "trajectory: fraction of the joints' acceleration limits, in (0, 1] (default: "
+                 "the request's max_acceleration_scaling_factor, else 1)")
+      ->check(realIn(0.0, 1.0, true));
+  cmd.add_option("--joint-limits", t.jointLimits,
+                 "trajectory: a MoveIt joint_limits.yaml (velocity and acceleration limits)");
+  cmd.add_option("--resample-dt", t.resampleDt,
+                 "trajectory: time step of trajectory.yaml's points in seconds (besides every "
+                 "waypoint)")
+      ->capture_default_str()
+      ->check(realIn(1e-6, kMaxFlagMagnitude, false));
+}
+
 void runPlan(const PlanOptions& o) {
   loadPlugins(o.plugins);
   const std::unique_ptr<Environment> env = commandEnvironment(o.environment);
@@ -268,6 +271,7 @@ void runPlan(const PlanOptions& o) {
   spec.seed = o.seed;
   if (!(o.seconds > 0.0)) throw Error("--time must be positive, got " + std::to_string(o.seconds));
   const std::unique_ptr<Planner> planner = buildPlanner(registries(), *env, spec);
+  const std::optional<TrajectorySetup> setup = trajectorySetup(*env, o.trajectory);
   if (!o.out.empty()) prepareOutputDirectory(o.out, "--out");
   Termination t;
   t.seconds = o.seconds;
@@ -277,10 +281,10 @@ void runPlan(const PlanOptions& o) {
   const double processSeconds = cli::processSeconds();  // start-up to the end of planning
   if (!o.quiet) printSummary(*env, o, *planner, processSeconds);
   if (!o.out.empty()) {
-    writeOutputs(o.out, o, *env, *planner, spec, processSeconds);
+    writeOutputs(o.out, o, *env, *planner, spec, processSeconds, setup);
     if (!o.quiet)
       std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s,scene.json%s}\n", o.out.c_str(),
-                  hasJointNames(*env) ? ",trajectory.yaml" : "",
+                  setup ? ",trajectory.yaml" : "",
                   env->problem.space.dimension() == 2 ? ",costmap.csv" : "",
                   dynamic_cast<const RobotWorld*>(env->geometry.get()) ? ",robot.json" : "");
   }
@@ -329,6 +333,7 @@ void addPlanCommand(CLI::App& app) {
       ->check(unsignedAtLeast(0));
   cmd->add_option("--out", o->out,
                   "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
+  addTrajectoryOptions(*cmd, o->trajectory);
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing (warnings still go to stderr)");
   cmd->callback([o] { runPlan(*o); });

@@ -122,10 +122,7 @@ void checkWorkspace(const YAML::Node& root, const YamlReader& reader) {
 void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
                        std::vector<std::string>& warnings) {
   checkWorkspace(root, reader);
-  for (const char* number :
-       {"max_velocity_scaling_factor", "max_acceleration_scaling_factor", "max_cartesian_speed"}) {
-    moveit_yaml::checkNumber(root, "", number, reader);
-  }
+  moveit_yaml::checkNumber(root, "", "max_cartesian_speed", reader);
   for (const char* name :
        {"pipeline_id", "cartesian_speed_end_effector_link", "cartesian_speed_limited_link"}) {
     moveit_yaml::checkScalar(root, "", name, reader);
@@ -139,6 +136,20 @@ void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
                                       "ignored: " + std::to_string(references.size()) +
                                           " reference trajectories (lesplan plans without them)"));
   }
+}
+
+/// max_velocity_scaling_factor or max_acceleration_scaling_factor: in [0, 1]; 0 (MoveIt's "not
+/// set", which its time parameterisations read as 1.0) and a missing key give nullopt.
+std::optional<double> readScaling(const YAML::Node& root, const char* key,
+                                  const YamlReader& reader) {
+  if (!YamlReader::has(root, key)) return std::nullopt;
+  const double f = reader.readDouble(root[key], key);
+  if (!(f >= 0 && f <= 1)) {
+    reader.fail(root[key], key,
+                "a scaling factor must be in [0, 1] (0: 1.0), got " + root[key].Scalar());
+  }
+  if (f == 0) return std::nullopt;
+  return f;
 }
 
 bool contains(const std::vector<std::string>& names, const std::string& name) {
@@ -167,6 +178,8 @@ MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
     }
   }
   checkUnusedFields(root, reader, r.warnings);
+  r.maxVelocityScaling = readScaling(root, "max_velocity_scaling_factor", reader);
+  r.maxAccelerationScaling = readScaling(root, "max_acceleration_scaling_factor", reader);
   return r;
 }
 

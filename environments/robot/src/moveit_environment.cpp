@@ -224,6 +224,14 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
   const int d = space.dimension();
   auto world = std::make_unique<RobotWorld>(std::move(robot), std::move(in.scene.scene),
                                             spec.padding, resolution, std::move(acm));
+  TrajectorySettings trajectory;
+  trajectory.planningFrame = in.srdf.virtualJointParentFrame();
+  if (in.request) {
+    trajectory.velocityScaling = in.request->maxVelocityScaling;
+    trajectory.accelerationScaling = in.request->maxAccelerationScaling;
+    trajectory.scalingSource = spec.request;
+  }
+  world->setTrajectorySettings(std::move(trajectory));
   auto env = std::make_unique<Environment>(Environment{
       displayName(spec),
       Problem{std::move(space), start, std::move(goal), std::make_unique<PathLengthObjective>(d)},

@@ -12,6 +12,7 @@ RobotWorld::RobotWorld(RobotModel robot, Scene scene, double padding, double res
       resolution_(resolution),
       stored_(allowed.has_value()),
       allowed_(std::move(allowed)) {
+  trajectory_.planningFrame = robot_.links().front().name;
   if (!(padding >= 0) || !(padding <= kMaxGeometryMagnitude)) {
     throw Error("robot world: padding must be in [0, 1e4] m");
   }
@@ -44,6 +45,11 @@ const AllowedCollisionMatrix& RobotWorld::allowedCollisions(
     if (!allowed_) allowed_ = compute(robot_);
   });
   return *allowed_;
+}
+
+void RobotWorld::setTrajectorySettings(TrajectorySettings settings) {
+  if (settings.planningFrame.empty()) settings.planningFrame = trajectory_.planningFrame;
+  trajectory_ = std::move(settings);
 }
 
 }  // namespace lesplan

@@ -143,8 +143,10 @@ Srdf Srdf::fromString(const std::string& xml, const std::string& source) {
       const char* reason = e->Attribute("reason");
       srdf.disabled_.push_back(
           {attribute(e, "link1"), attribute(e, "link2"), reason ? std::string(reason) : ""});
+    } else if (kind == "virtual_joint" && srdf.virtualJointParentFrame_.empty()) {
+      srdf.virtualJointParentFrame_ = attribute(e, "parent_frame");
     }
-    // virtual_joint, end_effector, passive_joint, link_sphere_approximation, ...: ignored.
+    // end_effector, passive_joint, link_sphere_approximation, ...: ignored.
   }
   return srdf;
 }

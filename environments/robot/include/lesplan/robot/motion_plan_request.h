@@ -33,9 +33,10 @@ struct JointGoal {
 ///   constraint set is supported") whose `joint_constraints` are the goal (non-empty; each
 ///   joint once; tolerances >= 0, a missing one is kDefaultJointTolerance). Non-empty
 ///   position_constraints, orientation_constraints or visibility_constraints are errors naming
-///   the kind, as are any constraint in `path_constraints` or `trajectory_constraints`.
-/// Known and not used: workspace_parameters, pipeline_id, max_velocity_scaling_factor,
-/// max_acceleration_scaling_factor, cartesian_speed_end_effector_link,
+///   the kind, as are any constraint in `path_constraints` or `trajectory_constraints`;
+/// - `max_velocity_scaling_factor` and `max_acceleration_scaling_factor` (optional, in [0, 1];
+///   0 means not set, read as 1.0 by MoveIt's time parameterisations), for the trajectory.
+/// Known and not used: workspace_parameters, pipeline_id, cartesian_speed_end_effector_link,
 /// cartesian_speed_limited_link, max_cartesian_speed, a constraint set's name and a joint
 /// constraint's weight (numbers must still be numbers); reference_trajectories with a warning
 /// (MotionPlanRequest::warnings) when non-empty; multi_dof_joint_state must pose its joints at
@@ -54,6 +55,9 @@ struct MotionPlanRequest {
   std::optional<double> allowedPlanningTime;
   std::optional<int> numPlanningAttempts;
   std::string plannerId;
+  /// The request's scaling factors in (0, 1]; nullopt when absent or 0.
+  std::optional<double> maxVelocityScaling;
+  std::optional<double> maxAccelerationScaling;
   std::map<std::string, double> startJoints;
   std::vector<JointGoal> goal;
   /// One line per field read but ignored although it could matter (non-empty

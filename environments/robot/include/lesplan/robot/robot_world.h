@@ -15,6 +15,19 @@
 
 namespace lesplan {
 
+/// What a problem's files say about the trajectory of a plan (MoveIt's planning frame and the
+/// request's scaling factors), for the programs that time-parameterise its path.
+struct TrajectorySettings {
+  /// The frame of the trajectory's header: the SRDF virtual joint's parent frame, or the URDF's
+  /// root link when the environment knows no other (the default RobotWorld gives).
+  std::string planningFrame;
+  /// A motion-plan request's max_velocity_scaling_factor / max_acceleration_scaling_factor in
+  /// (0, 1], with the file that gave them; nullopt when not given (or 0).
+  std::optional<double> velocityScaling;
+  std::optional<double> accelerationScaling;
+  std::string scalingSource;
+};
+
 /// A robot among static obstacles. Configurations are the robot's active joint positions.
 /// Thread safety: immutable after construction except the lazily computed allowed-collision
 /// matrix, which is computed once under std::call_once; share it freely between checkers.
@@ -38,6 +51,11 @@ class RobotWorld final : public WorldGeometry {
   [[nodiscard]] const Scene& scene() const { return scene_; }
   [[nodiscard]] double padding() const { return padding_; }
   [[nodiscard]] double resolution() const { return resolution_; }
+  /// The trajectory settings; planningFrame is the robot's root link unless set.
+  [[nodiscard]] const TrajectorySettings& trajectorySettings() const { return trajectory_; }
+  /// Sets them while the environment is built (before the world is shared); an empty
+  /// planningFrame keeps the root link.
+  void setTrajectorySettings(TrajectorySettings settings);
 
   /// The stored matrix, or the one computed by `compute` on the first call (thread-safe, once).
   [[nodiscard]] const AllowedCollisionMatrix& allowedCollisions(
@@ -50,6 +68,7 @@ class RobotWorld final : public WorldGeometry {
   double padding_;
   double resolution_;
   bool stored_;
+  TrajectorySettings trajectory_;
   mutable std::once_flag once_;
   mutable std::optional<AllowedCollisionMatrix> allowed_;
 };

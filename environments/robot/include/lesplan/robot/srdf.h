@@ -24,7 +24,8 @@ namespace lesplan {
 ///   <disable_collisions link1="panda_link0" link2="panda_link1" reason="Adjacent"/>
 /// </robot>
 /// ```
-/// `virtual_joint`, `end_effector`, `passive_joint` and any other elements are ignored. The
+/// Of `virtual_joint` only the first one's `parent_frame` is kept (the planning frame MoveIt
+/// uses); `end_effector`, `passive_joint` and any other elements are ignored. The
 /// document alone is checked for form (required attributes, numbers); the names it uses are
 /// checked against a robot by validate() and by the queries that take a robot.
 class Srdf final {
@@ -63,6 +64,11 @@ class Srdf final {
   /// The `name` attribute of `<robot>` (possibly empty).
   [[nodiscard]] const std::string& robotName() const { return robotName_; }
   [[nodiscard]] const std::vector<Group>& groups() const { return groups_; }
+  /// The `parent_frame` of the first `<virtual_joint>` (MoveIt's model frame, the frame of its
+  /// planning scene and trajectories, e.g. "world"); empty when the SRDF has none.
+  [[nodiscard]] const std::string& virtualJointParentFrame() const {
+    return virtualJointParentFrame_;
+  }
   [[nodiscard]] const std::vector<GroupState>& groupStates() const { return groupStates_; }
   [[nodiscard]] const std::vector<DisabledCollision>& disabledCollisions() const {
     return disabled_;
@@ -121,6 +127,7 @@ class Srdf final {
   std::vector<Group> groups_;
   std::vector<GroupState> groupStates_;
   std::vector<DisabledCollision> disabled_;
+  std::string virtualJointParentFrame_;
 };
 
 }  // namespace lesplan
