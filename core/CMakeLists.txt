@@ -33,5 +33,6 @@ lesplan_add_library(lesplan_core core
   src/planner.cpp
   src/pipeline_builder.cpp
   src/time_parameterization.cpp
+  src/time_parameterization_blend.cpp
 )
 target_link_libraries(lesplan_core PUBLIC Eigen3::Eigen Boost::headers PRIVATE nanoflann::nanoflann ${CMAKE_DL_LIBS})

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "time_parameterization_blend.h"
+
 namespace lesplan {
 namespace {
 
@@ -67,12 +69,25 @@ double restToRestDuration(double length, double maxSpeed, double maxAcceleration
   return 2.0 * std::sqrt(length / maxAcceleration);  // triangle
 }
 
-Trajectory Trajectory::timeOptimal(const std::vector<State>& waypoints,
-                                   const MotionLimits& limits) {
+Trajectory Trajectory::timeOptimal(const std::vector<State>& waypoints, const MotionLimits& limits,
+                                   double maxDeviation) {
   requireInputs(waypoints, limits);
+  if (!(maxDeviation >= 0) || !std::isfinite(maxDeviation)) {
+    throw Error("time parameterisation: the blend deviation must be finite and >= 0, got " +
+                std::to_string(maxDeviation));
+  }
   Trajectory t;
   t.waypoints_ = waypoints;
   t.waypointTimes_.assign(waypoints.size(), 0.0);
+  t.blendedCorner_.assign(waypoints.size(), false);
+  if (maxDeviation > 0) {
+    t.blended_ =
+        Blended::build(waypoints, limits, maxDeviation, t.blendedCorner_, t.waypointTimes_);
+    if (t.blended_) {
+      t.maxDeviation_ = maxDeviation;
+      return t;
+    }
+  }
   // Stops: the first waypoint, every corner, the last one; repeated waypoints are skipped.
   std::size_t first = 0;
   State direction;
@@ -151,6 +166,7 @@ TrajectoryPoint Trajectory::sampleSegment(const Segment& g, double tau) const {
 TrajectoryPoint Trajectory::sample(double t) const {
   t = std::clamp(t, 0.0, duration());
   const Eigen::Index d = waypoints_.front().size();
+  if (blended_ && t < duration()) return blended_->sample(t);
   // The last segment starting at or before t; at its end (the trajectory's end) it is at rest.
   auto it = std::upper_bound(segments_.begin(), segments_.end(), t,
                              [](double x, const Segment& g) { return x < g.startTime; });
@@ -176,7 +192,7 @@ std::vector<TrajectoryPoint> Trajectory::resample(double dt) const {
       if (!points.empty() && waypointTimes_[next] <= points.back().time) continue;  // repeated
       TrajectoryPoint p = sample(waypointTimes_[next]);
       p.time = waypointTimes_[next];
-      p.position = waypoints_[next];
+      if (onPath(next)) p.position = waypoints_[next];
       points.push_back(std::move(p));
     }
   };

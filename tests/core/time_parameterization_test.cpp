@@ -177,6 +177,84 @@ TEST(TimeParameterization, ResampleHitsEveryWaypointInIncreasingTime) {
   EXPECT_EQ(pts.back().velocity.norm(), 0.0);
 }
 
+/// The largest ratio |q_dot_i| / limit_i and |q_ddot_i| / limit_i over `n` samples of `t`, and
+/// the largest distance of a sample from the polyline.
+struct SampledBounds {
+  double velocity = 0, acceleration = 0, deviation = 0;
+};
+SampledBounds sampledBounds(const Trajectory& t, const std::vector<State>& path,
+                            const MotionLimits& l, int n) {
+  SampledBounds b;
+  for (int j = 0; j <= n; ++j) {
+    const TrajectoryPoint p = t.sample(t.duration() * j / n);
+    for (Eigen::Index i = 0; i < p.position.size(); ++i) {
+      b.velocity =
+          std::max(b.velocity, std::abs(p.velocity[i]) / (l.velocityScaling * l.maxVelocity[i]));
+      b.acceleration = std::max(b.acceleration, std::abs(p.acceleration[i]) /
+                                                    (l.accelerationScaling * l.maxAcceleration[i]));
+    }
+    b.deviation = std::max(b.deviation, distanceToPolyline(path, p.position));
+  }
+  return b;
+}
+
+TEST(TimeParameterization, BlendsKeepLimitsAndDeviationAndAreFaster) {
+  Rng rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int d = 2 + trial % 6;
+    std::vector<State> path;
+    for (int k = 0; k < 3 + trial % 4; ++k) {
+      State x(d);
+      for (int i = 0; i < d; ++i) x[i] = rng.uniform(-2.0, 2.0);
+      path.push_back(x);
+    }
+    State v(d), a(d);
+    for (int i = 0; i < d; ++i) v[i] = rng.uniform(0.5, 3.0), a[i] = rng.uniform(0.5, 10.0);
+    const MotionLimits l = limits(v, a, rng.uniform(0.3, 1.0), rng.uniform(0.3, 1.0));
+    const double deviation = trial % 2 ? 0.05 : 0.3;
+    const Trajectory exact = Trajectory::timeOptimal(path, l);
+    const Trajectory blended = Trajectory::timeOptimal(path, l, deviation);
+    EXPECT_EQ(blended.maxDeviation(), deviation);
+    EXPECT_LE(blended.duration(), exact.duration() * (1 + 1e-9));
+    const SampledBounds b = sampledBounds(blended, path, l, 20000);
+    EXPECT_LE(b.velocity, 1 + 1e-3) << "trial " << trial;
+    EXPECT_LE(b.acceleration, 1 + 1e-2) << "trial " << trial;
+    EXPECT_LE(b.deviation, deviation + 1e-9) << "trial " << trial;
+    EXPECT_LT((blended.sample(blended.duration()).position - path.back()).norm(), 1e-12);
+    EXPECT_EQ(blended.sample(0).position, path.front());
+    EXPECT_FALSE(blended.onPath(1));
+    EXPECT_TRUE(blended.onPath(0));
+  }
+}
+
+TEST(TimeParameterization, BlendsConvergeToThePolylineAsTheDeviationVanishes) {
+  const std::vector<State> path{vec({0, 0}), vec({1, 0}), vec({1, 1}), vec({2, 1.5})};
+  const MotionLimits l = limits(vec({1, 1}), vec({2, 2}));
+  const double exact = Trajectory::timeOptimal(path, l).duration();
+  const double tiny = Trajectory::timeOptimal(path, l, 1e-7).duration();
+  EXPECT_LT(tiny, exact);
+  EXPECT_NEAR(tiny, exact, 1e-2 * exact);
+  EXPECT_LT(Trajectory::timeOptimal(path, l, 0.1).duration(), tiny);
+}
+
+// A right angle from +x to +y with equal limits: on the arc (radius r) the limit curve is
+// s_dot^2 <= a r (sin(theta) + cos(theta)) (theta the angle along it), a r at its ends, so the
+// path velocity where the arc starts is sqrt(a r) when the legs are long enough to reach it.
+TEST(TimeParameterization, RightAngleBlendEntersAtTheCurvatureLimit) {
+  const double a = 2.0, deviation = 0.1;
+  const std::vector<State> path{vec({0, 0}), vec({5, 0}), vec({5, 5})};
+  const Trajectory t = Trajectory::timeOptimal(path, limits(vec({10, 10}), vec({a, a})), deviation);
+  const double half = std::acos(-1.0) / 4;
+  const double l = deviation * std::sin(half) / (1 - std::cos(half));
+  const double r = l / std::tan(half);
+  double entry = -1;
+  for (int j = 1; j <= 200000 && entry < 0; ++j) {
+    const TrajectoryPoint p = t.sample(t.duration() * j / 200000);
+    if (p.position[0] >= 5 - l) entry = p.velocity.norm();
+  }
+  EXPECT_NEAR(entry, std::sqrt(a * r), 2e-3 * std::sqrt(a * r));
+}
+
 TEST(TimeParameterization, DegenerateAndInvalidInputs) {
   const Trajectory still = Trajectory::timeOptimal({vec({1, 2})}, limits(vec({1, 1}), vec({1, 1})));
   EXPECT_EQ(still.duration(), 0.0);

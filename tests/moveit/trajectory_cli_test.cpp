@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -99,9 +100,10 @@ TEST(TrajectoryCli, PandaTrajectoryKeepsLimitsAndHitsEveryWaypoint) {
   testing::writeFile(limits, kJointLimits);
   const std::string log = (dir / "log.txt").string();
   const std::string out = (dir / "out").string();
-  const int rc = testing::run(planArgs(out, kData + "/problems/request0002.yaml",
-                                       {"--joint-limits", limits, "--velocity-scaling", "0.5"}),
-                              log);
+  const int rc = testing::run(
+      planArgs(out, kData + "/problems/request0002.yaml",
+               {"--joint-limits", limits, "--velocity-scaling", "0.5", "--path-tolerance", "0"}),
+      log);
   const std::string messages = testing::readFile(log);
   ASSERT_EQ(rc, 0) << messages;
   EXPECT_NE(messages.find(limits + ":16: joint_limits.other_robot_joint: ignored"),
@@ -149,10 +151,72 @@ TEST(TrajectoryCli, PandaTrajectoryKeepsLimitsAndHitsEveryWaypoint) {
     if (waypoint < path.size() && (q - path[waypoint]).norm() < 1e-12) ++waypoint;
   }
   EXPECT_EQ(waypoint, path.size()) << "waypoints found in order";
+  // The sampled trajectory, as a path, passes `lesplan validate` (the collision checker).
+  std::string csv = testing::readFile(dir / "out/path.csv");
+  csv = csv.substr(0, csv.find('\n') + 1);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const State q = toState(points[i]["positions"]);
+    std::ostringstream row;
+    row.precision(17);
+    for (int j = 0; j < 7; ++j) row << (j ? "," : "") << q[j];
+    csv += row.str() + "\n";
+  }
+  const std::string sampled = (dir / "sampled.csv").string();
+  testing::writeFile(sampled, csv);
+  const std::string validateLog = (dir / "validate.txt").string();
+  EXPECT_EQ(
+      testing::run({LESPLAN_CLI_PATH, "validate", sampled, "--urdf", kRobot + "/panda.urdf",
+                    "--srdf", kData + "/panda.srdf", "--scene", kData + "/problems/scene0002.yaml",
+                    "--request", kData + "/problems/request0002.yaml"},
+                   validateLog),
+      0)
+      << testing::readFile(validateLog);
   EXPECT_EQ(toState(points[0]["velocities"]).norm(), 0.0);
   EXPECT_EQ(toState(points[points.size() - 1]["velocities"]).norm(), 0.0);
   EXPECT_NEAR(previous, tj["duration"].get<double>(), 1e-9);
   EXPECT_EQ(tj["points"].get<std::size_t>(), points.size());
+  EXPECT_EQ(tj["path_deviation"], 0.0);
+}
+
+// With blends (the default path tolerance, MoveIt's 0.1): a deviation no larger is used, the
+// trajectory is faster than stopping at each corner, keeps the limits at its points (to the
+// grid's accuracy), starts and ends at the path's ends and is collision-free at its points.
+TEST(TrajectoryCli, BlendedTrajectoryIsFasterAndStaysWithinTheTolerance) {
+  testing::TempDir dir("trajectory-blend");
+  const std::string log = (dir / "log.txt").string();
+  const std::string request = kData + "/problems/request0002.yaml";
+  ASSERT_EQ(
+      testing::run(planArgs((dir / "exact").string(), request, {"--path-tolerance", "0"}), log), 0)
+      << testing::readFile(log);
+  ASSERT_EQ(testing::run(planArgs((dir / "blend").string(), request, {}), log), 0)
+      << testing::readFile(log);
+  const auto exact = nlohmann::json::parse(testing::readFile(dir / "exact/summary.json"));
+  const auto blend = nlohmann::json::parse(testing::readFile(dir / "blend/summary.json"));
+  const nlohmann::json& tj = blend["trajectory"];
+  EXPECT_EQ(tj["path_tolerance"], 0.1);
+  const double deviation = tj["path_deviation"];
+  EXPECT_LE(deviation, 0.1);
+  EXPECT_EQ(deviation, 0.1 / std::pow(2.0, tj["path_deviation_halvings"].get<int>()));
+  EXPECT_LT(tj["duration"].get<double>(), exact["trajectory"]["duration"].get<double>());
+  const std::vector<double> vmax = tj["max_velocity"];
+  const std::vector<double> amax = tj["max_acceleration"];
+  const YAML::Node points =
+      YAML::LoadFile((dir / "blend/trajectory.yaml").string())["joint_trajectory"]["points"];
+  const std::vector<State> path = readPathCsv(testing::readFile(dir / "blend/path.csv"));
+  double previous = -1;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double t = seconds(points[i]["time_from_start"]);
+    EXPECT_GT(t, previous);
+    previous = t;
+    const State v = toState(points[i]["velocities"]);
+    const State a = toState(points[i]["accelerations"]);
+    for (int j = 0; j < 7; ++j) {
+      EXPECT_LE(std::abs(v[j]), vmax[j] * 1.01) << "point " << i;
+      EXPECT_LE(std::abs(a[j]), amax[j] * 1.01) << "point " << i;
+    }
+  }
+  EXPECT_LT((toState(points[0]["positions"]) - path.front()).norm(), 1e-12);
+  EXPECT_LT((toState(points[points.size() - 1]["positions"]) - path.back()).norm(), 1e-12);
 }
 
 TEST(TrajectoryCli, RequestScalingAppliesAndDefaultAccelerationIsReported) {

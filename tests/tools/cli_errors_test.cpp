@@ -409,6 +409,22 @@ TEST_F(CliErrors, ResolutionNeedingTooManyStatesIsAnErrorAtSetUp) {
 
 // ---- output directory ----
 
+// --joint-limits (a MoveIt joint_limits.yaml) is read before planning: a mistake, or a file for
+// an environment without a robot, is one line and exit status 2 within seconds.
+TEST_F(CliErrors, BadJointLimitsExit2BeforePlanning) {
+  const std::string limits =
+      file("jl.yaml", "joint_limits:\n  panda_joint1: {max_vel: 1}\n").string();
+  const std::vector<std::string> panda{
+      "plan", "--env", "panda-shelf-spheres", "--time", "60", "--joint-limits", limits};
+  expectQuickUsageError(panda, {limits + ":2: joint_limits.panda_joint1.max_vel: unknown key"});
+  expectQuickUsageError({"plan", "--env", "potential-2d", "--joint-limits", limits},
+                        {"--joint-limits", "not a robot"});
+  expectQuickUsageError({"plan", "--env", "panda-shelf-spheres", "--joint-limits", "missing.yaml"},
+                        {"missing.yaml"});
+  expectUsageError({"plan", "--env", "panda-shelf-spheres", "--velocity-scaling", "0"},
+                   {"--velocity-scaling"});
+}
+
 TEST_F(CliErrors, OutIsCheckedBeforePlanning) {
   file("taken", "a file, not a directory\n");
   const CliRun r = lesplan({"plan", "--env", "potential-2d", "--time", "30", "--out", "taken"});

@@ -79,7 +79,7 @@ void addRefinementJson(nlohmann::json& j, const Planner& planner, const Pipeline
 nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const Planner& planner,
                            const PipelineSpec& spec, double processSeconds,
                            const std::optional<TrajectorySetup>& setup,
-                           const std::optional<Trajectory>& trajectory) {
+                           const std::optional<TimedPath>& trajectory) {
   const PlannerStats& s = planner.stats();
   nlohmann::json j;
   j["env"] = env.name;
@@ -165,6 +165,25 @@ std::string costmapCsv(const Environment& env) {
   return grid;
 }
 
+/// Whether the blended trajectory `t` is collision-free under the run's collision backend: its
+/// states every 0.01 s, and the motions between them (the lines of the path are the planned,
+/// checked edges; the arcs of the blends are new).
+bool collisionFree(const Trajectory& t, const Environment& env, const PipelineSpec& spec) {
+  const std::string backend =
+      spec.collision.name.empty() ? env.defaultCollision : spec.collision.name;
+  const std::unique_ptr<CollisionChecker> checker =
+      registries().collision.create(backend, spec.collision.params, env);
+  const double step = 0.01;
+  const auto n = static_cast<std::size_t>(std::ceil(t.duration() / step));
+  State previous = t.sample(0).position;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const State q = t.sample(std::min(t.duration(), static_cast<double>(k) * step)).position;
+    if (!checker->isValidMotion(previous, q)) return false;
+    previous = q;
+  }
+  return true;
+}
+
 /// The files `plan --out` may write (a run writes some of them).
 const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",    "tree.csv",
                                                "trajectory.yaml", "costmap.csv", "scene.json",
@@ -184,8 +203,15 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
     std::filesystem::remove(dir / f);
   }
   const std::vector<std::string> names = env.coordinateNames();
-  const std::optional<Trajectory> trajectory =
-      setup ? parameterizePath(*setup, planner.solutionPath()) : std::nullopt;
+  const std::optional<TimedPath> trajectory =
+      setup ? parameterizePath(*setup, planner.solutionPath(),
+                               [&](const Trajectory& t) { return collisionFree(t, env, spec); })
+            : std::nullopt;
+  if (trajectory && !o.quiet) {
+    std::printf("trajectory: %.4f s, corners blended within %g%s\n",
+                trajectory->trajectory.duration(), trajectory->trajectory.maxDeviation(),
+                trajectory->halvings > 0 ? " (halved until collision-free)" : "");
+  }
   writeFileAtomically(
       dir / "summary.json",
       summaryJson(o, env, planner, spec, processSeconds, setup, trajectory).dump(2) + "\n");
@@ -249,6 +275,11 @@ void addTrajectoryOptions(CLI::App& cmd, TrajectoryOptions& t) {
       ->check(realIn(0.0, 1.0, true));
   cmd.add_option("--joint-limits", t.jointLimits,
                  "trajectory: a MoveIt joint_limits.yaml (velocity and acceleration limits)");
+  cmd.add_option("--path-tolerance", t.pathTolerance,
+                 "trajectory: largest deviation of corner blends from the path (joint space; 0: "
+                 "stop at each corner), halved until the trajectory is collision-free")
+      ->capture_default_str()
+      ->check(realIn(0.0, 10.0, false));
   cmd.add_option("--resample-dt", t.resampleDt,
                  "trajectory: time step of trajectory.yaml's points in seconds (besides every "
                  "waypoint)")

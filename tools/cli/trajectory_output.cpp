@@ -73,26 +73,33 @@ std::optional<TrajectorySetup> trajectorySetup(const Environment& env,
                   file ? file->defaultAccelerationScaling : std::nullopt, options.jointLimits,
                   s.accelerationScalingSource);
   s.resampleDt = options.resampleDt;
+  s.pathTolerance = options.pathTolerance;
   return s;
 }
 
-std::optional<Trajectory> parameterizePath(const TrajectorySetup& setup,
-                                           const std::vector<State>& path) {
+std::optional<TimedPath> parameterizePath(const TrajectorySetup& setup,
+                                          const std::vector<State>& path,
+                                          const std::function<bool(const Trajectory&)>& valid) {
   if (path.empty()) return std::nullopt;
   for (const std::string& w : setup.limits.warnings) {
     std::fprintf(stderr, "lesplan: warning: %s\n", w.c_str());
   }
   const MotionLimits limits{setup.limits.maxVelocity, setup.limits.maxAcceleration,
                             setup.velocityScaling, setup.accelerationScaling};
-  return Trajectory::timeOptimal(path, limits);
+  double deviation = setup.pathTolerance;
+  for (int halvings = 0;; ++halvings) {
+    Trajectory t = Trajectory::timeOptimal(path, limits, deviation);
+    if (t.maxDeviation() == 0 || valid(t)) return TimedPath{std::move(t), halvings};
+    deviation = deviation / 2 < 1e-4 ? 0.0 : deviation / 2;
+  }
 }
 
-std::string trajectoryYaml(const TrajectorySetup& setup, const std::optional<Trajectory>& t) {
+std::string trajectoryYaml(const TrajectorySetup& setup, const std::optional<TimedPath>& t) {
   const std::string header = "header: {frame_id: " + bench::yamlQuoted(setup.frameId) + "}";
   std::string y = "joint_trajectory:\n  " + header +
                   "\n  joint_names: " + bench::yamlList(setup.jointNames) + "\n  points:";
   const std::vector<TrajectoryPoint> points =
-      t ? t->resample(setup.resampleDt) : std::vector<TrajectoryPoint>{};
+      t ? t->trajectory.resample(setup.resampleDt) : std::vector<TrajectoryPoint>{};
   if (points.empty()) y += " []";
   y += "\n";
   for (const TrajectoryPoint& p : points) {
@@ -108,16 +115,19 @@ std::string trajectoryYaml(const TrajectorySetup& setup, const std::optional<Tra
   return y;
 }
 
-nlohmann::json trajectoryJson(const TrajectorySetup& setup, const std::optional<Trajectory>& t) {
+nlohmann::json trajectoryJson(const TrajectorySetup& setup, const std::optional<TimedPath>& t) {
   const auto vec = [](const State& x) {
     return std::vector<double>(x.data(), x.data() + x.size());
   };
   nlohmann::json j;
-  j["duration"] = t ? nlohmann::json(t->duration()) : nlohmann::json();
-  j["points"] = t ? t->resample(setup.resampleDt).size() : 0;
+  j["duration"] = t ? nlohmann::json(t->trajectory.duration()) : nlohmann::json();
+  j["points"] = t ? t->trajectory.resample(setup.resampleDt).size() : 0;
   j["resample_dt"] = setup.resampleDt;
   j["frame_id"] = setup.frameId;
-  j["path_deviation"] = 0.0;  // the polyline is followed exactly (rest at each corner)
+  j["path_tolerance"] = setup.pathTolerance;
+  // The blend deviation used (0: the polyline exactly, at rest at each corner).
+  j["path_deviation"] = t ? nlohmann::json(t->trajectory.maxDeviation()) : nlohmann::json();
+  j["path_deviation_halvings"] = t ? t->halvings : 0;
   j["velocity_scaling"] = setup.velocityScaling;
   j["velocity_scaling_source"] = setup.velocityScalingSource;
   j["acceleration_scaling"] = setup.accelerationScaling;

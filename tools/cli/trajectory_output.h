@@ -4,6 +4,7 @@
 /// MoveIt joint_limits.yaml, scaling from the flags or the MoveIt request, trajectory.yaml as a
 /// moveit_msgs/RobotTrajectory and the summary's "trajectory" object.
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -21,6 +22,7 @@ struct TrajectoryOptions {
   std::optional<double> accelerationScaling;  ///< --acceleration-scaling, in (0, 1]
   std::string jointLimits;                    ///< --joint-limits FILE
   double resampleDt = 0.1;                    ///< --resample-dt (MoveIt's resample_dt)
+  double pathTolerance = 0.1;                 ///< --path-tolerance (MoveIt's path_tolerance)
 };
 
 /// Everything the trajectory needs, resolved before planning (so that bad limits files fail
@@ -35,6 +37,14 @@ struct TrajectorySetup {
   std::string velocityScalingSource = "default";
   std::string accelerationScalingSource = "default";
   double resampleDt = 0.1;
+  double pathTolerance = 0.1;
+};
+
+/// The trajectory of a path and how its blend deviation was found.
+struct TimedPath {
+  Trajectory trajectory;
+  /// Times the deviation was halved because the blended trajectory collided.
+  int halvings = 0;
 };
 
 /// The setup for a robot environment (a RobotWorld geometry); nullopt for other environments
@@ -42,19 +52,22 @@ struct TrajectorySetup {
 std::optional<TrajectorySetup> trajectorySetup(const Environment& env,
                                                const TrajectoryOptions& options);
 
-/// The time-optimal trajectory along `path` (Trajectory::timeOptimal under setup's limits),
-/// after the limits' warnings (a default limit used, a joint of the file the robot lacks), one
-/// line each on stderr; nullopt (and no warnings) for an empty path.
-std::optional<Trajectory> parameterizePath(const TrajectorySetup& setup,
-                                           const std::vector<State>& path);
+/// The time-optimal trajectory along `path` (Trajectory::timeOptimal under setup's limits) with
+/// corners blended within setup.pathTolerance, halved (below 1e-4: 0, the exact polyline) until
+/// `valid` accepts the blended trajectory; after the limits' warnings (a default limit used, a
+/// joint of the file the robot lacks), one line each on stderr. nullopt (and no warnings) for an
+/// empty path.
+std::optional<TimedPath> parameterizePath(const TrajectorySetup& setup,
+                                          const std::vector<State>& path,
+                                          const std::function<bool(const Trajectory&)>& valid);
 
 /// trajectory.yaml: a moveit_msgs/RobotTrajectory whose joint_trajectory holds the trajectory
 /// resampled at setup.resampleDt and at every waypoint (positions, velocities, accelerations,
 /// time_from_start {sec, nanosec}); no points without a path. Numbers in shortest round-trip
 /// form.
-std::string trajectoryYaml(const TrajectorySetup& setup, const std::optional<Trajectory>& t);
+std::string trajectoryYaml(const TrajectorySetup& setup, const std::optional<TimedPath>& t);
 
 /// summary.json's "trajectory": duration, points, scaling and limits with their sources.
-nlohmann::json trajectoryJson(const TrajectorySetup& setup, const std::optional<Trajectory>& t);
+nlohmann::json trajectoryJson(const TrajectorySetup& setup, const std::optional<TimedPath>& t);
 
 }  // namespace lesplan::cli

@@ -6,6 +6,7 @@
 /// Reference: Kunz & Stilman, "Time-Optimal Trajectory Generation for Path Following with
 /// Bounded Acceleration and Velocity", RSS 2012.
 
+#include <memory>
 #include <vector>
 
 #include "lesplan/core/types.h"
@@ -32,20 +33,36 @@ struct TrajectoryPoint {
   State acceleration;
 };
 
-/// A time-parameterised polyline: the path q(s) (s = arc length in joint space) with a path
-/// velocity s_dot(t) that stops at every waypoint where the direction changes. Immutable.
+/// A time-parameterised path through waypoints: the path q(s) (s = arc length in joint space)
+/// with a path velocity s_dot(t). Immutable.
 ///
-/// The path is followed exactly (no blends). A polyline's direction jumps at an interior corner,
-/// so a finite acceleration needs s_dot = 0 there; each segment's phase-plane constraints are
-/// then constant: s_dot <= v = min_i velocityScaling * maxVelocity[i] / |d_i| and |s_ddot| <= a
-/// = min_i accelerationScaling * maxAcceleration[i] / |d_i| over the joints i that move (d = the
-/// unit direction of the segment). The maximum velocity curve is the constant v and the
-/// phase-plane solution of Kunz & Stilman (forward integration at +a from each rest point,
-/// backward integration at -a from the next, the velocity limit between, the switching points
-/// at the corners) is the trapezoidal profile s_dot(s) = min(sqrt(2 a s), v, sqrt(2 a (L - s))),
-/// the time-optimal rest-to-rest motion along the segment: T = L / v + v / a when L >= v^2 / a,
-/// T = 2 sqrt(L / a) otherwise. Collinear corners (the direction unchanged within 1e-9 in
-/// cosine) are not stops: their segments merge. Reference: Kunz & Stilman 2012, sections III-V.
+/// Without blends (maxDeviation 0) the polyline is followed exactly. Its direction jumps at an
+/// interior corner, so a finite acceleration needs s_dot = 0 there; each segment's phase-plane
+/// constraints are then constant: s_dot <= v = min_i velocityScaling * maxVelocity[i] / |d_i|
+/// and |s_ddot| <= a = min_i accelerationScaling * maxAcceleration[i] / |d_i| over the joints i
+/// that move (d = the unit direction of the segment). The maximum velocity curve is the constant
+/// v and the phase-plane solution of Kunz & Stilman (forward integration at +a from each rest
+/// point, backward integration at -a from the next, the velocity limit between, the switching
+/// points at the corners) is the trapezoidal profile s_dot(s) = min(sqrt(2 a s), v,
+/// sqrt(2 a (L - s))), the time-optimal rest-to-rest motion along the segment: T = L / v + v / a
+/// when L >= v^2 / a, T = 2 sqrt(L / a) otherwise. Collinear corners (the direction unchanged
+/// within 1e-9 in cosine) are not stops: their segments merge.
+///
+/// With maxDeviation > 0 each corner is replaced by a circular arc tangent to both segments that
+/// passes within maxDeviation (Euclidean, joint space) of the waypoint and uses at most half of
+/// either segment (Kunz & Stilman, section IV); a reversal (the direction turning by more than
+/// 179.9 degrees) stays a stop. The path is then C1 and followed without stopping; the path
+/// velocity is the phase-plane solution on a grid of s (steps of at most 1e-3 rad, line-arc
+/// junctions on the grid): the maximum velocity curve from the velocity and acceleration
+/// constraints (the latter with the arc's curvature), the largest s_dot reachable by forward
+/// integration at the largest feasible s_ddot from the start and by backward integration at the
+/// smallest from the end (and from every stop), and their minimum; the switching points of
+/// Kunz & Stilman are where the two meet or touch the limit curve. Each grid cell then has a
+/// constant s_ddot, lowered where needed (repeated forward and backward sweeps) until it lies in
+/// the range the acceleration limits allow at the cell's middle; arcs have cells of at most
+/// 2e-3 rad of turn. Limits then hold to the accuracy of the grid (within 1% between the grid's
+/// points on the arcs, in tests; exactly on the lines). When the sweeps do not settle the corners
+/// are not blended (maxDeviation() is then 0). Reference: Kunz & Stilman 2012, sections III-VI.
 class Trajectory final {
  public:
   /// The time-optimal trajectory along the polyline `waypoints` (at least one; all of one
@@ -53,7 +70,14 @@ class Trajectory final {
   /// finite and > 0; scalings in (0, 1]), at rest at the first and the last waypoint. Repeated
   /// waypoints are kept (they are passed at the same time). Throws Error naming the first
   /// violated condition.
-  static Trajectory timeOptimal(const std::vector<State>& waypoints, const MotionLimits& limits);
+  /// With `maxDeviation` > 0 (finite) corners are blended (see the class comment).
+  static Trajectory timeOptimal(const std::vector<State>& waypoints, const MotionLimits& limits,
+                                double maxDeviation = 0.0);
+  /// The blend deviation bound used (0: the exact polyline).
+  [[nodiscard]] double maxDeviation() const { return maxDeviation_; }
+  /// Whether waypoint i lies on the trajectory's path (false for a blended corner, whose time
+  /// in waypointTimes() is that of the arc's middle, the point of the path nearest to it).
+  [[nodiscard]] bool onPath(std::size_t i) const { return !blendedCorner_[i]; }
 
   /// The total time; 0 when every waypoint is the same.
   [[nodiscard]] double duration() const { return waypointTimes_.back(); }
@@ -92,6 +116,11 @@ class Trajectory final {
   std::vector<State> waypoints_;
   std::vector<double> waypointTimes_;
   std::vector<Segment> segments_;
+  std::vector<bool> blendedCorner_;
+  double maxDeviation_ = 0.0;
+  /// The blended path and its path-velocity profile (null without blends).
+  struct Blended;
+  std::shared_ptr<const Blended> blended_;
 };
 
 /// The duration of the time-optimal rest-to-rest motion over `length` (>= 0) with path velocity

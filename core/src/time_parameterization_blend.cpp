@@ -1,0 +1,339 @@
+#include "time_parameterization_blend.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lesplan {
+namespace {
+
+using Piece = detail::BlendPiece;
+
+/// Corners whose directions have a cosine above this are straight (no blend, no stop); below
+/// kReversalCosine (a turn by more than 179.9 degrees) they stay stops.
+constexpr double kStraightCosine = 1.0 - 1e-9;
+const double kReversalCosine = -std::cos(1e-3 * std::acos(-1.0) / 1.8);
+/// The largest grid step (rad) and the most cells of a path.
+constexpr double kMaxStep = 1e-3;
+constexpr double kMaxCells = 2e5;
+constexpr double kArcStep = 2e-3;
+/// Components of a unit tangent below this are a joint that does not move.
+constexpr double kStill = 1e-12;
+
+/// The path through the distinct waypoints: its pieces, the arc lengths at which it must be at
+/// rest (ends and reversals), and per distinct waypoint the arc length nearest to it and whether
+/// it is a blended corner.
+struct PathPieces {
+  std::vector<Piece> pieces;
+  std::vector<double> stops;
+  std::vector<double> waypointS;
+  std::vector<bool> blended;
+  double length = 0.0;
+};
+
+void addLine(PathPieces& out, const State& from, const State& to) {
+  const double n = (to - from).norm();
+  if (!(n > 1e-12)) return;
+  Piece p;
+  p.a = from;
+  p.x = (to - from) / n;
+  p.length = n;
+  p.s0 = out.length;
+  out.length += n;
+  out.pieces.push_back(std::move(p));
+}
+
+/// Appends the arc blending the corner `q` from direction y1 to y2 (cosine `c`), at most
+/// `maxDeviation` from q and using at most `half1` / `half2` of the segments; returns the
+/// points where it starts and ends through `start` and `end`.
+void addArc(PathPieces& out, const State& q, const State& y1, const State& y2, double c,
+            double half1, double half2, double maxDeviation, State& start, State& end) {
+  const double alpha = std::acos(std::clamp(c, -1.0, 1.0));
+  const double half = alpha / 2;
+  const double l = std::min({half1, half2, maxDeviation * std::sin(half) / (1.0 - std::cos(half))});
+  const double r = l / std::tan(half);
+  const State bisector = (y2 - y1).normalized();
+  const State centre = q + bisector * (r / std::cos(half));
+  start = q - l * y1;
+  end = q + l * y2;
+  Piece p;
+  p.arc = true;
+  p.a = centre;
+  p.x = (start - centre).normalized();
+  p.y = y1;
+  p.r = r;
+  p.length = alpha * r;
+  p.s0 = out.length;
+  out.length += p.length;
+  out.pieces.push_back(std::move(p));
+}
+
+PathPieces buildPath(const std::vector<State>& pts, double maxDeviation) {
+  PathPieces out;
+  out.stops.push_back(0.0);
+  out.waypointS.push_back(0.0);
+  out.blended.push_back(false);
+  State cursor = pts.front();
+  for (std::size_t j = 1; j + 1 < pts.size(); ++j) {
+    const State y1 = (pts[j] - pts[j - 1]).normalized();
+    const State y2 = (pts[j + 1] - pts[j]).normalized();
+    const double c = y1.dot(y2);
+    if (c > kStraightCosine || c < kReversalCosine) {
+      addLine(out, cursor, pts[j]);
+      cursor = pts[j];
+      out.waypointS.push_back(out.length);
+      out.blended.push_back(false);
+      if (c < kReversalCosine) out.stops.push_back(out.length);
+      continue;
+    }
+    State start, end;
+    const double half1 = (pts[j] - pts[j - 1]).norm() / 2, half2 = (pts[j + 1] - pts[j]).norm() / 2;
+    PathPieces arc;  // built aside so that the line before it comes first
+    addArc(arc, pts[j], y1, y2, c, half1, half2, maxDeviation, start, end);
+    addLine(out, cursor, start);
+    arc.pieces.front().s0 = out.length;
+    out.waypointS.push_back(out.length + arc.pieces.front().length / 2);
+    out.blended.push_back(true);
+    out.length += arc.pieces.front().length;
+    out.pieces.push_back(std::move(arc.pieces.front()));
+    cursor = end;
+  }
+  addLine(out, cursor, pts.back());
+  out.waypointS.push_back(out.length);
+  out.blended.push_back(false);
+  out.stops.push_back(out.length);
+  return out;
+}
+
+/// The path's derivative constraints at one point: q' and q''.
+struct Local {
+  State dq, ddq;
+};
+
+/// The largest squared path velocity the velocity and acceleration limits allow at a point
+/// (the maximum velocity curve squared): x <= (v_i / |q'_i|)^2, |q''_i| x <= a_i where q'_i = 0,
+/// and for each pair of moving joints lower_i(x) <= upper_j(x) (Kunz & Stilman, eq. 19-22).
+double maxSquaredSpeed(const Local& l, const State& v, const State& a) {
+  double x = kInfinity;
+  const Eigen::Index d = l.dq.size();
+  for (Eigen::Index i = 0; i < d; ++i) {
+    const double g = std::abs(l.dq[i]);
+    if (g < kStill) {
+      if (std::abs(l.ddq[i]) > 0) x = std::min(x, a[i] / std::abs(l.ddq[i]));
+      continue;
+    }
+    x = std::min(x, (v[i] / g) * (v[i] / g));
+    for (Eigen::Index j = 0; j < d; ++j) {
+      const double h = std::abs(l.dq[j]);
+      if (j == i || h < kStill) continue;
+      const double ki = -l.ddq[i] / l.dq[i], kj = -l.ddq[j] / l.dq[j];
+      if (ki > kj) x = std::min(x, (a[i] / g + a[j] / h) / (ki - kj));
+    }
+  }
+  return x;
+}
+
+/// The range of s_ddot the acceleration limits allow at squared path velocity x.
+void accelerationRange(const Local& l, const State& a, double x, double& lo, double& hi) {
+  lo = -kInfinity, hi = kInfinity;
+  for (Eigen::Index i = 0; i < l.dq.size(); ++i) {
+    const double g = l.dq[i];
+    if (std::abs(g) < kStill) continue;
+    const double e1 = (-a[i] - l.ddq[i] * x) / g, e2 = (a[i] - l.ddq[i] * x) / g;
+    lo = std::max(lo, std::min(e1, e2));
+    hi = std::min(hi, std::max(e1, e2));
+  }
+}
+
+/// Lowers the squared path velocities z until every cell's constant s_ddot lies in the range
+/// the acceleration limits allow at its middle (at the mean squared path velocity): where it
+/// accelerates too fast the end is lowered (forward integration), where it decelerates too fast the
+/// start (backward integration), sweeping until nothing changes. Near the limit curve, where the
+/// forward and backward curves of the grid meet it, this finds the switching points' backward
+/// curves. False when the sweeps do not settle or a cell ends up at rest at both ends.
+bool repairProfile(const std::vector<double>& s, std::vector<double>& z,
+                   const std::vector<Local>& atMid, const State& a) {
+  const std::size_t cells = atMid.size();
+  const auto range = [&](std::size_t k, double& lo, double& hi) {
+    accelerationRange(atMid[k], a, 0.5 * (z[k] + z[k + 1]), lo, hi);
+  };
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    bool changed = false;
+    for (std::size_t k = 0; k < cells; ++k) {
+      double lo, hi;
+      range(k, lo, hi);
+      const double h = s[k + 1] - s[k];
+      const double sdd = (z[k + 1] - z[k]) / (2 * h);
+      if (sdd > hi + 1e-6 * (1 + std::abs(hi))) {
+        z[k + 1] = std::max(0.0, std::min(z[k + 1], z[k] + 2 * h * hi));
+        changed = true;
+      }
+    }
+    for (std::size_t k = cells; k-- > 0;) {
+      double lo, hi;
+      range(k, lo, hi);
+      const double h = s[k + 1] - s[k];
+      const double sdd = (z[k + 1] - z[k]) / (2 * h);
+      if (sdd < lo - 1e-6 * (1 + std::abs(lo))) {
+        z[k] = std::max(0.0, std::min(z[k], z[k + 1] - 2 * h * lo));
+        changed = true;
+      }
+    }
+    if (!changed) {
+      for (std::size_t k = 0; k < cells; ++k) {
+        if (!(z[k] + z[k + 1] > 0)) return false;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void Trajectory::Blended::derivatives(const Piece& p, double sPath, State& q, State& dq,
+                                      State& ddq) const {
+  const double u = std::clamp(sPath - p.s0, 0.0, p.length);
+  if (!p.arc) {
+    q = p.a + u * p.x;
+    dq = p.x;
+    ddq = State::Zero(p.x.size());
+    return;
+  }
+  const double c = std::cos(u / p.r), s = std::sin(u / p.r);
+  q = p.a + p.r * (c * p.x + s * p.y);
+  dq = -s * p.x + c * p.y;
+  ddq = -(c * p.x + s * p.y) / p.r;
+}
+
+std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
+    const std::vector<State>& waypoints, const MotionLimits& limits, double maxDeviation,
+    std::vector<bool>& blendedCorner, std::vector<double>& waypointTimes) {
+  // The distinct waypoints, and which one each waypoint is.
+  std::vector<State> pts{waypoints.front()};
+  std::vector<std::size_t> index(waypoints.size(), 0);
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    if (waypoints[k] != pts.back()) pts.push_back(waypoints[k]);
+    index[k] = pts.size() - 1;
+  }
+  if (pts.size() < 3) return nullptr;
+  PathPieces path = buildPath(pts, maxDeviation);
+  if (std::none_of(path.blended.begin(), path.blended.end(), [](bool b) { return b; })) {
+    return nullptr;
+  }
+  auto b = std::make_shared<Blended>();
+  b->pieces = std::move(path.pieces);
+  const State v = limits.velocityScaling * limits.maxVelocity;
+  const State a = limits.accelerationScaling * limits.maxAcceleration;
+  const double step = std::max(std::min(kMaxStep, path.length / 1000), path.length / kMaxCells);
+  // Grid nodes; per cell the constraints at its two ends (in the cell's piece).
+  std::vector<Local> atStart, atEnd, atMid;
+  b->s.push_back(0.0);
+  State q;
+  for (std::size_t p = 0; p < b->pieces.size(); ++p) {
+    const Piece& piece = b->pieces[p];
+    // On an arc at most kArcStep radians a cell: the constraints turn with the tangent.
+    const double pieceStep = piece.arc ? std::min(step, kArcStep * piece.r) : step;
+    const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil(piece.length / pieceStep)));
+    for (std::size_t i = 0; i < n; ++i) {
+      Local l0, l1, lm;
+      const double s0 = piece.s0 + piece.length * static_cast<double>(i) / static_cast<double>(n);
+      const double s1 = i + 1 == n ? piece.s0 + piece.length
+                                   : piece.s0 + piece.length * static_cast<double>(i + 1) /
+                                                    static_cast<double>(n);
+      b->derivatives(piece, s0, q, l0.dq, l0.ddq);
+      b->derivatives(piece, s1, q, l1.dq, l1.ddq);
+      b->derivatives(piece, 0.5 * (s0 + s1), q, lm.dq, lm.ddq);
+      atMid.push_back(std::move(lm));
+      atStart.push_back(std::move(l0));
+      atEnd.push_back(std::move(l1));
+      b->s.push_back(s1);
+      b->cellPiece.push_back(p);
+    }
+  }
+  const std::size_t cells = b->cellPiece.size();
+  std::vector<double> cap(cells + 1, kInfinity);
+  for (std::size_t k = 0; k < cells; ++k) {
+    cap[k] = std::min(cap[k], maxSquaredSpeed(atStart[k], v, a));
+    cap[k + 1] = std::min(cap[k + 1], maxSquaredSpeed(atEnd[k], v, a));
+    const double mid = maxSquaredSpeed(atMid[k], v, a);
+    cap[k] = std::min(cap[k], mid);
+    cap[k + 1] = std::min(cap[k + 1], mid);
+  }
+  for (double stop : path.stops) {
+    const auto it = std::lower_bound(b->s.begin(), b->s.end(), stop - 1e-12);
+    cap[std::min<std::size_t>(it - b->s.begin(), cells)] = 0.0;
+  }
+  // Forward integration at the largest feasible s_ddot, backward at the smallest.
+  std::vector<double> fwd(cells + 1, 0.0), bwd(cells + 1, 0.0);
+  for (std::size_t k = 0; k < cells; ++k) {
+    double lo0, hi0, lo1, hi1;
+    accelerationRange(atStart[k], a, fwd[k], lo0, hi0);
+    accelerationRange(atEnd[k], a, fwd[k], lo1, hi1);
+    const double h = b->s[k + 1] - b->s[k];
+    // Above the limit curve at either end (no feasible s_ddot): the forward curve is cut there,
+    // and the backward curve from the switching point ahead bounds the profile; the forward
+    // bound stays optimistic (the limit curve) instead of dropping to rest.
+    fwd[k + 1] = lo0 > hi0 || lo1 > hi1
+                     ? cap[k + 1]
+                     : std::clamp(fwd[k] + 2 * h * std::min(hi0, hi1), 0.0, cap[k + 1]);
+  }
+  for (std::size_t k = cells; k-- > 0;) {
+    double lo0, hi0, lo1, hi1;
+    accelerationRange(atStart[k], a, bwd[k + 1], lo0, hi0);
+    accelerationRange(atEnd[k], a, bwd[k + 1], lo1, hi1);
+    const double h = b->s[k + 1] - b->s[k];
+    bwd[k] = lo0 > hi0 || lo1 > hi1
+                 ? cap[k]
+                 : std::clamp(bwd[k + 1] - 2 * h * std::max(lo0, lo1), 0.0, cap[k]);
+  }
+  b->z.resize(cells + 1);
+  b->t.assign(cells + 1, 0.0);
+  for (std::size_t k = 0; k <= cells; ++k) b->z[k] = std::min(fwd[k], bwd[k]);
+  if (!repairProfile(b->s, b->z, atMid, a)) return nullptr;
+  for (std::size_t k = 0; k < cells; ++k) {
+    const double speed = std::sqrt(b->z[k]) + std::sqrt(b->z[k + 1]);
+    if (!(speed > 0)) throw Error("time parameterisation: the path velocity is 0 on a cell");
+    b->t[k + 1] = b->t[k] + 2 * (b->s[k + 1] - b->s[k]) / speed;
+  }
+  blendedCorner.assign(waypoints.size(), false);
+  waypointTimes.assign(waypoints.size(), 0.0);
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    blendedCorner[k] = path.blended[index[k]];
+    waypointTimes[k] =
+        k + 1 == waypoints.size() ? b->t.back() : b->timeAt(path.waypointS[index[k]]);
+  }
+  return b;
+}
+
+double Trajectory::Blended::timeAt(double sPath) const {
+  if (sPath <= 0) return 0.0;
+  if (sPath >= s.back()) return t.back();
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), sPath) - s.begin()) - 1;
+  const double h = s[k + 1] - s[k], delta = sPath - s[k];
+  const double sd0 = std::sqrt(z[k]);
+  const double sdd = (z[k + 1] - z[k]) / (2 * h);
+  const double root = std::sqrt(std::max(sd0 * sd0 + 2 * sdd * delta, 0.0));
+  return t[k] + (sd0 + root > 0 ? 2 * delta / (sd0 + root) : 0.0);
+}
+
+TrajectoryPoint Trajectory::Blended::sample(double time) const {
+  const std::size_t cells = cellPiece.size();
+  std::size_t k = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
+  k = std::clamp<std::size_t>(k, 1, cells) - 1;
+  const double h = s[k + 1] - s[k];
+  const double tau = std::clamp(time - t[k], 0.0, t[k + 1] - t[k]);
+  const double sd0 = std::sqrt(z[k]);
+  const double sdd = (z[k + 1] - z[k]) / (2 * h);
+  const double sPath = std::clamp(s[k] + sd0 * tau + 0.5 * sdd * tau * tau, s[k], s[k + 1]);
+  const double sd = std::max(sd0 + sdd * tau, 0.0);
+  TrajectoryPoint p;
+  p.time = time;
+  State dq, ddq;
+  derivatives(pieces[cellPiece[k]], sPath, p.position, dq, ddq);
+  p.velocity = sd * dq;
+  p.acceleration = sdd * dq + (sd * sd) * ddq;
+  return p;
+}
+
+}  // namespace lesplan
