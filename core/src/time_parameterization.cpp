@@ -76,18 +76,30 @@ Trajectory Trajectory::timeOptimal(const std::vector<State>& waypoints, const Mo
     throw Error("time parameterisation: the blend deviation must be finite and >= 0, got " +
                 std::to_string(maxDeviation));
   }
-  Trajectory t;
-  t.waypoints_ = waypoints;
-  t.waypointTimes_.assign(waypoints.size(), 0.0);
-  t.blendedCorner_.assign(waypoints.size(), false);
+  Trajectory exact = exactPolyline(waypoints, limits);
   if (maxDeviation > 0) {
+    Trajectory t;
+    t.waypoints_ = waypoints;
+    t.waypointTimes_.assign(waypoints.size(), 0.0);
+    t.blendedCorner_.assign(waypoints.size(), false);
     t.blended_ =
         Blended::build(waypoints, limits, maxDeviation, t.blendedCorner_, t.waypointTimes_);
-    if (t.blended_) {
+    // Blends are kept where they shorten the motion (planned kBlendLimitMargin below the limits,
+    // a blend over a slight corner may not).
+    if (t.blended_ && t.duration() < exact.duration()) {
       t.maxDeviation_ = maxDeviation;
       return t;
     }
   }
+  return exact;
+}
+
+Trajectory Trajectory::exactPolyline(const std::vector<State>& waypoints,
+                                     const MotionLimits& limits) {
+  Trajectory t;
+  t.waypoints_ = waypoints;
+  t.waypointTimes_.assign(waypoints.size(), 0.0);
+  t.blendedCorner_.assign(waypoints.size(), false);
   // Stops: the first waypoint, every corner, the last one; repeated waypoints are skipped.
   std::size_t first = 0;
   State direction;

@@ -222,8 +222,11 @@ std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
   }
   auto b = std::make_shared<Blended>();
   b->pieces = std::move(path.pieces);
-  const State v = limits.velocityScaling * limits.maxVelocity;
-  const State a = limits.accelerationScaling * limits.maxAcceleration;
+  // The grid's profile may exceed its constraints between grid points (by well under 1 % in
+  // tests): planning with limits kBlendLimitMargin lower keeps the true limits at every time.
+  const double margin = 1.0 - Trajectory::kBlendLimitMargin;
+  const State v = margin * limits.velocityScaling * limits.maxVelocity;
+  const State a = margin * limits.accelerationScaling * limits.maxAcceleration;
   const double step = std::max(std::min(kMaxStep, path.length / 1000), path.length / kMaxCells);
   // Grid nodes; per cell the constraints at its two ends (in the cell's piece).
   std::vector<Local> atStart, atEnd, atMid;

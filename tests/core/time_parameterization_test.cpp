@@ -200,6 +200,7 @@ SampledBounds sampledBounds(const Trajectory& t, const std::vector<State>& path,
 
 TEST(TimeParameterization, BlendsKeepLimitsAndDeviationAndAreFaster) {
   Rng rng(11);
+  int blendedTrials = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const int d = 2 + trial % 6;
     std::vector<State> path;
@@ -214,27 +215,34 @@ TEST(TimeParameterization, BlendsKeepLimitsAndDeviationAndAreFaster) {
     const double deviation = trial % 2 ? 0.05 : 0.3;
     const Trajectory exact = Trajectory::timeOptimal(path, l);
     const Trajectory blended = Trajectory::timeOptimal(path, l, deviation);
-    EXPECT_EQ(blended.maxDeviation(), deviation);
+    blendedTrials += blended.maxDeviation() > 0;
+    if (blended.maxDeviation() > 0) EXPECT_EQ(blended.maxDeviation(), deviation);
     EXPECT_LE(blended.duration(), exact.duration() * (1 + 1e-9));
     const SampledBounds b = sampledBounds(blended, path, l, 20000);
-    EXPECT_LE(b.velocity, 1 + 1e-3) << "trial " << trial;
-    EXPECT_LE(b.acceleration, 1 + 1e-2) << "trial " << trial;
+    // The limits hold at every sample (the blended profile is planned kBlendLimitMargin below).
+    EXPECT_LE(b.velocity, 1.0) << "trial " << trial;
+    EXPECT_LE(b.acceleration, 1.0) << "trial " << trial;
     EXPECT_LE(b.deviation, deviation + 1e-9) << "trial " << trial;
     EXPECT_LT((blended.sample(blended.duration()).position - path.back()).norm(), 1e-12);
     EXPECT_EQ(blended.sample(0).position, path.front());
-    EXPECT_FALSE(blended.onPath(1));
+    EXPECT_EQ(blended.onPath(1), blended.maxDeviation() == 0);
     EXPECT_TRUE(blended.onPath(0));
   }
+  EXPECT_GE(blendedTrials, 15);
 }
 
-TEST(TimeParameterization, BlendsConvergeToThePolylineAsTheDeviationVanishes) {
+// A blend too small to make up for its lowered limits (kBlendLimitMargin) is not used: the
+// trajectory is then the exact polyline's; a larger one is, and is faster.
+TEST(TimeParameterization, BlendsAreUsedOnlyWhereTheyShortenTheMotion) {
   const std::vector<State> path{vec({0, 0}), vec({1, 0}), vec({1, 1}), vec({2, 1.5})};
   const MotionLimits l = limits(vec({1, 1}), vec({2, 2}));
-  const double exact = Trajectory::timeOptimal(path, l).duration();
-  const double tiny = Trajectory::timeOptimal(path, l, 1e-7).duration();
-  EXPECT_LT(tiny, exact);
-  EXPECT_NEAR(tiny, exact, 1e-2 * exact);
-  EXPECT_LT(Trajectory::timeOptimal(path, l, 0.1).duration(), tiny);
+  const Trajectory exact = Trajectory::timeOptimal(path, l);
+  const Trajectory tiny = Trajectory::timeOptimal(path, l, 1e-7);
+  EXPECT_EQ(tiny.maxDeviation(), 0.0);
+  EXPECT_EQ(tiny.duration(), exact.duration());
+  const Trajectory blended = Trajectory::timeOptimal(path, l, 0.1);
+  EXPECT_EQ(blended.maxDeviation(), 0.1);
+  EXPECT_LT(blended.duration(), exact.duration());
 }
 
 // A right angle from +x to +y with equal limits: on the arc (radius r) the limit curve is
@@ -252,7 +260,8 @@ TEST(TimeParameterization, RightAngleBlendEntersAtTheCurvatureLimit) {
     const TrajectoryPoint p = t.sample(t.duration() * j / 200000);
     if (p.position[0] >= 5 - l) entry = p.velocity.norm();
   }
-  EXPECT_NEAR(entry, std::sqrt(a * r), 2e-3 * std::sqrt(a * r));
+  const double planned = (1 - Trajectory::kBlendLimitMargin) * a;  // see kBlendLimitMargin
+  EXPECT_NEAR(entry, std::sqrt(planned * r), 2e-3 * std::sqrt(planned * r));
 }
 
 TEST(TimeParameterization, DegenerateAndInvalidInputs) {

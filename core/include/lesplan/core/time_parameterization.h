@@ -60,11 +60,16 @@ struct TrajectoryPoint {
 /// Kunz & Stilman are where the two meet or touch the limit curve. Each grid cell then has a
 /// constant s_ddot, lowered where needed (repeated forward and backward sweeps) until it lies in
 /// the range the acceleration limits allow at the cell's middle; arcs have cells of at most
-/// 2e-3 rad of turn. Limits then hold to the accuracy of the grid (within 1% between the grid's
-/// points on the arcs, in tests; exactly on the lines). When the sweeps do not settle the corners
-/// are not blended (maxDeviation() is then 0). Reference: Kunz & Stilman 2012, sections III-VI.
+/// 2e-3 rad of turn. The grid's profile holds its constraints to within 1 % between the grid's
+/// points on the arcs (0.6 % at most in tests; exactly on the lines), so a blended trajectory is
+/// planned with limits kBlendLimitMargin below the given ones, and the given limits hold at every
+/// time. When the sweeps do not settle, or the blended motion is not shorter than the exact
+/// polyline's, the corners are not blended (maxDeviation() is then 0).
+/// Reference: Kunz & Stilman 2012, sections III-VI.
 class Trajectory final {
  public:
+  /// The share by which a blended trajectory's velocity and acceleration limits are lowered.
+  static constexpr double kBlendLimitMargin = 0.02;
   /// The time-optimal trajectory along the polyline `waypoints` (at least one; all of one
   /// dimension d, finite) under `limits` (maxVelocity and maxAcceleration of dimension d,
   /// finite and > 0; scalings in (0, 1]), at rest at the first and the last waypoint. Repeated
@@ -110,6 +115,8 @@ class Trajectory final {
     std::size_t endWaypoint = 0;
   };
   Trajectory() = default;
+  /// The trajectory along the polyline itself, at rest at each corner.
+  static Trajectory exactPolyline(const std::vector<State>& waypoints, const MotionLimits& limits);
   void addSegment(std::size_t first, std::size_t last, const MotionLimits& limits);
   [[nodiscard]] TrajectoryPoint sampleSegment(const Segment& g, double tau) const;
 
