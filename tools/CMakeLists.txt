@@ -46,6 +46,7 @@ add_library(lesplan_cli_library SHARED
   cli/view_command.cpp
   cli/reference_cost_command.cpp
   cli/validate_command.cpp
+  cli/completion_command.cpp
   cli/process_clock.cpp
 )
 set_target_properties(lesplan_cli_library PROPERTIES OUTPUT_NAME lesplan_cli

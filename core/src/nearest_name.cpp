@@ -38,4 +38,9 @@ std::size_t typoDistance(const std::string& word) {
   return std::max<std::size_t>(2, word.size() / 3);
 }
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::optional<std::string> near = nearestName(word, candidates, typoDistance(word));
+  return near ? "; did you mean '" + *near + "'?" : "";
+}
+
 }  // namespace lesplan

@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/core/types.h"
 
 namespace lesplan {
@@ -234,7 +235,8 @@ ParamValue checkParamValue(const ParamSpec& spec, const ParamValue& value) {
     if (std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
       std::string valid;
       for (const std::string& c : spec.choices) valid += (valid.empty() ? "" : ", ") + c;
-      throw Error(key + " must be one of " + valid + "; got '" + text + "'");
+      throw Error(key + " must be one of " + valid + "; got '" + text + "'" +
+                  didYouMean(text, spec.choices));
     }
   }
   if (spec.check) {
@@ -253,10 +255,12 @@ Params resolveParams(const std::vector<ParamSpec>& specs, const Params& given,
     const auto spec = std::find_if(specs.begin(), specs.end(),
                                    [&k = key](const ParamSpec& s) { return s.name == k; });
     if (spec == specs.end()) {
+      std::vector<std::string> names;
+      for (const ParamSpec& s : specs) names.push_back(s.name);
       std::string valid;
-      for (const ParamSpec& s : specs) valid += (valid.empty() ? "" : ", ") + s.name;
-      throw Error(std::string(context) + ": unknown parameter '" + key +
-                  "' (valid: " + (valid.empty() ? "none" : valid) + ")");
+      for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
+      throw Error(std::string(context) + ": unknown parameter '" + key + "'" +
+                  didYouMean(key, names) + " (valid: " + (valid.empty() ? "none" : valid) + ")");
     }
     try {
       out.set(key, checkParamValue(*spec, value));

@@ -37,7 +37,8 @@ Params stageParams(const std::string& chain, const std::vector<std::string>& sta
     const std::string prefix = dot == std::string::npos ? std::string() : key.substr(0, dot);
     if (std::find(stages.begin(), stages.end(), prefix) == stages.end()) {
       throw Error("refinement '" + chain + "': parameter '" + key +
-                  "' should be STAGE.KEY with STAGE one of its stages");
+                  "' should be STAGE.KEY with STAGE one of its stages" +
+                  didYouMean(prefix, stages));
     }
     if (prefix == stage) out.set(key.substr(dot + 1), value);
   }

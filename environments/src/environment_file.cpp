@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "lesplan/core/goal.h"
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/core/state_space.h"
 #include "lesplan/core/text_file.h"
 #include "lesplan/environments/potential_costmap.h"
@@ -160,6 +161,13 @@ std::string knownTypes() {
   return s;
 }
 
+/// Every value of `type`: the loaders' and those of robot environments.
+std::vector<std::string> allTypes() {
+  std::vector<std::string> out{"moveit", "point", "robot"};
+  for (const auto& [name, loader] : typeLoaders()) out.push_back(name);
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> environmentFileTypes() {
@@ -186,8 +194,8 @@ std::unique_ptr<Environment> parseEnvironmentYaml(const std::string& text,
     const auto it = typeLoaders().find(type);
     if (it == typeLoaders().end()) {
       reader.fail(typeNode, "type",
-                  "unknown environment type '" + type + "' (known: " + knownTypes() +
-                      ", moveit, point, robot)");
+                  "unknown environment type '" + type + "'" + didYouMean(type, allTypes()) +
+                      " (known: " + knownTypes() + ", moveit, point, robot)");
     }
     env = it->second(root, reader, std::filesystem::path(source).stem().string());
   } catch (const YAML::Exception& e) {

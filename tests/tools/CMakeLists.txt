@@ -46,6 +46,12 @@ target_compile_definitions(cli_errors_test PRIVATE
 target_link_libraries(cli_errors_test PRIVATE lesplan::core)
 add_dependencies(cli_errors_test lesplan_cli)
 
+# The `lesplan` binary's --json output, its bash completion script (in bash) and help text.
+lesplan_add_test(cli_output_test SOURCES cli_output_test.cpp
+  LIBS lesplan::lesplan nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_output_test PRIVATE LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>")
+add_dependencies(cli_output_test lesplan_cli)
+
 # `mpirun -np 3` on this host (LESPLAN_WITH_MPI): label mpi, not fast (the sanitizer pass builds
 # without MPI). Each test runs a few seconds of trials on three ranks.
 if(LESPLAN_WITH_MPI)

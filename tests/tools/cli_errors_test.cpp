@@ -184,6 +184,54 @@ TEST_F(CliErrors, UnknownCommandSuggestsTheNearest) {
   expectUsageError({"benhc"}, {"'bench'"});
 }
 
+// A mistyped option, module name or parameter key: one line naming it and the nearest name.
+TEST_F(CliErrors, UnknownOptionSuggestsTheNearest) {
+  expectQuickUsageError({"plan", "--itrations", "5"},
+                        {"unknown option '--itrations' for 'lesplan plan'; did you mean "
+                         "'--iterations'?"});
+  expectQuickUsageError({"plan", "--env=potential-2d", "--sed=3"}, {"did you mean '--seed'?"});
+  expectQuickUsageError({"bench", "--dry-rn"}, {"'lesplan bench'; did you mean '--dry-run'?"});
+  expectQuickUsageError({"plan", "--zzzzzzzz"},
+                        {"unknown option '--zzzzzzzz' for 'lesplan plan' (see 'lesplan plan "
+                         "--help')"});
+  // After "--" a word is no option.
+  expectQuickUsageError({"plan", "--", "--itrations"}, {"--itrations"});
+}
+
+TEST_F(CliErrors, UnknownModuleOrKeySuggestsTheNearestAndListsAll) {
+  expectQuickUsageError(
+      {"plan", "--sampler", "infromed"},
+      {"unknown sampler 'infromed'; did you mean 'informed'? (known: ", "uniform"});
+  expectQuickUsageError({"plan", "--processing", "rrt-shrp"}, {"did you mean 'rrt-sharp'?"});
+  expectQuickUsageError({"plan", "--growth", "extnd"}, {"did you mean 'extend'?"});
+  expectQuickUsageError({"plan", "--refinement", "shortcutt"}, {"did you mean 'shortcut'?"});
+  expectQuickUsageError({"plan", "--env", "potential-2dd"},
+                        {"unknown environment 'potential-2dd'; did you mean 'potential-2d'?"});
+  expectQuickUsageError({"plan", "--collision", "grd"}, {"unknown collision 'grd'", "(known: "});
+  expectQuickUsageError(
+      {"plan", "--sampler-param", "max_atempts=3"},
+      {"unknown parameter 'max_atempts'; did you mean 'max_attempts'? (valid: ", "uninformed"});
+  expectQuickUsageError({"plan", "--sampler", "zzzzzz"}, {"unknown sampler 'zzzzzz' (known: "});
+}
+
+// Experiment files: module names, parameter keys and --pipeline names get the suggestion too.
+TEST_F(CliErrors, ExperimentNamesSuggestTheNearest) {
+  file("s.yaml", experimentWith("1", {"{name: a, sampler: infromed}"}));
+  expectQuickUsageError({"bench", "s.yaml", "--dry-run"},
+                        {"s.yaml:6", "unknown sampler 'infromed'; did you mean 'informed'?"});
+  file("p.yaml", experimentWith("1", {"{name: a, sampler: {name: informed, params: "
+                                      "{max_atempts: 3}}}"}));
+  expectQuickUsageError({"bench", "p.yaml", "--dry-run"}, {"did you mean 'max_attempts'?"});
+  file("k.yaml", experimentWith("1", {"{name: a, sampler: uniform, procesing: rrt-sharp}"}));
+  expectQuickUsageError({"bench", "k.yaml", "--dry-run"}, {"did you mean 'processing'?"});
+  file("w.yaml", experimentWith("1", {"{name: a, sampler: uniform, sweep: {smpler.x: [1]}}"}));
+  expectQuickUsageError({"bench", "w.yaml", "--dry-run"},
+                        {"sweep.smpler.x", "did you mean 'sampler'?"});
+  file("f.yaml", experimentWith("1", {"{name: alpha, sampler: uniform}"}));
+  expectQuickUsageError({"bench", "f.yaml", "--dry-run", "--pipeline", "alpah"},
+                        {"no pipeline named 'alpah'", "did you mean 'alpha'? (known: alpha)"});
+}
+
 TEST_F(CliErrors, VersionPrintsTheProjectVersion) {
   const CliRun r = lesplan({"--version"});
   EXPECT_EQ(r.status, 0);

@@ -20,6 +20,7 @@
 #include "bench_lib/benchmark_database.h"
 #include "bench_lib/ompl_trial.h"
 #include "bench_lib/progress_display.h"
+#include "lesplan/core/nearest_name.h"
 
 namespace lesplan::bench {
 namespace {
@@ -429,6 +430,29 @@ void runTasks(const ExperimentConfig& config, const Registries& registries, Benc
   releaseClaimsQuietly(db, owner);  // what is left: trials claimed, not started (interrupt)
 }
 
+/// The names `--pipeline` or `--environment` select among `items`: each name, and each problem
+/// set's name.
+template <class Items>
+std::vector<std::string> itemNames(const Items& items) {
+  std::vector<std::string> names;
+  for (const auto& i : items) {
+    names.push_back(i.name);
+    if constexpr (requires { i.problemSet; }) {
+      if (!i.problemSet.empty()) names.push_back(i.problemSet);
+    }
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+/// "; did you mean 'x'? (known: a, b)" about the unknown name `n` among `names`.
+std::string unknownNameHint(const std::string& n, const std::vector<std::string>& names) {
+  std::string known;
+  for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+  return didYouMean(n, names) + " (known: " + known + ")";
+}
+
 }  // namespace
 
 void filterExperiment(ExperimentConfig& config, const std::vector<std::string>& pipelines,
@@ -444,7 +468,9 @@ void filterExperiment(ExperimentConfig& config, const std::vector<std::string>& 
     for (const std::string& n : names) {
       const bool found =
           std::any_of(items.begin(), items.end(), [&](const auto& i) { return matches(i, n); });
-      if (!found) throw Error(std::string("no ") + what + " named '" + n + "' in the experiment");
+      if (!found)
+        throw Error(std::string("no ") + what + " named '" + n + "' in the experiment" +
+                    unknownNameHint(n, itemNames(items)));
     }
     std::erase_if(items, [&](const auto& i) {
       return std::none_of(names.begin(), names.end(),

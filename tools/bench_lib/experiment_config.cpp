@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "bench_lib/ompl_trial.h"
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/core/text_file.h"
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/moveit_environment.h"
@@ -243,10 +244,13 @@ std::vector<SweepAxis> parseSweep(const YamlReader& ctx, const YAML::Node& node,
       module = kOmplParamsAxis;
     }
     if (module < 0 || dot + 1 >= key.size()) {
+      const std::string prefix = key.substr(0, dot);
       ctx.fail(item.first, "sweep." + key,
-               ompl ? "expected params.PARAM (an OMPL pipeline sweeps its OMPL parameters)"
+               ompl ? "expected params.PARAM (an OMPL pipeline sweeps its OMPL parameters)" +
+                          didYouMean(prefix, {"params"})
                     : "expected MODULE.PARAM with MODULE one of sampler, growth, processing, "
-                      "collision, refinement");
+                      "collision, refinement" +
+                          didYouMean(prefix, {std::begin(kModuleKeys), std::end(kModuleKeys)}));
     }
     SweepAxis axis{module, key.substr(dot + 1), {}};
     const YAML::Node& values = item.second;

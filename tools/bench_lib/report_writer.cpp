@@ -211,7 +211,51 @@ std::vector<ExperimentRecord> latestExperiments(BenchmarkDatabase& db, const std
   return out;
 }
 
+/// `v`, or null when it is not finite (JSON has no infinity or NaN).
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+
+/// One pipeline's row of the summary table at the end of the budget.
+nlohmann::json pipelineJson(const ExperimentRecord& e, const PlannerData& p, double reference) {
+  std::vector<double> first;
+  std::size_t solved = 0;
+  for (const RunRecord& r : p.runs) {
+    first.push_back(r.firstSolutionTime);
+    solved += r.solved ? 1 : 0;
+  }
+  const double n = static_cast<double>(p.runs.size());
+  const std::vector<double> costs = costsAt(p, {1.0, e.timeLimit}, e);
+  const double costMedian = median(costs);
+  return {{"pipeline", p.planner.name},
+          {"runs", p.runs.size()},
+          {"solved", solved},
+          {"success_rate", n > 0 ? finiteOrNull(static_cast<double>(solved) / n) : nullptr},
+          {"first_solution_time_median", finiteOrNull(median(first))},
+          {"cost_median", finiteOrNull(costMedian)},
+          {"cost_q1", finiteOrNull(quantile(costs, 0.25))},
+          {"cost_q3", finiteOrNull(quantile(costs, 0.75))},
+          {"iterations_per_second", finiteOrNull(meanIterationRate(p))},
+          {"cost_median_over_reference", finiteOrNull(costMedian / reference)}};
+}
+
 }  // namespace
+
+nlohmann::json reportSummaryJson(BenchmarkDatabase& db, const ReportOptions& options) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ExperimentRecord& e : latestExperiments(db, options.experiment)) {
+    const double reference = referenceCostOf(e, options);
+    nlohmann::json pipelines = nlohmann::json::array();
+    for (PlannerRecord& p : db.planners(e.id)) {
+      const PlannerData data{p, loadRuns(db, e.id, p.id)};
+      pipelines.push_back(pipelineJson(e, data, reference));
+    }
+    out.push_back({{"name", e.name},
+                   {"environment", e.environment},
+                   {"time_limit", e.timeLimit},
+                   {"invalid", e.invalid.empty() ? nlohmann::json() : nlohmann::json(e.invalid)},
+                   {"pipelines", pipelines}});
+  }
+  return out;
+}
 
 std::string writeReport(BenchmarkDatabase& db, const std::string& directory,
                         const ReportOptions& options) {

@@ -4,6 +4,7 @@
 /// success rate, first-solution time, iterations/s, and pairwise Mann-Whitney U tests.
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,15 @@ struct ReportOptions {
 /// default parameters of the registered environment of that name; NaN otherwise (no reference,
 /// other parameters, an unregistered name, or a configuration without environment_params).
 [[nodiscard]] double referenceCostOf(const ExperimentRecord& e, const ReportOptions& options);
+
+/// The report's summary table as JSON, one object per experiment row (the latest of each name
+/// that matches options.experiment): {"name", "environment", "time_limit", "invalid" (the reason
+/// a problem of a problem set did not run, else null), "pipelines": [{"pipeline", "runs",
+/// "solved", "success_rate", "first_solution_time_median", "cost_median", "cost_q1", "cost_q3"
+/// (final costs), "iterations_per_second", "cost_median_over_reference"}]}. Medians are over all
+/// runs, unsolved ones counting as +inf; a number that is not finite (+inf, NaN) is null. Throws
+/// Error when no experiment matches.
+[[nodiscard]] nlohmann::json reportSummaryJson(BenchmarkDatabase& db, const ReportOptions& options);
 
 /// Writes DIR/report.md, DIR/summary.csv and DIR/mann_whitney.csv; returns the Markdown.
 std::string writeReport(BenchmarkDatabase& db, const std::string& directory,

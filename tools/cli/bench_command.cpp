@@ -2,6 +2,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "bench_lib/bench_launch.h"
 #include "bench_lib/bench_runner.h"
@@ -23,6 +26,7 @@ struct BenchCommandOptions {
   std::vector<std::string> plugins;
   std::string shard;  // --shard I/N, parsed by bench::Shard::parse
   bool views = true;
+  bool json = false;  // --json: the summary as JSON on stdout, the rest on stderr
   /// The environment arguments of the experiment's problems (view::BenchViewOptions).
   std::map<std::string, std::vector<std::string>> problems;
 };
@@ -73,6 +77,25 @@ void plotAndReport(const BenchCommandOptions& o, const std::string& experimentNa
     std::printf("  %s\n", f.c_str());
 }
 
+/// --json: the run's counts and the report's summary table (reportSummaryJson) on stdout.
+void printJson(const BenchCommandOptions& o, const std::string& name,
+               const bench::BenchSummary& s) {
+  bench::BenchmarkDatabase db(o.bench.database, false);
+  bench::ReportOptions report;
+  report.experiment = name;
+  const nlohmann::json j = {{"experiment", name},
+                            {"database", o.bench.database},
+                            {"trials",
+                             {{"planned", s.planned},
+                              {"completed", s.completed},
+                              {"skipped", s.skipped},
+                              {"elsewhere", s.elsewhere},
+                              {"crashed", s.crashed}}},
+                            {"wall_seconds", s.wallSeconds},
+                            {"results", bench::reportSummaryJson(db, report)}};
+  std::cout << j.dump(2) << std::endl;
+}
+
 /// A warning line when --jobs asks for more workers than the CPUs this process may use.
 void warnAboutJobs(unsigned jobs) {
   const unsigned cpus = bench::availableCpus();
@@ -84,6 +107,10 @@ void warnAboutJobs(unsigned jobs) {
 }
 
 void runBench(BenchCommandOptions o) {
+  if (o.json && o.bench.dryRun) throw Error("--json reports a run's results: not with --dry-run");
+  std::optional<StdoutToStderr> text;  // with --json, the text goes to stderr
+  if (o.json) text.emplace();
+  o.bench.quiet = o.bench.quiet || o.json;
   loadPlugins(o.plugins);
   if (o.bench.jobs > 0) warnAboutJobs(o.bench.jobs);
   if (!o.shard.empty()) o.bench.shard = bench::Shard::parse(o.shard);
@@ -112,6 +139,8 @@ void runBench(BenchCommandOptions o) {
     throw ExitStatus{130};
   }
   if (!o.out.empty()) plotAndReport(o, name);
+  text.reset();
+  if (o.json) printJson(o, name, s);
   if (s.crashed > 0) {
     // Exit status 1: the bench ran, but trials of the experiment crashed (see the help text).
     std::fprintf(stderr,
@@ -165,6 +194,10 @@ void addBenchCommand(CLI::App& app) {
                 "a problem whose start state gives values of joints the URDF declares fixed is "
                 "an error (default: they are ignored, with a warning per problem set)");
   cmd->add_flag("--quiet", o->bench.quiet, "no progress output");
+  cmd->add_flag("--json", o->json,
+                "print the summary (trial counts; per environment and pipeline the success "
+                "rate, median first-solution time and final cost) as JSON on stdout; the "
+                "other output goes to stderr, no progress");
   cmd->add_flag(
       "--no-retry", [o](std::int64_t) { o->bench.retryCrashes = false; },
       "do not run again the trials stored as Crash (by default each is run once more)");

@@ -1,5 +1,8 @@
 #include "cli_common.h"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +12,7 @@
 #include <optional>
 #include <sstream>
 
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/environments/environment_file.h"
 
 namespace lesplan::cli {
@@ -98,7 +102,66 @@ std::unique_ptr<Environment> namedEnvironment(const EnvironmentOptions& o) {
   return env;
 }
 
+/// `text` without its parts in braces ("--no-views{false}" -> "--no-views").
+std::string withoutBraces(const std::string& text) {
+  std::string out;
+  int depth = 0;
+  for (const char c : text) {
+    if (c == '{') ++depth;
+    if (depth == 0) out.push_back(c);
+    if (c == '}' && depth > 0) --depth;
+  }
+  return out;
+}
+
+/// The option name of the word `arg` ("--name=value" -> "--name"); "" when it is no long option.
+std::string longOptionOf(const std::string& arg) {
+  if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) return {};
+  return arg.substr(0, arg.find('='));
+}
+
 }  // namespace
+
+std::string HelpFormatter::make_option_name(const CLI::Option* opt, bool positional) const {
+  return withoutBraces(CLI::Formatter::make_option_name(opt, positional));
+}
+
+std::vector<std::string> longOptionNames(const CLI::App& cmd) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : cmd.get_options()) {
+    for (const std::string& l : opt->get_lnames()) names.push_back("--" + l);
+  }
+  return names;
+}
+
+void requireKnownOptions(const CLI::App& cmd, const std::vector<std::string>& args) {
+  std::vector<std::string> names = longOptionNames(cmd);
+  if (const CLI::App* parent = cmd.get_parent()) {
+    for (std::string& n : longOptionNames(*parent)) names.push_back(std::move(n));
+  }
+  for (const std::string& arg : args) {
+    if (arg == "--") return;
+    const std::string name = longOptionOf(arg);
+    if (name.empty() || std::find(names.begin(), names.end(), name) != names.end()) continue;
+    const std::string command = "lesplan " + cmd.get_name();
+    const std::string hint = didYouMean(name, names);
+    throw Error("unknown option '" + name + "' for '" + command + "'" +
+                (hint.empty() ? " (see '" + command + " --help')" : hint));
+  }
+}
+
+StdoutToStderr::StdoutToStderr() {
+  std::fflush(stdout);
+  saved_ = ::dup(1);
+  if (saved_ < 0) throw Error("cannot send stdout to stderr");
+  ::dup2(2, 1);
+}
+
+StdoutToStderr::~StdoutToStderr() {
+  std::fflush(stdout);
+  ::dup2(saved_, 1);
+  ::close(saved_);
+}
 
 CLI::Validator unsignedAtLeast(std::uint64_t min) {
   const std::string desc = "integer >= " + std::to_string(min);

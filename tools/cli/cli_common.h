@@ -21,6 +21,35 @@ struct ExitStatus {
   int status;
 };
 
+/// The help formatter of every command: CLI11's, without the default value CLI11 prints in
+/// braces after a flag's name ("--no-views{false}" reads "--no-views").
+class HelpFormatter final : public CLI::Formatter {
+ public:
+  std::string make_option_name(const CLI::Option* opt, bool positional) const override;
+};
+
+/// Every long name ("--name") of the options of `cmd`, in their order.
+std::vector<std::string> longOptionNames(const CLI::App& cmd);
+
+/// Throws Error for the first long option of `args` (the words after the sub-command's name, up
+/// to a "--"; "--name" or "--name=value") that neither `cmd` nor its parent has: "unknown option
+/// '--itrations' for 'lesplan plan'; did you mean '--iterations'?" (the suggestion when a name
+/// is near: didYouMean()), else "... (see 'lesplan plan --help')".
+void requireKnownOptions(const CLI::App& cmd, const std::vector<std::string>& args);
+
+/// While it lives, what the process and its children write to stdout goes to stderr (so that a
+/// command's stdout holds one JSON document); the destructor restores stdout.
+class StdoutToStderr {
+ public:
+  StdoutToStderr();
+  ~StdoutToStderr();
+  StdoutToStderr(const StdoutToStderr&) = delete;
+  StdoutToStderr& operator=(const StdoutToStderr&) = delete;
+
+ private:
+  int saved_ = -1;  ///< the descriptor of the real stdout
+};
+
 /// Validators of numeric options, run on the text before CLI11 converts it, so that no value
 /// wraps ("-5" for an unsigned count), overflows or is NaN. A failure is a CLI11 parse error:
 /// exit status 2 and one line naming the option.
@@ -85,5 +114,7 @@ void addGenerateProblemsCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addReferenceCostCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
+/// `lesplan completion bash`: the completion script of `app`'s commands (completion_command.cpp).
+void addCompletionCommand(CLI::App& app);
 
 }  // namespace lesplan::cli

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,13 @@ void requireKnownCommand(CLI::App& app, int argc, char** argv) {
                        "'? (commands: " + all + ")");
 }
 
+/// Throws Error for a long option the sub-command argv[1] does not have (requireKnownOptions).
+void requireKnownOptions(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  lesplan::cli::requireKnownOptions(*app.get_subcommand(argv[1]),
+                                    std::vector<std::string>(argv + 2, argv + argc));
+}
+
 /// CLI11's message on one line (it may hold newlines, e.g. a list of the options it expected).
 std::string oneLine(std::string s) {
   std::replace(s.begin(), s.end(), '\n', ' ');
@@ -54,6 +62,7 @@ extern "C" [[gnu::visibility("default")]] int lesplan_cli_main(
   CLI::App app{"lesplan: sampling-based motion planning with Locally Exploitative Sampling"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("lesplan ") + LESPLAN_VERSION);
+  app.formatter(std::make_shared<lesplan::cli::HelpFormatter>());  // the sub-commands inherit it
   lesplan::cli::addPlanCommand(app);
   lesplan::cli::addListCommand(app);
   lesplan::cli::addBenchCommand(app);
@@ -66,8 +75,10 @@ extern "C" [[gnu::visibility("default")]] int lesplan_cli_main(
   lesplan::cli::addViewCommand(app);
   lesplan::cli::addReferenceCostCommand(app);
   lesplan::cli::addValidateCommand(app);
+  lesplan::cli::addCompletionCommand(app);
   try {
     requireKnownCommand(app, argc, argv);
+    requireKnownOptions(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version: printed on stdout, status 0

@@ -40,6 +40,7 @@ struct PlanOptions {
   std::string out;
   std::vector<std::string> plugins;
   bool quiet = false;
+  bool json = false;  // --json: summaryJson() on stdout instead of the text
 };
 
 /// True when the environment names its coordinates (a robot's joints).
@@ -275,15 +276,17 @@ void runPlan(const PlanOptions& o) {
   t.targetCost = o.targetCost;
   planner->run(t);
   const double processSeconds = cli::processSeconds();  // start-up to the end of planning
-  if (!o.quiet) printSummary(*env, o, *planner, processSeconds);
+  const bool text = !o.quiet && !o.json;
+  if (text) printSummary(*env, o, *planner, processSeconds);
   if (!o.out.empty()) {
     writeOutputs(o.out, o, *env, *planner, spec, processSeconds);
-    if (!o.quiet)
+    if (text)
       std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s,scene.json%s}\n", o.out.c_str(),
                   hasJointNames(*env) ? ",trajectory.yaml" : "",
                   env->problem.space.dimension() == 2 ? ",costmap.csv" : "",
                   dynamic_cast<const RobotWorld*>(env->geometry.get()) ? ",robot.json" : "");
   }
+  if (o.json) std::cout << summaryJson(o, *env, *planner, spec, processSeconds).dump(2) << "\n";
   if (!std::isfinite(planner->stats().bestCost)) throw ExitStatus{1};  // no solution
 }
 
@@ -331,6 +334,8 @@ void addPlanCommand(CLI::App& app) {
                   "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing (warnings still go to stderr)");
+  cmd->add_flag("--json", o->json,
+                "print only the run's summary (what summary.json holds) as JSON on stdout");
   cmd->callback([o] { runPlan(*o); });
 }
 

@@ -46,7 +46,8 @@ std::string joined(const std::vector<std::string>& names) {
 void requireKnownPlanner(const std::string& name) {
   const auto& names = omplPlannerNames();
   if (std::find(names.begin(), names.end(), name) == names.end()) {
-    throw Error("unknown OMPL planner '" + name + "' (known: " + joined(names) + ")");
+    throw Error("unknown OMPL planner '" + name + "'" + didYouMean(name, names) +
+                " (known: " + joined(names) + ")");
   }
 }
 
@@ -89,8 +90,8 @@ void applyParams(ob::Planner& planner, const Params& params, bool onlyKnown,
       std::vector<std::string> names;
       set.getParamNames(names);
       std::sort(names.begin(), names.end());
-      throw Error(context + ": unknown parameter '" + key + "' (OMPL's parameters of " +
-                  planner.getName() + ": " + joined(names) + ")");
+      throw Error(context + ": unknown parameter '" + key + "'" + didYouMean(key, names) +
+                  " (OMPL's parameters of " + planner.getName() + ": " + joined(names) + ")");
     }
     const std::string text = toOmplValue(value);
     bool accepted = false;

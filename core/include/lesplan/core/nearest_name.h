@@ -22,4 +22,9 @@ namespace lesplan {
 /// at least 2 (so "wrold" suggests "world", "foo" suggests nothing among long names).
 [[nodiscard]] std::size_t typoDistance(const std::string& word);
 
+/// The hint of an error about the unknown name `word`: "; did you mean 'x'?" with x the
+/// nearestName() of `candidates` within typoDistance(word), or "" when none is that close.
+[[nodiscard]] std::string didYouMean(const std::string& word,
+                                     const std::vector<std::string>& candidates);
+
 }  // namespace lesplan

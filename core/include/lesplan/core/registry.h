@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/core/params.h"
 #include "lesplan/core/types.h"
 
@@ -57,12 +58,14 @@ class Registry {
   [[nodiscard]] bool contains(std::string_view name) const {
     return entries_.find(std::string(name)) != entries_.end();
   }
-  /// The entry named `name`; throws Error listing the registered names otherwise.
+  /// The entry named `name`; throws Error listing the registered names otherwise ("unknown
+  /// sampler 'x'; did you mean 'y'? (known: ...)", the suggestion when one is near: didYouMean()).
   [[nodiscard]] const Entry& entry(std::string_view name) const {
     auto it = entries_.find(std::string(name));
     if (it == entries_.end()) {
-      throw Error("unknown " + kind_ + " '" + std::string(name) + "' (known: " + namesJoined() +
-                  ")");
+      const std::string word(name);
+      throw Error("unknown " + kind_ + " '" + word + "'" + didYouMean(word, names()) +
+                  " (known: " + namesJoined() + ")");
     }
     return it->second;
   }
