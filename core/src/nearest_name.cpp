@@ -39,7 +39,9 @@ std::size_t typoDistance(const std::string& word) {
 }
 
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::optional<std::string> near = nearestName(word, candidates, typoDistance(word));
+  // Fewer edits than the word has characters: a name that keeps none of it is no spelling of it.
+  const std::size_t within = std::min(typoDistance(word), word.empty() ? 0 : word.size() - 1);
+  const std::optional<std::string> near = nearestName(word, candidates, within);
   return near ? "; did you mean '" + *near + "'?" : "";
 }
 

@@ -1,6 +1,6 @@
 lesplan_add_test(core_test
   SOURCES rng_test.cpp graph_test.cpp nearest_neighbors_test.cpp params_test.cpp
-          objective_test.cpp collision_checker_test.cpp
+          objective_test.cpp collision_checker_test.cpp nearest_name_test.cpp
   LIBS lesplan::lesplan lesplan::testing)
 lesplan_add_test(growth_conformance_test
   SOURCES growth_conformance_test.cpp growth_steering_test.cpp

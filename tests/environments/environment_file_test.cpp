@@ -204,8 +204,8 @@ TEST(EnvironmentFile, UnknownNestedKey) {
 TEST(EnvironmentFile, UnknownType) {
   const std::string m = errorOf(document({{2, "type: robotz"}}));
   EXPECT_HAS(m,
-             "dir/bad.yaml:2: type: unknown environment type 'robotz' (known: potential, moveit, "
-             "point, robot)");
+             "dir/bad.yaml:2: type: unknown environment type 'robotz'; did you mean 'robot'? "
+             "(known: potential, moveit, point, robot)");
 }
 
 TEST(EnvironmentFile, MissingKeys) {

@@ -85,7 +85,7 @@ TEST(OmplBench, UnknownOmplPlannerOrParameterFailsBeforeRunning) {
   EXPECT_EQ(testing::runBench(kCli, dir / "planner.yaml", db, log), 2);
   std::string out = testing::readFile(log);
   EXPECT_NE(out.find("planner.yaml:6: key 'pipelines[ompl:FMTstar]': unknown OMPL planner "
-                     "'FMTstar' (known: RRTsharp"),
+                     "'FMTstar'; did you mean 'RRTstar'? (known: RRTsharp"),
             std::string::npos)
       << out;
   testing::writeFile(dir / "param.yaml",

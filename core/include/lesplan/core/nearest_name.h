@@ -23,7 +23,8 @@ namespace lesplan {
 [[nodiscard]] std::size_t typoDistance(const std::string& word);
 
 /// The hint of an error about the unknown name `word`: "; did you mean 'x'?" with x the
-/// nearestName() of `candidates` within typoDistance(word), or "" when none is that close.
+/// nearestName() of `candidates` within typoDistance(word) and fewer edits than `word` has
+/// characters (so "c" suggests nothing among "a", "b"), or "" when none is that close.
 [[nodiscard]] std::string didYouMean(const std::string& word,
                                      const std::vector<std::string>& candidates);
 
