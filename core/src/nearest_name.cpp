@@ -38,4 +38,11 @@ std::size_t typoDistance(const std::string& word) {
   return std::max<std::size_t>(2, word.size() / 3);
 }
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+  // Fewer edits than the word has characters: a name that keeps none of it is no spelling of it.
+  const std::size_t within = std::min(typoDistance(word), word.empty() ? 0 : word.size() - 1);
+  const std::optional<std::string> near = nearestName(word, candidates, within);
+  return near ? "; did you mean '" + *near + "'?" : "";
+}
+
 }  // namespace lesplan

@@ -42,6 +42,7 @@ struct PlanOptions {
   std::vector<std::string> plugins;
   bool quiet = false;
   TrajectoryOptions trajectory;
+  bool json = false;  // --json: summaryJson() on stdout instead of the text
 };
 
 nlohmann::json jsonNumber(double v) {
@@ -191,10 +192,12 @@ const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",   
 
 /// Writes summary.json, path.csv, tree.csv, and trajectory.yaml for robots (coordinates with
 /// names) or costmap.csv in 2-D, into `dir`; removes the other files of kOutputFiles an earlier
-/// run left there, so that the directory describes this run only.
-void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const Environment& env,
-                  const Planner& planner, const PipelineSpec& spec, double processSeconds,
-                  const std::optional<TrajectorySetup>& setup) {
+/// run left there, so that the directory describes this run only. Returns summary.json's
+/// document.
+nlohmann::json writeOutputs(const std::filesystem::path& dir, const PlanOptions& o,
+                            const Environment& env, const Planner& planner,
+                            const PipelineSpec& spec, double processSeconds,
+                            const std::optional<TrajectorySetup>& setup) {
   std::filesystem::create_directories(dir);
   for (const std::string& f : kOutputFiles) {
     if (f == "trajectory.yaml" && setup) continue;
@@ -207,20 +210,20 @@ void writeOutputs(const std::filesystem::path& dir, const PlanOptions& o, const 
       setup ? parameterizePath(*setup, planner.solutionPath(),
                                [&](const Trajectory& t) { return collisionFree(t, env, spec); })
             : std::nullopt;
-  if (trajectory && !o.quiet) {
+  if (trajectory && !o.quiet && !o.json) {
     std::printf("trajectory: %.4f s, corners blended within %g%s\n",
                 trajectory->trajectory.duration(), trajectory->trajectory.maxDeviation(),
                 trajectory->halvings > 0 ? " (halved until collision-free)" : "");
   }
-  writeFileAtomically(
-      dir / "summary.json",
-      summaryJson(o, env, planner, spec, processSeconds, setup, trajectory).dump(2) + "\n");
+  nlohmann::json summary = summaryJson(o, env, planner, spec, processSeconds, setup, trajectory);
+  writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
   writeFileAtomically(dir / "path.csv", bench::pathCsv(names, planner.solutionPath()));
   writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));
   if (setup) writeFileAtomically(dir / "trajectory.yaml", trajectoryYaml(*setup, trajectory));
   if (env.problem.space.dimension() == 2) writeFileAtomically(dir / "costmap.csv", costmapCsv(env));
   // What `lesplan view` draws: scene.json, and robot.json for robots.
   view::writeViewData(dir, env, planner, registries(), spec.collision);
+  return summary;
 }
 
 void printSummary(const Environment& env, const PlanOptions& o, const Planner& planner,
@@ -310,14 +313,23 @@ void runPlan(const PlanOptions& o) {
   t.targetCost = o.targetCost;
   planner->run(t);
   const double processSeconds = cli::processSeconds();  // start-up to the end of planning
-  if (!o.quiet) printSummary(*env, o, *planner, processSeconds);
+  const bool text = !o.quiet && !o.json;
+  if (text) printSummary(*env, o, *planner, processSeconds);
+  // --json prints what summary.json holds (with --out, the very document written there).
+  nlohmann::json summary;
   if (!o.out.empty()) {
-    writeOutputs(o.out, o, *env, *planner, spec, processSeconds, setup);
-    if (!o.quiet)
+    summary = writeOutputs(o.out, o, *env, *planner, spec, processSeconds, setup);
+    if (text)
       std::printf("wrote %s/{summary.json,path.csv,tree.csv%s%s,scene.json%s}\n", o.out.c_str(),
                   setup ? ",trajectory.yaml" : "",
                   env->problem.space.dimension() == 2 ? ",costmap.csv" : "",
                   dynamic_cast<const RobotWorld*>(env->geometry.get()) ? ",robot.json" : "");
+  }
+  if (o.json) {
+    if (summary.is_null()) {
+      summary = summaryJson(o, *env, *planner, spec, processSeconds, setup, std::nullopt);
+    }
+    std::cout << summary.dump(2) << "\n";
   }
   if (!std::isfinite(planner->stats().bestCost)) throw ExitStatus{1};  // no solution
 }
@@ -367,6 +379,8 @@ void addPlanCommand(CLI::App& app) {
   addTrajectoryOptions(*cmd, o->trajectory);
   cmd->add_option("--plugin", o->plugins, "plugin shared library to load (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "print nothing (warnings still go to stderr)");
+  cmd->add_flag("--json", o->json,
+                "print only the run's summary (what summary.json holds) as JSON on stdout");
   cmd->callback([o] { runPlan(*o); });
 }
 

@@ -22,4 +22,10 @@ namespace lesplan {
 /// at least 2 (so "wrold" suggests "world", "foo" suggests nothing among long names).
 [[nodiscard]] std::size_t typoDistance(const std::string& word);
 
+/// The hint of an error about the unknown name `word`: "; did you mean 'x'?" with x the
+/// nearestName() of `candidates` within typoDistance(word) and fewer edits than `word` has
+/// characters (so "c" suggests nothing among "a", "b"), or "" when none is that close.
+[[nodiscard]] std::string didYouMean(const std::string& word,
+                                     const std::vector<std::string>& candidates);
+
 }  // namespace lesplan
