@@ -9,6 +9,7 @@ find_package(assimp REQUIRED)
 
 lesplan_add_library(lesplan_robot robot
   src/robot_model.cpp
+  src/inverse_kinematics.cpp
   src/mesh_file.cpp
   src/package_resolver.cpp
   src/scene.cpp

@@ -27,3 +27,9 @@ target_compile_definitions(sphere_model_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
   LESPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 add_dependencies(sphere_model_test lesplan_cli)
+
+# Kinematics of a link: the chain's pose against forward kinematics, the Jacobian against
+# central differences, inverse kinematics against forward kinematics (Panda).
+lesplan_add_test(robot_inverse_kinematics_test
+  SOURCES inverse_kinematics_test.cpp
+  LIBS lesplan::robot)

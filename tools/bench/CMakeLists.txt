@@ -18,3 +18,9 @@ lesplan_warnings(sampler_bench)
 add_executable(first_solution_profile first_solution_profile.cpp)
 target_link_libraries(first_solution_profile PRIVATE lesplan::lesplan)
 lesplan_warnings(first_solution_profile)
+
+# Inverse kinematics of the Panda hand: median time per solve (see BENCHMARKS.md).
+#   cmake --build <build> --target ik_bench && <build>/tools/bench/ik_bench
+add_executable(ik_bench ik_bench.cpp)
+target_link_libraries(ik_bench PRIVATE lesplan::robot benchmark::benchmark)
+lesplan_warnings(ik_bench)
