@@ -10,6 +10,7 @@ find_package(assimp REQUIRED)
 lesplan_add_library(lesplan_robot robot
   src/robot_model.cpp
   src/inverse_kinematics.cpp
+  src/pose_goal.cpp
   src/mesh_file.cpp
   src/package_resolver.cpp
   src/scene.cpp

@@ -33,3 +33,9 @@ add_dependencies(sphere_model_test lesplan_cli)
 lesplan_add_test(robot_inverse_kinematics_test
   SOURCES inverse_kinematics_test.cpp
   LIBS lesplan::robot)
+
+# Pose goals: MoveIt's position and orientation constraint decisions on hand-computed cases, and
+# the goal region of the Panda hand sampled by inverse kinematics.
+lesplan_add_test(robot_pose_goal_test
+  SOURCES pose_goal_test.cpp
+  LIBS lesplan::robot)

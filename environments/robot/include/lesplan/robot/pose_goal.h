@@ -1,0 +1,137 @@
+#pragma once
+/// @file pose_goal.h
+/// Goals on the pose of a link: the position and orientation constraints of MoveIt
+/// (moveit_msgs/PositionConstraint, OrientationConstraint), decided as MoveIt's
+/// kinematic_constraints decide them, with goal states sampled by inverse kinematics.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "lesplan/core/goal.h"
+#include "lesplan/robot/inverse_kinematics.h"
+
+namespace lesplan {
+
+/// One shape of a position constraint's region, posed in the robot's root frame. The closed
+/// shapes of geometric_shapes' bodies::Body::containsPoint (padding 0, scale 1).
+struct RegionShape {
+  enum class Type { kBox, kSphere, kCylinder };
+  Type type = Type::kBox;
+  /// Box: full edge lengths (x, y, z). Sphere: (radius, 0, 0). Cylinder (axis = local z):
+  /// (radius, height, 0).
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// Whether the shape contains p (root frame): box |R^T (p - c)| <= size / 2 componentwise;
+/// sphere |p - c|^2 <= r^2; cylinder |h| <= height / 2 and the radial part^2 <= r^2.
+[[nodiscard]] bool regionContains(const RegionShape& shape, const Eigen::Vector3d& p);
+/// The Euclidean distance from p to the shape (0 inside).
+[[nodiscard]] double regionDistance(const RegionShape& shape, const Eigen::Vector3d& p);
+
+/// moveit_msgs/PositionConstraint: the point `offset` of link `link` (in the link frame) lies in
+/// one of the region's shapes (MoveIt: the first shape containing it decides).
+struct PositionGoal {
+  std::string link;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  std::vector<RegionShape> region;
+  double weight = 1.0;
+};
+
+/// moveit_msgs/OrientationConstraint parameterization values.
+enum class OrientationParameterization { kXyzEulerAngles = 0, kRotationVector = 1 };
+
+/// moveit_msgs/OrientationConstraint: the rotation diff = desired^T R_link (both in the root
+/// frame) has, per axis, an error below tolerance + machine epsilon:
+/// - kXyzEulerAngles: intrinsic XYZ Euler angles of diff (roll in [-pi, pi], pitch in
+///   [-pi/2, pi/2], yaw in [-pi, pi]); at the pitch singularity (cos(pitch) ~ 0) roll holds the
+///   combined angle and yaw 0, and when that angle exceeds the z tolerance it is taken as yaw
+///   instead; each angle then wrapped to its absolute value in [0, pi];
+/// - kRotationVector: |angle * axis| componentwise, of diff's angle-axis (angle in [0, pi]).
+struct OrientationGoal {
+  std::string link;
+  /// The desired orientation of the link in the root frame (unit).
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  /// absolute_x/y/z_axis_tolerance (radians, as absolute values).
+  Eigen::Vector3d tolerance = Eigen::Vector3d::Zero();
+  OrientationParameterization parameterization = OrientationParameterization::kXyzEulerAngles;
+  double weight = 1.0;
+};
+
+/// The per-axis errors of MoveIt's OrientationConstraint::decide for a link rotation (root
+/// frame), each in [0, pi].
+[[nodiscard]] Eigen::Vector3d orientationError(const OrientationGoal& goal,
+                                               const Eigen::Matrix3d& linkRotation);
+/// MoveIt's decision: every orientationError component < tolerance + machine epsilon.
+[[nodiscard]] bool orientationSatisfied(const OrientationGoal& goal,
+                                        const Eigen::Matrix3d& linkRotation);
+
+/// Settings of PoseGoal (defaults in the comments).
+struct PoseGoalSettings {
+  /// The solver of the goal samples (IkSettings' defaults).
+  IkSettings ik;
+  /// Inverse-kinematics solves per goal sample before it falls back to a known goal state (10).
+  int sampleTries = 10;
+  /// Seed of the generator that finds the representative goal state at construction (1).
+  std::uint64_t seed = 1;
+};
+
+/// X_goal = the configurations (within the joint limits) meeting every position and orientation
+/// constraint, decided exactly as MoveIt decides them. All constraints are on one link.
+/// - sample(): inverse kinematics of the link from a random configuration (drawn from the
+///   caller's generator) to a point drawn uniformly in the inner half of one of the first
+///   position constraint's shapes (scaled by 1/2 about its centre) with the first orientation
+///   constraint's orientation, until a solution meets every constraint (sampleTries solves);
+///   when none does, the representative. A position-only or orientation-only goal solves for
+///   position or orientation only. Collisions are not checked here: the growth modules and the
+///   planner check the samples (connect's goal roots, extend's goal-biased targets).
+/// - distance(x): 0 inside; outside, the largest over the constraints of the violation (distance
+///   of the point to the region; rotation angle of diff minus the sum of the tolerances) divided
+///   by a Lipschitz constant of the link point's position (KinematicChain::positionLipschitz) or
+///   orientation (sqrt of the number of revolute joints): a lower bound of the joint-space
+///   distance to X_goal (at least the smallest positive double, so isSatisfied is membership).
+/// - representative(): a goal state found by inverse kinematics at construction (seeded by
+///   settings.seed; not collision-checked). states() is empty, so connect and lean-connect draw
+///   their goal roots through sample().
+/// sample() is serialised by a mutex (one solver); distance() allocates nothing.
+class PoseGoal final : public Goal {
+ public:
+  /// Throws Error for no constraints, constraints on several links, an unknown link, a position
+  /// constraint without shapes, a negative size or tolerance, a non-finite or non-positive
+  /// weight, or when no goal state is found (the pose is out of reach within the limits).
+  PoseGoal(const RobotModel& robot, std::vector<PositionGoal> positions,
+           std::vector<OrientationGoal> orientations, PoseGoalSettings settings = {});
+
+  [[nodiscard]] const State& representative() const override { return representative_; }
+  [[nodiscard]] bool isPointGoal() const override { return false; }
+  [[nodiscard]] int dimension() const override { return static_cast<int>(representative_.size()); }
+  [[nodiscard]] const std::vector<PositionGoal>& positions() const { return positions_; }
+  [[nodiscard]] const std::vector<OrientationGoal>& orientations() const { return orientations_; }
+  /// Whether q meets every constraint (MoveIt's decide() of each, all true).
+  [[nodiscard]] bool satisfies(ConstStateRef q) const;
+
+ protected:
+  double doDistance(ConstStateRef x) const override;
+  void doSample(Rng& rng, StateRef out) const override;
+
+ private:
+  /// One IK solve towards a target drawn from rng; true when the solution meets the goal.
+  bool trySample(Rng& rng, StateRef out) const;
+
+  std::vector<PositionGoal> positions_;
+  std::vector<OrientationGoal> orientations_;
+  PoseGoalSettings settings_;
+  std::vector<KinematicChain> positionChains_;  // tip = the constraint's offset
+  KinematicChain linkChain_;
+  double angleLipschitz_ = 0.0;
+  IkMode mode_ = IkMode::kPose;
+  State lower_, upper_, representative_;
+  mutable std::mutex mutex_;
+  mutable InverseKinematics ik_;
+  mutable State seed_;
+};
+
+}  // namespace lesplan
