@@ -601,8 +601,8 @@ TEST(MotionPlanRequest, Errors) {
             std::string::npos)
       << two;
   const std::string position = requestError(one + "    position_constraints: [{link_name: a}]\n");
-  EXPECT_NE(position.find("goal_constraints[0].position_constraints: position_constraints are not "
-                          "supported"),
+  EXPECT_NE(position.find("goal_constraints[0].position_constraints: position_constraints together "
+                          "with joint_constraints are not supported"),
             std::string::npos)
       << position;
   EXPECT_NE(

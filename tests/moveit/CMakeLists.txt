@@ -23,3 +23,14 @@ target_compile_definitions(problem_generator_test PRIVATE
   LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
 target_include_directories(problem_generator_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tools)
 add_dependencies(problem_generator_test lesplan_cli)
+
+# Pose goals of MoveIt requests planned through `lesplan plan` (connect, lean-connect, extend),
+# the reached state checked against the constraints; bad constraints exit 2.
+lesplan_add_test(moveit_pose_goal_test
+  SOURCES pose_goal_cli_test.cpp
+  LIBS lesplan::robot)
+target_compile_definitions(moveit_pose_goal_test PRIVATE
+  LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
+  LESPLAN_MOVEIT_DATA="${CMAKE_SOURCE_DIR}/tests/data/moveit"
+  LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data")
+add_dependencies(moveit_pose_goal_test lesplan_cli)

@@ -1,6 +1,7 @@
 #include "lesplan/robot/motion_plan_request.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "moveit_yaml.h"
 
@@ -11,20 +12,24 @@ using moveit_yaml::checkFields;
 using moveit_yaml::emptyList;
 namespace messages = moveit_yaml::messages;
 
-/// Fails when the moveit_msgs/Constraints map `c` (at `key`) holds a constraint of a kind other
-/// than joint constraints, or (with `jointsToo`) any constraint at all.
+/// Fails when the moveit_msgs/Constraints map `c` (at `key`) holds visibility constraints, or
+/// (with `jointsToo`) any constraint at all.
 void rejectUnsupported(const YAML::Node& c, const std::string& key, const YamlReader& reader,
                        bool jointsToo) {
   if (!c.IsDefined() || c.IsNull()) return;
   checkFields(c, key, reader, messages::kConstraints);
   moveit_yaml::checkScalar(c, key, "name", reader);
-  std::vector<std::string> kinds = {"position_constraints", "orientation_constraints",
-                                    "visibility_constraints"};
-  if (jointsToo) kinds.insert(kinds.begin(), "joint_constraints");
+  std::vector<std::string> kinds = {"visibility_constraints"};
+  if (jointsToo) {
+    kinds.insert(kinds.begin(),
+                 {"joint_constraints", "position_constraints", "orientation_constraints"});
+  }
   for (const std::string& kind : kinds) {
     if (!emptyList(c[kind])) {
       reader.fail(c[kind], YamlReader::child(key, kind),
-                  kind + " are not supported (only joint-space goals are)");
+                  kind + (jointsToo ? " are not supported here (only goal constraints are)"
+                                    : " are not supported (joint, position and orientation "
+                                      "constraints are)"));
     }
   }
 }
@@ -39,21 +44,10 @@ double readTolerance(const YAML::Node& jc, const std::string& key, const std::st
   return t;
 }
 
-std::vector<JointGoal> readGoal(const YAML::Node& root, const YamlReader& reader) {
-  const std::string key = "goal_constraints";
-  const YAML::Node list = root[key];
-  if (emptyList(list)) reader.fail(list.IsDefined() ? list : root, key, "empty goal");
-  if (!list.IsSequence()) reader.fail(list, key, "expected a list of constraint sets");
-  if (list.size() > 1) {
-    reader.fail(list[1], YamlReader::element(key, 1),
-                "only one goal constraint set is supported, got " + std::to_string(list.size()));
-  }
-  const std::string ck = YamlReader::element(key, 0);
-  const YAML::Node c = list[0];
-  rejectUnsupported(c, ck, reader, false);
+std::vector<JointGoal> readJointGoal(const YAML::Node& c, const std::string& ck,
+                                     const YamlReader& reader) {
   const std::string jk = YamlReader::child(ck, "joint_constraints");
   const YAML::Node joints = c["joint_constraints"];
-  if (emptyList(joints)) reader.fail(joints.IsDefined() ? joints : c, jk, "empty goal");
   if (!joints.IsSequence()) reader.fail(joints, jk, "expected a list of joint constraints");
   std::vector<JointGoal> goal;
   for (std::size_t i = 0; i < joints.size(); ++i) {
@@ -79,6 +73,163 @@ std::vector<JointGoal> readGoal(const YAML::Node& root, const YamlReader& reader
     goal.push_back(std::move(g));
   }
   return goal;
+}
+
+/// The frame_id of a constraint's header (required: MoveIt rejects a constraint without one).
+std::string readConstraintFrame(const YAML::Node& n, const std::string& k,
+                                const YamlReader& reader) {
+  const std::string hk = YamlReader::child(k, "header");
+  const std::string frame = moveit_yaml::readFrameId(n["header"], hk, reader);
+  if (frame.empty()) {
+    reader.fail(moveit_yaml::has(n, "header") ? n["header"] : n, YamlReader::child(hk, "frame_id"),
+                "a constraint needs the frame its target is given in");
+  }
+  return frame;
+}
+
+/// `weight` of a position or orientation constraint: finite and > 0; missing: 1.
+double readWeight(const YAML::Node& n, const std::string& k, const YamlReader& reader) {
+  if (!YamlReader::has(n, "weight")) return 1.0;
+  const std::string wk = YamlReader::child(k, "weight");
+  const double w = reader.readDouble(n["weight"], wk);
+  if (!(w > 0) || !std::isfinite(w)) reader.fail(n["weight"], wk, "must be finite and > 0");
+  return w;
+}
+
+/// constraint_region.primitives as region shapes, posed by primitive_poses (in the header frame).
+std::vector<RegionShape> readRegion(const YAML::Node& n, const std::string& k,
+                                    const YamlReader& reader) {
+  const std::string rk = YamlReader::child(k, "constraint_region");
+  const YAML::Node region = reader.require(n, k, "constraint_region");
+  checkFields(region, rk, reader, messages::kBoundingVolume);
+  if (!emptyList(region["meshes"])) {
+    reader.fail(region["meshes"], YamlReader::child(rk, "meshes"),
+                "mesh regions are not supported (only box, sphere and cylinder primitives)");
+  }
+  const YAML::Node list = region["primitives"];
+  const std::string pk = YamlReader::child(rk, "primitives");
+  if (emptyList(list)) reader.fail(list.IsDefined() ? list : region, pk, "empty region");
+  if (!list.IsSequence()) reader.fail(list, pk, "expected a list of primitives");
+  const auto poses = moveit_yaml::readPoses(region, rk, "primitive_poses", list.size(), reader);
+  std::vector<RegionShape> shapes;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string ek = YamlReader::element(pk, i);
+    const CollisionPrimitive p = moveit_yaml::readPrimitive(list[i], ek, reader);
+    RegionShape r;
+    r.size = p.size;
+    r.pose = poses[i];
+    if (p.type == CollisionPrimitive::Type::kBox) {
+      r.type = RegionShape::Type::kBox;
+    } else if (p.type == CollisionPrimitive::Type::kSphere) {
+      r.type = RegionShape::Type::kSphere;
+    } else if (p.type == CollisionPrimitive::Type::kCylinder) {
+      r.type = RegionShape::Type::kCylinder;
+    } else {
+      reader.fail(list[i], ek, "cone regions are not supported (box, sphere and cylinder are)");
+    }
+    shapes.push_back(r);
+  }
+  return shapes;
+}
+
+RequestPositionConstraint readPositionConstraint(const YAML::Node& n, const std::string& k,
+                                                 const YamlReader& reader) {
+  checkFields(n, k, reader, messages::kPositionConstraint);
+  RequestPositionConstraint c;
+  c.key = k;
+  c.line = YamlReader::line(n);
+  c.frame = readConstraintFrame(n, k, reader);
+  c.goal.link =
+      reader.readString(reader.require(n, k, "link_name"), YamlReader::child(k, "link_name"));
+  if (YamlReader::has(n, "target_point_offset")) {
+    c.goal.offset = moveit_yaml::readPoint(n["target_point_offset"],
+                                           YamlReader::child(k, "target_point_offset"), reader);
+  }
+  c.goal.region = readRegion(n, k, reader);
+  c.goal.weight = readWeight(n, k, reader);
+  return c;
+}
+
+RequestOrientationConstraint readOrientationConstraint(const YAML::Node& n, const std::string& k,
+                                                       const YamlReader& reader) {
+  checkFields(n, k, reader, messages::kOrientationConstraint);
+  RequestOrientationConstraint c;
+  c.key = k;
+  c.line = YamlReader::line(n);
+  c.frame = readConstraintFrame(n, k, reader);
+  c.goal.link =
+      reader.readString(reader.require(n, k, "link_name"), YamlReader::child(k, "link_name"));
+  c.goal.orientation = moveit_yaml::readQuaternion(reader.require(n, k, "orientation"),
+                                                   YamlReader::child(k, "orientation"), reader);
+  const char* axes[] = {"absolute_x_axis_tolerance", "absolute_y_axis_tolerance",
+                        "absolute_z_axis_tolerance"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string tk = YamlReader::child(k, axes[i]);
+    const YAML::Node t = reader.require(n, k, axes[i]);
+    c.goal.tolerance[i] = reader.readDouble(t, tk);
+    if (!(c.goal.tolerance[i] >= 0) || !std::isfinite(c.goal.tolerance[i])) {
+      reader.fail(t, tk, "a tolerance must be finite and >= 0");
+    }
+  }
+  if (YamlReader::has(n, "parameterization")) {
+    const std::string pk = YamlReader::child(k, "parameterization");
+    const auto p = reader.readInt(n["parameterization"], pk);
+    if (p != 0 && p != 1) {
+      reader.fail(n["parameterization"], pk,
+                  "unknown parameterization " + n["parameterization"].Scalar() +
+                      " (known: 0 XYZ Euler angles, 1 rotation vector)");
+    }
+    c.goal.parameterization = p == 0 ? OrientationParameterization::kXyzEulerAngles
+                                     : OrientationParameterization::kRotationVector;
+  }
+  c.goal.weight = readWeight(n, k, reader);
+  return c;
+}
+
+/// The constraints of kind `kind` (a list) of the constraint set `c`, each read by `read`.
+template <class Read>
+auto readList(const YAML::Node& c, const std::string& ck, const std::string& kind,
+              const YamlReader& reader, Read read) {
+  std::vector<decltype(read(c, ck, reader))> out;
+  const YAML::Node list = c[kind];
+  if (emptyList(list)) return out;
+  const std::string k = YamlReader::child(ck, kind);
+  if (!list.IsSequence()) reader.fail(list, k, "expected a list of constraints");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    out.push_back(read(list[i], YamlReader::element(k, i), reader));
+  }
+  return out;
+}
+
+void readGoal(const YAML::Node& root, const YamlReader& reader, MotionPlanRequest& r) {
+  const std::string key = "goal_constraints";
+  const YAML::Node list = root[key];
+  if (emptyList(list)) reader.fail(list.IsDefined() ? list : root, key, "empty goal");
+  if (!list.IsSequence()) reader.fail(list, key, "expected a list of constraint sets");
+  if (list.size() > 1) {
+    reader.fail(list[1], YamlReader::element(key, 1),
+                "only one goal constraint set is supported, got " + std::to_string(list.size()));
+  }
+  const std::string ck = YamlReader::element(key, 0);
+  const YAML::Node c = list[0];
+  rejectUnsupported(c, ck, reader, false);
+  const bool joints = !emptyList(c["joint_constraints"]);
+  for (const char* kind : {"position_constraints", "orientation_constraints"}) {
+    if (joints && !emptyList(c[kind])) {
+      reader.fail(c[kind], YamlReader::child(ck, kind),
+                  std::string(kind) +
+                      " together with joint_constraints are not supported (a goal is joint "
+                      "constraints or position and orientation constraints)");
+    }
+  }
+  r.positionGoal = readList(c, ck, "position_constraints", reader, readPositionConstraint);
+  r.orientationGoal = readList(c, ck, "orientation_constraints", reader, readOrientationConstraint);
+  if (joints) {
+    r.goal = readJointGoal(c, ck, reader);
+  } else if (!r.hasPoseGoal()) {
+    const std::string jk = YamlReader::child(ck, "joint_constraints");
+    reader.fail(c["joint_constraints"].IsDefined() ? c["joint_constraints"] : c, jk, "empty goal");
+  }
 }
 
 /// allowed_planning_time, num_planning_attempts and planner_id (kept for reporting).
@@ -156,7 +307,7 @@ MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
   r.groupName = reader.readString(reader.require(root, "", "group_name"), "group_name");
   readPlanningLimits(root, reader, r);
   r.startJoints = moveit_yaml::readRobotState(root["start_state"], "start_state", reader);
-  r.goal = readGoal(root, reader);
+  readGoal(root, reader, r);
   rejectUnsupported(root["path_constraints"], "path_constraints", reader, true);
   const YAML::Node trajectory = root["trajectory_constraints"];
   if (trajectory.IsDefined() && !trajectory.IsNull()) {

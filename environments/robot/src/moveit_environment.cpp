@@ -8,11 +8,13 @@
 #include <set>
 
 #include "lesplan/core/goal.h"
+#include "lesplan/core/nearest_name.h"
 #include "lesplan/core/objective.h"
 #include "lesplan/robot/allowed_collision_matrix.h"
 #include "lesplan/robot/motion_plan_request.h"
 #include "lesplan/robot/moveit_scene.h"
 #include "lesplan/robot/package_resolver.h"
+#include "lesplan/robot/pose_goal.h"
 #include "lesplan/robot/robot_world.h"
 #include "lesplan/robot/srdf.h"
 
@@ -174,12 +176,93 @@ std::unique_ptr<Goal> requestGoal(const MotionPlanRequest& request, const MoveIt
   return std::make_unique<GoalBox>(lower, upper);
 }
 
+/// The frames a constraint header may name, posed in the root frame: the scene's fixed frames,
+/// or without a scene 'world' (the root frame) and the links fixed to the root.
+std::map<std::string, Eigen::Isometry3d> constraintFrames(const MoveItInputs& in) {
+  if (!in.scene.frames.empty()) return in.scene.frames;
+  std::map<std::string, Eigen::Isometry3d> frames{{"world", Eigen::Isometry3d::Identity()}};
+  const auto& links = in.robot.links();
+  std::vector<bool> fixed(links.size(), true);
+  std::vector<Eigen::Isometry3d> poses(links.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const RobotLink& l = links[i];
+    if (l.parent >= 0) {
+      const auto p = static_cast<std::size_t>(l.parent);
+      fixed[i] = fixed[p] && l.jointType == JointType::kFixed;
+      poses[i] = poses[p] * l.jointOrigin;
+    }
+    if (fixed[i]) frames[l.name] = poses[i];
+  }
+  return frames;
+}
+
+template <class Map>
+std::vector<std::string> keysOf(const Map& m) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : m) out.push_back(k);
+  return out;
+}
+
+std::string didYouMean(const std::string& name, const std::vector<std::string>& known) {
+  const auto near = nearestName(name, known, typoDistance(name));
+  return near ? "; did you mean '" + *near + "'?" : "";
+}
+
+/// The pose in the root frame of the frame a constraint names; throws naming it.
+template <class Constraint>
+Eigen::Isometry3d constraintFrame(const Constraint& c, const MotionPlanRequest& request,
+                                  const std::map<std::string, Eigen::Isometry3d>& frames,
+                                  const RobotModel& robot) {
+  std::vector<std::string> links;
+  for (const RobotLink& l : robot.links()) links.push_back(l.name);
+  if (std::find(links.begin(), links.end(), c.goal.link) == links.end()) {
+    throw Error(request.source + ":" + std::to_string(c.line) + ": " + c.key +
+                ".link_name: unknown link '" + c.goal.link + "' of robot '" + robot.name() + "'" +
+                didYouMean(c.goal.link, links));
+  }
+  const auto it = frames.find(c.frame);
+  if (it != frames.end()) return it->second;
+  std::string known;
+  for (const auto& [name, pose] : frames) known += (known.empty() ? "" : ", ") + name;
+  throw Error(request.source + ":" + std::to_string(c.line) + ": " + c.key +
+              ".header.frame_id: unknown frame '" + c.frame +
+              "': not a frame fixed to the robot's root" + didYouMean(c.frame, keysOf(frames)) +
+              " (known: " + known + ")");
+}
+
+/// The pose goal of goal_constraints[0]'s position and orientation constraints, their regions
+/// and orientations posed in the root frame.
+std::unique_ptr<Goal> requestPoseGoal(const MotionPlanRequest& request, const MoveItInputs& in,
+                                      const RobotModel& robot) {
+  const auto frames = constraintFrames(in);
+  std::vector<PositionGoal> positions;
+  for (const RequestPositionConstraint& c : request.positionGoal) {
+    const Eigen::Isometry3d f = constraintFrame(c, request, frames, robot);
+    PositionGoal g = c.goal;
+    for (RegionShape& s : g.region) s.pose = f * s.pose;
+    positions.push_back(std::move(g));
+  }
+  std::vector<OrientationGoal> orientations;
+  for (const RequestOrientationConstraint& c : request.orientationGoal) {
+    const Eigen::Isometry3d f = constraintFrame(c, request, frames, robot);
+    OrientationGoal g = c.goal;
+    g.orientation = Eigen::Quaterniond(f.linear()) * g.orientation;
+    orientations.push_back(std::move(g));
+  }
+  try {
+    return std::make_unique<PoseGoal>(robot, std::move(positions), std::move(orientations));
+  } catch (const Error& e) {
+    throw Error(request.source + ": goal_constraints[0]: " + e.what());
+  }
+}
+
 std::unique_ptr<Goal> goalOf(const MoveItProblemSpec& spec, const MoveItInputs& in,
-                             const std::string& group) {
+                             const std::string& group, const RobotModel& robot) {
   if (spec.goal.given()) {
     return std::make_unique<GoalState>(chosenState(spec.goal, in, group, "goal"), 0.0);
   }
   if (!in.request) throw Error("no goal: give `goal` or a request");
+  if (in.request->hasPoseGoal()) return requestPoseGoal(*in.request, in, robot);
   return requestGoal(*in.request, in);
 }
 
@@ -205,7 +288,6 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
   MoveItInputs in = readInputs(spec);
   const std::string group = groupOf(spec, in.request);
   const State start = startState(spec, in, group);
-  std::unique_ptr<Goal> goal = goalOf(spec, in, group);
   const HeldJoints held = heldJoints(spec, in);
   std::vector<std::string> warnings = in.warnings;
   warnings.insert(warnings.end(), in.scene.warnings.begin(), in.scene.warnings.end());
@@ -213,6 +295,7 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
     warnings.insert(warnings.end(), in.request->warnings.begin(), in.request->warnings.end());
   }
   RobotModel robot = in.robot.withHeldPositions(held.held);
+  std::unique_ptr<Goal> goal = goalOf(spec, in, group, robot);
   AllowedCollisionMatrix acm = allowedCollisions(in, robot);
   const double eta = spec.eta.value_or(defaultEta(robot));
   const double resolution = spec.resolution.value_or(0.01);

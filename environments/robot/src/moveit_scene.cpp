@@ -53,6 +53,20 @@ class Frames final {
                      "' fixed to its root, a fixed_frame_transforms frame, nor 'world')");
   }
 
+  /// Every frame fixed to the root: the fixed_frame_transforms frames, 'world' and the links
+  /// rigidly fixed to the root, each with its pose in the root frame.
+  [[nodiscard]] std::map<std::string, Eigen::Isometry3d> fixedFrames() const {
+    std::map<std::string, Eigen::Isometry3d> out;
+    for (const auto& [name, pose] : extra_) {
+      if (!name.empty()) out[name] = pose;
+    }
+    const auto& links = robot_.links();
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      if (movingJoint_[i].empty()) out[links[i].name] = linkPoses_[i];
+    }
+    return out;
+  }
+
  private:
   /// The pose of a frame defined so far, or nullopt.
   [[nodiscard]] std::optional<Eigen::Isometry3d> known(const std::string& frame) const {
@@ -177,6 +191,10 @@ Operation readOperation(const YAML::Node& node, const std::string& key, const Ya
       "expected 0 (ADD), 1 (REMOVE), 2 (APPEND) or 3 (MOVE), got " + YamlReader::describe(node));
 }
 
+}  // namespace
+
+namespace moveit_yaml {
+
 /// The poses list `name` of an object with `count` shapes (one pose each).
 std::vector<Eigen::Isometry3d> readPoses(const YAML::Node& object, const std::string& key,
                                          const std::string& name, std::size_t count,
@@ -241,6 +259,13 @@ CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
   }
   return p;
 }
+
+}  // namespace moveit_yaml
+
+namespace {
+
+using moveit_yaml::readPoses;
+using moveit_yaml::readPrimitive;
 
 /// A shape_msgs/Mesh as a convex-mesh primitive over the vertices its triangles use.
 CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
@@ -590,6 +615,7 @@ MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotMode
   }
   const Frames frames(robot, root["fixed_frame_transforms"], reader);
   out.scene = readWorld(root["world"], frames, reader);
+  out.frames = frames.fixedFrames();
   out.jointPositions = moveit_yaml::readRobotState(root["robot_state"], "robot_state", reader);
   out.allowedPairs = readAllowed(root["allowed_collision_matrix"], robot, reader);
   return out;

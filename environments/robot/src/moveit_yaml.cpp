@@ -49,6 +49,15 @@ const MessageType kConstraints{"constraints",
                                 "orientation_constraints", "visibility_constraints"}};
 const MessageType kJointConstraint{
     "joint constraint", {"joint_name", "position", "tolerance_above", "tolerance_below", "weight"}};
+const MessageType kPositionConstraint{
+    "position constraint",
+    {"header", "link_name", "target_point_offset", "constraint_region", "weight"}};
+const MessageType kBoundingVolume{"bounding volume",
+                                  {"primitives", "primitive_poses", "meshes", "mesh_poses"}};
+const MessageType kOrientationConstraint{
+    "orientation constraint",
+    {"header", "orientation", "link_name", "absolute_x_axis_tolerance", "absolute_y_axis_tolerance",
+     "absolute_z_axis_tolerance", "parameterization", "weight"}};
 const MessageType kWorkspaceParameters{"workspace parameters",
                                        {"header", "min_corner", "max_corner"}};
 const MessageType kTrajectoryConstraints{"trajectory constraints", {"constraints"}};

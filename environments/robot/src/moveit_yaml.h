@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lesplan/environments/yaml_reader.h"
+#include "lesplan/robot/robot_model.h"
 
 namespace lesplan::moveit_yaml {
 
@@ -27,8 +28,9 @@ namespace messages {
 extern const MessageType kPlanningScene, kPlanningSceneWorld, kCollisionObject, kRobotState,
     kJointState, kMultiDofJointState, kAllowedCollisionMatrix, kObjectColor, kColorRgba,
     kLinkPadding, kLinkScale, kOctomapWithPose, kOctomap, kObjectType, kSolidPrimitive, kMesh,
-    kMotionPlanRequest, kConstraints, kJointConstraint, kWorkspaceParameters,
-    kTrajectoryConstraints, kHeader, kStamp, kTransformStamped;
+    kMotionPlanRequest, kConstraints, kJointConstraint, kPositionConstraint, kBoundingVolume,
+    kOrientationConstraint, kWorkspaceParameters, kTrajectoryConstraints, kHeader, kStamp,
+    kTransformStamped;
 }  // namespace messages
 
 /// The unknown-key check for a message (YamlReader::checkKeys with the message's name): `node`
@@ -95,6 +97,18 @@ void readMultiDofJointState(const YAML::Node& node, const std::string& key,
 [[nodiscard]] std::map<std::string, double> readRobotState(const YAML::Node& node,
                                                            const std::string& key,
                                                            const YamlReader& reader);
+
+/// The poses list `name` of `object` (a collision object, a bounding volume) with `count` shapes,
+/// one pose each; an absent or empty list is accepted when count is 0.
+[[nodiscard]] std::vector<Eigen::Isometry3d> readPoses(const YAML::Node& object,
+                                                       const std::string& key,
+                                                       const std::string& name, std::size_t count,
+                                                       const YamlReader& reader);
+/// A shape_msgs/SolidPrimitive (type 1 box, 2 sphere, 3 cylinder, 4 cone, or their names;
+/// dimensions > 0): a box, sphere, cylinder or cone CollisionPrimitive (cylinder and cone size
+/// (radius, height)). PRISM (5) is an error.
+[[nodiscard]] CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
+                                               const YamlReader& reader);
 
 /// Whether the map `node` has the key `name`; false for an absent (undefined) node, on which
 /// yaml-cpp's own queries throw.

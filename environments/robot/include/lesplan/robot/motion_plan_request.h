@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lesplan/core/types.h"
+#include "lesplan/robot/pose_goal.h"
 
 namespace lesplan {
 
@@ -23,6 +24,24 @@ struct JointGoal {
   int line = 0;
 };
 
+/// One moveit_msgs/PositionConstraint of a goal: its region's shapes posed in `frame` (the
+/// header's frame_id, resolved when the environment is built).
+struct RequestPositionConstraint {
+  PositionGoal goal;
+  std::string frame;
+  /// Line and key of the constraint in the source, for messages.
+  int line = 0;
+  std::string key;
+};
+
+/// One moveit_msgs/OrientationConstraint of a goal: its orientation given in `frame`.
+struct RequestOrientationConstraint {
+  OrientationGoal goal;
+  std::string frame;
+  int line = 0;
+  std::string key;
+};
+
 /// A moveit_msgs/MotionPlanRequest restricted to what a joint-space planner uses:
 /// - `group_name` (required), `allowed_planning_time` (optional, > 0), `num_planning_attempts`
 ///   and `planner_id` (optional; kept for reporting);
@@ -30,10 +49,17 @@ struct JointGoal {
 ///   mismatch or a repeated name is an error; non-empty attached_collision_objects are an
 ///   error);
 /// - `goal_constraints`: exactly one moveit_msgs/Constraints entry (more: "only one goal
-///   constraint set is supported") whose `joint_constraints` are the goal (non-empty; each
-///   joint once; tolerances >= 0, a missing one is kDefaultJointTolerance). Non-empty
-///   position_constraints, orientation_constraints or visibility_constraints are errors naming
-///   the kind, as are any constraint in `path_constraints` or `trajectory_constraints`.
+///   constraint set is supported") whose `joint_constraints` are the goal (each joint once;
+///   tolerances >= 0, a missing one is kDefaultJointTolerance), or whose
+///   `position_constraints` and `orientation_constraints` are (a pose goal: not together with
+///   joint constraints). A position constraint: header.frame_id (required), link_name,
+///   target_point_offset (default 0), constraint_region.primitives (box, sphere or cylinder;
+///   cone and PRISM are errors) with one primitive_poses entry each (meshes are an error), weight
+///   (finite, > 0; missing: 1, what MoveIt uses for an unset weight). An orientation constraint:
+///   header.frame_id (required), link_name, orientation (normalised), the three
+///   absolute_*_axis_tolerance (required, >= 0), parameterization (0 XYZ Euler angles, default;
+///   1 rotation vector), weight as above. Non-empty visibility_constraints are an error, as is
+///   any constraint in `path_constraints` or `trajectory_constraints`.
 /// Known and not used: workspace_parameters, pipeline_id, max_velocity_scaling_factor,
 /// max_acceleration_scaling_factor, cartesian_speed_end_effector_link,
 /// cartesian_speed_limited_link, max_cartesian_speed, a constraint set's name and a joint
@@ -56,6 +82,9 @@ struct MotionPlanRequest {
   std::string plannerId;
   std::map<std::string, double> startJoints;
   std::vector<JointGoal> goal;
+  /// The pose goal (empty for a joint goal).
+  std::vector<RequestPositionConstraint> positionGoal;
+  std::vector<RequestOrientationConstraint> orientationGoal;
   /// One line per field read but ignored although it could matter (non-empty
   /// reference_trajectories), "<source>:<line>: <key>: ignored: ...".
   std::vector<std::string> warnings;
@@ -65,6 +94,11 @@ struct MotionPlanRequest {
   /// Parses YAML text; `source` starts every message.
   static MotionPlanRequest fromYamlString(const std::string& text,
                                           const std::string& source = "motion plan request");
+
+  /// Whether the goal is a pose goal (position or orientation constraints).
+  [[nodiscard]] bool hasPoseGoal() const {
+    return !positionGoal.empty() || !orientationGoal.empty();
+  }
 
   /// Checks that every goal joint is one of `groupJoints` (the planning group's joints, e.g.
   /// Srdf::groupJoints); throws "<source>:<line>: goal_constraints[0]...: joint 'x' is not a

@@ -59,7 +59,10 @@ struct MoveItProblemSpec {
 /// - the start from the request's start_state; the goal from goal_constraints[0]'s joint
 ///   constraints: with every planned joint constrained, the largest ball inside the tolerance box
 ///   (a conservative point goal: every state it accepts satisfies the constraints), else the box
-///   (unconstrained joints span their limits);
+///   (unconstrained joints span their limits); or from its position and orientation constraints,
+///   a PoseGoal (all on one link; regions and orientations given in 'world', a link fixed to the
+///   root or a fixed_frame_transforms frame of the scene, posed in the root frame; the robot's
+///   held joints at their held positions);
 /// - objective: path length in joint space.
 /// Throws Error naming the file and the problem (unknown joints, unsupported constraints, ...).
 [[nodiscard]] std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec);

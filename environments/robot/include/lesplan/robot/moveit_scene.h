@@ -57,6 +57,10 @@ struct MoveItScene {
   std::string robotModelName;
   Scene scene;
   std::map<std::string, double> jointPositions;
+  /// The frames fixed to the robot's root (the fixed_frame_transforms frames, 'world', the links
+  /// rigidly fixed to the root), each posed in the root frame: where a request's constraint
+  /// headers may point.
+  std::map<std::string, Eigen::Isometry3d> frames;
   /// Allowed pairs of robot link names, each once, in matrix order (row < column).
   std::vector<std::pair<std::string, std::string>> allowedPairs;
   /// One line per field read but ignored although it changes the problem (non-zero link_padding,

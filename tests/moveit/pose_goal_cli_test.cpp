@@ -1,0 +1,146 @@
+// `lesplan plan` on a MoveIt request whose goal is a pose (position and orientation constraints):
+// connect, lean-connect and extend reach a state whose hand meets the constraints (checked here
+// by hand from the URDF's kinematics); a sphere region with XYZ Euler tolerances too; and the
+// errors of unsupported or bad constraints exit 2 with one line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <sstream>
+
+#include "lesplan/robot/inverse_kinematics.h"
+#include "test_util.h"
+
+namespace lesplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A path in the temporary directory, unique to this process.
+fs::path tempPath(const std::string& name) {
+  return fs::temp_directory_path() /
+         ("lesplan-pose-goal-" + std::to_string(::getpid()) + "-" + name);
+}
+const std::string kData = LESPLAN_MOVEIT_DATA;
+const std::string kRequest = kData + "/pose-goal/request0001.yaml";
+
+std::string planCommand(const std::string& request, const std::string& growth,
+                        const std::string& out) {
+  return testing::shellWord(LESPLAN_CLI_PATH) + " plan --urdf " +
+         testing::shellWord(std::string(LESPLAN_ROBOT_DATA_DIR) + "/panda.urdf") + " --srdf " +
+         testing::shellWord(kData + "/panda.srdf") + " --group panda_arm --scene " +
+         testing::shellWord(kData + "/scene0001.yaml") + " --request " +
+         testing::shellWord(request) + " --growth " + growth +
+         " --processing rrt --iterations 40 --time 60 --seed 2 --quiet" +
+         (out.empty() ? "" : " --out " + testing::shellWord(out));
+}
+
+/// The last state of path.csv in `dir`.
+State lastPathState(const fs::path& dir) {
+  std::istringstream in(testing::readTextFile(dir / "path.csv"));
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  std::vector<double> v;
+  std::stringstream row(last);
+  for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+  return Eigen::Map<const State>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+RobotModel panda() {
+  return RobotModel::fromUrdfFile(std::string(LESPLAN_ROBOT_DATA_DIR) + "/panda.urdf",
+                                  {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4",
+                                   "panda_joint5", "panda_joint6", "panda_joint7"});
+}
+
+/// The request's target: the hand's point 0.1 m along z in a 2 cm box at `centre`, the hand's
+/// rotation within 0.05 rad per rotation-vector axis of `desired`.
+const Eigen::Vector3d kCentre(0.2180, -0.5606, 0.2092);
+const Eigen::Quaterniond kDesired(0, 0.825448, -0.564478, 0);  // (w, x, y, z)
+
+TEST(PoseGoalCli, EveryGrowthReachesThePose) {
+  const RobotModel m = panda();
+  const KinematicChain hand(m, "panda_hand");
+  for (const std::string growth : {"connect", "lean-connect", "extend"}) {
+    const fs::path dir = tempPath(growth);
+    fs::remove_all(dir);
+    const auto r = testing::runCommand(planCommand(kRequest, growth, dir.string()));
+    ASSERT_EQ(r.status, 0) << growth << ": " << r.output;
+    const State q = lastPathState(dir);
+    ASSERT_EQ(q.size(), 7) << growth;
+    const Eigen::Isometry3d pose = hand.pose(q);
+    const Eigen::Vector3d point = pose * Eigen::Vector3d(0, 0, 0.1);
+    EXPECT_LE((point - kCentre).cwiseAbs().maxCoeff(), 0.01) << growth;
+    const Eigen::AngleAxisd diff(kDesired.normalized().toRotationMatrix().transpose() *
+                                 pose.linear());
+    EXPECT_LE((diff.angle() * diff.axis()).cwiseAbs().maxCoeff(), 0.05) << growth;
+    fs::remove_all(dir);
+  }
+}
+
+/// The request with `from` replaced by `to`, written to a temporary file.
+std::string edited(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = testing::readTextFile(kRequest);
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const fs::path path = tempPath(name + ".yaml");
+  testing::writeFile(path, text);
+  return path.string();
+}
+
+TEST(PoseGoalCli, SphereRegionWithEulerTolerances) {
+  std::string request =
+      edited("sphere", "            - type: 1\n              dimensions: [0.02, 0.02, 0.02]",
+             "            - type: 2\n              dimensions: [0.01]");
+  std::string text = testing::readTextFile(request);
+  const std::string rv = "parameterization: 1";
+  text.replace(text.find(rv), rv.size(), "parameterization: 0");
+  testing::writeFile(request, text);
+  const fs::path dir = tempPath("sphere");
+  fs::remove_all(dir);
+  const auto r = testing::runCommand(planCommand(request, "connect", dir.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const RobotModel m = panda();
+  const Eigen::Isometry3d pose = KinematicChain(m, "panda_hand").pose(lastPathState(dir));
+  EXPECT_LE((pose * Eigen::Vector3d(0, 0, 0.1) - kCentre).norm(), 0.01);
+  fs::remove_all(dir);
+  fs::remove(request);
+}
+
+TEST(PoseGoalCli, BadConstraintsExitTwoWithOneLine) {
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> cases = {
+      {"mesh regions are not supported",
+       {"          meshes: []", "          meshes: [{vertices: [], triangles: []}]"}},
+      {"position_constraints[0].weight: must be finite and > 0",
+       {"        weight: 1\n    orientation", "        weight: 0\n    orientation"}},
+      {"unknown frame 'wrold': not a frame fixed to the robot's root; did you mean 'world'?",
+       {"          frame_id: world\n        link_name: panda_hand\n        target",
+        "          frame_id: wrold\n        link_name: panda_hand\n        target"}},
+      {"unknown link 'panda_hnd'",
+       {"link_name: panda_hand\n        target", "link_name: panda_hnd\n        target"}},
+      {"cone regions are not supported",
+       {"            - type: 1\n              dimensions: [0.02, 0.02, 0.02]",
+        "            - type: 4\n              dimensions: [0.02, 0.02]"}},
+      {"unknown parameterization 2", {"parameterization: 1", "parameterization: 2"}},
+      {"no configuration within the joint limits meets the constraints",
+       {"                x: 0.2180", "                x: 3.2180"}},
+      {"position_constraints together with joint_constraints are not supported",
+       {"    joint_constraints: []",
+        "    joint_constraints: [{joint_name: panda_joint1, position: 0}]"}},
+  };
+  int k = 0;
+  for (const auto& [message, edit] : cases) {
+    const std::string request = edited("bad" + std::to_string(k++), edit.first, edit.second);
+    const auto r = testing::runCommand(planCommand(request, "connect", ""));
+    EXPECT_EQ(r.status, 2) << message << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    fs::remove(request);
+  }
+}
+
+}  // namespace
+}  // namespace lesplan
