@@ -142,5 +142,75 @@ TEST(PoseGoalCli, BadConstraintsExitTwoWithOneLine) {
   }
 }
 
+/// `lesplan plan --goal-pose` on the Panda in the bookshelf scene (start: the scene's
+/// robot_state) with `extra` flags.
+std::string goalPoseCommand(const std::string& extra, const std::string& out) {
+  return testing::shellWord(LESPLAN_CLI_PATH) + " plan --urdf " +
+         testing::shellWord(std::string(LESPLAN_ROBOT_DATA_DIR) + "/panda.urdf") + " --srdf " +
+         testing::shellWord(kData + "/panda.srdf") + " --group panda_arm --scene " +
+         testing::shellWord(kData + "/scene0001.yaml") + " --growth connect" +
+         " --processing rrt --iterations 40 --time 60 --seed 2 --quiet " + extra +
+         (out.empty() ? "" : " --out " + testing::shellWord(out));
+}
+
+TEST(PoseGoalCli, GoalPoseFlag) {
+  const fs::path dir = tempPath("flag");
+  fs::remove_all(dir);
+  const auto r = testing::runCommand(
+      goalPoseCommand("--goal-pose panda_hand 0.218 -0.5606 0.3092 0.825448 -0.564478 0 0 "
+                      "--position-tolerance 0.005 --orientation-tolerance 0.02",
+                      dir.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const RobotModel m = panda();
+  const Eigen::Isometry3d pose = KinematicChain(m, "panda_hand").pose(lastPathState(dir));
+  EXPECT_LE((pose.translation() - Eigen::Vector3d(0.218, -0.5606, 0.3092)).norm(), 0.005);
+  EXPECT_LE(Eigen::AngleAxisd(kDesired.normalized().toRotationMatrix().transpose() * pose.linear())
+                .angle(),
+            0.06);  // three XYZ Euler angles within 0.02 each
+  fs::remove_all(dir);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--goal-pose panda_hand 0.2 -0.5 x 0 0 0 1", "--goal-pose: 'x' is not a finite number"},
+      {"--goal-pose panda_hand 0.2 -0.5 0.3 0 0 0 0", "--goal-pose: the quaternion is zero"},
+      {"--goal-pose panda_hnd 0.2 -0.5 0.3 0 0 0 1",
+       "unknown link 'panda_hnd' of robot 'panda'; did you mean 'panda_hand'?"},
+      {"--position-tolerance 0.01",
+       "--position-tolerance and --orientation-tolerance need "
+       "--goal-pose"},
+      {"--goal-pose panda_hand 0.2 -0.5 0.3 0 0 0 1 --orientation-tolerance -1",
+       "--orientation-tolerance must be finite and > 0"},
+  };
+  for (const auto& [flags, message] : cases) {
+    const auto bad = testing::runCommand(goalPoseCommand(flags, ""));
+    EXPECT_EQ(bad.status, 2) << flags << ": " << bad.output;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << bad.output;
+  }
+}
+
+TEST(PoseGoalCli, GeneratedPoseProblemsPlan) {
+  const fs::path dir = tempPath("generated");
+  fs::remove_all(dir);
+  const std::string urdf = std::string(LESPLAN_ROBOT_DATA_DIR) + "/panda.urdf";
+  const auto g = testing::runCommand(
+      testing::shellWord(LESPLAN_CLI_PATH) +
+      " generate-problems --scenario table-pick --count 1 --seed 1 --goal pose -q --urdf " +
+      testing::shellWord(urdf) + " --srdf " + testing::shellWord(kData + "/panda.srdf") + " -o " +
+      testing::shellWord(dir.string()));
+  ASSERT_EQ(g.status, 0) << g.output;
+  const std::string request = testing::readTextFile(dir / "request0001.yaml");
+  EXPECT_NE(request.find("--goal pose"), std::string::npos);
+  EXPECT_NE(request.find("position_constraints:\n      - {header: {frame_id: world}, link_name: "
+                         "panda_hand"),
+            std::string::npos)
+      << request;
+  const auto r = testing::runCommand(
+      testing::shellWord(LESPLAN_CLI_PATH) + " plan --urdf " + testing::shellWord(urdf) +
+      " --srdf " + testing::shellWord(kData + "/panda.srdf") + " --scene " +
+      testing::shellWord((dir / "scene0001.yaml").string()) + " --request " +
+      testing::shellWord((dir / "request0001.yaml").string()) +
+      " --growth connect --processing rrt --iterations 40 --time 60 --seed 1 --quiet");
+  EXPECT_EQ(r.status, 0) << r.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace lesplan

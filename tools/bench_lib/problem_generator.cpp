@@ -324,6 +324,30 @@ std::string requestText(const std::string& header, const std::string& group,
          "    visibility_constraints: []\n";
 }
 
+/// A request whose goal is the pose of link `hand` (root frame, 'world'): its origin within a
+/// sphere of radius kPosePositionTolerance, its orientation within kPoseAngleTolerance per XYZ
+/// Euler angle (the constraints MoveIt's constructGoalConstraints builds).
+std::string poseRequestText(const std::string& header, const std::string& group,
+                            const std::vector<std::string>& joints, const State& start,
+                            const std::string& hand, const Eigen::Isometry3d& goal) {
+  const Eigen::Quaterniond q(goal.linear());
+  const Eigen::Vector3d p = goal.translation();
+  const std::string frame = "header: {frame_id: world}, link_name: " + bench::yamlScalar(hand);
+  return header + "group_name: " + bench::yamlScalar(group) +
+         "\nallowed_planning_time: 10\nnum_planning_attempts: 1\nstart_state:\n" +
+         jointState(joints, start, "  ") +
+         "goal_constraints:\n  - joint_constraints: []\n    position_constraints:\n      - {" +
+         frame + ",\n         constraint_region: {primitives: [{type: 2, dimensions: [" +
+         num(kPosePositionTolerance) +
+         "]}],\n           primitive_poses: [{position: " + list({p.x(), p.y(), p.z()}) +
+         "}]}, weight: 1}\n    orientation_constraints:\n      - {" + frame +
+         ",\n         orientation: " + list({q.x(), q.y(), q.z(), q.w()}) +
+         ",\n         absolute_x_axis_tolerance: " + num(kPoseAngleTolerance) +
+         ", absolute_y_axis_tolerance: " + num(kPoseAngleTolerance) +
+         ",\n         absolute_z_axis_tolerance: " + num(kPoseAngleTolerance) +
+         ", parameterization: 0, weight: 1}\n    visibility_constraints: []\n";
+}
+
 // ---- checking ----------------------------------------------------------------------------------
 
 /// A scratch file for the scene being checked: created exclusively (mkstemps: a unique name, mode
@@ -418,11 +442,12 @@ class CheckedWorld {
     poses_.resize(static_cast<std::size_t>(world_->robot().numLinks()));
   }
 
-  /// The root-frame position of link `link` at q.
-  Eigen::Vector3d linkPosition(const State& q, int link) {
+  /// The root-frame pose of link `link` at q.
+  Eigen::Isometry3d linkPose(const State& q, int link) {
     world_->robot().forwardKinematics(q, poses_);
-    return poses_[static_cast<std::size_t>(link)].translation();
+    return poses_[static_cast<std::size_t>(link)];
   }
+  Eigen::Vector3d linkPosition(const State& q, int link) { return linkPose(q, link).translation(); }
   bool valid(const State& q) { return checker_->isValid(q) && spheres_->isValid(q); }
   bool validMotion(const State& a, const State& b) { return checker_->isValidMotion(a, b); }
 
@@ -492,7 +517,9 @@ GeneratedProblem generateOne(const ProblemGeneratorOptions& o, const RobotInfo& 
           draw};
       const std::string h = header(o, id, p);
       p.sceneYaml = sceneText(h, o.scenario + "_" + id, info.name, scene, info.joints, &*start);
-      p.requestYaml = requestText(h, o.group, info.joints, *start, *goal);
+      p.requestYaml = o.goal == "pose" ? poseRequestText(h, o.group, info.joints, *start, o.hand,
+                                                         world.linkPose(*goal, info.hand))
+                                       : requestText(h, o.group, info.joints, *start, *goal);
       return p;
     }
   }
@@ -508,6 +535,9 @@ void checkOptions(const ProblemGeneratorOptions& o) {
     std::string known;
     for (const std::string& s : all) known += (known.empty() ? "" : ", ") + s;
     throw Error("unknown scenario '" + o.scenario + "' (known: " + known + ")");
+  }
+  if (o.goal != "joint" && o.goal != "pose") {
+    throw Error("unknown goal kind '" + o.goal + "' (known: joint, pose)");
   }
   if (o.count < 1) throw Error("--count must be >= 1 (got " + std::to_string(o.count) + ")");
   if (o.count > 9999) throw Error("--count must be <= 9999 (4-digit problem numbers)");
@@ -566,6 +596,7 @@ std::string generatingCommand(const ProblemGeneratorOptions& o) {
                   std::to_string(o.count) + " --seed " + std::to_string(o.seed);
   if (o.group != "panda_arm") s += " --group " + o.group;
   if (o.hand != "panda_hand") s += " --hand " + o.hand;
+  if (o.goal != "joint") s += " --goal " + o.goal;
   return s;
 }
 

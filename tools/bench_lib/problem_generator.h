@@ -40,6 +40,8 @@
 /// scenario has a region for it, until the hand link's origin lies in the region. A problem whose
 /// straight start-goal segment is free at the world's resolution is rejected (the goal is drawn
 /// again, then the scene), so every problem needs planning. That a path exists is not checked.
+/// With `goal: pose` the request's goal is the hand's pose at the goal state (position and
+/// orientation constraints); other states meeting it may be joined to the start by a segment.
 /// Determinism: problem i (1-based) draws from lesplan::Rng(problemSeed(seed, i)) only, so a seed
 /// gives the same files, and problem i does not depend on the count.
 
@@ -62,11 +64,19 @@ struct ProblemGeneratorOptions {
   std::string srdf;
   std::string group = "panda_arm";
   std::string hand = "panda_hand";  ///< the link whose origin must lie in the target regions
+  /// "joint": the goal is the drawn goal state's joint values (tolerance 1e-3); "pose": the hand
+  /// link's pose at that state (kPosePositionTolerance, kPoseAngleTolerance).
+  std::string goal = "joint";
   std::vector<std::string> packagePaths;
   int maxSceneDraws = 40;      ///< scenes drawn per problem before giving up
   int maxStateDraws = 200000;  ///< joint draws per start or goal before drawing another scene
   int maxGoalDraws = 8;        ///< goals tried against one start before drawing another scene
 };
+
+/// The tolerances of a pose goal (`--goal pose`): the radius of the sphere the hand's origin must
+/// lie in (metres) and the tolerance of each XYZ Euler angle of its orientation (radians).
+inline constexpr double kPosePositionTolerance = 1e-3;
+inline constexpr double kPoseAngleTolerance = 1e-2;
 
 /// A box [lower, upper] in a frame posed in the robot's root frame.
 struct TargetRegion {

@@ -60,13 +60,56 @@ void reportWarnings(const Environment& env) {
   }
 }
 
+/// The pose target of --goal-pose LINK x y z qx qy qz qw and its tolerances; throws Error for
+/// values that are not finite numbers, a zero quaternion or tolerances that are not > 0.
+MoveItPoseTarget goalPoseOf(const EnvironmentOptions& o) {
+  if (o.goalPose.size() != 8) {
+    throw Error("--goal-pose takes LINK x y z qx qy qz qw, got " +
+                std::to_string(o.goalPose.size()) + " values");
+  }
+  MoveItPoseTarget t;
+  t.link = o.goalPose[0];
+  double v[7];
+  for (int i = 0; i < 7; ++i) {
+    const std::string& w = o.goalPose[static_cast<std::size_t>(i + 1)];
+    std::size_t used = 0;
+    try {
+      v[i] = std::stod(w, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != w.size() || !std::isfinite(v[i])) {
+      throw Error("--goal-pose: '" + w + "' is not a finite number");
+    }
+  }
+  t.position = Eigen::Vector3d(v[0], v[1], v[2]);
+  t.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
+  if (!(t.orientation.norm() > 1e-9)) throw Error("--goal-pose: the quaternion is zero");
+  t.orientation.normalize();
+  const auto tolerance = [](const std::optional<double>& given, double fallback, const char* flag) {
+    if (!given) return fallback;
+    if (!(*given > 0) || !std::isfinite(*given)) {
+      throw Error(std::string(flag) + " must be finite and > 0");
+    }
+    return *given;
+  };
+  t.positionTolerance = tolerance(o.positionTolerance, t.positionTolerance, "--position-tolerance");
+  t.orientationTolerance =
+      tolerance(o.orientationTolerance, t.orientationTolerance, "--orientation-tolerance");
+  return t;
+}
+
 /// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would
 /// otherwise be dropped silently: the environment would be --env's or --env-file's).
-void requireNoMoveItFlags(const MoveItProblemSpec& m) {
+void requireNoMoveItFlags(const EnvironmentOptions& o) {
+  const MoveItProblemSpec& m = o.moveit;
   std::string given;
   const auto note = [&given](bool set, const char* flag) {
     if (set) given += (given.empty() ? "" : ", ") + std::string(flag);
   };
+  note(!o.goalPose.empty(), "--goal-pose");
+  note(o.positionTolerance.has_value(), "--position-tolerance");
+  note(o.orientationTolerance.has_value(), "--orientation-tolerance");
   note(!m.srdf.empty(), "--srdf");
   note(!m.group.empty(), "--group");
   note(!m.scene.empty(), "--scene");
@@ -84,7 +127,7 @@ std::unique_ptr<Environment> namedEnvironment(const EnvironmentOptions& o) {
     throw Error("--env and --env-file both name the environment: give one of them");
   }
   if (o.moveit.urdf.empty()) {
-    requireNoMoveItFlags(o.moveit);
+    requireNoMoveItFlags(o);
     return makeEnvironment(o.env, o.envFile, parseAssignments(o.envParams));
   }
   if (o.envGiven || !o.envFile.empty() || !o.envParams.empty()) {
@@ -93,6 +136,11 @@ std::unique_ptr<Environment> namedEnvironment(const EnvironmentOptions& o) {
   if (o.moveit.srdf.empty()) throw Error("--urdf needs --srdf (the planning groups)");
   MoveItProblemSpec spec = o.moveit;
   spec.strict = o.strict;
+  if (!o.goalPose.empty()) {
+    spec.goalPose = goalPoseOf(o);
+  } else if (o.positionTolerance || o.orientationTolerance) {
+    throw Error("--position-tolerance and --orientation-tolerance need --goal-pose");
+  }
   std::unique_ptr<Environment> env = makeMoveItEnvironment(spec);
   env->source = spec.request.empty() ? spec.urdf : spec.request;
   return env;
@@ -208,6 +256,14 @@ void addEnvironmentOptions(CLI::App& cmd, const std::shared_ptr<EnvironmentOptio
                  "a MoveIt problem: moveit_msgs/MotionPlanRequest YAML");
   cmd.add_option("--package-path", o->moveit.packagePaths,
                  "a MoveIt problem: directory searched for package:// URIs (repeatable)");
+  cmd.add_option("--goal-pose", o->goalPose,
+                 "a MoveIt problem's goal: LINK x y z qx qy qz qw (planning frame), replacing the "
+                 "request's goal")
+      ->expected(8);
+  cmd.add_option("--position-tolerance", o->positionTolerance,
+                 "--goal-pose: radius of the position's sphere in metres (default 1e-4)");
+  cmd.add_option("--orientation-tolerance", o->orientationTolerance,
+                 "--goal-pose: tolerance per XYZ Euler angle in radians (default 1e-3)");
   cmd.add_flag("--strict", o->strict,
                "a start state or scene robot_state value of a joint the URDF declares fixed is "
                "an error (default: ignored, with a warning)");

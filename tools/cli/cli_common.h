@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,10 @@ struct EnvironmentOptions {
   bool strict = false;
   /// A MoveIt problem from the command line (--urdf ... --request ...).
   MoveItProblemSpec moveit;
+  /// --goal-pose LINK x y z qx qy qz qw, and its tolerances (metres, radians) when given.
+  std::vector<std::string> goalPose;
+  std::optional<double> positionTolerance;
+  std::optional<double> orientationTolerance;
 };
 
 /// Adds the options of EnvironmentOptions to `cmd`, stored in `*o`.

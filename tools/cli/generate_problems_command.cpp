@@ -59,6 +59,9 @@ void addGenerateProblemsCommand(CLI::App& app) {
   cmd->add_option("--hand", o->generator.hand,
                   "the link whose origin must lie in the scenario's target regions")
       ->capture_default_str();
+  cmd->add_option("--goal", o->generator.goal,
+                  "joint: the goal state's joint values; pose: the hand link's pose there")
+      ->capture_default_str();
   cmd->add_option("-p,--package-path", o->generator.packagePaths,
                   "directory searched for package:// URIs (repeatable)");
   cmd->add_option("--max-scenes", o->generator.maxSceneDraws,

@@ -151,7 +151,18 @@ State chosenState(const MoveItStateChoice& choice, const MoveItInputs& in, const
 
 State startState(const MoveItProblemSpec& spec, const MoveItInputs& in, const std::string& group) {
   if (spec.start.given()) return chosenState(spec.start, in, group, "start");
-  if (!in.request) throw Error("no start state: give `start` or a request");
+  if (!in.request) {
+    const bool sceneGivesAll =
+        !in.scene.jointPositions.empty() &&
+        std::all_of(in.joints.begin(), in.joints.end(),
+                    [&](const std::string& j) { return in.scene.jointPositions.count(j) > 0; });
+    if (!sceneGivesAll) {
+      throw Error(
+          "no start state: give `start`, a request, or a scene whose robot_state gives the "
+          "group's joints");
+    }
+    return stateFromValues(in.joints, in.scene.jointPositions, "the scene's robot_state");
+  }
   JointValues values = in.scene.jointPositions;
   for (const auto& [name, value] : in.request->startJoints) values[name] = value;
   return stateFromValues(in.joints, values, "the request's start_state");
@@ -256,8 +267,39 @@ std::unique_ptr<Goal> requestPoseGoal(const MotionPlanRequest& request, const Mo
   }
 }
 
+/// The goal of MoveItProblemSpec::goalPose: a sphere and XYZ Euler tolerances in the root frame.
+std::unique_ptr<Goal> targetPoseGoal(const MoveItPoseTarget& t, const RobotModel& robot) {
+  std::vector<std::string> links;
+  for (const RobotLink& l : robot.links()) links.push_back(l.name);
+  if (std::find(links.begin(), links.end(), t.link) == links.end()) {
+    throw Error("goal pose: unknown link '" + t.link + "' of robot '" + robot.name() + "'" +
+                didYouMean(t.link, links));
+  }
+  PositionGoal p;
+  p.link = t.link;
+  RegionShape sphere;
+  sphere.type = RegionShape::Type::kSphere;
+  sphere.size = {t.positionTolerance, 0, 0};
+  sphere.pose.translation() = t.position;
+  p.region = {sphere};
+  OrientationGoal o;
+  o.link = t.link;
+  o.orientation = t.orientation.normalized();
+  o.tolerance.setConstant(t.orientationTolerance);
+  try {
+    return std::make_unique<PoseGoal>(robot, std::vector<PositionGoal>{p},
+                                      std::vector<OrientationGoal>{o});
+  } catch (const Error& e) {
+    throw Error(std::string("goal pose: ") + e.what());
+  }
+}
+
 std::unique_ptr<Goal> goalOf(const MoveItProblemSpec& spec, const MoveItInputs& in,
                              const std::string& group, const RobotModel& robot) {
+  if (spec.goalPose) {
+    if (spec.goal.given()) throw Error("a goal pose and `goal` both give the goal: give one");
+    return targetPoseGoal(*spec.goalPose, robot);
+  }
   if (spec.goal.given()) {
     return std::make_unique<GoalState>(chosenState(spec.goal, in, group, "goal"), 0.0);
   }

@@ -4,6 +4,7 @@
 /// scene (moveit_msgs/PlanningScene YAML) and a motion-plan request (moveit_msgs/MotionPlanRequest
 /// YAML), as in MotionBenchMaker's problem sets.
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +20,19 @@ struct MoveItStateChoice {
   std::vector<double> values;
   std::string named;
   [[nodiscard]] bool given() const { return !values.empty() || !named.empty(); }
+};
+
+/// A pose goal given instead of the request's goal (`lesplan plan --goal-pose`), as MoveIt's
+/// kinematic_constraints::constructGoalConstraints builds one: the origin of `link` within a
+/// sphere of radius positionTolerance around `position`, and its orientation within
+/// orientationTolerance per XYZ Euler angle of `orientation`, both in the planning (root) frame.
+struct MoveItPoseTarget {
+  std::string link;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  /// MoveIt's MoveGroupInterface defaults (goal_position_tolerance, goal_orientation_tolerance).
+  double positionTolerance = 1e-4;
+  double orientationTolerance = 1e-3;
 };
 
 /// What a `type: moveit` environment (file keys, or `lesplan plan --urdf ... --request ...`)
@@ -41,6 +55,8 @@ struct MoveItProblemSpec {
   double padding = 0.0;
   MoveItStateChoice start;
   MoveItStateChoice goal;
+  /// A pose goal replacing the request's goal (not with `goal`).
+  std::optional<MoveItPoseTarget> goalPose;
   /// Values of joints the URDF declares fixed in the scene's robot_state or the request's
   /// start_state: false: ignored (listed in Environment::ignoredJoints); true: an error.
   bool strict = false;
@@ -56,13 +72,14 @@ struct MoveItProblemSpec {
 ///   spec.strict); a name that is no joint of the URDF is an error naming the joint and the file;
 /// - the allowed-collision matrix: adjacent links, the SRDF's disable_collisions and the scene's
 ///   allowed_collision_matrix;
-/// - the start from the request's start_state; the goal from goal_constraints[0]'s joint
-///   constraints: with every planned joint constrained, the largest ball inside the tolerance box
-///   (a conservative point goal: every state it accepts satisfies the constraints), else the box
-///   (unconstrained joints span their limits); or from its position and orientation constraints,
-///   a PoseGoal (all on one link; regions and orientations given in 'world', a link fixed to the
-///   root or a fixed_frame_transforms frame of the scene, posed in the root frame; the robot's
-///   held joints at their held positions);
+/// - the start from the request's start_state (without a request: the scene's robot_state, when
+///   it gives every planned joint); the goal from `goalPose` when given, else from
+///   goal_constraints[0]'s joint constraints: with every planned joint constrained, the largest
+///   ball inside the tolerance box (a conservative point goal: every state it accepts satisfies the
+///   constraints), else the box (unconstrained joints span their limits); or from its position and
+///   orientation constraints, a PoseGoal (all on one link; regions and orientations given in
+///   'world', a link fixed to the root or a fixed_frame_transforms frame of the scene, posed in the
+///   root frame; the robot's held joints at their held positions);
 /// - objective: path length in joint space.
 /// Throws Error naming the file and the problem (unknown joints, unsupported constraints, ...).
 [[nodiscard]] std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec);
