@@ -25,7 +25,13 @@ if(TARGET lesplan_bench_ompl_linked)
   target_link_libraries(lesplan_python PRIVATE lesplan_bench_ompl_linked)
 endif()
 lesplan_warnings(lesplan_python)
-set(LESPLAN_PYTHON_FILES lesplan/__init__.py lesplan/bench.py)
+# lesplan.__version__ is the project's VERSION (setup.py reads the same line of CMakeLists.txt).
+set_source_files_properties(src/module.cpp PROPERTIES
+  COMPILE_DEFINITIONS LESPLAN_VERSION="${PROJECT_VERSION}")
+# The package: its Python files, the type stubs of the package and of the extension module, and
+# py.typed (PEP 561: type checkers read the stubs).
+set(LESPLAN_PYTHON_FILES lesplan/__init__.py lesplan/bench.py lesplan/__init__.pyi
+  lesplan/_lesplan.pyi lesplan/bench.pyi lesplan/py.typed)
 foreach(f ${LESPLAN_PYTHON_FILES})
   configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
 endforeach()

@@ -139,6 +139,15 @@ const PlannerStats& Planner::run(const Termination& termination, const ProgressC
   };
   armDeadline();
   double nextReport = progress ? (std::floor(t0 / period) + 1.0) * period : kInfinity;
+  // An exception (a sampler's, a progress callback's) ends the run as the budget would: the clock
+  // stops and the deadline is cleared, so that stats() and a later run() see a stopped planner.
+  struct StopOnExit {
+    Planner& planner;
+    ~StopOnExit() {
+      if (planner.running_) planner.pauseClock();
+      planner.modules_.collision->setDeadline(Deadline::never());
+    }
+  } stopOnExit{*this};
   for (;;) {
     if (stats_.iterations - firstIteration >= termination.iterations) break;
     if (stats_.bestCost <= termination.targetCost) break;
@@ -157,7 +166,6 @@ const PlannerStats& Planner::run(const Termination& termination, const ProgressC
     iterate();
   }
   pauseClock();
-  modules_.collision->setDeadline(Deadline::never());
   if (progress) progress(stats());
   return stats();
 }

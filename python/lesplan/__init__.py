@@ -6,12 +6,16 @@
 >>> stats = planner.run(iterations=2000)
 >>> planner.path().shape[1]
 2
+>>> result = lesplan.plan(env="potential-2d", sampler="les", iterations=2000, seed=1)
+>>> result.solved
+True
 
 Errors of the C++ core (unknown modules or keys, bad values, a wrong dimension, NaN, a missing
 file, ...) raise lesplan.Error with the core's one-line message.
 """
 
 import dataclasses
+import difflib
 import math
 from typing import NamedTuple
 
@@ -38,10 +42,12 @@ from ._lesplan import (  # noqa: F401  (re-exported)
 from . import _lesplan
 from . import bench  # noqa: F401
 
+__version__ = _lesplan.__version__  # the project's version (CMakeLists.txt: project VERSION)
+
 __all__ = [
-    "Changes", "Environment", "Error", "Graph", "Planner", "Rng", "Sampler", "SamplerModule",
-    "Stats", "Tree", "View", "bench", "growth", "load_plugin", "modules", "processing",
-    "refinement", "sampler",
+    "Changes", "Environment", "Error", "Graph", "Planner", "Result", "Rng", "Sampler",
+    "SamplerModule", "Stats", "Tree", "View", "__version__", "bench", "growth", "load_plugin",
+    "modules", "plan", "processing", "refinement", "sampler",
 ]
 
 
@@ -157,8 +163,84 @@ class Planner(_lesplan._Planner):
         """The iteration of each improvement of the best cost."""
         return self._trace()[:, 2].astype(np.int64)
 
-    def tree(self, copy=False):
-        """The graph as a Tree of arrays. ``states`` is a read-only view of the planner's memory
-        unless ``copy`` (run() refuses to plan while such a view is alive: it would move that
-        memory); the other arrays are copies."""
+    def tree(self, copy=True):
+        """The graph as a Tree of new arrays. With ``copy=False``, ``g``, ``lmc`` and ``states``
+        are read-only views of the planner's memory instead (no copy): they pin the planner, whose
+        run() refuses to plan while such a view is alive (it would move that memory), and so do
+        arrays derived from them that share it (slices; IPython's output history keeps those)."""
         return Tree(*self._tree(copy))
+
+
+@dataclasses.dataclass(frozen=True)
+class Result:
+    """What lesplan.plan() returns: the best cost, the best path ((n, d) array, start to goal;
+    (0, d) without a solution), the stats, the (k, 2) trace of (time, cost) improvements, and the
+    planner itself (for tree(), graph, or planning on with run())."""
+
+    best_cost: float
+    path: np.ndarray
+    stats: Stats
+    trace: np.ndarray
+    planner: Planner
+
+    @property
+    def solved(self):
+        return math.isfinite(self.best_cost)
+
+
+_PLANNER_KEYWORDS = (
+    "sampler", "growth", "processing", "collision", "refinement", "sampler_params",
+    "growth_params", "processing_params", "collision_params", "refinement_params",
+    "refine_share", "goal_bias", "eta", "seed")
+_PLAN_KEYWORDS = ("env", "env_params", "env_file", "time", "iterations", "target_cost",
+                  "plugin") + _PLANNER_KEYWORDS
+
+
+def plan(**options):
+    """Plans once, as ``lesplan plan`` does, and returns a Result: one call for a notebook.
+
+    Keywords are the command's flags (``--time`` is ``time``, ``--env-param`` is ``env_params``)
+    and Planner's arguments: ``env`` (an Environment or a registered name, with ``env_params``) or
+    ``env_file`` (an environment file); ``sampler``, ``growth``, ``processing``, ``collision``,
+    ``refinement`` and their ``*_params``, ``refine_share``, ``goal_bias``, ``eta``, ``seed`` as
+    in Planner; the budget ``time`` (seconds; default 1 without ``iterations``), ``iterations``
+    and ``target_cost``; ``plugin``, a plugin library path (or a list of them) to load first.
+    An unknown keyword raises TypeError listing the known ones.
+    """
+    unknown = sorted(set(options) - set(_PLAN_KEYWORDS))
+    if unknown:
+        hints = [h for u in unknown for h in difflib.get_close_matches(u, _PLAN_KEYWORDS, 1)]
+        raise TypeError("plan(): unknown keyword%s %s%s; known: %s" % (
+            "s" if len(unknown) > 1 else "", ", ".join(unknown),
+            " (did you mean %s?)" % ", ".join(hints) if hints else "",
+            ", ".join(sorted(_PLAN_KEYWORDS))))
+    plugins = options.get("plugin") or ()
+    for path in [plugins] if isinstance(plugins, str) else plugins:
+        load_plugin(path)
+    env = _plan_environment(options)
+    planner = Planner(env, **{k: options[k] for k in _PLANNER_KEYWORDS if k in options})
+    seconds, iterations = options.get("time"), options.get("iterations")
+    if seconds is None and iterations is None:
+        seconds = 1.0
+    stats = planner.run(seconds=seconds, iterations=iterations,
+                        target_cost=options.get("target_cost"))
+    return Result(best_cost=stats.best_cost, path=planner.path(), stats=stats,
+                  trace=planner.trace, planner=planner)
+
+
+def _plan_environment(options):
+    env, env_file, params = options.get("env"), options.get("env_file"), options.get("env_params")
+    if (env is None) == (env_file is None):
+        raise TypeError("plan(): give env (an Environment or a registered name) or env_file")
+    if env_file is not None:
+        if params:
+            raise TypeError("plan(): env_params apply to env given by name")
+        return Environment.from_file(env_file)
+    if isinstance(env, Environment):
+        if params:
+            raise TypeError("plan(): env_params apply to env given by name")
+        return env
+    if not isinstance(env, str):
+        raise TypeError("plan(): env must be an Environment or a registered name, got "
+                        + type(env).__name__)
+    return Environment(env, **(params or {}))

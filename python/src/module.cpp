@@ -6,6 +6,10 @@
 
 #include "bindings.h"
 
+#ifndef LESPLAN_VERSION
+#define LESPLAN_VERSION "unknown"
+#endif
+
 namespace lesplan::python {
 
 Registries& registries() {
@@ -128,6 +132,7 @@ void bindModules(py::module_& m) {
 PYBIND11_MODULE(_lesplan, m) {
   namespace lp = lesplan::python;
   m.doc() = "lesplan: sampling-based motion planning (C++ core, pybind11 bindings)";
+  m.attr("__version__") = LESPLAN_VERSION;
   pybind11::register_exception<lesplan::Error>(m, "Error", PyExc_RuntimeError);
   lp::bindModules(m);
   lp::bindSamplers(m);

@@ -13,10 +13,14 @@ namespace {
 
 /// The planner with what it refers to, and the state that keeps Python's use of it safe: one
 /// run() at a time, no reads while it plans, no run() while zero-copy arrays of it are alive, no
-/// run() after a run() that an error stopped midway (the graph may be inconsistent then).
+/// run() after a run() that an error of the C++ modules stopped midway (the graph may be
+/// inconsistent then). An exception from Python code (KeyboardInterrupt between iterations, or
+/// anything a Python sampler's sample() or update() raised) leaves the planner usable.
 struct PyPlanner {
   std::shared_ptr<Environment> environment;
   std::unique_ptr<Planner> planner;
+  /// The Python sampler among the planner's modules (owned by the planner), or null.
+  PythonSampler* pythonSampler = nullptr;
   bool busy = false;
   std::string failure;
   int liveArrays = 0;
@@ -40,7 +44,8 @@ struct ArrayGuard {
   py::object owner_;
 };
 
-std::unique_ptr<Sampler> makeSampler(const py::object& sampler, const py::object& params) {
+std::unique_ptr<Sampler> makeSampler(const py::object& sampler, const py::object& params,
+                                     PythonSampler*& python) {
   if (py::isinstance<py::str>(sampler)) {
     const std::string name = sampler.cast<std::string>();
     return registries().samplers.create(name, toParams(params, "sampler '" + name + "'"));
@@ -50,7 +55,9 @@ std::unique_ptr<Sampler> makeSampler(const py::object& sampler, const py::object
   if (!py::hasattr(sampler, "sample")) {
     throw Error("sampler must be a registered name, lesplan.sampler(...) or a lesplan.Sampler");
   }
-  return std::make_unique<PythonSampler>(sampler);
+  auto made = std::make_unique<PythonSampler>(sampler);
+  python = made.get();
+  return made;
 }
 
 template <class T, class R>
@@ -89,10 +96,12 @@ struct PlannerArgs {
   std::uint64_t seed;
 };
 
-/// What buildPlanner() does for a PipelineSpec, with modules by name or as objects.
-std::unique_ptr<Planner> build(const Environment& env, const PlannerArgs& a) {
+/// What buildPlanner() does for a PipelineSpec, with modules by name or as objects; `python` is
+/// set to the Python sampler, if the sampler is one.
+std::unique_ptr<Planner> build(const Environment& env, const PlannerArgs& a,
+                               PythonSampler*& python) {
   PlannerModules modules;
-  modules.sampler = makeSampler(a.sampler, a.samplerParams);
+  modules.sampler = makeSampler(a.sampler, a.samplerParams, python);
   if (a.goalBias != 0.0) {
     modules.sampler = std::make_unique<GoalBiasSampler>(std::move(modules.sampler), a.goalBias);
   }
@@ -116,14 +125,15 @@ std::unique_ptr<Planner> build(const Environment& env, const PlannerArgs& a) {
 PyPlanner makePlanner(std::shared_ptr<Environment> env, PlannerArgs args) {
   if (!env) throw Error("Planner needs an Environment");
   PyPlanner p;
-  p.planner = build(*env, args);
+  p.planner = build(*env, args, p.pythonSampler);
   p.environment = std::move(env);
   return p;
 }
 
 /// Planner.run(): plans with the GIL released; every 50 ms of planning time it takes the GIL to
 /// let Python handle signals (Ctrl-C raises KeyboardInterrupt between iterations, the planner
-/// intact).
+/// intact; with a Python sampler, Python may raise it inside the sampler's call, which leaves the
+/// planner intact too).
 void run(PyPlanner& p, std::optional<double> seconds, std::optional<std::int64_t> iterations,
          std::optional<double> targetCost) {
   if (p.busy) throw Error("run(): the planner is already running");
@@ -163,7 +173,8 @@ void run(PyPlanner& p, std::optional<double> seconds, std::optional<std::int64_t
     p.planner->run(t, checkSignals);
   } catch (const std::exception& e) {
     p.busy = false;
-    if (!interrupted) p.failure = e.what();
+    const bool fromPython = p.pythonSampler != nullptr && p.pythonSampler->takeRaised();
+    if (!interrupted && !fromPython) p.failure = e.what();
     throw;
   }
   p.busy = false;
@@ -229,8 +240,9 @@ py::array_t<double> trace(const PyPlanner& p) {
   return out;
 }
 
-/// ids and parents (-1: none) as new arrays; g, lmc and states as read-only views of the graph's
-/// own storage (kept alive by the planner; run() refuses while a view exists) unless `copy`.
+/// ids and parents (-1: none) as new arrays; g, lmc and states copied too, or, without `copy`,
+/// read-only views of the graph's own storage (they pin the planner: run() refuses while a view
+/// exists).
 py::tuple tree(py::object self, bool copy) {
   const PyPlanner& p = self.cast<const PyPlanner&>();
   const ConnectivityGraph& g = p.readable().graph();
@@ -287,7 +299,7 @@ void bindPlanner(py::module_& m) {
       .def("_stats", &statsDict)
       .def("path", &path, "the best path, start to goal, as an (n, d) array ((0, d): none)")
       .def("_trace", &trace)
-      .def("_tree", &tree, py::arg("copy") = false)
+      .def("_tree", &tree, py::arg("copy") = true)
       .def_property_readonly("graph",
                              [](py::object self) {
                                const auto* p = self.cast<const PyPlanner*>();

@@ -89,6 +89,15 @@ void PythonSampler::doSetup(const PlannerView& view) {
 
 void PythonSampler::doSample(const PlannerView& view, Rng& rng, StateRef out) {
   py::gil_scoped_acquire gil;
+  try {
+    sampleWithGil(view, rng, out);
+  } catch (...) {
+    raised_ = true;
+    throw;
+  }
+}
+
+void PythonSampler::sampleWithGil(const PlannerView& view, Rng& rng, StateRef out) {
   py::object result;
   {
     CallScope scope(viewHandle_, &view, rngHandle_, &rng);
@@ -123,7 +132,12 @@ void PythonSampler::doUpdate(const PlannerView& view, const ChangeLog& changes) 
   if (!callsUpdate_) return;
   py::gil_scoped_acquire gil;
   CallScope scope(viewHandle_, &view, nullptr, nullptr, changesHandle_, &changes);
-  update_(changes_);
+  try {
+    update_(changes_);
+  } catch (...) {
+    raised_ = true;
+    throw;
+  }
 }
 
 void PythonSampler::doCounters(CounterList& out) const {

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "bindings.h"
 
@@ -72,6 +73,13 @@ class PythonSampler final : public Sampler {
   explicit PythonSampler(py::object sampler);
   ~PythonSampler() override;
 
+  /// True when the exception that last left sample() or update() was raised there (by the Python
+  /// code, KeyboardInterrupt included, or by the check of its result); resets the flag. Such an
+  /// exception leaves the planner consistent: sample() runs before the iteration changes the
+  /// graph, update() after, and the changes an update() that raised missed are delivered again
+  /// with the next iteration's.
+  [[nodiscard]] bool takeRaised() { return std::exchange(raised_, false); }
+
  protected:
   void doSetup(const PlannerView& view) override;
   void doSample(const PlannerView& view, Rng& rng, StateRef out) override;
@@ -79,6 +87,9 @@ class PythonSampler final : public Sampler {
   void doCounters(CounterList& out) const override;
 
  private:
+  /// sample() with the GIL held: calls the Python method and checks its result.
+  void sampleWithGil(const PlannerView& view, Rng& rng, StateRef out);
+
   py::object sampler_, sample_, update_, setup_;
   py::object view_, rng_, changes_;
   ViewHandle* viewHandle_;
@@ -88,6 +99,7 @@ class PythonSampler final : public Sampler {
   /// False when the Python class keeps lesplan.Sampler's no-op update() / setup().
   bool callsUpdate_ = true;
   bool callsSetup_ = true;
+  bool raised_ = false;
 };
 
 /// A registered module created from Python (lesplan.sampler("les", p_les=0.5),

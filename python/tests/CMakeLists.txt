@@ -12,8 +12,10 @@ foreach(file ${pytest_files})
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
-    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/..:${CMAKE_SOURCE_DIR}/python/tests;LESPLAN_CLI=$<TARGET_FILE:lesplan_cli>;LESPLAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};LESPLAN_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;${plugin}")
+    "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/..:${CMAKE_SOURCE_DIR}/python/tests;LESPLAN_CLI=$<TARGET_FILE:lesplan_cli>;LESPLAN_SOURCE_DIR=${CMAKE_SOURCE_DIR};LESPLAN_BUILD_DIR=${CMAKE_BINARY_DIR};LESPLAN_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;${plugin}")
 endforeach()
+# test_pip_install runs `pip install .` from this build tree (its module target, already built)
+# into a fresh venv, and imports the installed package with a clean environment.
 # These run experiments or planners on two threads: ctest -j2 runs them alone.
 set_tests_properties(python.test_bench python.test_readme_example python.test_planner PROPERTIES
   PROCESSORS 2)

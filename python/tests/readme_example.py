@@ -10,9 +10,10 @@ planner = lesplan.Planner(env, sampler="les", processing="rrt-sharp", growth="ex
 stats = planner.run(seconds=2.0)  # or iterations=...; other threads run meanwhile
 print(stats.best_cost, stats.iterations, stats.rewirings)
 path = planner.path()  # (n, d) array, start to goal
-tree = planner.tree()  # ids, parents, g, lmc, states (a view of the planner's memory)
+tree = planner.tree()  # ids, parents, g, lmc, states (copies; copy=False: views, no copy)
 times, costs = planner.trace.T  # each improvement of the best cost
-del tree  # before planning on: run() refuses while a view of its memory is alive
+result = lesplan.plan(env="potential-2d", sampler="les", time=0.5, seed=1)  # in one call
+print(result.best_cost, result.path.shape, result.stats.iterations)
 
 planner = lesplan.Planner(env, sampler=PathBiasSampler(sigma=0.2), seed=1)
 planner.run(iterations=5000)

@@ -97,7 +97,7 @@ def test_planner_by_name_runs_and_reports():
 def test_tree_arrays_are_the_graph_and_g_lmc_states_are_zero_copy():
     planner = lesplan.Planner(lesplan.Environment("potential-2d"), sampler="informed", seed=2)
     planner.run(iterations=500)
-    tree = planner.tree()
+    tree = planner.tree(copy=False)
     n = planner.stats.vertices
     assert tree.ids.shape == (n,) and tree.states.shape == (n, 2)
     assert tree.parents[0] == -1 and np.all(tree.parents >= -1)
@@ -118,7 +118,7 @@ def test_tree_arrays_are_the_graph_and_g_lmc_states_are_zero_copy():
     # run() refuses to move the memory a view still shows; copies are free to keep.
     with pytest.raises(lesplan.Error, match="tree\\(copy=True\\)"):
         planner.run(iterations=10)
-    kept = planner.tree(copy=True)
+    kept = planner.tree()  # copies by default
     assert kept.states.flags.owndata and kept.g.flags.owndata and kept.lmc.flags.owndata
     del tree
     planner.run(iterations=10)

@@ -132,8 +132,10 @@ def test_a_bad_sample_raises_a_one_line_error(result, message):
     with pytest.raises(lesplan.Error, match=message) as e:
         planner.run(iterations=100)
     assert "\n" not in str(e.value) and "Broken" in str(e.value)
-    with pytest.raises(lesplan.Error, match="earlier run\\(\\) stopped on an error"):
+    # sample() runs before the iteration changes the graph: the planner stays usable.
+    with pytest.raises(lesplan.Error, match=message):
         planner.run(iterations=1)
+    assert planner.stats.iterations == 4
     assert planner.tree().ids.shape[0] >= 1  # still readable
 
 
