@@ -1,5 +1,6 @@
 # Type stubs of the lesplan package (lesplan/__init__.py); the extension module's names are typed
 # in _lesplan.pyi.
+import dataclasses
 from typing import Any, Dict, NamedTuple, Optional, Sequence, Union
 
 import numpy as np
@@ -27,7 +28,11 @@ from ._lesplan import (
 )
 
 __version__: str
-__all__: list[str]
+__all__ = [
+    "Changes", "Environment", "Error", "Graph", "Planner", "Result", "Rng", "Sampler",
+    "SamplerModule", "Stats", "Tree", "View", "__version__", "bench", "growth", "load_plugin",
+    "modules", "plan", "processing", "refinement", "sampler",
+]
 
 _Params = Union[bool, int, float, str]
 _ParamDict = Optional[Dict[str, _Params]]
@@ -38,6 +43,7 @@ class Sampler:
     def update(self, changes: Changes) -> None: ...
     def counters(self) -> Dict[str, int]: ...
 
+@dataclasses.dataclass(frozen=True)
 class Stats:
     iterations: int
     vertices: int
@@ -54,12 +60,6 @@ class Stats:
     path_cost: float
     counters: Dict[str, int]
     refinement: Dict[str, Any]
-    def __init__(self, iterations: int, vertices: int, edges: int, rewirings: int,
-                 state_checks: int, motion_checks: int, planning_time: float,
-                 first_solution_time: float, first_solution_iteration: int,
-                 first_solution_cost: float, best_cost: float, best_unrefined_cost: float,
-                 path_cost: float, counters: Dict[str, int],
-                 refinement: Dict[str, Any]) -> None: ...
     @property
     def solved(self) -> bool: ...
 
@@ -92,14 +92,13 @@ class Planner(_Planner):
     def trace_iterations(self) -> npt.NDArray[np.int64]: ...
     def tree(self, copy: bool = True) -> Tree: ...
 
+@dataclasses.dataclass(frozen=True)
 class Result:
     best_cost: float
     path: npt.NDArray[np.float64]
     stats: Stats
     trace: npt.NDArray[np.float64]
     planner: Planner
-    def __init__(self, best_cost: float, path: npt.NDArray[np.float64], stats: Stats,
-                 trace: npt.NDArray[np.float64], planner: Planner) -> None: ...
     @property
     def solved(self) -> bool: ...
 
