@@ -20,6 +20,12 @@ import lesplan, lesplan._lesplan as ext
 package = pathlib.Path(lesplan.__file__).parent
 result = lesplan.plan(env="potential-2d", sampler="les", iterations=1500, seed=1)
 ldd = subprocess.run(["ldd", ext.__file__], capture_output=True, text=True, check=True).stdout
+plugin_cost, mapped = None, []
+if len(sys.argv) > 1:  # a plugin built against the build tree shares the package's libraries
+    lesplan.load_plugin(sys.argv[1])
+    plugin_cost = lesplan.plan(env="potential-2d", sampler="path-bias", iterations=1500).best_cost
+    mapped = sorted({line.split()[-1] for line in open("/proc/self/maps")
+                     if "liblesplan" in line and line.split()[-1] != sys.argv[1]})
 def stub_names(path, cls=None):
     tree = ast.parse(path.read_text(), str(path))
     body = tree.body
@@ -56,6 +62,7 @@ print(json.dumps({
     "metadata_version": importlib.metadata.version("lesplan"),
     "best_cost": result.best_cost, "path_shape": list(result.path.shape),
     "files": sorted(p.name for p in package.iterdir()), "ldd": ldd,
+    "plugin_cost": plugin_cost, "mapped": mapped,
     "missing_stubs": missing, "sys_path": sys.path}))
 """
 
@@ -92,8 +99,10 @@ def venv():
 @pytest.fixture(scope="module")
 def imported(venv):
     import json
-    out = subprocess.run([venv / "v/bin/python", "-I", "-c", IMPORT_SCRIPT], env=clean_env(venv),
-                         cwd=venv, capture_output=True, text=True)
+    plugin = os.environ.get("LESPLAN_PATH_BIAS_PLUGIN")
+    out = subprocess.run([venv / "v/bin/python", "-I", "-c", IMPORT_SCRIPT] +
+                         ([plugin] if plugin else []), env=clean_env(venv), cwd=venv,
+                         capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-3000:]
     return json.loads(out.stdout)
 
@@ -107,6 +116,14 @@ def test_the_installed_package_is_the_venv_s_and_needs_neither_tree(venv, import
         assert str(tree) not in imported["ldd"], imported["ldd"]
     assert "not found" not in imported["ldd"]
     assert "_libs/liblesplan" in imported["ldd"]  # the package's own copies
+
+
+def test_a_plugin_of_the_build_tree_plans_with_the_package_s_libraries(venv, imported):
+    if imported["plugin_cost"] is None:
+        pytest.skip("LESPLAN_PATH_BIAS_PLUGIN (the README's plugin) is not set")
+    assert 0 < imported["plugin_cost"] < float("inf")
+    package_libs = Path(imported["file"]).parent / "_libs"
+    assert imported["mapped"] and all(Path(m).parent == package_libs for m in imported["mapped"])
 
 
 def test_version_is_the_project_version(imported, cli):

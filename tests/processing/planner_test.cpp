@@ -105,6 +105,60 @@ TEST(Planner, StopsAtAProvablyOptimalSolution) {
   EXPECT_LT(planner.stats().planningTime, 30.0);
 }
 
+/// Uniform samples; throws at sample() call `throwAt`, before drawing (as a Python sampler
+/// interrupted by Ctrl-C does), once.
+class ThrowingSampler final : public Sampler {
+ public:
+  explicit ThrowingSampler(int throwAt) : throwAt_(throwAt) {}
+
+ protected:
+  void doSample(const PlannerView& view, Rng& rng, StateRef out) override {
+    if (++calls_ == throwAt_) throw std::runtime_error("interrupted");
+    inner_.sample(view, rng, out);
+  }
+
+ private:
+  UniformSampler inner_;
+  int throwAt_;
+  int calls_ = 0;
+};
+
+TEST(Planner, AnExceptionStopsTheRunAndTheNextRunGoesOnAsIfUninterrupted) {
+  // potential-2d: the optimum lies well above the heuristic lower bound, so only budgets stop.
+  auto environment = builtins().environments.create("potential-2d", {});
+  const Problem& problem = environment->problem;
+  PlannerOptions options;
+  options.eta = environment->defaultEta;
+  auto make = [&](int throwAt) {
+    return std::make_unique<Planner>(problem,
+                                     testing::modules(std::make_unique<ThrowingSampler>(throwAt),
+                                                      std::make_unique<RrtSharpProcessing>()),
+                                     options);
+  };
+  auto interrupted = make(300);
+  Termination t;
+  t.iterations = 1000;
+  EXPECT_THROW(interrupted->run(t), std::runtime_error);
+  EXPECT_EQ(interrupted->stats().iterations, 299u);
+  // The clock stopped with the run: two reads give the same planning time.
+  const double stopped = interrupted->stats().planningTime;
+  EXPECT_EQ(interrupted->stats().planningTime, stopped);
+  t.iterations = 701;
+  interrupted->run(t);
+  auto whole = make(0);
+  t.iterations = 1000;
+  whole->run(t);
+  const ConnectivityGraph& a = interrupted->graph();
+  const ConnectivityGraph& b = whole->graph();
+  ASSERT_EQ(a.numVertices(), b.numVertices());
+  for (std::uint32_t v = 0; v < a.numVertices(); ++v) {
+    ASSERT_TRUE(a.state(VertexId(v)) == b.state(VertexId(v))) << v;
+    ASSERT_TRUE(a.parent(VertexId(v)) == b.parent(VertexId(v))) << v;
+    ASSERT_EQ(a.lmc(VertexId(v)), b.lmc(VertexId(v))) << v;
+  }
+  EXPECT_EQ(interrupted->stats().bestCost, whole->stats().bestCost);
+}
+
 TEST(Planner, BadInputGivesClearErrors) {
   auto make = [](Problem& p, double eta, std::unique_ptr<CollisionChecker> cc = nullptr) {
     PlannerModules m = testing::modules(std::make_unique<InformedSampler>(),

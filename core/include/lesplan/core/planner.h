@@ -136,7 +136,9 @@ class Planner final {
   void iterate();
   /// Iterates until the termination condition. With a callback, calls it each time the planning
   /// time crosses a multiple of `period` seconds (and once at the end); the callback's own time
-  /// is not planning time.
+  /// is not planning time. An exception (a module's, the callback's) leaves run() with the clock
+  /// stopped and the motion-check deadline cleared; one thrown by the sampler's sample() leaves
+  /// the graph as the previous iteration left it, so the next run() goes on from there.
   const PlannerStats& run(const Termination& termination, const ProgressCallback& progress = {},
                           double period = 0.05);
 
