@@ -41,6 +41,32 @@ def test_tree_copies_by_default_so_kept_slices_do_not_pin_the_planner():
     np.testing.assert_array_equal(out_cache[0], tree.g[:3])
 
 
+def test_in_ipython_a_displayed_slice_of_the_tree_does_not_stop_later_runs(tmp_path):
+    pytest.importorskip("IPython")
+    from IPython.core.interactiveshell import InteractiveShell
+    shell = InteractiveShell.instance(ipython_dir=str(tmp_path), history_length=0,
+                                      colors="NoColor")
+    try:
+        cells = ["import lesplan",
+                 "p = lesplan.Planner(lesplan.Environment('potential-2d'), seed=1)",
+                 "p.run(iterations=200).iterations",
+                 "p.tree().g[:3]",  # displayed: Out[] keeps the array
+                 "p.run(iterations=10).iterations"]
+        results = [shell.run_cell(c, store_history=True) for c in cells]
+        for cell, r in zip(cells, results):
+            assert r.success, (cell, r.error_in_exec)
+        assert results[-1].result == 210
+        assert len(shell.user_ns["Out"]) >= 2  # the slice is still in the output history
+        # copy=False gives views, and a displayed one pins the planner: run() refuses.
+        view = shell.run_cell("p.tree(copy=False).g[:3]", store_history=True)
+        assert view.success
+        refused = shell.run_cell("p.run(iterations=10)", store_history=True)
+        assert isinstance(refused.error_in_exec, lesplan.Error)
+        assert "tree(copy=True)" in str(refused.error_in_exec)
+    finally:
+        InteractiveShell.clear_instance()
+
+
 def test_tree_copy_false_views_pin_the_planner_until_they_are_gone():
     planner = lesplan.Planner(lesplan.Environment("potential-2d"), sampler="informed", seed=2)
     planner.run(iterations=300)
