@@ -33,8 +33,19 @@ def project_version():
 
 
 def cmake_build_dir():
+    """build/pip, or the configured build tree LESPLAN_CMAKE_BUILD_DIR names (checked)."""
     given = os.environ.get("LESPLAN_CMAKE_BUILD_DIR")
-    return Path(given).resolve() if given else ROOT / "build" / "pip"
+    if not given:
+        return ROOT / "build" / "pip"
+    tree = Path(given).resolve()
+    cache = tree / "CMakeCache.txt"
+    if not cache.is_file():
+        sys.exit("setup.py: LESPLAN_CMAKE_BUILD_DIR=%s is not a configured CMake build tree (no "
+                 "CMakeCache.txt)" % given)
+    if not re.search(r"^LESPLAN_WITH_PYTHON:BOOL=(ON|TRUE|1)$", cache.read_text(), re.MULTILINE):
+        sys.exit("setup.py: the build tree LESPLAN_CMAKE_BUILD_DIR=%s was configured without "
+                 "-DLESPLAN_WITH_PYTHON=ON" % given)
+    return tree
 
 
 def run(command, **kwargs):
@@ -129,16 +140,8 @@ class CMakeBuild(build_ext):
                      "; ".join(leftover))
 
     def configure(self, build_dir):
-        cache = build_dir / "CMakeCache.txt"
         if os.environ.get("LESPLAN_CMAKE_BUILD_DIR"):
-            if not cache.is_file():
-                sys.exit("setup.py: LESPLAN_CMAKE_BUILD_DIR=%s is not a configured CMake build "
-                         "tree (no CMakeCache.txt)" % build_dir)
-            if not re.search(r"^LESPLAN_WITH_PYTHON:BOOL=(ON|TRUE|1)$", cache.read_text(),
-                             re.MULTILINE):
-                sys.exit("setup.py: the build tree %s was configured without "
-                         "-DLESPLAN_WITH_PYTHON=ON" % build_dir)
-            return  # a tree of the user's: built as configured
+            return  # a tree of the user's (cmake_build_dir() checked it): built as configured
         python = getattr(sys, "_base_executable", None) or sys.executable
         run(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
              "-DLESPLAN_WITH_PYTHON=ON", "-DLESPLAN_BUILD_TESTS=OFF",

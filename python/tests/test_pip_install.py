@@ -145,6 +145,20 @@ def test_stubs_and_py_typed_are_installed_and_cover_the_public_names(venv, impor
     assert imported["missing_stubs"] == []
 
 
+def test_a_build_dir_that_is_no_configured_tree_is_a_clear_error(venv):
+    empty = venv / "empty"
+    empty.mkdir()
+    env = clean_env(venv)
+    env["LESPLAN_CMAKE_BUILD_DIR"] = str(empty)
+    out = subprocess.run([venv / "v/bin/pip", "install", "--no-build-isolation", "--no-index",
+                          "--disable-pip-version-check", "--no-cache-dir", str(SOURCE)],
+                         env=env, cwd=venv, capture_output=True, text=True)
+    assert out.returncode != 0
+    assert "LESPLAN_CMAKE_BUILD_DIR=%s is not a configured CMake build tree" % empty in \
+        out.stdout + out.stderr
+    assert list(empty.iterdir()) == []  # nothing written there
+
+
 def test_stubtest_finds_the_stubs_match_the_module(venv, imported):
     python = venv / "v/bin/python"
     probe = subprocess.run([python, "-I", "-c", "import mypy.stubtest"], env=clean_env(venv),
