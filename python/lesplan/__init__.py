@@ -16,6 +16,7 @@ file, ...) raise lesplan.Error with the core's one-line message.
 
 import dataclasses
 import difflib
+import inspect
 import math
 from typing import NamedTuple
 
@@ -188,12 +189,14 @@ class Result:
         return math.isfinite(self.best_cost)
 
 
-_PLANNER_KEYWORDS = (
-    "sampler", "growth", "processing", "collision", "refinement", "sampler_params",
-    "growth_params", "processing_params", "collision_params", "refinement_params",
-    "refine_share", "goal_bias", "eta", "seed")
-_PLAN_KEYWORDS = ("env", "env_params", "env_file", "time", "iterations", "target_cost",
-                  "plugin") + _PLANNER_KEYWORDS
+# plan()'s keywords: its own, then Planner's with Planner's defaults (declared there only).
+_KEYWORD = inspect.Parameter.KEYWORD_ONLY
+_PLAN_OWN = [inspect.Parameter(name, _KEYWORD, default=None) for name in (
+    "env", "env_params", "env_file", "time", "iterations", "target_cost", "plugin")]
+_PLANNER_PARAMETERS = [p.replace(kind=_KEYWORD) for p in
+                       list(inspect.signature(Planner.__init__).parameters.values())[2:]]
+_PLANNER_KEYWORDS = tuple(p.name for p in _PLANNER_PARAMETERS)
+_PLAN_KEYWORDS = tuple(p.name for p in _PLAN_OWN) + _PLANNER_KEYWORDS
 
 
 def plan(**options):
@@ -226,6 +229,11 @@ def plan(**options):
                         target_cost=options.get("target_cost"))
     return Result(best_cost=stats.best_cost, path=planner.path(), stats=stats,
                   trace=planner.trace, planner=planner)
+
+
+# help(lesplan.plan), IPython's completion and inspect show every keyword with its default.
+plan.__signature__ = inspect.Signature(_PLAN_OWN + _PLANNER_PARAMETERS,
+                                       return_annotation=Result)
 
 
 def _plan_environment(options):
