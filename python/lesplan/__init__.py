@@ -199,6 +199,9 @@ _PLANNER_KEYWORDS = tuple(p.name for p in _PLANNER_PARAMETERS)
 _PLAN_KEYWORDS = tuple(p.name for p in _PLAN_OWN) + _PLANNER_KEYWORDS
 
 
+_DEFAULT_TIME = 5.0  # seconds: the default of `lesplan plan --time`
+
+
 def plan(**options):
     """Plans once, as ``lesplan plan`` does, and returns a Result: one call for a notebook.
 
@@ -206,8 +209,9 @@ def plan(**options):
     and Planner's arguments: ``env`` (an Environment or a registered name, with ``env_params``) or
     ``env_file`` (an environment file); ``sampler``, ``growth``, ``processing``, ``collision``,
     ``refinement`` and their ``*_params``, ``refine_share``, ``goal_bias``, ``eta``, ``seed`` as
-    in Planner; the budget ``time`` (seconds; default 1 without ``iterations``), ``iterations``
-    and ``target_cost``; ``plugin``, a plugin library path (or a list of them) to load first.
+    in Planner; the budget ``time`` (seconds; without it and ``iterations``, 5 as ``lesplan
+    plan --time``; with ``iterations`` alone, none, so that the run is reproducible),
+    ``iterations`` and ``target_cost``; ``plugin``, a plugin library path (or a list of them) to load first.
     An unknown keyword raises TypeError listing the known ones.
     """
     unknown = sorted(set(options) - set(_PLAN_KEYWORDS))
@@ -224,7 +228,7 @@ def plan(**options):
     planner = Planner(env, **{k: options[k] for k in _PLANNER_KEYWORDS if k in options})
     seconds, iterations = options.get("time"), options.get("iterations")
     if seconds is None and iterations is None:
-        seconds = 1.0
+        seconds = _DEFAULT_TIME
     stats = planner.run(seconds=seconds, iterations=iterations,
                         target_cost=options.get("target_cost"))
     return Result(best_cost=stats.best_cost, path=planner.path(), stats=stats,

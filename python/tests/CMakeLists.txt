@@ -40,5 +40,5 @@ add_test(NAME install.PythonModuleImportsAndPlans
     -DPYTHON=${Python_EXECUTABLE} -DPYTHON_DIR=${LESPLAN_PYTHON_INSTALL_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_import.cmake)
 set_tests_properties(install.PythonModuleImportsAndPlans PROPERTIES TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "installed module: best cost [0-9.]+")
+  PASS_REGULAR_EXPRESSION "installed module ${PROJECT_VERSION}: best cost [0-9.]+")
 endif()

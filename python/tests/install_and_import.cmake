@@ -6,7 +6,13 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
-set(script "import lesplan, sys; assert lesplan.__file__.startswith(sys.argv[1]), lesplan.__file__; p = lesplan.Planner(lesplan.Environment('potential-2d'), sampler='les', seed=1); s = p.run(iterations=2000); print('installed module: best cost %.4f' % s.best_cost)")
+# The type stubs and the PEP 561 marker are installed with the package.
+foreach(f __init__.pyi _lesplan.pyi bench.pyi py.typed)
+  if(NOT EXISTS ${PREFIX}/${PYTHON_DIR}/lesplan/${f})
+    message(FATAL_ERROR "cmake --install did not install lesplan/${f}")
+  endif()
+endforeach()
+set(script "import lesplan, sys; assert lesplan.__file__.startswith(sys.argv[1]), lesplan.__file__; p = lesplan.Planner(lesplan.Environment('potential-2d'), sampler='les', seed=1); s = p.run(iterations=2000); print('installed module %s: best cost %.4f' % (lesplan.__version__, s.best_cost))")
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=PYTHONHOME PYTHONPATH=${PREFIX}/${PYTHON_DIR}
   ${PYTHON} -c "${script}" ${PREFIX}/${PYTHON_DIR}/lesplan
   WORKING_DIRECTORY ${PREFIX} RESULT_VARIABLE rc)
