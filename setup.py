@@ -14,6 +14,7 @@ import shutil
 import subprocess
 import sys
 import sysconfig
+import tempfile
 from pathlib import Path
 
 from setuptools import Extension, setup
@@ -90,21 +91,19 @@ def tree_libraries(module, build_dir):
     return found
 
 
-def set_runpath(path, new_entries, build_dir):
+# CMake's ELF editor (no other tool needed); the values arrive as variables, never as code.
+SET_RPATH_SCRIPT = 'file(RPATH_SET FILE "${FILE}" NEW_RPATH "${RPATH}")\n'
+
+
+def set_runpath(path, new_entries, build_dir, script):
     """Replaces the entries of the file's run path that point into the build tree by
-    new_entries, keeping the others (CMake's ELF editor: no other tool needed)."""
+    new_entries, keeping the others."""
     old = runpath(path)
     if not old:
         return
     kept = [e for e in old if e and not e.startswith("$ORIGIN") and not inside(e, build_dir)]
-    value = ":".join(new_entries + kept)
-    script = 'file(RPATH_SET FILE "%s" NEW_RPATH "%s")' % (path, value.replace("$", "\\$"))
-    script_file = Path(str(path) + ".rpath.cmake")
-    script_file.write_text(script + "\n")
-    try:
-        run(["cmake", "-P", script_file])
-    finally:
-        script_file.unlink()
+    run(["cmake", "-DFILE=" + str(path), "-DRPATH=" + ":".join(new_entries + kept), "-P",
+         script])
 
 
 class CMakeBuild(build_ext):
@@ -125,11 +124,14 @@ class CMakeBuild(build_ext):
         libs = target.parent / LIBS
         shutil.rmtree(libs, ignore_errors=True)
         libs.mkdir(parents=True)
-        for name, path in tree_libraries(module, build_dir):
-            shutil.copyfile(path, libs / name)
-            set_runpath(libs / name, ["$ORIGIN"], build_dir)
-        shutil.copyfile(module, target)
-        set_runpath(target, ["$ORIGIN/" + LIBS], build_dir)
+        with tempfile.TemporaryDirectory() as tmp:  # created exclusively
+            script = Path(tmp) / "set_rpath.cmake"
+            script.write_text(SET_RPATH_SCRIPT)
+            for name, path in tree_libraries(module, build_dir):
+                shutil.copyfile(path, libs / name)
+                set_runpath(libs / name, ["$ORIGIN"], build_dir, script)
+            shutil.copyfile(module, target)
+            set_runpath(target, ["$ORIGIN/" + LIBS], build_dir, script)
         out = subprocess.run(["ldd", str(target)], check=True, capture_output=True, text=True,
                              env={"PATH": os.environ.get("PATH", "")}).stdout
         leftover = [line.strip() for line in out.splitlines() if "not found" in line or (
