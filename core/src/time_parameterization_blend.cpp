@@ -16,6 +16,9 @@ const double kReversalCosine = -std::cos(1e-3 * std::acos(-1.0) / 1.8);
 constexpr double kMaxStep = 1e-3;
 constexpr double kMaxCells = 2e5;
 constexpr double kArcStep = 2e-3;
+/// The largest grid step (rad) on a straight piece: its constraints are constant there, so the
+/// grid only places the switching points (a coarser grid costs at most a cell's time at each).
+constexpr double kLineStep = 1e-2;
 /// Components of a unit tangent below this are a joint that does not move.
 constexpr double kStill = 1e-12;
 
@@ -235,7 +238,8 @@ std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
   for (std::size_t p = 0; p < b->pieces.size(); ++p) {
     const Piece& piece = b->pieces[p];
     // On an arc at most kArcStep radians a cell: the constraints turn with the tangent.
-    const double pieceStep = piece.arc ? std::min(step, kArcStep * piece.r) : step;
+    const double pieceStep = piece.arc ? std::min(step, kArcStep * piece.r)
+                                       : std::max(step, std::min(kLineStep, path.length / 1000));
     const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil(piece.length / pieceStep)));
     for (std::size_t i = 0; i < n; ++i) {
       Local l0, l1, lm;
