@@ -59,6 +59,7 @@ void Planner::validateInputs() const {
   modules_.collision->requireResolutionFor(
       (problem_.space.upper() - problem_.space.lower()).norm());
   if (!modules_.collision->isValid(problem_.start)) throw Error("start state is in collision");
+  problem_.goal->prepare([this](ConstStateRef q) { return modules_.collision->isValid(q); });
   if (problem_.goal->isPointGoal() &&
       !modules_.collision->isValid(problem_.goal->representative())) {
     throw Error("goal state is in collision");

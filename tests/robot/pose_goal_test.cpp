@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lesplan/robot/register_robot_environments.h"
@@ -234,3 +235,48 @@ TEST(PoseGoal, Errors) {
 
 }  // namespace
 }  // namespace lesplan
+
+// The baseline of one IK configuration: the oracle draws the same solutions from the same seed,
+// computes their distances to the start and picks the least; a collision test that rejects the
+// nearest moves the choice to the next nearest; bad values are errors.
+TEST(NearestIkGoal, PicksTheNearestValidSolution) {
+  const RobotModel m = panda();
+  const HandGoal h = handGoal(m, OrientationParameterization::kXyzEulerAngles);
+  const PoseGoal pose(m, h.positions, h.orientations);
+  const State start = State::Zero(7);
+  const NearestIkGoal goal(pose, start, 16, 5);
+  Rng rng(5);
+  std::vector<State> drawn;
+  State q(7);
+  for (int k = 0; k < 16; ++k) {
+    pose.sample(rng, q);
+    if (pose.satisfies(q)) drawn.push_back(q);
+  }
+  ASSERT_EQ(goal.solutions(), drawn);
+  ASSERT_GT(drawn.size(), 2U);
+  std::vector<std::size_t> order(drawn.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return (drawn[a] - start).norm() < (drawn[b] - start).norm();
+  });
+  EXPECT_EQ(goal.representative(), drawn[order[0]]);
+  EXPECT_TRUE(goal.isPointGoal());
+  EXPECT_TRUE(goal.isSatisfied(drawn[order[0]]));
+  EXPECT_TRUE(pose.satisfies(goal.representative()));
+  const State nearest = drawn[order[0]];
+  goal.prepare([&](ConstStateRef x) { return (x - nearest).norm() > 1e-12; });
+  EXPECT_EQ(goal.representative(), drawn[order[1]]);
+  EXPECT_THROW(goal.prepare([](ConstStateRef) { return false; }), Error);
+  EXPECT_THROW(NearestIkGoal(pose, start, 0, 5), Error);
+}
+
+TEST(NearestIkGoal, ModeNames) {
+  EXPECT_EQ(parsePoseGoalMode("region"), PoseGoalMode::kRegion);
+  EXPECT_EQ(parsePoseGoalMode("nearest-ik"), PoseGoalMode::kNearestIk);
+  try {
+    (void)parsePoseGoalMode("nearest_ik");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'nearest-ik'"), std::string::npos);
+  }
+}

@@ -178,6 +178,44 @@ TEST_F(CliErrors, MoveItFlagsWithoutUrdfExit2) {
   expectUsageError({"plan", "--env-file", "env.yaml", "--scene", "scene.yaml"}, {"--scene"});
 }
 
+// The pose goal's mode (--pose-goal, pose_goal_mode) and K (--nearest-ik-solutions,
+// nearest_ik_solutions): bad values exit 2 with one line naming them.
+TEST_F(CliErrors, PoseGoalModeBadValuesExit2) {
+  const std::string data = kRobotData + "/../../../tests/data/moveit";
+  const std::vector<std::string> problem{"plan",
+                                         "--urdf",
+                                         kRobotData + "/panda.urdf",
+                                         "--srdf",
+                                         data + "/panda.srdf",
+                                         "--group",
+                                         "panda_arm",
+                                         "--request",
+                                         data + "/problems/request0001.yaml",
+                                         "--iterations",
+                                         "10"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = problem;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  expectQuickUsageError(with({"--pose-goal", "nearest"}),
+                        {"unknown pose goal mode 'nearest'", "nearest-ik"});
+  expectQuickUsageError(with({"--nearest-ik-solutions", "0"}), {"--nearest-ik-solutions", "0"});
+  expectQuickUsageError(with({"--nearest-ik-solutions", "many"}), {"--nearest-ik-solutions"});
+  expectUsageError({"plan", "--pose-goal", "nearest-ik"}, {"--pose-goal", "--urdf"});
+  const std::string head = "type: moveit\nurdf: " + kRobotData + "/panda.urdf\nsrdf: " + data +
+                           "/panda.srdf\ngroup: panda_arm\nrequest: " + data +
+                           "/problems/request0001.yaml\n";
+  expectQuickUsageError(
+      {"plan", "--env-file", file("mode.yaml", head + "pose_goal_mode: nearest_ik\n").string(),
+       "--iterations", "10"},
+      {"mode.yaml", "pose_goal_mode", "did you mean 'nearest-ik'"});
+  expectQuickUsageError(
+      {"plan", "--env-file", file("k.yaml", head + "nearest_ik_solutions: 0\n").string(),
+       "--iterations", "10"},
+      {"k.yaml", "nearest_ik_solutions", "[1, 1000000]"});
+}
+
 TEST_F(CliErrors, UnknownCommandSuggestsTheNearest) {
   expectUsageError({"frobnicate"}, {"unknown command 'frobnicate'", "did you mean"});
   expectUsageError({"pln", "--env", "potential-2d"}, {"unknown command 'pln'", "'plan'"});

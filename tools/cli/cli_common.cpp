@@ -114,6 +114,8 @@ void requireNoMoveItFlags(const EnvironmentOptions& o) {
   note(!o.goalPose.empty(), "--goal-pose");
   note(o.positionTolerance.has_value(), "--position-tolerance");
   note(o.orientationTolerance.has_value(), "--orientation-tolerance");
+  note(!o.poseGoalMode.empty(), "--pose-goal");
+  note(o.nearestIkSolutions.has_value(), "--nearest-ik-solutions");
   note(!m.srdf.empty(), "--srdf");
   note(!m.group.empty(), "--group");
   note(!m.scene.empty(), "--scene");
@@ -144,6 +146,14 @@ std::unique_ptr<Environment> namedEnvironment(const EnvironmentOptions& o) {
     spec.goalPose = goalPoseOf(o);
   } else if (o.positionTolerance || o.orientationTolerance) {
     throw Error("--position-tolerance and --orientation-tolerance need --goal-pose");
+  }
+  if (!o.poseGoalMode.empty()) spec.poseGoalMode = parsePoseGoalMode(o.poseGoalMode);
+  if (o.nearestIkSolutions) {
+    if (*o.nearestIkSolutions < 1) {
+      throw Error("--nearest-ik-solutions must be >= 1, got " +
+                  std::to_string(*o.nearestIkSolutions));
+    }
+    spec.nearestIkSolutions = *o.nearestIkSolutions;
   }
   std::unique_ptr<Environment> env = makeMoveItEnvironment(spec);
   env->source = spec.request.empty() ? spec.urdf : spec.request;
@@ -327,6 +337,12 @@ void addEnvironmentOptions(CLI::App& cmd, const std::shared_ptr<EnvironmentOptio
                  "--goal-pose: radius of the position's sphere in metres (default 1e-4)");
   cmd.add_option("--orientation-tolerance", o->orientationTolerance,
                  "--goal-pose: tolerance per XYZ Euler angle in radians (default 1e-3)");
+  cmd.add_option("--pose-goal", o->poseGoalMode,
+                 "a MoveIt problem's pose goal: region (default; the goal region, sampled by "
+                 "inverse kinematics) or nearest-ik (the collision-free one of K IK solutions "
+                 "nearest the start)");
+  cmd.add_option("--nearest-ik-solutions", o->nearestIkSolutions,
+                 "--pose-goal nearest-ik: the number K of IK solutions drawn (default 32)");
   cmd.add_flag("--strict", o->strict,
                "a start state or scene robot_state value of a joint the URDF declares fixed is "
                "an error (default: ignored, with a warning)");

@@ -96,6 +96,9 @@ struct EnvironmentOptions {
   /// --goal-pose LINK x y z qx qy qz qw, and its tolerances (metres, radians) when given.
   std::vector<std::string> goalPose;
   std::optional<double> positionTolerance;
+  /// --pose-goal region|nearest-ik and --nearest-ik-solutions K (MoveItProblemSpec's).
+  std::string poseGoalMode;
+  std::optional<int> nearestIkSolutions;
   std::optional<double> orientationTolerance;
 };
 

@@ -338,6 +338,10 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
   }
   RobotModel robot = in.robot.withHeldPositions(held.held);
   std::unique_ptr<Goal> goal = goalOf(spec, in, group, robot);
+  if (const auto* pose = dynamic_cast<const PoseGoal*>(goal.get());
+      pose && spec.poseGoalMode == PoseGoalMode::kNearestIk) {
+    goal = std::make_unique<NearestIkGoal>(*pose, start, spec.nearestIkSolutions, 1);
+  }
   AllowedCollisionMatrix acm = allowedCollisions(in, robot);
   const double eta = spec.eta.value_or(defaultEta(robot));
   const double resolution = spec.resolution.value_or(0.01);

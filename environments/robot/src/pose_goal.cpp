@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lesplan/core/nearest_name.h"
+
 namespace lesplan {
 namespace {
 
@@ -258,6 +260,61 @@ bool PoseGoal::trySample(Rng& rng, StateRef out) const {
 void PoseGoal::doSample(Rng& rng, StateRef out) const {
   const std::lock_guard<std::mutex> lock(mutex_);
   if (!trySample(rng, out)) out = representative_;
+}
+
+const std::vector<std::string>& poseGoalModeNames() {
+  static const std::vector<std::string> names = {"region", "nearest-ik"};
+  return names;
+}
+
+PoseGoalMode parsePoseGoalMode(const std::string& name) {
+  const auto& names = poseGoalModeNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return static_cast<PoseGoalMode>(it - names.begin());
+  const auto near = nearestName(name, names, typoDistance(name));
+  throw Error("unknown pose goal mode '" + name + "'" +
+              (near ? "; did you mean '" + *near + "'?" : "") + " (known: region, nearest-ik)");
+}
+
+NearestIkGoal::NearestIkGoal(const PoseGoal& goal, ConstStateRef start, int count,
+                             std::uint64_t seed)
+    : start_(start), draws_(count) {
+  if (count < 1) throw Error("nearest_ik_solutions must be >= 1, got " + std::to_string(count));
+  Rng rng(seed);
+  State q(goal.dimension());
+  for (int k = 0; k < count; ++k) {
+    goal.sample(rng, q);
+    if (goal.satisfies(q)) solutions_.push_back(q);
+  }
+  if (solutions_.empty()) throw Error("nearest-ik: no inverse-kinematics solution meets the goal");
+  chosen_ = nearestOf([](ConstStateRef) { return true; });
+}
+
+std::size_t NearestIkGoal::nearestOf(const std::function<bool(ConstStateRef)>& isValid) const {
+  std::size_t best = solutions_.size();
+  double bestDistance = kInfinity;
+  for (std::size_t i = 0; i < solutions_.size(); ++i) {
+    const double d = (solutions_[i] - start_).norm();
+    if (d < bestDistance && isValid(solutions_[i])) {
+      best = i;
+      bestDistance = d;
+    }
+  }
+  return best;
+}
+
+const State& NearestIkGoal::representative() const { return solutions_[chosen_]; }
+
+double NearestIkGoal::doDistance(ConstStateRef x) const { return (x - representative()).norm(); }
+
+void NearestIkGoal::doPrepare(const std::function<bool(ConstStateRef)>& isValid) const {
+  const std::size_t best = nearestOf(isValid);
+  if (best == solutions_.size()) {
+    throw Error("nearest-ik: none of the " + std::to_string(solutions_.size()) +
+                " inverse-kinematics solutions (of " + std::to_string(draws_) +
+                " drawn) is collision-free");
+  }
+  if (chosen_.load() != best) chosen_.store(best);
 }
 
 }  // namespace lesplan

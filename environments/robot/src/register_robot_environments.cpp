@@ -175,7 +175,8 @@ MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
                                  const std::string& source) {
   kYaml.checkKeys(root, "",
                   {"type", "name", "urdf", "srdf", "group", "scene", "request", "package_paths",
-                   "resolution", "eta", "collision", "padding", "start", "goal", "strict"});
+                   "resolution", "eta", "collision", "padding", "start", "goal", "strict",
+                   "pose_goal_mode", "nearest_ik_solutions"});
   MoveItProblemSpec spec;
   spec.name =
       root["name"] ? kYaml.readString(root["name"], "name") : fs::path(source).stem().string();
@@ -196,6 +197,18 @@ MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
   if (root["start"]) spec.start = readStateChoice(root["start"], "start");
   if (root["goal"]) spec.goal = readStateChoice(root["goal"], "goal");
   if (root["strict"]) spec.strict = kYaml.readBool(root["strict"], "strict");
+  if (const YAML::Node m = root["pose_goal_mode"]) {
+    try {
+      spec.poseGoalMode = parsePoseGoalMode(kYaml.readString(m, "pose_goal_mode"));
+    } catch (const Error& e) {
+      kYaml.fail(m, "pose_goal_mode", e.what());
+    }
+  }
+  if (const YAML::Node k = root["nearest_ik_solutions"]) {
+    const std::int64_t v = kYaml.readInt(k, "nearest_ik_solutions");
+    if (v < 1 || v > 1000000) kYaml.fail(k, "nearest_ik_solutions", "must be in [1, 1000000]");
+    spec.nearestIkSolutions = static_cast<int>(v);
+  }
   return spec;
 }
 

@@ -2,6 +2,7 @@
 /// @file goal.h
 /// Goals: a state with a tolerance, several states, or an axis-aligned box region.
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -29,10 +30,15 @@ class Goal {
   /// The explicit goal states X_goal is built around (a GoalState's state, a GoalStates' states),
   /// each in X_goal; empty for a region known only through distance() and sample().
   [[nodiscard]] virtual std::span<const State> states() const { return {}; }
+  /// Called by the Planner with its collision checker's isValid before it checks the goal, for
+  /// goals that choose their states among collision-free ones (NearestIkGoal); the default does
+  /// nothing. Throws Error when no valid choice exists.
+  void prepare(const std::function<bool(ConstStateRef)>& isValid) const { doPrepare(isValid); }
 
  protected:
   virtual double doDistance(ConstStateRef x) const = 0;
   virtual void doSample(Rng& rng, StateRef out) const = 0;
+  virtual void doPrepare(const std::function<bool(ConstStateRef)>& /*isValid*/) const {}
 };
 
 /// X_goal = the closed ball of radius tolerance (>= 0) around a state. With tolerance 0 only the

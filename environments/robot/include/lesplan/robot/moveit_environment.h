@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lesplan/core/problem.h"
+#include "lesplan/robot/pose_goal.h"
 
 namespace lesplan {
 
@@ -57,6 +58,12 @@ struct MoveItProblemSpec {
   MoveItStateChoice goal;
   /// A pose goal replacing the request's goal (not with `goal`).
   std::optional<MoveItPoseTarget> goalPose;
+  /// How a pose goal (goalPose or the request's position and orientation constraints) is planned
+  /// to: the region, or the collision-free one of nearestIkSolutions inverse-kinematics solutions
+  /// (drawn from a generator seeded 1) nearest the start (see PoseGoalMode, NearestIkGoal).
+  /// Ignored for joint goals.
+  PoseGoalMode poseGoalMode = PoseGoalMode::kRegion;
+  int nearestIkSolutions = kDefaultNearestIkSolutions;
   /// Values of joints the URDF declares fixed in the scene's robot_state or the request's
   /// start_state: false: ignored (listed in Environment::ignoredJoints); true: an error.
   bool strict = false;

@@ -5,8 +5,10 @@
 /// kinematic_constraints decide them, with goal states sampled by inverse kinematics.
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -132,6 +134,57 @@ class PoseGoal final : public Goal {
   mutable std::mutex mutex_;
   mutable InverseKinematics ik_;
   mutable State seed_;
+};
+
+/// How a pose goal is planned to (MoveItProblemSpec::poseGoalMode; `pose_goal_mode` in a moveit
+/// environment file, `lesplan plan --pose-goal`).
+enum class PoseGoalMode {
+  /// The goal region X_goal of PoseGoal, sampled by inverse kinematics while planning.
+  kRegion,
+  /// One configuration: of K inverse-kinematics solutions (NearestIkGoal), the collision-free one
+  /// nearest the start, as a planner without pose goals is used (solve IK once, plan to a joint
+  /// goal).
+  kNearestIk
+};
+/// The names of the modes, in enum order: "region", "nearest-ik".
+[[nodiscard]] const std::vector<std::string>& poseGoalModeNames();
+/// The mode named `name`; throws Error naming it and listing the names (with "did you mean").
+[[nodiscard]] PoseGoalMode parsePoseGoalMode(const std::string& name);
+/// The default K of kNearestIk.
+inline constexpr int kDefaultNearestIkSolutions = 32;
+
+/// X_goal = one configuration: among `count` goal samples of a PoseGoal (inverse-kinematics
+/// solutions, each drawn by PoseGoal::sample from one generator seeded by `seed`, kept when they
+/// meet the goal's constraints), the collision-free one nearest (joint-space Euclidean distance;
+/// the first drawn among equals) the start. The candidates are drawn at construction; prepare()
+/// (called by the Planner with its collision checker) picks the nearest valid one, and before it
+/// the nearest one stands. A point goal of tolerance 0, like GoalState.
+class NearestIkGoal final : public Goal {
+ public:
+  /// Throws Error when count < 1 or no sample meets the constraints.
+  NearestIkGoal(const PoseGoal& goal, ConstStateRef start, int count, std::uint64_t seed);
+
+  [[nodiscard]] const State& representative() const override;
+  [[nodiscard]] bool isPointGoal() const override { return true; }
+  [[nodiscard]] int dimension() const override { return static_cast<int>(start_.size()); }
+  [[nodiscard]] std::span<const State> states() const override { return {&representative(), 1}; }
+  /// The solutions kept, in the order drawn.
+  [[nodiscard]] const std::vector<State>& solutions() const { return solutions_; }
+
+ protected:
+  double doDistance(ConstStateRef x) const override;
+  void doSample(Rng&, StateRef out) const override { out = representative(); }
+  /// Throws Error when no solution is collision-free.
+  void doPrepare(const std::function<bool(ConstStateRef)>& isValid) const override;
+
+ private:
+  /// The index of the nearest solution isValid accepts; solutions_.size() when none.
+  std::size_t nearestOf(const std::function<bool(ConstStateRef)>& isValid) const;
+
+  State start_;
+  std::vector<State> solutions_;
+  int draws_;
+  mutable std::atomic<std::size_t> chosen_ = 0;  // planners may share the goal
 };
 
 }  // namespace lesplan
