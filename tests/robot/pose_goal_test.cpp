@@ -233,9 +233,6 @@ TEST(PoseGoal, Errors) {
   EXPECT_THROW(PoseGoal(m, p, {}), Error);
 }
 
-}  // namespace
-}  // namespace lesplan
-
 // The baseline of one IK configuration: the oracle draws the same solutions from the same seed,
 // computes their distances to the start and picks the least; a collision test that rejects the
 // nearest moves the choice to the next nearest; bad values are errors.
@@ -280,3 +277,6 @@ TEST(NearestIkGoal, ModeNames) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'nearest-ik'"), std::string::npos);
   }
 }
+
+}  // namespace
+}  // namespace lesplan
