@@ -132,15 +132,23 @@ std::vector<RegionShape> readRegion(const YAML::Node& n, const std::string& k,
   return shapes;
 }
 
-RequestPositionConstraint readPositionConstraint(const YAML::Node& n, const std::string& k,
-                                                 const YamlReader& reader) {
-  checkFields(n, k, reader, messages::kPositionConstraint);
-  RequestPositionConstraint c;
+/// A position or orientation constraint's key, line, frame (header.frame_id) and link_name,
+/// the fields both kinds share.
+template <class Constraint>
+Constraint constraintTarget(const YAML::Node& n, const std::string& k, const YamlReader& reader) {
+  Constraint c;
   c.key = k;
   c.line = YamlReader::line(n);
   c.frame = readConstraintFrame(n, k, reader);
   c.goal.link =
       reader.readString(reader.require(n, k, "link_name"), YamlReader::child(k, "link_name"));
+  return c;
+}
+
+RequestPositionConstraint readPositionConstraint(const YAML::Node& n, const std::string& k,
+                                                 const YamlReader& reader) {
+  checkFields(n, k, reader, messages::kPositionConstraint);
+  auto c = constraintTarget<RequestPositionConstraint>(n, k, reader);
   if (YamlReader::has(n, "target_point_offset")) {
     c.goal.offset = moveit_yaml::readPoint(n["target_point_offset"],
                                            YamlReader::child(k, "target_point_offset"), reader);
@@ -153,12 +161,7 @@ RequestPositionConstraint readPositionConstraint(const YAML::Node& n, const std:
 RequestOrientationConstraint readOrientationConstraint(const YAML::Node& n, const std::string& k,
                                                        const YamlReader& reader) {
   checkFields(n, k, reader, messages::kOrientationConstraint);
-  RequestOrientationConstraint c;
-  c.key = k;
-  c.line = YamlReader::line(n);
-  c.frame = readConstraintFrame(n, k, reader);
-  c.goal.link =
-      reader.readString(reader.require(n, k, "link_name"), YamlReader::child(k, "link_name"));
+  auto c = constraintTarget<RequestOrientationConstraint>(n, k, reader);
   c.goal.orientation = moveit_yaml::readQuaternion(reader.require(n, k, "orientation"),
                                                    YamlReader::child(k, "orientation"), reader);
   const char* axes[] = {"absolute_x_axis_tolerance", "absolute_y_axis_tolerance",
