@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -142,11 +143,23 @@ class SphereCollisionChecker::Impl {
     return true;
   }
 
+  /// How many of qs collide under the current checks, kLanes configurations a kernel call: a
+  /// screen with zero growth answers each lane for its configuration alone (Kernel::screen).
   int countHits(const std::vector<State>& qs) {
     const spheres::RobotView v = robot_.view();
+    const std::vector<float> still(static_cast<std::size_t>(v.numLinks + numPairs_ + 1), 0.0f);
+    const Block none{};
+    const spheres::Growth growth{still.data(), still.data(), none.f, none.f};
     int hits = 0;
-    for (const State& q : qs)
-      hits += kernel_->collidesOne(v, worldView_, q.data(), scratch()) ? 1 : 0;
+    for (std::size_t first = 0; first < qs.size(); first += kLanes) {
+      const std::size_t n = std::min<std::size_t>(kLanes, qs.size() - first);
+      for (std::size_t k = 0; k < static_cast<std::size_t>(kLanes); ++k) {
+        const State& q = qs[first + std::min(k, n - 1)];  // spare lanes copy the last one
+        for (int j = 0; j < dof_; ++j) q_[j].f[k] = static_cast<float>(q[j]);
+      }
+      const unsigned bits = kernel_->screen(v, worldView_, q_.front().f, growth, scratch());
+      hits += std::popcount(bits & ((1u << n) - 1u));
+    }
     return hits;
   }
 

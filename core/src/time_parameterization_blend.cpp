@@ -107,28 +107,39 @@ PathPieces buildPath(const std::vector<State>& pts, double maxDeviation) {
   return out;
 }
 
-/// The path's derivative constraints at one point: q' and q''.
-struct Local {
-  State dq, ddq;
+/// The path's derivative constraints at the grid's points, one column a point: q' and q''.
+/// Flat matrices, so that a grid of many cells costs a few allocations (Kunz & Stilman need
+/// them at each cell's ends and middle).
+struct Tangents {
+  Eigen::MatrixXd dq, ddq;
+  Tangents(Eigen::Index d, std::size_t cells)
+      : dq(d, static_cast<Eigen::Index>(cells)), ddq(d, static_cast<Eigen::Index>(cells)) {}
+  [[nodiscard]] auto dqAt(std::size_t k) const { return dq.col(static_cast<Eigen::Index>(k)); }
+  [[nodiscard]] auto ddqAt(std::size_t k) const { return ddq.col(static_cast<Eigen::Index>(k)); }
 };
 
 /// The largest squared path velocity the velocity and acceleration limits allow at a point
 /// (the maximum velocity curve squared): x <= (v_i / |q'_i|)^2, |q''_i| x <= a_i where q'_i = 0,
 /// and for each pair of moving joints lower_i(x) <= upper_j(x) (Kunz & Stilman, eq. 19-22).
-double maxSquaredSpeed(const Local& l, const State& v, const State& a) {
+double maxSquaredSpeed(const Tangents& l, std::size_t k, const State& v, const State& a) {
+  const auto dq = l.dqAt(k);
+  const auto ddq = l.ddqAt(k);
   double x = kInfinity;
-  const Eigen::Index d = l.dq.size();
+  const Eigen::Index d = dq.size();
+  const bool straight = (ddq.array() == 0.0).all();
   for (Eigen::Index i = 0; i < d; ++i) {
-    const double g = std::abs(l.dq[i]);
+    const double g = std::abs(dq[i]);
     if (g < kStill) {
-      if (std::abs(l.ddq[i]) > 0) x = std::min(x, a[i] / std::abs(l.ddq[i]));
+      if (std::abs(ddq[i]) > 0) x = std::min(x, a[i] / std::abs(ddq[i]));
       continue;
     }
     x = std::min(x, (v[i] / g) * (v[i] / g));
+    if (straight) continue;  // every k below is 0: no pair binds
+    const double ki = -ddq[i] / dq[i];
     for (Eigen::Index j = 0; j < d; ++j) {
-      const double h = std::abs(l.dq[j]);
+      const double h = std::abs(dq[j]);
       if (j == i || h < kStill) continue;
-      const double ki = -l.ddq[i] / l.dq[i], kj = -l.ddq[j] / l.dq[j];
+      const double kj = -ddq[j] / dq[j];
       if (ki > kj) x = std::min(x, (a[i] / g + a[j] / h) / (ki - kj));
     }
   }
@@ -136,12 +147,15 @@ double maxSquaredSpeed(const Local& l, const State& v, const State& a) {
 }
 
 /// The range of s_ddot the acceleration limits allow at squared path velocity x.
-void accelerationRange(const Local& l, const State& a, double x, double& lo, double& hi) {
+void accelerationRange(const Tangents& l, std::size_t k, const State& a, double x, double& lo,
+                       double& hi) {
+  const auto dq = l.dqAt(k);
+  const auto ddq = l.ddqAt(k);
   lo = -kInfinity, hi = kInfinity;
-  for (Eigen::Index i = 0; i < l.dq.size(); ++i) {
-    const double g = l.dq[i];
+  for (Eigen::Index i = 0; i < dq.size(); ++i) {
+    const double g = dq[i];
     if (std::abs(g) < kStill) continue;
-    const double e1 = (-a[i] - l.ddq[i] * x) / g, e2 = (a[i] - l.ddq[i] * x) / g;
+    const double e1 = (-a[i] - ddq[i] * x) / g, e2 = (a[i] - ddq[i] * x) / g;
     lo = std::max(lo, std::min(e1, e2));
     hi = std::min(hi, std::max(e1, e2));
   }
@@ -153,11 +167,11 @@ void accelerationRange(const Local& l, const State& a, double x, double& lo, dou
 /// start (backward integration), sweeping until nothing changes. Near the limit curve, where the
 /// forward and backward curves of the grid meet it, this finds the switching points' backward
 /// curves. False when the sweeps do not settle or a cell ends up at rest at both ends.
-bool repairProfile(const std::vector<double>& s, std::vector<double>& z,
-                   const std::vector<Local>& atMid, const State& a) {
-  const std::size_t cells = atMid.size();
+bool repairProfile(const std::vector<double>& s, std::vector<double>& z, const Tangents& atMid,
+                   const State& a) {
+  const std::size_t cells = s.size() - 1;
   const auto range = [&](std::size_t k, double& lo, double& hi) {
-    accelerationRange(atMid[k], a, 0.5 * (z[k] + z[k + 1]), lo, hi);
+    accelerationRange(atMid, k, a, 0.5 * (z[k] + z[k + 1]), lo, hi);
   };
   for (int sweep = 0; sweep < 100; ++sweep) {
     bool changed = false;
@@ -191,21 +205,131 @@ bool repairProfile(const std::vector<double>& s, std::vector<double>& z,
   return false;
 }
 
+/// q' and q'' of piece `p` at path arc length `sPath`.
+void tangentOf(const Piece& p, double sPath, Eigen::Ref<State> dq, Eigen::Ref<State> ddq) {
+  if (!p.arc) {
+    dq = p.x;
+    ddq.setZero();
+    return;
+  }
+  const double u = std::clamp(sPath - p.s0, 0.0, p.length);
+  const double c = std::cos(u / p.r), s = std::sin(u / p.r);
+  dq = -s * p.x + c * p.y;
+  ddq = -(c * p.x + s * p.y) / p.r;
+}
+
+/// The grid over the path: nodes s (arc length), each cell's piece, and the constraints at each
+/// cell's start, end and middle (in the cell's piece).
+struct Grid {
+  std::vector<double> s;
+  std::vector<std::size_t> cellPiece;
+  Tangents atStart, atEnd, atMid;
+};
+
+/// Cells of piece `piece`: on an arc at most kArcStep radians a cell (the constraints turn with
+/// the tangent), on a line up to kLineStep.
+std::size_t cellsOf(const Piece& piece, double step, double length) {
+  const double pieceStep = piece.arc ? std::min(step, kArcStep * piece.r)
+                                     : std::max(step, std::min(kLineStep, length / 1000));
+  return static_cast<std::size_t>(std::max(2.0, std::ceil(piece.length / pieceStep)));
+}
+
+Grid buildGrid(const std::vector<Piece>& pieces, double length) {
+  const double step = std::max(std::min(kMaxStep, length / 1000), length / kMaxCells);
+  std::size_t cells = 0;
+  for (const Piece& piece : pieces) cells += cellsOf(piece, step, length);
+  const Eigen::Index d = pieces.front().x.size();
+  Grid g{{}, {}, Tangents(d, cells), Tangents(d, cells), Tangents(d, cells)};
+  g.s.reserve(cells + 1);
+  g.cellPiece.reserve(cells);
+  g.s.push_back(0.0);
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    const Piece& piece = pieces[p];
+    const std::size_t n = cellsOf(piece, step, length);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s0 = piece.s0 + piece.length * static_cast<double>(i) / static_cast<double>(n);
+      const double s1 = i + 1 == n ? piece.s0 + piece.length
+                                   : piece.s0 + piece.length * static_cast<double>(i + 1) /
+                                                    static_cast<double>(n);
+      const auto k = static_cast<Eigen::Index>(g.cellPiece.size());
+      tangentOf(piece, s0, g.atStart.dq.col(k), g.atStart.ddq.col(k));
+      tangentOf(piece, s1, g.atEnd.dq.col(k), g.atEnd.ddq.col(k));
+      tangentOf(piece, 0.5 * (s0 + s1), g.atMid.dq.col(k), g.atMid.ddq.col(k));
+      g.s.push_back(s1);
+      g.cellPiece.push_back(p);
+    }
+  }
+  return g;
+}
+
+/// The maximum velocity curve squared at the grid's nodes (the lower of the adjacent cells'
+/// ends and middles), 0 at the stops.
+std::vector<double> limitCurve(const Grid& g, const std::vector<double>& stops, const State& v,
+                               const State& a) {
+  const std::size_t cells = g.cellPiece.size();
+  std::vector<double> cap(cells + 1, kInfinity);
+  double end = kInfinity;  // at the end of the cell before, the start of this one in its piece
+  for (std::size_t k = 0; k < cells; ++k) {
+    const bool samePoint = k > 0 && g.cellPiece[k] == g.cellPiece[k - 1];
+    cap[k] = std::min(cap[k], samePoint ? end : maxSquaredSpeed(g.atStart, k, v, a));
+    end = maxSquaredSpeed(g.atEnd, k, v, a);
+    cap[k + 1] = std::min(cap[k + 1], end);
+    const double mid = maxSquaredSpeed(g.atMid, k, v, a);
+    cap[k] = std::min(cap[k], mid);
+    cap[k + 1] = std::min(cap[k + 1], mid);
+  }
+  for (double stop : stops) {
+    const auto it = std::lower_bound(g.s.begin(), g.s.end(), stop - 1e-12);
+    cap[std::min<std::size_t>(it - g.s.begin(), cells)] = 0.0;
+  }
+  return cap;
+}
+
+/// The lower of the forward integration at the largest feasible s_ddot and the backward one at
+/// the smallest, under the limit curve `cap`.
+std::vector<double> integrateProfile(const Grid& g, const std::vector<double>& cap,
+                                     const State& a) {
+  const std::size_t cells = g.cellPiece.size();
+  std::vector<double> fwd(cells + 1, 0.0), bwd(cells + 1, 0.0);
+  for (std::size_t k = 0; k < cells; ++k) {
+    double lo0, hi0, lo1, hi1;
+    accelerationRange(g.atStart, k, a, fwd[k], lo0, hi0);
+    accelerationRange(g.atEnd, k, a, fwd[k], lo1, hi1);
+    const double h = g.s[k + 1] - g.s[k];
+    // Above the limit curve at either end (no feasible s_ddot): the forward curve is cut there,
+    // and the backward curve from the switching point ahead bounds the profile; the forward
+    // bound stays optimistic (the limit curve) instead of dropping to rest.
+    fwd[k + 1] = lo0 > hi0 || lo1 > hi1
+                     ? cap[k + 1]
+                     : std::clamp(fwd[k] + 2 * h * std::min(hi0, hi1), 0.0, cap[k + 1]);
+  }
+  for (std::size_t k = cells; k-- > 0;) {
+    double lo0, hi0, lo1, hi1;
+    accelerationRange(g.atStart, k, a, bwd[k + 1], lo0, hi0);
+    accelerationRange(g.atEnd, k, a, bwd[k + 1], lo1, hi1);
+    const double h = g.s[k + 1] - g.s[k];
+    bwd[k] = lo0 > hi0 || lo1 > hi1
+                 ? cap[k]
+                 : std::clamp(bwd[k + 1] - 2 * h * std::max(lo0, lo1), 0.0, cap[k]);
+  }
+  for (std::size_t k = 0; k <= cells; ++k) fwd[k] = std::min(fwd[k], bwd[k]);
+  return fwd;
+}
+
 }  // namespace
 
 void Trajectory::Blended::derivatives(const Piece& p, double sPath, State& q, State& dq,
                                       State& ddq) const {
   const double u = std::clamp(sPath - p.s0, 0.0, p.length);
+  dq.resize(p.x.size());
+  ddq.resize(p.x.size());
+  tangentOf(p, sPath, dq, ddq);
   if (!p.arc) {
     q = p.a + u * p.x;
-    dq = p.x;
-    ddq = State::Zero(p.x.size());
     return;
   }
   const double c = std::cos(u / p.r), s = std::sin(u / p.r);
   q = p.a + p.r * (c * p.x + s * p.y);
-  dq = -s * p.x + c * p.y;
-  ddq = -(c * p.x + s * p.y) / p.r;
 }
 
 std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
@@ -230,73 +354,13 @@ std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
   const double margin = 1.0 - Trajectory::kBlendLimitMargin;
   const State v = margin * limits.velocityScaling * limits.maxVelocity;
   const State a = margin * limits.accelerationScaling * limits.maxAcceleration;
-  const double step = std::max(std::min(kMaxStep, path.length / 1000), path.length / kMaxCells);
-  // Grid nodes; per cell the constraints at its two ends (in the cell's piece).
-  std::vector<Local> atStart, atEnd, atMid;
-  b->s.push_back(0.0);
-  State q;
-  for (std::size_t p = 0; p < b->pieces.size(); ++p) {
-    const Piece& piece = b->pieces[p];
-    // On an arc at most kArcStep radians a cell: the constraints turn with the tangent.
-    const double pieceStep = piece.arc ? std::min(step, kArcStep * piece.r)
-                                       : std::max(step, std::min(kLineStep, path.length / 1000));
-    const auto n = static_cast<std::size_t>(std::max(2.0, std::ceil(piece.length / pieceStep)));
-    for (std::size_t i = 0; i < n; ++i) {
-      Local l0, l1, lm;
-      const double s0 = piece.s0 + piece.length * static_cast<double>(i) / static_cast<double>(n);
-      const double s1 = i + 1 == n ? piece.s0 + piece.length
-                                   : piece.s0 + piece.length * static_cast<double>(i + 1) /
-                                                    static_cast<double>(n);
-      b->derivatives(piece, s0, q, l0.dq, l0.ddq);
-      b->derivatives(piece, s1, q, l1.dq, l1.ddq);
-      b->derivatives(piece, 0.5 * (s0 + s1), q, lm.dq, lm.ddq);
-      atMid.push_back(std::move(lm));
-      atStart.push_back(std::move(l0));
-      atEnd.push_back(std::move(l1));
-      b->s.push_back(s1);
-      b->cellPiece.push_back(p);
-    }
-  }
-  const std::size_t cells = b->cellPiece.size();
-  std::vector<double> cap(cells + 1, kInfinity);
-  for (std::size_t k = 0; k < cells; ++k) {
-    cap[k] = std::min(cap[k], maxSquaredSpeed(atStart[k], v, a));
-    cap[k + 1] = std::min(cap[k + 1], maxSquaredSpeed(atEnd[k], v, a));
-    const double mid = maxSquaredSpeed(atMid[k], v, a);
-    cap[k] = std::min(cap[k], mid);
-    cap[k + 1] = std::min(cap[k + 1], mid);
-  }
-  for (double stop : path.stops) {
-    const auto it = std::lower_bound(b->s.begin(), b->s.end(), stop - 1e-12);
-    cap[std::min<std::size_t>(it - b->s.begin(), cells)] = 0.0;
-  }
-  // Forward integration at the largest feasible s_ddot, backward at the smallest.
-  std::vector<double> fwd(cells + 1, 0.0), bwd(cells + 1, 0.0);
-  for (std::size_t k = 0; k < cells; ++k) {
-    double lo0, hi0, lo1, hi1;
-    accelerationRange(atStart[k], a, fwd[k], lo0, hi0);
-    accelerationRange(atEnd[k], a, fwd[k], lo1, hi1);
-    const double h = b->s[k + 1] - b->s[k];
-    // Above the limit curve at either end (no feasible s_ddot): the forward curve is cut there,
-    // and the backward curve from the switching point ahead bounds the profile; the forward
-    // bound stays optimistic (the limit curve) instead of dropping to rest.
-    fwd[k + 1] = lo0 > hi0 || lo1 > hi1
-                     ? cap[k + 1]
-                     : std::clamp(fwd[k] + 2 * h * std::min(hi0, hi1), 0.0, cap[k + 1]);
-  }
-  for (std::size_t k = cells; k-- > 0;) {
-    double lo0, hi0, lo1, hi1;
-    accelerationRange(atStart[k], a, bwd[k + 1], lo0, hi0);
-    accelerationRange(atEnd[k], a, bwd[k + 1], lo1, hi1);
-    const double h = b->s[k + 1] - b->s[k];
-    bwd[k] = lo0 > hi0 || lo1 > hi1
-                 ? cap[k]
-                 : std::clamp(bwd[k + 1] - 2 * h * std::max(lo0, lo1), 0.0, cap[k]);
-  }
-  b->z.resize(cells + 1);
+  Grid grid = buildGrid(b->pieces, path.length);
+  b->z = integrateProfile(grid, limitCurve(grid, path.stops, v, a), a);
+  const std::size_t cells = grid.cellPiece.size();
   b->t.assign(cells + 1, 0.0);
-  for (std::size_t k = 0; k <= cells; ++k) b->z[k] = std::min(fwd[k], bwd[k]);
-  if (!repairProfile(b->s, b->z, atMid, a)) return nullptr;
+  if (!repairProfile(grid.s, b->z, grid.atMid, a)) return nullptr;
+  b->s = std::move(grid.s);
+  b->cellPiece = std::move(grid.cellPiece);
   for (std::size_t k = 0; k < cells; ++k) {
     const double speed = std::sqrt(b->z[k]) + std::sqrt(b->z[k + 1]);
     if (!(speed > 0)) throw Error("time parameterisation: the path velocity is 0 on a cell");
