@@ -1,4 +1,4 @@
-# The generated arm problem sets (README, "Generated arm problem sets"; problems/ at the top of
+# The generated arm problem sets (docs/moveit.md, "Generated arm problem sets"; problems/ at the top of
 # the source tree) with Bullet on the Panda's link volumes: RRT# + Informed with Connect, 10 s,
 # one trial on each of the first 20 problems of each scenario.
 #

@@ -1,7 +1,7 @@
-# How close the first second gets to a minute on the generated arm problem sets (README,
-# "Generated arm problem sets"; problems/ at the top of the source tree): RRT# with Connect and
-# the `spheres` backend, Informed and LES, each without refinement and with the arm refinement
-# `reduce+partial-shortcut` (partial-shortcut: 1000 attempts, a random number of joints per
+# How close the first second gets to a minute on the generated arm problem sets
+# (docs/moveit.md, "Generated arm problem sets"; problems/ at the top of the source tree): RRT#
+# with Connect and the `spheres` backend, Informed and LES, each without refinement and with the
+# arm refinement `reduce+partial-shortcut` (partial-shortcut: 1000 attempts, a random number of joints per
 # attempt; refine_share 0.3), 60 s, one trial on each of the first 4 problems of each scenario;
 # the progress table holds each run's cost at 1 s.
 #

@@ -1,6 +1,6 @@
-# Time to the first solution on the generated arm problem sets (README, "Generated arm problem
-# sets": 5 scenarios x 100 problems, seed 1, in problems/ at the top of the source tree), with the
-# `spheres` backend (spheres generated from the Panda's link volumes): RRT# + Informed with
+# Time to the first solution on the generated arm problem sets (docs/moveit.md, "Generated arm
+# problem sets": 5 scenarios x 100 problems, seed 1, in problems/ at the top of the source tree),
+# with the `spheres` backend (spheres generated from the Panda's link volumes): RRT# + Informed with
 # Extend against Connect (bidirectional, Kuffner & LaValle 2000), 1 s, one trial per problem.
 #
 #   lesplan bench experiments/arm-sets-first-solution.yaml -o results/arm-sets-first-solution

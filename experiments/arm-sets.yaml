@@ -1,7 +1,7 @@
 # Generated arm problem sets: the project's Panda (MoveIt URDF + SRDF, group panda_arm, Bullet,
 # resolution 0.01, eta 1.2: tests/data/moveit/panda.yaml) on five scenarios of
 # `lesplan generate-problems`, 100 problems each, generated first from the top of the source
-# tree (README, "Problems as MoveIt writes them"):
+# tree (docs/moveit.md, "Problems as MoveIt writes them"):
 #
 #   for s in shelf cage box table-pick table-under; do
 #     lesplan generate-problems --scenario $s --count 100 --seed 1 -o problems/$s; done

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Cost per call of a sampler written in Python against the same sampler in C++.
 
-The README's path-bias sampler as a C++ plugin (tests/readme/path_bias_plugin.cpp) and as its
-Python twin (python/tests/path_bias.py) draw the same random numbers, so two planners with the same
+The example path-bias sampler as a C++ plugin (examples/sampler_plugin/path_bias_plugin.cpp) and as
+its Python twin (python/tests/path_bias.py) draw the same random numbers, so two planners with the same
 seed grow the same graph bit for bit (checked at the end of every repetition): the difference of
 their iteration times is the difference of their sampler calls alone. Per repetition (seed), both
 planners are grown to `--grow` iterations (not timed), then `--iterations` more of each are timed

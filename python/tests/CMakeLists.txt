@@ -28,11 +28,12 @@ add_dependencies(python_sampler_conformance lesplan_python)
 
 add_test(NAME readme.PythonExamplesMatchTheReadme
   COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/readme/check_readme_sync.py --fence python
-          ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/path_bias.py
+          ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs
+          --sources ${CMAKE_CURRENT_SOURCE_DIR}/path_bias.py
           ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.py
           ${CMAKE_SOURCE_DIR}/examples/python/plan_and_compare.py)
 
-# `cmake --install` puts the module where the README says, and it imports from there (for an
+# `cmake --install` puts the module where docs/python.md says, and it imports from there (for an
 # install directory under the prefix).
 if(NOT IS_ABSOLUTE "${LESPLAN_PYTHON_INSTALL_DIR}")
 add_test(NAME install.PythonModuleImportsAndPlans

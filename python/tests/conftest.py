@@ -25,5 +25,5 @@ def cli():
 def plugin():
     path = os.environ.get("LESPLAN_PATH_BIAS_PLUGIN")
     if not path:
-        pytest.skip("LESPLAN_PATH_BIAS_PLUGIN (the README's plugin) is not set")
+        pytest.skip("LESPLAN_PATH_BIAS_PLUGIN (the example plugin, examples/sampler_plugin) is not set")
     return path

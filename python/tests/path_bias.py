@@ -1,4 +1,5 @@
-"""The README's Python sampler: the twin of its C++ plugin (tests/readme/path_bias_plugin.cpp).
+"""docs/python.md's Python sampler: the twin of its C++ plugin
+(examples/sampler_plugin/path_bias_plugin.cpp).
 
 It draws the same random numbers in the same order, so that a planner with either gives the same
 graph bit for bit (test_python_sampler.py checks it); the sampler conformance suite runs it

@@ -1,4 +1,4 @@
-// The README's Python sampler (path_bias.py, the twin of the C++ plugin path_bias_plugin.cpp)
+// docs/python.md's Python sampler (path_bias.py, the twin of the C++ plugin path_bias_plugin.cpp)
 // through the sampler conformance suite: this program embeds the interpreter, imports the
 // `lesplan` module of the build tree and registers the Python class as the sampler "py-path-bias".
 #include <pybind11/embed.h>
@@ -47,7 +47,7 @@ const lesplan::Registries& pythonRegistries() {
     lesplan::registerBuiltins(r);
     r.samplers.add(
         {"py-path-bias",
-         "the Python twin of the README's path-bias plugin",
+         "the Python twin of the example path-bias plugin",
          {{"sigma", lesplan::ParamType::kDouble, 0.1, "standard deviation"}},
          [](const lesplan::Params& p) { return makePythonPathBias(p.getDouble("sigma")); }});
     return r;

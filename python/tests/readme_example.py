@@ -1,4 +1,5 @@
-# The README's Python example, line for line (readme.PythonExamplesMatchTheReadme); it runs in
+# The Python examples of README.md and docs/python.md, line for line
+# (readme.PythonExamplesMatchTheReadme); it runs in
 # test_readme_example.py from a directory with experiments/ in it.
 import lesplan
 from path_bias import PathBiasSampler

@@ -120,7 +120,7 @@ def test_the_installed_package_is_the_venv_s_and_needs_neither_tree(venv, import
 
 def test_a_plugin_of_the_build_tree_plans_with_the_package_s_libraries(venv, imported):
     if imported["plugin_cost"] is None:
-        pytest.skip("LESPLAN_PATH_BIAS_PLUGIN (the README's plugin) is not set")
+        pytest.skip("LESPLAN_PATH_BIAS_PLUGIN (the example plugin, examples/sampler_plugin) is not set")
     assert 0 < imported["plugin_cost"] < float("inf")
     package_libs = Path(imported["file"]).parent / "_libs"
     assert imported["mapped"] and all(Path(m).parent == package_libs for m in imported["mapped"])

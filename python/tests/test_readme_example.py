@@ -1,4 +1,4 @@
-"""The README's Python example runs as printed (from a directory holding experiments/)."""
+"""The Python example of README.md and docs/python.md runs as printed (from a directory holding experiments/)."""
 import os
 import subprocess
 import sys

@@ -25,6 +25,21 @@ set_tests_properties(install.ConsumerProjectBuildsAndPlans PROPERTIES TIMEOUT 90
   PASS_REGULAR_EXPRESSION "consumer: best cost [0-9.]+")
 set_tests_properties(install.ConsumerProjectBuildsAndPlans PROPERTIES FIXTURES_SETUP installed)
 
+# examples/sampler_plugin, as a user builds it outside the tree: find_package(lesplan) against the
+# installed prefix, its plugin through its own conformance test (lesplan::testing), then loaded by
+# the installed `lesplan plan --plugin`.
+add_test(NAME install.SamplerPluginExampleBuildsAndPasses
+  COMMAND ${CMAKE_COMMAND}
+    "-DEXAMPLE_FLAGS=${consumer_flags}"
+    -DEXAMPLE_COMPILER=${CMAKE_CXX_COMPILER}
+    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix
+    -DEXAMPLE_SOURCE=${CMAKE_SOURCE_DIR}/examples/sampler_plugin
+    -DEXAMPLE_BUILD=${CMAKE_CURRENT_BINARY_DIR}/sampler-plugin-build
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/build_sampler_plugin_example.cmake)
+set_tests_properties(install.SamplerPluginExampleBuildsAndPasses PROPERTIES
+  FIXTURES_REQUIRED installed TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "sampler plugin example: conformance passed")
+
 # The security cases against the installed `lesplan` (after the test above installed it).
 if(TARGET tools_database_safety_test AND TARGET cli_errors_test AND TARGET tools_bench_tests)
   set(security_runs

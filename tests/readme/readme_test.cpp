@@ -31,7 +31,7 @@ TEST(Readme, PipelineExampleRuns) {
 TEST(Readme, PluginExampleLoadsAndPlans) {
   lesplan::Registries registries;
   lesplan::registerBuiltins(registries);
-  lesplan::loadPlugin(LESPLAN_README_PLUGIN, registries);
+  lesplan::loadPlugin(PATH_BIAS_PLUGIN, registries);
   ASSERT_TRUE(registries.samplers.contains("path-bias"));
   auto env = registries.environments.create("potential-2d", {});
   lesplan::PipelineSpec spec;

@@ -36,13 +36,13 @@ target_include_directories(reader_regression_test PRIVATE ${CMAKE_SOURCE_DIR}/te
 target_compile_definitions(reader_regression_test PRIVATE ${LESPLAN_FUZZ_READER_DIRS}
   LESPLAN_FUZZ_REGRESSIONS="${CMAKE_SOURCE_DIR}/tests/data/fuzz")
 
-# The `lesplan` binary on bad input: exit statuses and one-line messages (README's table).
+# The `lesplan` binary on bad input: exit statuses and one-line messages (docs/cli.md's table).
 lesplan_add_test(cli_errors_test SOURCES cli_errors_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_errors_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"
   LESPLAN_ROBOT_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/robot/data"
   LESPLAN_ENV_DATA_DIR="${CMAKE_SOURCE_DIR}/environments/data"
-  LESPLAN_README="${CMAKE_SOURCE_DIR}/README.md")
+  LESPLAN_CLI_DOC="${CMAKE_SOURCE_DIR}/docs/cli.md")
 target_link_libraries(cli_errors_test PRIVATE lesplan::core)
 add_dependencies(cli_errors_test lesplan_cli)
 

@@ -1,4 +1,4 @@
-// The `lesplan` binary on bad input: every case exits with the status of the README's table and,
+// The `lesplan` binary on bad input: every case exits with the status of docs/cli.md's table and,
 // for errors, writes exactly one line to stderr that names the problem.
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ using lesplan::testing::writeFile;
 const std::string kCli = std::getenv("LESPLAN_CLI") ? std::getenv("LESPLAN_CLI") : LESPLAN_CLI_PATH;
 const std::string kRobotData = LESPLAN_ROBOT_DATA_DIR;
 const std::string kEnvData = LESPLAN_ENV_DATA_DIR;
-const std::string kReadme = LESPLAN_README;
+const std::string kCliDoc = LESPLAN_CLI_DOC;
 /// Every command runs under timeout(1): a hang fails the test in this many seconds.
 const std::string kTimeoutSeconds = "60";
 
@@ -548,7 +548,7 @@ pipelines:
                                  << fs::directory_iterator(cwd)->path();
 }
 
-// ---- the README's exit-status table ----
+// ---- the exit-status table of docs/cli.md ----
 
 /// The words of `command` (split at spaces; the table's commands quote nothing).
 std::vector<std::string> words(const std::string& command) {
@@ -558,11 +558,11 @@ std::vector<std::string> words(const std::string& command) {
   return out;
 }
 
-TEST_F(CliErrors, ReadmeExitStatusTableIsTrue) {
-  const std::string readme = readFile(kReadme);
-  const std::size_t begin = readme.find("### Exit statuses");
+TEST_F(CliErrors, DocumentedExitStatusTableIsTrue) {
+  const std::string doc = readFile(kCliDoc);
+  const std::size_t begin = doc.find("## Exit statuses");
   ASSERT_NE(begin, std::string::npos);
-  const std::string section = readme.substr(begin, readme.find("\n#", begin + 1) - begin);
+  const std::string section = doc.substr(begin, doc.find("\n#", begin + 1) - begin);
   // Rows "| status | meaning | example |"; an example in backticks starting with "lesplan " is run.
   const std::regex row(R"(\n\| (\d+) \| [^|]+ \| ([^|\n]+) \|)");
   std::vector<int> statuses;
@@ -573,7 +573,7 @@ TEST_F(CliErrors, ReadmeExitStatusTableIsTrue) {
     const std::string example = (*it)[2];
     if (!std::regex_match(example, command, std::regex(R"(`lesplan ([^`]+)`)"))) continue;
     const CliRun r = lesplan(words(command[1]));
-    EXPECT_EQ(r.status, status) << "README: lesplan " << command[1] << "\n" << r.err;
+    EXPECT_EQ(r.status, status) << "docs/cli.md: lesplan " << command[1] << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), status == 2 ? 1 : 0) << r.err;
   }
   // 130 is checked by InterruptedBenchExits130.
@@ -603,7 +603,7 @@ TEST_F(CliErrors, BadShardsAndMergeInputsExit2WithOneLine) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// ---- caps (README "Limits"): the value just beyond each is refused at once, naming the cap ----
+// ---- caps (docs/cli.md, "Limits"): the value just beyond each is refused at once, naming it ----
 
 TEST_F(CliErrors, ExperimentSizeCapsExit2BeforeExpanding) {
   const std::string sweep = "{sampler: uniform, sweep: {sampler.a: " + valueList(101) +

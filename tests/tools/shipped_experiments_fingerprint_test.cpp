@@ -137,7 +137,7 @@ std::vector<FingerprintRun> runExperiment(const std::string& file, const Registr
 
 /// What no shipped experiment runs on a registered environment: the connect pipelines of the arm
 /// sets' experiments (whose problem sets are generated, not shipped), and the lean-connect
-/// pipeline the README races VAMP with, with the arm refinement (its schedule counts motion
+/// pipeline docs/cli.md races VAMP with, with the arm refinement (its schedule counts motion
 /// checks, so a refined run is reproducible too), on panda-shelf-spheres.
 std::vector<FingerprintRun> runArmPipelines(const Registries& registries) {
   const ModuleSpec armRefinement{"reduce+partial-shortcut",

@@ -1,6 +1,6 @@
 // `lesplan validate` on real paths: one backend's planned path checked by the other (a
 // cross-backend oracle), an edited path whose edge crosses an obstacle, and bad input (exit
-// statuses of the README's table).
+// statuses of docs/cli.md's table).
 #include <gtest/gtest.h>
 
 #include <cstdlib>

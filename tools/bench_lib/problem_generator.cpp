@@ -556,7 +556,7 @@ std::string readme(const ProblemGeneratorOptions& o, const std::vector<Generated
                   generatingCommand(o) +
                   " -o DIR --urdf URDF --srdf SRDF\n\n"
                   "The scenario, its ranges and the rejection rules are documented in\n"
-                  "tools/bench_lib/problem_generator.h and the README section \"Problems as MoveIt"
+                  "tools/bench_lib/problem_generator.h and docs/moveit.md, \"Problems as MoveIt"
                   " writes them\".\nEach file's header comment gives its goal region.\n\n"
                   "| problem | scene draws |\n|---|---|\n";
   for (const GeneratedProblem& p : ps) {

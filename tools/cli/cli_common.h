@@ -16,7 +16,7 @@
 namespace lesplan::cli {
 
 /// Thrown by a command that has reported what it did and ends the process with `status` (see
-/// the exit-status table in README.md: 1 for a plan without a solution, 130 for an interrupted
+/// the exit-status table in docs/cli.md: 1 for a plan without a solution, 130 for an interrupted
 /// bench).
 struct ExitStatus {
   int status;

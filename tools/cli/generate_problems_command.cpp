@@ -50,7 +50,7 @@ void addGenerateProblemsCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(unsignedAtLeast(0));
   cmd->add_option("-o,--out", o->out, "output directory (created)")->required();
-  // The project's Panda, relative to the source tree's top (where the README runs the command).
+  // The project's Panda, relative to the source tree's top (where docs/moveit.md runs the command).
   o->generator.urdf = "environments/robot/data/panda.urdf";
   o->generator.srdf = "tests/data/moveit/panda.srdf";
   cmd->add_option("--urdf", o->generator.urdf, "the robot's URDF")->capture_default_str();

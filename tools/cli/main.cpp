@@ -1,5 +1,5 @@
 // lesplan: the command-line tool of the lesplan framework (liblesplan_cli.so's entry, which the
-// `lesplan` executable calls: launcher.cpp). Exit statuses (README.md, "Exit statuses"): 0 done
+// `lesplan` executable calls: launcher.cpp). Exit statuses (docs/cli.md, "Exit statuses"): 0 done
 // (plan: solved; validate: the path is valid), 1 plan found no solution within its budget or
 // validate found the path invalid, 2 a usage or input error (one line
 // on stderr), 130 interrupted.

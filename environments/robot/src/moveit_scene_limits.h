@@ -1,7 +1,7 @@
 #pragma once
 /// @file moveit_scene_limits.h
-/// Private to lesplan::robot: the size caps of a MoveIt planning scene (README "Limits"), checked
-/// before its objects are read. A real scene has tens of objects and primitives (a
+/// Private to lesplan::robot: the size caps of a MoveIt planning scene (docs/cli.md, "Limits"),
+/// checked before its objects are read. A real scene has tens of objects and primitives (a
 /// MotionBenchMaker scene: under 100); at the caps a scene loads in seconds, far beyond them the
 /// reader and Bullet ran minutes into gigabytes.
 

@@ -1,4 +1,4 @@
-// The README's sampler plugin, verbatim (tests/readme/CMakeLists.txt keeps them in sync).
+// A sampler plugin, as docs/cpp.md shows it (readme.ExamplesMatchTheReadme keeps them in sync).
 // path_bias_plugin.cpp -> add_library(path_bias MODULE path_bias_plugin.cpp)
 //                         target_link_libraries(path_bias PRIVATE lesplan::lesplan)
 #include "lesplan/lesplan.h"
