@@ -29,6 +29,7 @@ lesplan_add_library(lesplan_core core
   src/reduce_refinement.cpp
   src/relax_refinement.cpp
   src/chain_refinement.cpp
+  src/goal_end_shortcut.cpp
   src/path_insertion.cpp
   src/planner.cpp
   src/pipeline_builder.cpp

@@ -20,7 +20,7 @@ void PathInsertion::appendPieces(const Node& from, const Node& to, const GraphCo
 }
 
 void PathInsertion::planRoute(std::span<const State> path, std::span<const VertexId> known,
-                              const GraphContext& context) {
+                              const GraphContext& context, bool newEnd) {
   route_.clear();
   std::size_t next = 0;  // the first vertex of `known` not matched yet
   for (const State& x : path) {
@@ -39,7 +39,7 @@ void PathInsertion::planRoute(std::span<const State> path, std::span<const Verte
     route_.push_back(std::move(node));
   }
   if (route_.empty() || route_.front().vertex != known.front() ||
-      route_.back().vertex != known.back()) {
+      (route_.back().vertex != known.back() && !(newEnd && !route_.back().vertex.valid()))) {
     throw Error("internal error: a refined path must join the refined path's endpoints");
   }
 }
@@ -59,7 +59,7 @@ void PathInsertion::addToGraph(GraphContext& context) {
   ConnectivityGraph& graph = context.graph;
   const Objective& objective = context.view.objective;
   std::vector<std::size_t> newNodes;
-  for (std::size_t i = 1; i + 1 < route_.size(); ++i) {
+  for (std::size_t i = 1; i < route_.size(); ++i) {
     if (route_[i].vertex.valid()) continue;
     const VertexId from = route_[i - 1].vertex;
     const VertexId v = graph.addVertex(route_[i].state);
@@ -70,7 +70,7 @@ void PathInsertion::addToGraph(GraphContext& context) {
     const double cost = objective.edgeCost(graph.state(from), graph.state(v));
     graph.addEdge(from, v, cost);
     edges.push_back({from, cost});
-    if (const VertexId to = route_[i + 1].vertex; to.valid()) {
+    if (const VertexId to = i + 1 < route_.size() ? route_[i + 1].vertex : kNoVertex; to.valid()) {
       const double c = objective.edgeCost(graph.state(v), graph.state(to));
       graph.addEdge(v, to, c);
       edges.push_back({to, c});
@@ -86,12 +86,12 @@ void PathInsertion::addToGraph(GraphContext& context) {
 
 std::span<const NewVertex> PathInsertion::insert(std::span<const State> path,
                                                  std::span<const VertexId> known,
-                                                 GraphContext& context) {
+                                                 GraphContext& context, bool newEnd) {
   added_.clear();
   edges_.clear();
   rejected_ = false;
   if (known.empty()) return {};
-  planRoute(path, known, context);
+  planRoute(path, known, context, newEnd);
   if (!routeIsValid(context)) {
     rejected_ = true;
     return {};

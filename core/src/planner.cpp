@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "lesplan/core/goal_end_shortcut.h"
+
 namespace lesplan {
 namespace {
 
@@ -223,6 +225,7 @@ CounterList Planner::moduleCounters() const {
     out.emplace_back("refinement_rejected", i64(r.rejected));
     out.emplace_back("refinement_inserted_vertices", i64(r.insertedVertices));
     out.emplace_back("refinement_motion_checks", i64(r.motionChecks));
+    if (!problem_.goal->isPointGoal()) out.emplace_back("goal_end_moves", i64(r.goalEndMoves));
   }
   return out;
 }
@@ -247,22 +250,32 @@ void Planner::refineNewBest() {
   for (VertexId v : vertices) path.emplace_back(graph_.state(v));
   if (path.size() >= 2) {
     const RefinementContext context{problem_.space, *problem_.objective, *modules_.collision};
-    const RefinedPath refined =
-        modules_.refinement->refine(path, context, refineRng_, modules_.collision->deadline());
+    const Deadline& deadline = modules_.collision->deadline();
+    RefinedPath refined = modules_.refinement->refine(path, context, refineRng_, deadline);
     ++r.calls;
+    // Within a goal region the end may move too (point goals draw nothing here).
+    const bool newEnd =
+        shortenGoalEnd(refined.states, *problem_.goal, context, refineRng_, deadline);
+    if (newEnd) {  // the moved path is refined once more (its new edges, its new corner)
+      ++r.goalEndMoves;
+      const double input = refined.inputCost;
+      refined = modules_.refinement->refine(refined.states, context, refineRng_, deadline);
+      refined.inputCost = input;
+    }
     if (refined.deadlineReached) ++r.deadlineHits;
     r.lastRefinedCost = refined.cost;
-    if (refined.cost < refined.inputCost) insertRefinedPath(refined, vertices);
+    if (refined.cost < refined.inputCost) insertRefinedPath(refined, vertices, newEnd);
     r.lastBestCost = stats_.bestCost;
   }
   r.motionChecks += modules_.collision->counters().motionChecks - checks0;
   r.seconds += stopwatchSeconds() - t0;
 }
 
-void Planner::insertRefinedPath(const RefinedPath& refined, std::span<const VertexId> vertices) {
+void Planner::insertRefinedPath(const RefinedPath& refined, std::span<const VertexId> vertices,
+                                bool newEnd) {
   RefinementStats& r = stats_.refinement;
   GraphContext ctx = context();
-  const std::span<const NewVertex> added = insertion_.insert(refined.states, vertices, ctx);
+  const std::span<const NewVertex> added = insertion_.insert(refined.states, vertices, ctx, newEnd);
   if (insertion_.rejected()) ++r.rejected;
   if (added.empty()) return;
   r.insertedVertices += added.size();

@@ -183,6 +183,29 @@ TEST(PoseGoal, SamplesMeetTheConstraintsAndBoundTheDistance) {
   }
 }
 
+// sampleNear: inverse kinematics from the seed lands on a goal state near it. Seeds are goal
+// states of the box moved by up to 0.1 rad per joint; the solution is then within the seed's
+// distance to that goal state plus the region's slack, and far nearer than the goal's samples
+// drawn from random seeds.
+TEST(PoseGoal, SampleNearFindsAGoalStateNearTheSeed) {
+  const RobotModel m = panda();
+  const HandGoal h = handGoal(m, OrientationParameterization::kRotationVector);
+  const PoseGoal goal(m, h.positions, h.orientations);
+  Rng rng(5);
+  State seed(7), near(7), far(7);
+  double nearSum = 0.0, farSum = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    for (int j = 0; j < 7; ++j) seed[j] = h.q0[j] + rng.uniform(-0.1, 0.1);
+    ASSERT_TRUE(goal.sampleNear(seed, rng, near)) << k;
+    EXPECT_TRUE(goal.satisfies(near));
+    EXPECT_LT((near - seed).norm(), (h.q0 - seed).norm() + 0.1) << k;
+    goal.sample(rng, far);
+    nearSum += (near - seed).norm();
+    farSum += (far - seed).norm();
+  }
+  EXPECT_LT(nearSum, 0.25 * farSum);
+}
+
 TEST(PoseGoal, DeterministicPerSeedAndPositionOnly) {
   const RobotModel m = panda();
   HandGoal h = handGoal(m, OrientationParameterization::kRotationVector);

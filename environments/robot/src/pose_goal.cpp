@@ -111,6 +111,27 @@ Eigen::Vector3d innerPoint(const RegionShape& s, Rng& rng) {
   return s.pose * local;
 }
 
+/// The point of the shape's inner half (scaled by 1/2 about its centre, where goal samples aim)
+/// nearest to p.
+Eigen::Vector3d nearestInnerPoint(const RegionShape& s, const Eigen::Vector3d& p) {
+  Eigen::Vector3d local = s.pose.inverse() * p;
+  switch (s.type) {
+    case RegionShape::Type::kBox:
+      local = local.cwiseMax(-0.25 * s.size).cwiseMin(0.25 * s.size);
+      break;
+    case RegionShape::Type::kSphere:
+      if (local.norm() > 0.5 * s.size[0]) local *= 0.5 * s.size[0] / local.norm();
+      break;
+    case RegionShape::Type::kCylinder: {
+      const double radial = local.head<2>().norm();
+      if (radial > 0.5 * s.size[0]) local.head<2>() *= 0.5 * s.size[0] / radial;
+      local[2] = std::clamp(local[2], -0.25 * s.size[1], 0.25 * s.size[1]);
+      break;
+    }
+  }
+  return s.pose * local;
+}
+
 }  // namespace
 
 bool regionContains(const RegionShape& s, const Eigen::Vector3d& p) {
@@ -255,6 +276,26 @@ bool PoseGoal::trySample(Rng& rng, StateRef out) const {
     if (ik_.solve(target, seed_, rng, out, mode_).success && satisfies(out)) return true;
   }
   return false;
+}
+
+bool PoseGoal::doSampleNear(ConstStateRef seed, Rng& rng, StateRef out) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  if (!positions_.empty()) {
+    const Eigen::Vector3d p = positionChains_.front().pose(seed).translation();
+    const auto& region = positions_.front().region;
+    double nearest = kInfinity;
+    for (const RegionShape& shape : region) {
+      const Eigen::Vector3d x = nearestInnerPoint(shape, p);
+      if ((x - p).squaredNorm() < nearest) {
+        nearest = (x - p).squaredNorm();
+        target.translation() = x;
+      }
+    }
+  }
+  if (!orientations_.empty())
+    target.linear() = orientations_.front().orientation.toRotationMatrix();
+  return ik_.solve(target, seed, rng, out, mode_).success;
 }
 
 void PoseGoal::doSample(Rng& rng, StateRef out) const {

@@ -34,11 +34,21 @@ class Goal {
   /// goals that choose their states among collision-free ones (NearestIkGoal); the default does
   /// nothing. Throws Error when no valid choice exists.
   void prepare(const std::function<bool(ConstStateRef)>& isValid) const { doPrepare(isValid); }
+  /// A state of X_goal near `seed` (a local search started at seed, e.g. inverse kinematics), for
+  /// moving a path's end within the goal (shortenGoalEnd): true with `out` in X_goal, false when
+  /// the goal offers no such search (the default) or it failed (then `out` is unspecified).
+  /// Collisions are not checked. Draws random numbers only from rng.
+  [[nodiscard]] bool sampleNear(ConstStateRef seed, Rng& rng, StateRef out) const {
+    return doSampleNear(seed, rng, out) && isSatisfied(out);
+  }
 
  protected:
   virtual double doDistance(ConstStateRef x) const = 0;
   virtual void doSample(Rng& rng, StateRef out) const = 0;
   virtual void doPrepare(const std::function<bool(ConstStateRef)>& /*isValid*/) const {}
+  virtual bool doSampleNear(ConstStateRef /*seed*/, Rng& /*rng*/, StateRef /*out*/) const {
+    return false;
+  }
 };
 
 /// X_goal = the closed ball of radius tolerance (>= 0) around a state. With tolerance 0 only the

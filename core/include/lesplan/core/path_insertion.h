@@ -19,13 +19,15 @@ namespace lesplan {
 /// new edge has a new endpoint and is at most eta long (the growth modules' bound).
 /// Every new state is checked with isValid and every new edge with isValidMotion before the graph
 /// is changed: when one fails (a discretisation difference between the refinement's edge and its
-/// pieces), nothing is inserted. The path must start at known.front() and end at known.back().
+/// pieces), nothing is inserted. The path must start at known.front() and end at known.back(),
+/// or, with `newEnd`, may end at a new state (a goal state shortenGoalEnd moved the end to),
+/// which is then added like the other new states.
 class PathInsertion final {
  public:
   /// The new vertices in the order they were added (valid until the next insert(); empty when the
   /// path added nothing or a check failed, see rejected()).
   std::span<const NewVertex> insert(std::span<const State> path, std::span<const VertexId> known,
-                                    GraphContext& context);
+                                    GraphContext& context, bool newEnd = false);
   /// True when the last insert() found an invalid state or edge.
   [[nodiscard]] bool rejected() const { return rejected_; }
 
@@ -36,7 +38,7 @@ class PathInsertion final {
     State state;
   };
   void planRoute(std::span<const State> path, std::span<const VertexId> known,
-                 const GraphContext& context);
+                 const GraphContext& context, bool newEnd);
   void appendPieces(const Node& from, const Node& to, const GraphContext& context);
   [[nodiscard]] bool routeIsValid(GraphContext& context) const;
   void addToGraph(GraphContext& context);

@@ -72,8 +72,10 @@ struct RefinementStats {
   std::uint64_t rejected = 0;      ///< refined paths whose insertion failed a check
   std::uint64_t insertedVertices = 0;
   std::uint64_t motionChecks = 0;  ///< motion checks of refinement and insertion
-  double seconds = 0.0;            ///< time spent refining and inserting (planning time)
-  double improvement = 0.0;        ///< sum of the best-cost decreases refinement made
+  /// Refined paths whose end moved within a goal region (shortenGoalEnd).
+  std::uint64_t goalEndMoves = 0;
+  double seconds = 0.0;      ///< time spent refining and inserting (planning time)
+  double improvement = 0.0;  ///< sum of the best-cost decreases refinement made
   /// The last call: the cost refine() returned and the best cost after insertion and processing.
   double lastRefinedCost = kInfinity;
   double lastBestCost = kInfinity;
@@ -113,9 +115,10 @@ struct PlannerStats {
 ///
 /// Refinement (optional module): the first solution is refined in full, with the run's own
 /// deadline (VAMP and OMPL simplify their first path the same way), so that a short budget returns
-/// a short path; then, when an iteration of run() finds a new best solution and the motion checks
-/// refinement has made so far are below refineShare x the run's motion checks, the best path is
-/// refined again (each call bounded by its modules' own attempt budgets and the run's deadline,
+/// a short path (with a goal region, its end then moves within the goal where that shortens it:
+/// shortenGoalEnd); then, when an iteration of run() finds a new best solution and the motion
+/// checks refinement has made so far are below refineShare x the run's motion checks, the best path
+/// is refined again (each call bounded by its modules' own attempt budgets and the run's deadline,
 /// with a generator of its own, seeded from the seed, so the sampler's stream is unchanged); a
 /// cheaper result is inserted into the graph (PathInsertion) and handed to the processing module
 /// like growth's vertices, so c_best, the informed set and the samplers' bookkeeping see it, and
@@ -165,7 +168,8 @@ class Planner final {
   bool updateBestCost(bool byRefinement = false);
   [[nodiscard]] std::vector<VertexId> solutionVertices() const;
   void refineNewBest();
-  void insertRefinedPath(const RefinedPath& refined, std::span<const VertexId> vertices);
+  void insertRefinedPath(const RefinedPath& refined, std::span<const VertexId> vertices,
+                         bool newEnd);
   GraphContext context();
   double stopwatchSeconds() const;
   void pauseClock();

@@ -98,7 +98,9 @@ struct PoseGoalSettings {
 /// - representative(): a goal state found by inverse kinematics at construction (seeded by
 ///   settings.seed; not collision-checked). states() is empty, so connect and lean-connect draw
 ///   their goal roots through sample().
-/// sample() is serialised by a mutex (one solver); distance() allocates nothing.
+/// - sampleNear(seed): see doSampleNear.
+/// sample() and sampleNear() are serialised by a mutex (one solver); distance() allocates
+/// nothing.
 class PoseGoal final : public Goal {
  public:
   /// Throws Error for no constraints, constraints on several links, an unknown link, a position
@@ -118,6 +120,10 @@ class PoseGoal final : public Goal {
  protected:
   double doDistance(ConstStateRef x) const override;
   void doSample(Rng& rng, StateRef out) const override;
+  /// Inverse kinematics started at `seed` towards the point of the first position constraint's
+  /// inner half (its shapes scaled by 1/2) nearest to the seed's link point, with the first
+  /// orientation constraint's orientation: a goal state near seed, for moving a path's end.
+  bool doSampleNear(ConstStateRef seed, Rng& rng, StateRef out) const override;
 
  private:
   /// One IK solve towards a target drawn from rng; true when the solution meets the goal.
