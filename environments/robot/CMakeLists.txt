@@ -18,6 +18,7 @@ lesplan_add_library(lesplan_robot robot
   src/allowed_collision_matrix.cpp
   src/srdf.cpp
   src/moveit_yaml.cpp
+  src/multi_dof_joint_state.cpp
   src/moveit_scene.cpp
   src/moveit_scene_limits.cpp
   src/motion_plan_request.cpp

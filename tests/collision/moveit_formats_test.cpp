@@ -427,22 +427,176 @@ TEST(MoveItScene, UnknownAndRepeatedKeysAreErrors) {
             std::string::npos);
 }
 
-// The virtual joint's pose (multi_dof_joint_state) would move the robot against the obstacles:
-// the identity loads, any other pose is an error naming the joint.
-TEST(MoveItScene, MultiDofJointStateMustBeTheIdentity) {
-  const std::string state =
-      "robot_state:\n  multi_dof_joint_state:\n    joint_names: [virtual_joint]\n"
-      "    transforms: [{translation: {x: X}, rotation: {w: 1}}]\n";
-  auto with = [&](const std::string& x) { return std::regex_replace(state, std::regex("X"), x); };
-  EXPECT_TRUE(sceneError(with("0")).empty());
-  const std::string moved = sceneError(with("0.5"));
-  EXPECT_NE(moved.find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0]: joint "
-                       "'virtual_joint' has a pose other than the identity"),
+Srdf::VirtualJoint virtualJoint(Srdf::VirtualJoint::Type type) {
+  return {"virtual_joint", type, "world", "panda_link0"};
+}
+
+MoveItScene sceneWith(const std::string& text, Srdf::VirtualJoint::Type type) {
+  return MoveItScene::fromYamlString(text, panda(), "s.yaml", virtualJoint(type));
+}
+
+std::string sceneErrorWith(const std::string& text, Srdf::VirtualJoint::Type type) {
+  return errorOf([&] { (void)sceneWith(text, type); });
+}
+
+/// A robot_state whose multi_dof_joint_state gives `transform` to `joints` (a YAML list), with
+/// `header` (a YAML map; empty: none).
+std::string multiDof(const std::string& joints, const std::string& transforms,
+                     const std::string& header = "") {
+  return "robot_state:\n  multi_dof_joint_state:\n" +
+         (header.empty() ? "" : "    header: " + header + "\n") + "    joint_names: " + joints +
+         "\n    transforms: " + transforms + "\n";
+}
+
+using VJ = Srdf::VirtualJoint::Type;
+
+// A floating virtual joint's transform is the base pose: the root link (and links fixed to it)
+// are posed by it, obstacles in 'world' stay; an obstacle in the root link's frame moves with it.
+TEST(MoveItScene, FloatingVirtualJointPosesTheBase) {
+  const std::string t =
+      "[{translation: {x: 1, y: 2, z: 0.5}, rotation: {x: 0, y: 0, z: " + std::to_string(kS) +
+      ", w: " + std::to_string(kS) + "}}]";
+  const std::string objects =
+      "world:\n  collision_objects:\n"
+      "    - {id: w, header: {frame_id: world}, primitives: [{type: sphere, dimensions: [0.1]}],"
+      " primitive_poses: [{position: [0.5, 0, 0]}]}\n"
+      "    - {id: r, header: {frame_id: panda_link0}, primitives: [{type: sphere, dimensions: "
+      "[0.1]}], primitive_poses: [{position: [0.5, 0, 0]}]}\n";
+  const MoveItScene s =
+      sceneWith(multiDof("[virtual_joint]", t, "{frame_id: world}") + objects, VJ::kFloating);
+  ASSERT_TRUE(s.basePose);
+  const Eigen::Isometry3d base =
+      pose({1, 2, 0.5}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())));
+  EXPECT_LT((s.basePose->matrix() - base.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((obstacle(s.scene, "w").shape.origin.translation() - Eigen::Vector3d(0.5, 0, 0)).norm(),
+            kTol);
+  // (0.5, 0, 0) in the root frame, rotated a quarter turn about z and moved by (1, 2, 0.5).
+  EXPECT_LT(
+      (obstacle(s.scene, "r").shape.origin.translation() - Eigen::Vector3d(1, 2.5, 0.5)).norm(),
+      1e-6);
+  EXPECT_LT((s.frames.at("panda_link0").matrix() - base.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_TRUE(s.frames.at("world").isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_TRUE(s.warnings.empty());
+  // The identity, an empty state and none at all: the base at the identity, as before.
+  EXPECT_TRUE(sceneWith(multiDof("[virtual_joint]", "[{rotation: {w: 1}}]"), VJ::kFloating)
+                  .basePose->isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_FALSE(sceneWith(multiDof("[]", "[]"), VJ::kFloating).basePose);
+  EXPECT_FALSE(MoveItScene::fromYamlString("name: x\n", panda(), "s.yaml").basePose);
+}
+
+// A planar virtual joint keeps x, y and theta (MoveIt's PlanarJointModel); z and the rotation
+// about x and y are dropped with a warning. A fixed one has no variables: a pose other than the
+// identity is ignored with a warning (as MoveIt ignores it).
+TEST(MoveItScene, PlanarAndFixedVirtualJoints) {
+  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  std::ostringstream t;
+  t << std::setprecision(17) << "[{translation: [0.3, -0.2, 0], rotation: [0, 0, " << yaw.z()
+    << ", " << yaw.w() << "]}]";
+  const MoveItScene planar = sceneWith(multiDof("[virtual_joint]", t.str()), VJ::kPlanar);
+  ASSERT_TRUE(planar.basePose);
+  expectPose(*planar.basePose, pose({0.3, -0.2, 0}, yaw), "planar");
+  EXPECT_TRUE(planar.warnings.empty());
+  const Eigen::Quaterniond tilted =
+      yaw * Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  std::ostringstream u;
+  u << std::setprecision(17) << "[{translation: [0.3, -0.2, 0.4], rotation: [" << tilted.x() << ", "
+    << tilted.y() << ", " << tilted.z() << ", " << tilted.w() << "]}]";
+  const MoveItScene dropped = sceneWith(multiDof("[virtual_joint]", u.str()), VJ::kPlanar);
+  ASSERT_EQ(dropped.warnings.size(), 1u);
+  EXPECT_NE(dropped.warnings[0].find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0]: "
+                                     "ignored: z 0.4 and the rotation about x and y: virtual "
+                                     "joint 'virtual_joint' is planar"),
             std::string::npos)
-      << moved;
+      << dropped.warnings[0];
+  // theta is the rotation angle times the z component of its unit axis.
+  const Eigen::AngleAxisd aa(tilted);
+  const Eigen::Isometry3d expected = pose(
+      {0.3, -0.2, 0},
+      Eigen::Quaterniond(Eigen::AngleAxisd(aa.angle() * aa.axis().z(), Eigen::Vector3d::UnitZ())));
+  expectPose(*dropped.basePose, expected, "planar, dropped");
+
+  const MoveItScene fixed = sceneWith(multiDof("[virtual_joint]", t.str()), VJ::kFixed);
+  EXPECT_FALSE(fixed.basePose);
+  ASSERT_EQ(fixed.warnings.size(), 1u);
+  EXPECT_NE(fixed.warnings[0].find("ignored: virtual joint 'virtual_joint' is fixed"),
+            std::string::npos)
+      << fixed.warnings[0];
+  EXPECT_TRUE(sceneWith(multiDof("[virtual_joint]", "[{}]"), VJ::kFixed).warnings.empty());
+}
+
+// A quaternion that is not normalised is normalised with a warning; a zero one is an error.
+TEST(MoveItScene, MultiDofQuaternionIsNormalised) {
+  const MoveItScene s =
+      sceneWith(multiDof("[virtual_joint]", "[{rotation: {z: 1, w: 1}}]"), VJ::kFloating);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0]."
+                               "rotation: quaternion of norm 1.41421 normalised"),
+            std::string::npos)
+      << s.warnings[0];
+  expectPose(
+      *s.basePose,
+      pose({0, 0, 0}, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))),
+      "normalised");
+  EXPECT_TRUE(
+      sceneWith(multiDof("[virtual_joint]", "[{rotation: [0, 0, 0, 1.0000000001]}]"), VJ::kFloating)
+          .warnings.empty());
+  const std::string zero =
+      sceneErrorWith(multiDof("[virtual_joint]", "[{rotation: [0, 0, 0, 0]}]"), VJ::kFloating);
+  EXPECT_NE(zero.find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0].rotation: zero "
+                      "or non-finite quaternion"),
+            std::string::npos)
+      << zero;
+}
+
+// Joint names other than the virtual joint, a count mismatch, a name twice, a frame other than
+// the virtual joint's parent frame: errors naming the line and what exists.
+TEST(MoveItScene, MultiDofJointStateErrors) {
+  const std::string one = "[{translation: [1, 0, 0]}]";
+  const std::string unknown = sceneErrorWith(multiDof("[virtual_jiont]", one), VJ::kFloating);
+  EXPECT_NE(unknown.find("s.yaml:3: robot_state.multi_dof_joint_state.joint_names[0]: unknown "
+                         "multi-DOF joint 'virtual_jiont'; did you mean 'virtual_joint'? "
+                         "(known: the SRDF's virtual joint 'virtual_joint')"),
+            std::string::npos)
+      << unknown;
+  const std::string none = sceneError(multiDof("[virtual_joint]", one));
+  EXPECT_NE(none.find("s.yaml:4: robot_state.multi_dof_joint_state.transforms[0]: joint "
+                      "'virtual_joint' has a pose other than the identity but is not a virtual "
+                      "joint: the SRDF declares no <virtual_joint>"),
+            std::string::npos)
+      << none;
+  // Without a virtual joint, identities load (nothing moves), as lesplan always read them.
+  EXPECT_TRUE(sceneError(multiDof("[virtual_joint]", "[{rotation: {w: 1}}]")).empty());
+  EXPECT_NE(sceneErrorWith(multiDof("[virtual_joint, base]", one), VJ::kFloating)
+                .find("s.yaml:4: robot_state.multi_dof_joint_state.transforms: 1 transforms for "
+                      "2 joint names"),
+            std::string::npos);
   EXPECT_NE(sceneError("robot_state: {multi_dof_joint_state: {joint_names: [v], transforms: []}}")
                 .find("0 transforms for 1 joint names"),
             std::string::npos);
+  EXPECT_NE(sceneErrorWith(multiDof("[virtual_joint, virtual_joint]", "[{}, {}]"), VJ::kFloating)
+                .find("joint_names[1]: duplicate joint 'virtual_joint'"),
+            std::string::npos);
+  const std::string frame =
+      sceneErrorWith(multiDof("[virtual_joint]", one, "{frame_id: odom}"), VJ::kFloating);
+  EXPECT_NE(frame.find("s.yaml:3: robot_state.multi_dof_joint_state.header.frame_id: frame "
+                       "'odom': the pose of virtual joint 'virtual_joint' must be given in its "
+                       "parent frame 'world'"),
+            std::string::npos)
+      << frame;
+  EXPECT_TRUE(sceneErrorWith(multiDof("[virtual_joint]", one, "{frame_id: /world}"), VJ::kFloating)
+                  .empty());
+  EXPECT_TRUE(
+      sceneErrorWith(multiDof("[virtual_joint]", one, "{frame_id: ''}"), VJ::kFloating).empty());
+  // A fixed_frame_transforms entry defining 'world' from the root link contradicts a base pose.
+  const std::string contradiction = sceneErrorWith(
+      "fixed_frame_transforms:\n  - {child_frame_id: world, header: {frame_id: panda_link0}, "
+      "transform: {}}\n" +
+          multiDof("[virtual_joint]", one),
+      VJ::kFloating);
+  EXPECT_NE(contradiction.find("contradicts the robot's or an earlier one (robot_state."
+                               "multi_dof_joint_state poses the root link in the world frame)"),
+            std::string::npos)
+      << contradiction;
 }
 
 // Fields that change the problem but are ignored (link padding, link scale) are one warning line

@@ -3,7 +3,7 @@
 # states that name URDF-fixed joints and a problem set with an invalid problem.
 lesplan_add_test(moveit_problem_test
   SOURCES moveit_problem_test.cpp moveit_bench_test.cpp fixed_joints_test.cpp
-    reproducible_plan_test.cpp moveit_files_cli_test.cpp
+    reproducible_plan_test.cpp moveit_files_cli_test.cpp base_pose_test.cpp
   LIBS lesplan_benchtools)
 target_compile_definitions(moveit_problem_test PRIVATE
   LESPLAN_CLI_PATH="$<TARGET_FILE:lesplan_cli>"

@@ -312,15 +312,19 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
-MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
-                                                    const std::string& source) {
+MotionPlanRequest MotionPlanRequest::fromYamlString(
+    const std::string& text, const std::string& source,
+    const std::optional<Srdf::VirtualJoint>& virtualJoint) {
   const YamlReader reader(source);
   const YAML::Node root = moveit_yaml::loadMessage(text, reader, messages::kMotionPlanRequest);
   MotionPlanRequest r;
   r.source = source;
   r.groupName = reader.readString(reader.require(root, "", "group_name"), "group_name");
   readPlanningLimits(root, reader, r);
-  r.startJoints = moveit_yaml::readRobotState(root["start_state"], "start_state", reader);
+  moveit_yaml::RobotStateFields start = moveit_yaml::readRobotState(
+      root["start_state"], "start_state", reader, virtualJoint, r.warnings);
+  r.startJoints = std::move(start.jointPositions);
+  r.startBasePose = start.basePose;
   readGoal(root, reader, r);
   rejectUnsupported(root["path_constraints"], "path_constraints", reader, true);
   const YAML::Node trajectory = root["trajectory_constraints"];
@@ -337,8 +341,10 @@ MotionPlanRequest MotionPlanRequest::fromYamlString(const std::string& text,
   return r;
 }
 
-MotionPlanRequest MotionPlanRequest::fromYamlFile(const std::string& path) {
-  return fromYamlString(moveit_yaml::readFile(path, "motion plan request file"), path);
+MotionPlanRequest MotionPlanRequest::fromYamlFile(
+    const std::string& path, const std::optional<Srdf::VirtualJoint>& virtualJoint) {
+  return fromYamlString(moveit_yaml::readFile(path, "motion plan request file"), path,
+                        virtualJoint);
 }
 
 void MotionPlanRequest::checkGoalJoints(const std::vector<std::string>& groupJoints) const {

@@ -41,19 +41,30 @@ std::string groupOf(const MoveItProblemSpec& spec, const std::optional<MotionPla
   throw Error("no planning group: give `group` or a request with group_name");
 }
 
+/// The SRDF's virtual joint when it places the URDF's root link (MoveIt skips one that does not).
+std::optional<Srdf::VirtualJoint> rootVirtualJoint(const Srdf& srdf, const RobotModel& robot) {
+  const auto& joint = srdf.virtualJoint();
+  if (joint && joint->childLink == robot.links().front().name) return joint;
+  return std::nullopt;
+}
+
 MoveItInputs readInputs(const MoveItProblemSpec& spec) {
   const PackageResolver resolver(spec.packagePaths);
   const std::string urdf = resolver.resolve(spec.urdf, ".");
   const RobotModel full = RobotModel::loadUrdfFile(urdf, UrdfLoadOptions{spec.packagePaths});
   Srdf srdf = Srdf::fromFile(resolver.resolve(spec.srdf, "."));
   std::vector<std::string> warnings = srdf.validate(full);
+  const std::optional<Srdf::VirtualJoint> virtualJoint = rootVirtualJoint(srdf, full);
   std::optional<MotionPlanRequest> request;
-  if (!spec.request.empty()) request = MotionPlanRequest::fromYamlFile(spec.request);
+  if (!spec.request.empty()) {
+    request = MotionPlanRequest::fromYamlFile(spec.request, virtualJoint);
+  }
   const std::string group = groupOf(spec, request);
   std::vector<std::string> joints = srdf.groupJoints(group, full);
   RobotModel robot = full.withActiveJoints(joints);
-  MoveItScene scene =
-      spec.scene.empty() ? MoveItScene{} : MoveItScene::fromYamlFile(spec.scene, robot);
+  MoveItScene scene = spec.scene.empty()
+                          ? MoveItScene{}
+                          : MoveItScene::fromYamlFile(spec.scene, robot, virtualJoint);
   if (!scene.robotModelName.empty() && scene.robotModelName != full.name()) {
     // MoveIt warns the same way and uses the scene with the loaded robot.
     warnings.push_back(spec.scene + ": robot_model_name '" + scene.robotModelName +
@@ -187,14 +198,34 @@ std::unique_ptr<Goal> requestGoal(const MotionPlanRequest& request, const MoveIt
   return std::make_unique<GoalBox>(lower, upper);
 }
 
-/// The frames a constraint header may name, posed in the root frame: the scene's fixed frames,
-/// or without a scene 'world' (the root frame) and the links fixed to the root.
-std::map<std::string, Eigen::Isometry3d> constraintFrames(const MoveItInputs& in) {
-  if (!in.scene.frames.empty()) return in.scene.frames;
+/// The base pose planned with: the request's start state's, else the scene's robot state's (MoveIt
+/// applies the start state on top of the scene's state); nullopt when neither gives one.
+std::optional<Eigen::Isometry3d> plannedBasePose(const MoveItInputs& in) {
+  if (in.request && in.request->startBasePose) return in.request->startBasePose;
+  return in.scene.basePose;
+}
+
+/// The frames a constraint header may name, posed in the world frame: the scene's fixed frames
+/// (its links moved from the scene's base pose to `robot`'s, the one planned with), or without a
+/// scene 'world' and the links fixed to the root.
+std::map<std::string, Eigen::Isometry3d> constraintFrames(const MoveItInputs& in,
+                                                          const RobotModel& robot) {
+  const auto& links = robot.links();
+  if (!in.scene.frames.empty()) {
+    std::map<std::string, Eigen::Isometry3d> frames = in.scene.frames;
+    const Eigen::Isometry3d moved =
+        robot.basePose() * in.scene.basePose.value_or(Eigen::Isometry3d::Identity()).inverse();
+    for (const RobotLink& l : links) {
+      if (const auto it = frames.find(l.name); it != frames.end()) it->second = moved * it->second;
+    }
+    return frames;
+  }
   std::map<std::string, Eigen::Isometry3d> frames{{"world", Eigen::Isometry3d::Identity()}};
-  const auto& links = in.robot.links();
+  if (const auto& joint = in.srdf.virtualJoint()) {
+    frames[joint->parentFrame] = Eigen::Isometry3d::Identity();
+  }
   std::vector<bool> fixed(links.size(), true);
-  std::vector<Eigen::Isometry3d> poses(links.size(), Eigen::Isometry3d::Identity());
+  std::vector<Eigen::Isometry3d> poses(links.size(), robot.basePose());
   for (std::size_t i = 0; i < links.size(); ++i) {
     const RobotLink& l = links[i];
     if (l.parent >= 0) {
@@ -245,7 +276,7 @@ Eigen::Isometry3d constraintFrame(const Constraint& c, const MotionPlanRequest& 
 /// and orientations posed in the root frame.
 std::unique_ptr<Goal> requestPoseGoal(const MotionPlanRequest& request, const MoveItInputs& in,
                                       const RobotModel& robot) {
-  const auto frames = constraintFrames(in);
+  const auto frames = constraintFrames(in, robot);
   std::vector<PositionGoal> positions;
   for (const RequestPositionConstraint& c : request.positionGoal) {
     const Eigen::Isometry3d f = constraintFrame(c, request, frames, robot);
@@ -337,6 +368,7 @@ std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec
     warnings.insert(warnings.end(), in.request->warnings.begin(), in.request->warnings.end());
   }
   RobotModel robot = in.robot.withHeldPositions(held.held);
+  if (const auto base = plannedBasePose(in)) robot = robot.withBasePose(*base);
   std::unique_ptr<Goal> goal = goalOf(spec, in, group, robot);
   if (const auto* pose = dynamic_cast<const PoseGoal*>(goal.get());
       pose && spec.poseGoalMode == PoseGoalMode::kNearestIk) {

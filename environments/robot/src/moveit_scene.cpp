@@ -15,13 +15,17 @@ using moveit_yaml::checkFields;
 using moveit_yaml::emptyList;
 namespace messages = moveit_yaml::messages;
 
-/// The frames an obstacle header may name, each posed in the robot root frame.
+/// The frames an obstacle header may name, each posed in the world frame: the robot's root at
+/// `basePose` (the identity when none is given; then 'world' is the root frame unless
+/// fixed_frame_transforms define it). With a base pose, 'world', '' and `worldName` (the virtual
+/// joint's parent frame) are the world frame before any fixed_frame_transforms entry is read.
 class Frames final {
  public:
-  Frames(const RobotModel& robot, const YAML::Node& fixedFrameTransforms, const YamlReader& reader)
-      : robot_(robot), reader_(reader) {
+  Frames(const RobotModel& robot, const YAML::Node& fixedFrameTransforms, const YamlReader& reader,
+         const std::optional<Eigen::Isometry3d>& basePose, const std::string& worldName)
+      : robot_(robot), reader_(reader), worldName_(worldName), baseGiven_(basePose.has_value()) {
     const auto& links = robot.links();
-    linkPoses_.resize(links.size(), Eigen::Isometry3d::Identity());
+    linkPoses_.resize(links.size(), basePose.value_or(Eigen::Isometry3d::Identity()));
     movingJoint_.resize(links.size());
     for (std::size_t i = 0; i < links.size(); ++i) {
       const RobotLink& l = links[i];
@@ -32,10 +36,11 @@ class Frames final {
                         : l.jointType != JointType::kFixed ? l.jointName
                                                            : "";
     }
+    if (basePose) defineWorld();
     readFixedFrames(fixedFrameTransforms);
   }
 
-  /// The pose of `frame` in the root frame; throws naming the frame (at `node`, key `key`).
+  /// The pose of `frame` in the world frame; throws naming the frame (at `node`, key `key`).
   [[nodiscard]] Eigen::Isometry3d pose(const std::string& frame, const YAML::Node& node,
                                        const std::string& key) const {
     if (const auto p = known(frame)) return *p;
@@ -54,7 +59,7 @@ class Frames final {
   }
 
   /// Every frame fixed to the root: the fixed_frame_transforms frames, 'world' and the links
-  /// rigidly fixed to the root, each with its pose in the root frame.
+  /// rigidly fixed to the root, each with its pose in the world frame.
   [[nodiscard]] std::map<std::string, Eigen::Isometry3d> fixedFrames() const {
     std::map<std::string, Eigen::Isometry3d> out;
     for (const auto& [name, pose] : extra_) {
@@ -119,7 +124,10 @@ class Frames final {
           if ((implied.matrix() - child->matrix()).cwiseAbs().maxCoeff() > 1e-6) {
             reader_.fail(it->node, it->key,
                          "the transform of '" + it->child + "' relative to '" + it->parent +
-                             "' contradicts the robot's or an earlier one");
+                             "' contradicts the robot's or an earlier one" +
+                             (baseGiven_ ? " (robot_state.multi_dof_joint_state poses the root "
+                                           "link in the world frame)"
+                                         : ""));
           }
         } else if (parent) {
           define(it->child, *parent * it->transform, *it);
@@ -154,13 +162,15 @@ class Frames final {
   }
 
   void defineWorld() {
-    for (const char* w : {"world", ""}) {
+    for (const std::string& w : {std::string("world"), std::string(""), worldName_}) {
       if (!known(w)) extra_[w] = Eigen::Isometry3d::Identity();
     }
   }
 
   const RobotModel& robot_;
   const YamlReader& reader_;
+  std::string worldName_;
+  bool baseGiven_;
   std::vector<Eigen::Isometry3d> linkPoses_;
   /// Per link: the first movable joint between the root and it ("" when rigidly fixed).
   std::vector<std::string> movingJoint_;
@@ -605,7 +615,8 @@ void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
 }  // namespace
 
 MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotModel& robot,
-                                        const std::string& source) {
+                                        const std::string& source,
+                                        const std::optional<Srdf::VirtualJoint>& virtualJoint) {
   const YamlReader reader(source);
   const YAML::Node root = moveit_yaml::loadMessage(text, reader, messages::kPlanningScene);
   MoveItScene out;
@@ -613,17 +624,23 @@ MoveItScene MoveItScene::fromYamlString(const std::string& text, const RobotMode
   if (YamlReader::has(root, "robot_model_name")) {
     out.robotModelName = reader.readScalar(root["robot_model_name"], "robot_model_name");
   }
-  const Frames frames(robot, root["fixed_frame_transforms"], reader);
+  moveit_yaml::RobotStateFields state = moveit_yaml::readRobotState(
+      root["robot_state"], "robot_state", reader, virtualJoint, out.warnings);
+  out.jointPositions = std::move(state.jointPositions);
+  out.basePose = state.basePose;
+  const Frames frames(robot, root["fixed_frame_transforms"], reader, out.basePose,
+                      virtualJoint ? virtualJoint->parentFrame : "world");
   out.scene = readWorld(root["world"], frames, reader);
   out.frames = frames.fixedFrames();
-  out.jointPositions = moveit_yaml::readRobotState(root["robot_state"], "robot_state", reader);
   out.allowedPairs = readAllowed(root["allowed_collision_matrix"], robot, reader);
   return out;
 }
 
-MoveItScene MoveItScene::fromYamlFile(const std::string& path, const RobotModel& robot) {
+MoveItScene MoveItScene::fromYamlFile(const std::string& path, const RobotModel& robot,
+                                      const std::optional<Srdf::VirtualJoint>& virtualJoint) {
   moveit_yaml::checkSceneFileSize(path);
-  return fromYamlString(moveit_yaml::readFile(path, "MoveIt scene file"), robot, path);
+  return fromYamlString(moveit_yaml::readFile(path, "MoveIt scene file"), robot, path,
+                        virtualJoint);
 }
 
 void MoveItScene::addAllowedPairs(AllowedCollisionMatrix& acm, const RobotModel& robot) const {

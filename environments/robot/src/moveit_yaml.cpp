@@ -85,34 +85,6 @@ void checkNumbers(const YAML::Node& node, const std::string& key, const std::str
   if (!emptyList(node[name])) (void)reader.readVector(node[name], YamlReader::child(key, name));
 }
 
-/// The transforms of a multi_dof_joint_state, which must all be the identity.
-void checkIdentityTransforms(const YAML::Node& node, const std::string& key,
-                             const YamlReader& reader) {
-  const YAML::Node names = node["joint_names"];
-  const YAML::Node transforms = node["transforms"];
-  const std::string namesKey = YamlReader::child(key, "joint_names");
-  const std::string tKey = YamlReader::child(key, "transforms");
-  const std::size_t n = emptyList(names) ? 0 : names.size();
-  if (n > 0 && !names.IsSequence()) reader.fail(names, namesKey, "expected a list of joint names");
-  const std::size_t m = emptyList(transforms) ? 0 : transforms.size();
-  if (m > 0 && !transforms.IsSequence()) reader.fail(transforms, tKey, "expected a list");
-  if (m != n) {
-    reader.fail(emptyList(transforms) ? node : transforms, tKey,
-                std::to_string(m) + " transforms for " + std::to_string(n) + " joint names");
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string joint = reader.readString(names[i], YamlReader::element(namesKey, i));
-    const std::string k = YamlReader::element(tKey, i);
-    const Eigen::Isometry3d t = readTransform(transforms[i], k, reader);
-    if (!t.isApprox(Eigen::Isometry3d::Identity(), 1e-9)) {
-      reader.fail(transforms[i], k,
-                  "joint '" + joint +
-                      "' has a pose other than the identity: lesplan does not move the robot's "
-                      "root (pose the obstacles relative to it, e.g. with fixed_frame_transforms)");
-    }
-  }
-}
-
 /// The components `names` of a list (exactly names.size() numbers) or of a map (missing ones
 /// are `missing`; other keys are an error).
 std::vector<double> components(const YAML::Node& node, const std::string& key,
@@ -189,7 +161,7 @@ Eigen::Vector3d readPoint(const YAML::Node& node, const std::string& key,
 }
 
 Eigen::Quaterniond readQuaternion(const YAML::Node& node, const std::string& key,
-                                  const YamlReader& reader) {
+                                  const YamlReader& reader, double* normOut) {
   if (!node.IsDefined()) reader.fail(node, key, "missing key");
   const std::vector<double> c = components(node, key, reader, {"x", "y", "z", "w"}, 0.0);
   Eigen::Quaterniond q(c[3], c[0], c[1], c[2]);  // Eigen's constructor takes w first
@@ -198,6 +170,7 @@ Eigen::Quaterniond readQuaternion(const YAML::Node& node, const std::string& key
     reader.fail(node, key, "zero or non-finite quaternion (x y z w) cannot be normalised");
   }
   q.coeffs() /= norm;
+  if (normOut) *normOut = norm;
   return q;
 }
 
@@ -273,28 +246,26 @@ std::map<std::string, double> readJointState(const YAML::Node& node, const std::
   return out;
 }
 
-void readMultiDofJointState(const YAML::Node& node, const std::string& key,
-                            const YamlReader& reader) {
-  if (!node.IsDefined() || node.IsNull()) return;
-  checkFields(node, key, reader, messages::kMultiDofJointState);
-  (void)readFrameId(node["header"], YamlReader::child(key, "header"), reader);
-  checkIdentityTransforms(node, key, reader);
-}
-
-std::map<std::string, double> readRobotState(const YAML::Node& node, const std::string& key,
-                                             const YamlReader& reader) {
+RobotStateFields readRobotState(const YAML::Node& node, const std::string& key,
+                                const YamlReader& reader,
+                                const std::optional<Srdf::VirtualJoint>& virtualJoint,
+                                std::vector<std::string>& warnings) {
   if (!node.IsDefined() || node.IsNull()) return {};
   checkFields(node, key, reader, messages::kRobotState);
   if (has(node, "is_diff"))
     (void)reader.readBool(node["is_diff"], YamlReader::child(key, "is_diff"));
-  readMultiDofJointState(node["multi_dof_joint_state"],
-                         YamlReader::child(key, "multi_dof_joint_state"), reader);
+  RobotStateFields out;
+  out.basePose = readMultiDofJointState(node["multi_dof_joint_state"],
+                                        YamlReader::child(key, "multi_dof_joint_state"), reader,
+                                        virtualJoint, warnings);
   if (!emptyList(node["attached_collision_objects"])) {
     reader.fail(node["attached_collision_objects"],
                 YamlReader::child(key, "attached_collision_objects"),
                 "attached collision objects are not supported");
   }
-  return readJointState(node["joint_state"], YamlReader::child(key, "joint_state"), reader);
+  out.jointPositions =
+      readJointState(node["joint_state"], YamlReader::child(key, "joint_state"), reader);
+  return out;
 }
 
 }  // namespace lesplan::moveit_yaml

@@ -6,11 +6,13 @@
 
 #include <Eigen/Geometry>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lesplan/environments/yaml_reader.h"
 #include "lesplan/robot/robot_model.h"
+#include "lesplan/robot/srdf.h"
 
 namespace lesplan::moveit_yaml {
 
@@ -61,9 +63,9 @@ void checkScalar(const YAML::Node& node, const std::string& key, const std::stri
 [[nodiscard]] Eigen::Vector3d readPoint(const YAML::Node& node, const std::string& key,
                                         const YamlReader& reader);
 /// A geometry_msgs/Quaternion: a list [x, y, z, w] or a map {x:, y:, z:, w:}, normalised. A zero
-/// or non-finite quaternion is an error.
+/// or non-finite quaternion is an error. `norm`, when given, receives the norm as written.
 [[nodiscard]] Eigen::Quaterniond readQuaternion(const YAML::Node& node, const std::string& key,
-                                                const YamlReader& reader);
+                                                const YamlReader& reader, double* norm = nullptr);
 /// A geometry_msgs/Pose {position, orientation}; a missing position is 0, a missing orientation
 /// the identity.
 [[nodiscard]] Eigen::Isometry3d readPose(const YAML::Node& node, const std::string& key,
@@ -83,20 +85,41 @@ void checkScalar(const YAML::Node& node, const std::string& key, const std::stri
                                                            const std::string& key,
                                                            const YamlReader& reader);
 
-/// sensor_msgs/MultiDOFJointState: every transform must be the identity (see readRobotState); a
-/// length mismatch between joint_names and transforms is an error. An absent node is accepted.
-void readMultiDofJointState(const YAML::Node& node, const std::string& key,
-                            const YamlReader& reader);
+/// A quaternion whose norm differs from 1 by more than this is normalised with a warning.
+inline constexpr double kQuaternionNormTolerance = 1e-6;
 
-/// moveit_msgs/RobotState: its joint_state (readJointState). multi_dof_joint_state
-/// (sensor_msgs/MultiDOFJointState: the pose of a virtual joint placing the robot in the world)
-/// must give identity transforms: another pose would move the robot against the obstacles, which
-/// lesplan does not do, so it is an error naming the joint (twist and wrench are not used).
-/// is_diff is not used (a file's state is a difference to nothing); non-empty
-/// attached_collision_objects are an error (lesplan does not attach objects to links).
-[[nodiscard]] std::map<std::string, double> readRobotState(const YAML::Node& node,
-                                                           const std::string& key,
-                                                           const YamlReader& reader);
+/// sensor_msgs/MultiDOFJointState, as MoveIt's robotStateMsgToRobotState applies it: the pose of
+/// the SRDF's virtual joint `virtualJoint` (world <- root link), or nullopt when the state names
+/// no joint (absent, or empty lists) or the joint is fixed. Errors: joint_names and transforms of
+/// different lengths; a name that is not the virtual joint (naming the one there is); without a
+/// virtual joint, a transform other than the identity (identities are accepted: nothing moves);
+/// a name given twice; header.frame_id other than "", "world" or the virtual joint's
+/// parent_frame; a zero or non-finite quaternion. Warnings (appended to `warnings`, one line
+/// each "<source>:<line>: <key>: ..."): a quaternion whose norm differs from 1 by more than
+/// kQuaternionNormTolerance (normalised, as MoveIt's FloatingJointModel does); a fixed joint with
+/// a pose other than the identity (ignored: a fixed joint has no variables); for a planar joint,
+/// a z translation or a rotation not about z (dropped: the pose kept is x, y and MoveIt's
+/// PlanarJointModel theta, the rotation angle times the z component of its unit axis). twist and
+/// wrench are not used.
+[[nodiscard]] std::optional<Eigen::Isometry3d> readMultiDofJointState(
+    const YAML::Node& node, const std::string& key, const YamlReader& reader,
+    const std::optional<Srdf::VirtualJoint>& virtualJoint, std::vector<std::string>& warnings);
+
+/// What a moveit_msgs/RobotState gives: joint positions, and the base pose its
+/// multi_dof_joint_state gives (nullopt when none).
+struct RobotStateFields {
+  std::map<std::string, double> jointPositions;
+  std::optional<Eigen::Isometry3d> basePose;
+};
+
+/// moveit_msgs/RobotState: its joint_state (readJointState) and multi_dof_joint_state
+/// (readMultiDofJointState). is_diff is not used (as in MoveIt, a request's start state is applied
+/// on top of the scene's state either way); non-empty attached_collision_objects are an error
+/// (lesplan does not attach objects to links).
+[[nodiscard]] RobotStateFields readRobotState(const YAML::Node& node, const std::string& key,
+                                              const YamlReader& reader,
+                                              const std::optional<Srdf::VirtualJoint>& virtualJoint,
+                                              std::vector<std::string>& warnings);
 
 /// The poses list `name` of `object` (a collision object, a bounding volume) with `count` shapes,
 /// one pose each; an absent or empty list is accepted when count is 0.

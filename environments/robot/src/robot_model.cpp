@@ -502,6 +502,21 @@ RobotModel RobotModel::withHeldPositions(const std::map<std::string, double>& po
   return robot;
 }
 
+RobotModel RobotModel::withBasePose(const Eigen::Isometry3d& pose) const {
+  const Eigen::Matrix3d r = pose.linear();
+  if (!pose.matrix().allFinite() ||
+      pose.translation().cwiseAbs().maxCoeff() > kMaxGeometryMagnitude) {
+    throw Error("robot '" + name_ + "': base pose is not finite or beyond +-1e4 m");
+  }
+  if (!(r.transpose() * r).isApprox(Eigen::Matrix3d::Identity(), 1e-9) ||
+      std::abs(r.determinant() - 1.0) > 1e-9) {
+    throw Error("robot '" + name_ + "': base pose's rotation is not a rotation matrix");
+  }
+  RobotModel robot = *this;
+  robot.links_.front().jointOrigin = pose;
+  return robot;
+}
+
 int RobotModel::linkIndex(const std::string& name) const {
   for (std::size_t i = 0; i < links_.size(); ++i) {
     if (links_[i].name == name) return static_cast<int>(i);

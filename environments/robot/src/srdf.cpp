@@ -58,6 +58,29 @@ std::string quoted(const std::vector<std::string>& names) {
   return s;
 }
 
+/// A `<virtual_joint>`; its type is fixed, floating or planar (any case, as srdfdom reads it).
+template <class Attribute>
+Srdf::VirtualJoint readVirtualJoint(const XMLElement* e, const Attribute& attribute,
+                                    const Srdf& srdf) {
+  Srdf::VirtualJoint j;
+  j.name = attribute(e, "name");
+  j.parentFrame = attribute(e, "parent_frame");
+  if (!j.parentFrame.empty() && j.parentFrame.front() == '/') j.parentFrame.erase(0, 1);
+  j.childLink = attribute(e, "child_link");
+  const std::string type = lowerCased(attribute(e, "type"));
+  if (type == "fixed") {
+    j.type = Srdf::VirtualJoint::Type::kFixed;
+  } else if (type == "floating") {
+    j.type = Srdf::VirtualJoint::Type::kFloating;
+  } else if (type == "planar") {
+    j.type = Srdf::VirtualJoint::Type::kPlanar;
+  } else {
+    throw Error(srdf.source() + ": " + at(e) + ": virtual joint '" + j.name + "' has type '" +
+                attribute(e, "type") + "' (known: fixed, floating, planar)");
+  }
+  return j;
+}
+
 }  // namespace
 
 void Srdf::fail(const std::string& message) const { throw Error(source_ + ": " + message); }
@@ -143,8 +166,9 @@ Srdf Srdf::fromString(const std::string& xml, const std::string& source) {
       const char* reason = e->Attribute("reason");
       srdf.disabled_.push_back(
           {attribute(e, "link1"), attribute(e, "link2"), reason ? std::string(reason) : ""});
-    } else if (kind == "virtual_joint" && srdf.virtualJointParentFrame_.empty()) {
-      srdf.virtualJointParentFrame_ = attribute(e, "parent_frame");
+    } else if (kind == "virtual_joint" && !srdf.virtualJoint_) {
+      srdf.virtualJoint_ = readVirtualJoint(e, attribute, srdf);
+      srdf.virtualJointParentFrame_ = srdf.virtualJoint_->parentFrame;
     }
     // end_effector, passive_joint, link_sphere_approximation, ...: ignored.
   }
@@ -319,6 +343,12 @@ std::vector<std::string> Srdf::validate(const RobotModel& robot) const {
         unknown.push_back(*l);
       }
     }
+  }
+  if (virtualJoint_ && virtualJoint_->childLink != robot.links().front().name) {
+    warnings.push_back(source_ + ": virtual joint '" + virtualJoint_->name + "': child_link '" +
+                       virtualJoint_->childLink + "' is not the root link '" +
+                       robot.links().front().name + "' of robot '" + robot.name() +
+                       "'; it cannot place the robot");
   }
   if (!unknown.empty()) {
     warnings.push_back(source_ + ": disable_collisions: ignored the pairs naming links robot '" +

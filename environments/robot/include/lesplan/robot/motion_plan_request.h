@@ -10,6 +10,7 @@
 
 #include "lesplan/core/types.h"
 #include "lesplan/robot/pose_goal.h"
+#include "lesplan/robot/srdf.h"
 
 namespace lesplan {
 
@@ -47,7 +48,9 @@ struct RequestOrientationConstraint {
 ///   and `planner_id` (optional; kept for reporting);
 /// - `start_state.joint_state` name[i] -> position[i] (moveit_msgs/RobotState; a length
 ///   mismatch or a repeated name is an error; non-empty attached_collision_objects are an
-///   error);
+///   error); `start_state.multi_dof_joint_state` may give the pose of the SRDF's virtual joint
+///   (the base pose, as in MoveItScene; it replaces the scene's for planning, as MoveIt applies
+///   the start state on top of the scene's state);
 /// - `goal_constraints`: exactly one moveit_msgs/Constraints entry (more: "only one goal
 ///   constraint set is supported") whose `joint_constraints` are the goal (each joint once;
 ///   tolerances >= 0, a missing one is kDefaultJointTolerance), or whose
@@ -65,10 +68,9 @@ struct RequestOrientationConstraint {
 /// Known and not used: workspace_parameters, pipeline_id, cartesian_speed_end_effector_link,
 /// cartesian_speed_limited_link, max_cartesian_speed, a constraint set's name and a joint
 /// constraint's weight (numbers must still be numbers); reference_trajectories with a warning
-/// (MotionPlanRequest::warnings) when non-empty; multi_dof_joint_state must pose its joints at
-/// the identity. Any other key, at any level, is an error "<source>:<line>: <key>: unknown key
-/// 'x' in <message>; did you mean 'y'? (known: ...)", as is a repeated key. Errors are
-/// lesplan::Error, one line: "<source>:<line>: <key>: <message>".
+/// (MotionPlanRequest::warnings) when non-empty. Any other key, at any level, is an error
+/// "<source>:<line>: <key>: unknown key 'x' in <message>; did you mean 'y'? (known: ...)", as is a
+/// repeated key. Errors are lesplan::Error, one line: "<source>:<line>: <key>: <message>".
 struct MotionPlanRequest {
   /// Tolerance of a JointConstraint that gives none (either side): 1e-3, the scale of MoveIt's
   /// default joint goal tolerance (its planning pipelines' default goal_joint_tolerance is 1e-4;
@@ -85,6 +87,9 @@ struct MotionPlanRequest {
   std::optional<double> maxVelocityScaling;
   std::optional<double> maxAccelerationScaling;
   std::map<std::string, double> startJoints;
+  /// The base pose (world <- root link) start_state.multi_dof_joint_state gives; nullopt when
+  /// it gives none (or the virtual joint is fixed).
+  std::optional<Eigen::Isometry3d> startBasePose;
   std::vector<JointGoal> goal;
   /// The pose goal (empty for a joint goal).
   std::vector<RequestPositionConstraint> positionGoal;
@@ -93,11 +98,14 @@ struct MotionPlanRequest {
   /// reference_trajectories), "<source>:<line>: <key>: ignored: ...".
   std::vector<std::string> warnings;
 
-  /// Reads the request file at `path`; messages start with the path.
-  static MotionPlanRequest fromYamlFile(const std::string& path);
+  /// Reads the request file at `path`; messages start with the path. `virtualJoint`: the SRDF's
+  /// virtual joint placing the robot's root link (Srdf::virtualJoint), if any.
+  static MotionPlanRequest fromYamlFile(const std::string& path,
+                                        const std::optional<Srdf::VirtualJoint>& virtualJoint = {});
   /// Parses YAML text; `source` starts every message.
-  static MotionPlanRequest fromYamlString(const std::string& text,
-                                          const std::string& source = "motion plan request");
+  static MotionPlanRequest fromYamlString(
+      const std::string& text, const std::string& source = "motion plan request",
+      const std::optional<Srdf::VirtualJoint>& virtualJoint = {});
 
   /// Whether the goal is a pose goal (position or orientation constraints).
   [[nodiscard]] bool hasPoseGoal() const {

@@ -26,7 +26,8 @@ struct MoveItStateChoice {
 /// A pose goal given instead of the request's goal (`lesplan plan --goal-pose`), as MoveIt's
 /// kinematic_constraints::constructGoalConstraints builds one: the origin of `link` within a
 /// sphere of radius positionTolerance around `position`, and its orientation within
-/// orientationTolerance per XYZ Euler angle of `orientation`, both in the planning (root) frame.
+/// orientationTolerance per XYZ Euler angle of `orientation`, both in the planning frame (the
+/// world: the robot's root frame unless a base pose moves the robot).
 struct MoveItPoseTarget {
   std::string link;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
@@ -77,6 +78,11 @@ struct MoveItProblemSpec {
 ///   held at the scene's robot_state (then the request's start_state) values; values of joints
 ///   the URDF declares fixed are ignored and listed in Environment::ignoredJoints (an error with
 ///   spec.strict); a name that is no joint of the URDF is an error naming the joint and the file;
+/// - the base pose (the SRDF virtual joint's pose, world <- root link): the request's
+///   start_state.multi_dof_joint_state, else the scene's robot_state one (MoveIt applies the
+///   start state on top of the scene's); the robot model carries it (RobotModel::withBasePose),
+///   so collision checking, pose goals and views place the robot there; scene obstacles posed in
+///   a robot link's frame are placed with the scene's base pose;
 /// - the allowed-collision matrix: adjacent links, the SRDF's disable_collisions and the scene's
 ///   allowed_collision_matrix;
 /// - the start from the request's start_state (without a request: the scene's robot_state, when
@@ -85,8 +91,9 @@ struct MoveItProblemSpec {
 ///   ball inside the tolerance box (a conservative point goal: every state it accepts satisfies the
 ///   constraints), else the box (unconstrained joints span their limits); or from its position and
 ///   orientation constraints, a PoseGoal (all on one link; regions and orientations given in
-///   'world', a link fixed to the root or a fixed_frame_transforms frame of the scene, posed in the
-///   root frame; the robot's held joints at their held positions);
+///   'world', a link fixed to the root (at the planned base pose) or a fixed_frame_transforms
+///   frame of the scene, posed in the world frame; the robot's held joints at their held
+///   positions);
 /// - objective: path length in joint space.
 /// Throws Error naming the file and the problem (unknown joints, unsupported constraints, ...).
 [[nodiscard]] std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec);

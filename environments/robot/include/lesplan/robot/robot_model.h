@@ -53,7 +53,8 @@ struct RobotLink {
   /// Name of the joint from the parent (empty for the root).
   std::string jointName;
   JointType jointType = JointType::kFixed;
-  /// Parent link frame -> joint frame (the URDF joint origin).
+  /// Parent link frame -> joint frame (the URDF joint origin). For the root: the base pose
+  /// (world <- root link; RobotModel::basePose), the identity unless set by withBasePose.
   Eigen::Isometry3d jointOrigin = Eigen::Isometry3d::Identity();
   /// Unit joint axis in the joint frame.
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
@@ -123,6 +124,15 @@ class RobotModel final {
   /// position.
   [[nodiscard]] RobotModel withHeldPositions(const std::map<std::string, double>& positions) const;
 
+  /// The same model with its root link posed at `pose` in the world (world <- root: the pose of
+  /// MoveIt's virtual joint, e.g. a mobile base): forward kinematics, and with it every consumer
+  /// of link poses (collision checkers, KinematicChain, PoseGoal), then give world-frame poses.
+  /// Throws Error unless `pose` is finite, its translation within kMaxGeometryMagnitude and its
+  /// linear part a rotation (orthonormal, determinant 1, within 1e-9).
+  [[nodiscard]] RobotModel withBasePose(const Eigen::Isometry3d& pose) const;
+  /// The base pose (world <- root link); the identity unless set by withBasePose.
+  [[nodiscard]] const Eigen::Isometry3d& basePose() const { return links_.front().jointOrigin; }
+
   [[nodiscard]] const std::string& name() const { return name_; }
   /// Number of active joints (the dimension of a configuration).
   [[nodiscard]] int dof() const { return static_cast<int>(jointNames_.size()); }
@@ -138,7 +148,8 @@ class RobotModel final {
   /// Index of the link named `name`; throws Error naming it when there is none.
   [[nodiscard]] int linkIndex(const std::string& name) const;
 
-  /// Forward kinematics: poses[i] = pose of links()[i] in the root frame for configuration q.
+  /// Forward kinematics: poses[i] = pose of links()[i] in the world frame (the root at
+  /// basePose()) for configuration q.
   /// Requires q.size() == dof() and poses.size() == numLinks() (checked; Error otherwise).
   /// Does not allocate.
   void forwardKinematics(ConstStateRef q, std::span<Eigen::Isometry3d> poses) const;

@@ -5,6 +5,7 @@
 /// (used only inside srdf.cpp).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,8 +25,8 @@ namespace lesplan {
 ///   <disable_collisions link1="panda_link0" link2="panda_link1" reason="Adjacent"/>
 /// </robot>
 /// ```
-/// Of `virtual_joint` only the first one's `parent_frame` is kept (the planning frame MoveIt
-/// uses); `end_effector`, `passive_joint` and any other elements are ignored. The
+/// Of `virtual_joint` only the first one is kept (MoveIt's root joint: its `parent_frame` is the
+/// planning frame); `end_effector`, `passive_joint` and any other elements are ignored. The
 /// document alone is checked for form (required attributes, numbers); the names it uses are
 /// checked against a robot by validate() and by the queries that take a robot.
 class Srdf final {
@@ -46,6 +47,17 @@ class Srdf final {
     std::string group;
     std::vector<std::pair<std::string, double>> values;
   };
+  /// The first `<virtual_joint name type parent_frame child_link>`: the joint placing the
+  /// robot's root link (child_link) in the world (parent_frame). A fixed one has no variables; a
+  /// floating one is a full pose (x, y, z, rotation); a planar one x, y and a rotation theta about
+  /// z (MoveIt's FixedJointModel, FloatingJointModel, PlanarJointModel).
+  struct VirtualJoint {
+    enum class Type { kFixed, kFloating, kPlanar };
+    std::string name;
+    Type type = Type::kFixed;
+    std::string parentFrame;
+    std::string childLink;
+  };
   /// One `<disable_collisions>`; `reason` as written (e.g. "Adjacent", "Never"; may be empty).
   struct DisabledCollision {
     std::string link1;
@@ -55,7 +67,8 @@ class Srdf final {
 
   /// Reads the SRDF file at `path`. Throws Error naming the file for an unreadable file,
   /// malformed XML, a root element other than `<robot>`, a missing attribute, a non-numeric
-  /// joint value, a duplicated group or a repeated (group_state, group) pair.
+  /// joint value, a duplicated group, a repeated (group_state, group) pair or a virtual joint
+  /// whose type is not fixed, floating or planar.
   static Srdf fromFile(const std::string& path);
   /// Parses SRDF text; `source` (a file name or a description) starts every error message.
   static Srdf fromString(const std::string& xml, const std::string& source = "srdf");
@@ -69,6 +82,8 @@ class Srdf final {
   [[nodiscard]] const std::string& virtualJointParentFrame() const {
     return virtualJointParentFrame_;
   }
+  /// The first `<virtual_joint>`; nullopt when the SRDF has none.
+  [[nodiscard]] const std::optional<VirtualJoint>& virtualJoint() const { return virtualJoint_; }
   [[nodiscard]] const std::vector<GroupState>& groupStates() const { return groupStates_; }
   [[nodiscard]] const std::vector<DisabledCollision>& disabledCollisions() const {
     return disabled_;
@@ -106,7 +121,8 @@ class Srdf final {
   /// must name groups of this document, without a subgroup cycle. Returns the warnings, one line
   /// each starting with the source (MoveIt warns about these and goes on): a `<robot name>`
   /// other than the URDF's, and disable_collisions naming links `robot` lacks (those pairs are
-  /// ignored).
+  /// ignored), and a virtual joint whose child_link is not the URDF's root link (MoveIt skips
+  /// such a joint; lesplan then refuses a multi_dof_joint_state naming it).
   [[nodiscard]] std::vector<std::string> validate(const RobotModel& robot) const;
 
  private:
@@ -128,6 +144,7 @@ class Srdf final {
   std::vector<GroupState> groupStates_;
   std::vector<DisabledCollision> disabled_;
   std::string virtualJointParentFrame_;
+  std::optional<VirtualJoint> virtualJoint_;
 };
 
 }  // namespace lesplan
