@@ -680,6 +680,48 @@ TEST_F(CliErrors, JobsDefaultToTheCpusTheProcessMayUse) {
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
 }
 
+// A scene's robot_state.multi_dof_joint_state that cannot place the base (the SRDF's virtual
+// joint): a joint that is not the virtual joint, more names than transforms, a frame other than
+// the virtual joint's parent frame, a zero quaternion. One line naming the file, line and key.
+TEST_F(CliErrors, MoveItMultiDofJointStateErrorsExit2) {
+  const std::string data = kRobotData + "/../../../tests/data/moveit";
+  auto plan = [&](const std::string& name, const std::string& multiDof) {
+    const fs::path scene = file(name, "robot_state:\n  multi_dof_joint_state:\n" + multiDof);
+    return std::vector<std::string>{"plan",
+                                    "--urdf",
+                                    kRobotData + "/panda.urdf",
+                                    "--srdf",
+                                    data + "/panda.srdf",
+                                    "--group",
+                                    "panda_arm",
+                                    "--scene",
+                                    scene.string(),
+                                    "--request",
+                                    data + "/problems/request0001.yaml",
+                                    "--iterations",
+                                    "10"};
+  };
+  expectQuickUsageError(
+      plan("name.yaml", "    joint_names: [base_joint]\n    transforms: [{}]\n"),
+      {"name.yaml:3: robot_state.multi_dof_joint_state.joint_names[0]: unknown multi-DOF joint "
+       "'base_joint'",
+       "(known: the SRDF's virtual joint 'virtual_joint')"});
+  expectQuickUsageError(
+      plan("count.yaml", "    joint_names: [virtual_joint, x]\n    transforms: [{}]\n"),
+      {"count.yaml:4: robot_state.multi_dof_joint_state.transforms: 1 transforms for 2 joint "
+       "names"});
+  expectQuickUsageError(plan("frame.yaml",
+                             "    header: {frame_id: odom}\n    joint_names: [virtual_joint]\n"
+                             "    transforms: [{}]\n"),
+                        {"frame.yaml:3: robot_state.multi_dof_joint_state.header.frame_id",
+                         "frame 'odom'", "parent frame 'world'"});
+  expectQuickUsageError(
+      plan("zero.yaml",
+           "    joint_names: [virtual_joint]\n    transforms: [{rotation: [0, 0, 0, 0]}]\n"),
+      {"zero.yaml:4: robot_state.multi_dof_joint_state.transforms[0].rotation: zero or "
+       "non-finite quaternion"});
+}
+
 TEST_F(CliErrors, MoveItSceneCapsExit2BeforeReadingTheObjects) {
   const std::string data = kRobotData + "/../../../tests/data/moveit";
   auto plan = [&](const fs::path& scene) {

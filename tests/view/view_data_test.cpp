@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "lesplan/lesplan.h"
+#include "lesplan/robot/allowed_collision_matrix.h"
 #include "lesplan/robot/robot_world.h"
 #include "lesplan/robot/scene.h"
 #include "test_util.h"
@@ -127,6 +128,33 @@ TEST(ViewData, PandaPosesAreTheForwardKinematicsAtEveryFrame) {
     for (std::size_t m = 0; m < prims.size(); ++m) {
       expectSamePose(poseOf(j["links"][static_cast<std::size_t>(k)]["shapes"][m]["pose"]),
                      prims[m].origin, 1e-12);
+    }
+  }
+}
+
+// A robot whose base is moved (MoveIt's virtual joint pose): robot.json's link poses are in the
+// world frame, the base pose times the poses of the robot at the identity.
+TEST(ViewData, MovedBaseMovesEveryLinkPose) {
+  const auto env = environment("panda-shelf");
+  const RobotModel& still = robotWorld(*env).robot();
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() << 1.0, -0.5, 0.2;
+  base.linear() = Eigen::AngleAxisd(0.6, Eigen::Vector3d(0, 0.6, 0.8)).toRotationMatrix();
+  RobotModel moved = still.withBasePose(base);
+  AllowedCollisionMatrix acm = adjacentLinkPairs(moved);
+  const RobotWorld world(std::move(moved), Scene{}, 0.0, 0.01, std::move(acm));
+  const PathAndTree pt = pathAndTree(*env);
+  const json j = robotJson(world, {}, pt.path, pt.tree);
+  std::vector<Eigen::Isometry3d> fk(static_cast<std::size_t>(still.numLinks()));
+  for (const json& f : j["frames"]) {
+    const std::vector<double> qv = f["q"];
+    still.forwardKinematics(
+        Eigen::Map<const State>(qv.data(), static_cast<Eigen::Index>(qv.size())), fk);
+    // Each quaternion component is rounded to kPoseResolution: its rotation matrix is within
+    // about 4 such steps per component, 8 in norm.
+    expectSamePose(poseOf(f["poses"][0]), base, 8 * kPoseResolution);
+    for (std::size_t k = 0; k < fk.size(); ++k) {
+      expectSamePose(poseOf(f["poses"][k]), base * fk[k], 8 * kPoseResolution);
     }
   }
 }
