@@ -206,6 +206,46 @@ TEST(Srdf, Errors) {
 // An SRDF written for another robot: a group naming joints or links the URDF lacks is an error
 // naming all of them; another <robot name> and disable_collisions of unknown links are warnings
 // (MoveIt warns and goes on), and those pairs are not added.
+// The first <virtual_joint>: name, type (any case), parent frame and child link; an unknown type
+// is an error, a child_link other than the URDF's root a warning.
+TEST(Srdf, VirtualJoint) {
+  const Srdf shipped = Srdf::fromFile(dataFile("panda.srdf"));
+  ASSERT_TRUE(shipped.virtualJoint());
+  EXPECT_EQ(shipped.virtualJoint()->name, "virtual_joint");
+  EXPECT_EQ(shipped.virtualJoint()->type, Srdf::VirtualJoint::Type::kFixed);
+  EXPECT_EQ(shipped.virtualJoint()->parentFrame, "world");
+  EXPECT_EQ(shipped.virtualJoint()->childLink, "panda_link0");
+  EXPECT_EQ(shipped.virtualJointParentFrame(), "world");
+  auto with = [](const std::string& joints) {
+    return Srdf::fromString("<robot name=\"panda\">" + joints + "</robot>", "v.srdf");
+  };
+  const Srdf two = with(
+      "<virtual_joint name=\"base\" type=\"Planar\" parent_frame=\"/odom\" "
+      "child_link=\"panda_link0\"/><virtual_joint name=\"other\" type=\"floating\" "
+      "parent_frame=\"world\" child_link=\"panda_link0\"/>");
+  EXPECT_EQ(two.virtualJoint()->name, "base");
+  EXPECT_EQ(two.virtualJoint()->type, Srdf::VirtualJoint::Type::kPlanar);
+  EXPECT_EQ(two.virtualJoint()->parentFrame, "odom");
+  EXPECT_TRUE(two.validate(panda()).empty());
+  EXPECT_FALSE(with("").virtualJoint());
+  EXPECT_EQ(errorOf([&] {
+              (void)with(
+                  "<virtual_joint name=\"v\" type=\"revolute\" parent_frame=\"world\" "
+                  "child_link=\"panda_link0\"/>");
+            }),
+            "v.srdf: <virtual_joint> at line 1: virtual joint 'v' has type 'revolute' (known: "
+            "fixed, floating, planar)");
+  const std::vector<std::string> w =
+      with(
+          "<virtual_joint name=\"v\" type=\"floating\" parent_frame=\"world\" "
+          "child_link=\"panda_link3\"/>")
+          .validate(panda());
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0],
+            "v.srdf: virtual joint 'v': child_link 'panda_link3' is not the root link "
+            "'panda_link0' of robot 'panda'; it cannot place the robot");
+}
+
 TEST(Srdf, AnotherRobotsSrdf) {
   const Srdf other = Srdf::fromString(
       "<robot name=\"ur5\"><group name=\"arm\"><joint name=\"panda_joint1\"/></group>"
