@@ -17,7 +17,8 @@ const ParamSet<ConnectOptions>& ConnectOptions::paramSet() {
                "state units")
           .add("goal_samples", &ConnectOptions::goalSamples,
                ParamRange::closed(1.0, static_cast<double>(kMaxGoalSamples)),
-               "goal-tree roots drawn from a goal region without explicit goal states");
+               "goal-tree roots of a goal region without explicit goal states: the valid ones "
+               "nearest the start among 3x as many drawn");
   return set;
 }
 
@@ -62,7 +63,7 @@ void ConnectGrowth::setupGoalTree(GraphContext& context, Rng& rng) {
   const int d = context.view.space.dimension();
   goalGraph_ = std::make_unique<ConnectivityGraph>(d);
   goalNearest_ = context.nearest.makeEmpty(*goalGraph_);
-  addGoalRoots(context.view.goal, options_.goalSamples, rng, target_,
+  addGoalRoots(context.view.goal, context.view.startState, options_.goalSamples, rng, target_,
                [&](ConstStateRef x) { return addRoot(x, context); });
   if (goalGraph_->numVertices() == 0) {
     dropGoalTree();  // nothing to grow from: Extend (documented fallback)

@@ -27,7 +27,8 @@ const ParamSet<LeanConnectOptions>& LeanConnectOptions::paramSet() {
                "dynamic domain: the smallest radius", "state units")
           .add("goal_samples", &O::goalSamples,
                ParamRange::closed(1.0, static_cast<double>(kMaxGoalSamples)),
-               "goal-tree roots drawn from a goal region without explicit goal states");
+               "goal-tree roots of a goal region without explicit goal states: the valid ones "
+               "nearest the start among 3x as many drawn");
   return set;
 }
 
@@ -77,7 +78,8 @@ void LeanConnectGrowth::setup(GraphContext& context, Rng& rng) {
     goal_.add(x, Tree::kNoParent);
     return true;
   };
-  addGoalRoots(context.view.goal, options_.goalSamples, rng, steered_, addRoot);
+  addGoalRoots(context.view.goal, context.view.startState, options_.goalSamples, rng, steered_,
+               addRoot);
   if (goal_.size() == 0) return dropTrees();  // nothing to grow from: Extend (documented)
   phase_ = Phase::kBidirectional;
   a_ = &goal_;

@@ -22,7 +22,9 @@ add_test(NAME readme.SyncCheckRefusesAnUncompiledBlock
           --sources ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.cpp)
 set_tests_properties(readme.SyncCheckRefusesAnUncompiledBlock PROPERTIES
   PASS_REGULAR_EXPRESSION "uncompiled_block.md:5: cpp block not in any source")
-# Every relative link of README.md and docs/ names a file and heading that exist.
+# Every relative link of README.md, docs/, BENCHMARKS.md and RESULTS.md names a file and heading
+# that exist.
 add_test(NAME readme.LinksResolve
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_links.py
-          ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs)
+          ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs ${CMAKE_SOURCE_DIR}/BENCHMARKS.md
+          ${CMAKE_SOURCE_DIR}/RESULTS.md)

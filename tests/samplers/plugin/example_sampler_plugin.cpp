@@ -5,6 +5,7 @@
 // radius radius_factor * eta around a random vertex of the current best path (local biasing in
 // the spirit of Akgun & Stilman 2011); otherwise a uniform sample of the bounds. It keeps a count
 // of the tree changes it was told about, as any sampler may.
+#include <lesplan/core/params.h>
 #include <lesplan/core/registry.h>
 #include <lesplan/core/sampler.h>
 
@@ -14,16 +15,34 @@
 
 namespace example {
 
+/// Each parameter declared once, with its default, range and doc (the registry entry and
+/// `lesplan list` come from it).
+struct PathBallOptions {
+  double probability = 0.3;
+  double radiusFactor = 1.0;
+
+  static const lesplan::ParamSet<PathBallOptions>& paramSet() {
+    static const lesplan::ParamSet<PathBallOptions> set =
+        lesplan::ParamSet<PathBallOptions>("sampler 'example-path-ball'")
+            .add("probability", &PathBallOptions::probability, lesplan::ParamRange::closed(0, 1),
+                 "probability of a path-ball sample")
+            .add("radius_factor", &PathBallOptions::radiusFactor,
+                 lesplan::ParamRange::greaterThan(0.0), "ball radius in units of eta");
+    return set;
+  }
+};
+
 class PathBallSampler final : public lesplan::Sampler {
  public:
-  PathBallSampler(double probability, double radiusFactor)
-      : probability_(probability), radiusFactor_(radiusFactor) {}
+  using Options = PathBallOptions;
+  explicit PathBallSampler(PathBallOptions options)
+      : options_(PathBallOptions::paramSet().validated(options)) {}
 
  protected:
   void doSetup(const lesplan::PlannerView& view) override { ball_.resize(view.space.dimension()); }
   void doSample(const lesplan::PlannerView& view, lesplan::Rng& rng,
                 lesplan::StateRef out) override {
-    if (rng.uniform01() < probability_ && view.bestGoal.valid()) {
+    if (rng.uniform01() < options_.probability && view.bestGoal.valid()) {
       path_.clear();
       for (lesplan::VertexId v = view.bestGoal;
            v.valid() && path_.size() <= view.graph.numVertices(); v = view.graph.parent(v)) {
@@ -31,7 +50,7 @@ class PathBallSampler final : public lesplan::Sampler {
       }
       const lesplan::VertexId centre = path_[rng.uniformIndex(path_.size())];
       rng.unitBall(ball_);
-      out = view.graph.state(centre) + radiusFactor_ * view.eta * ball_;
+      out = view.graph.state(centre) + options_.radiusFactor * view.eta * ball_;
       view.space.clamp(out);
       ++pathSamples_;
       return;
@@ -47,7 +66,7 @@ class PathBallSampler final : public lesplan::Sampler {
   }
 
  private:
-  double probability_, radiusFactor_;
+  PathBallOptions options_;
   lesplan::State ball_;
   std::vector<lesplan::VertexId> path_;
   std::int64_t pathSamples_ = 0, changesSeen_ = 0;
@@ -57,22 +76,7 @@ class PathBallSampler final : public lesplan::Sampler {
 
 extern "C" __attribute__((visibility("default"))) void lesplan_register_plugin(
     lesplan::Registries& registries) {
-  // The lower-level form of a registration: the specs written out (with their ranges, so the
-  // registry refuses bad values) and a factory reading the resolved values.
-  using lesplan::ParamRange;
-  using lesplan::ParamType;
-  lesplan::ParamSpec probability{"probability", ParamType::kDouble, 0.3,
-                                 "probability of a path-ball sample"};
-  probability.range = ParamRange::closed(0.0, 1.0);
-  lesplan::ParamSpec radius{"radius_factor", ParamType::kDouble, 1.0,
-                            "ball radius in units of eta"};
-  radius.range = ParamRange::greaterThan(0.0);
-  registries.samplers.add(
-      {"example-path-ball",
-       "plugin example: uniform in a ball around a random vertex of the best path, else uniform",
-       {probability, radius},
-       [](const lesplan::Params& p) -> std::unique_ptr<lesplan::Sampler> {
-         return std::make_unique<example::PathBallSampler>(p.getDouble("probability"),
-                                                           p.getDouble("radius_factor"));
-       }});
+  registries.samplers.addModule<example::PathBallSampler>(
+      "example-path-ball",
+      "plugin example: uniform in a ball around a random vertex of the best path, else uniform");
 }
