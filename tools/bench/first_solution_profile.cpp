@@ -7,12 +7,13 @@
 //
 // Every SETS_DIR/SCENARIO/sceneNNNN.yaml + requestNNNN.yaml pair is loaded once (collision
 // `spheres`, resolution 0.01); per seed, a planner (informed sampler, rrt-sharp, goal bias 0.05,
-// the growth module GROWTH) is built REPEATS times and run until its first solution (or 1 s), so
-// that later runs see warm caches; the last run's planning time is kept. Prints one line per
-// scenario (median, 95th percentile, worst, unsolved) and, under callgrind, only the planning
-// runs are counted (FIRST_SOLUTION_PROFILE_ROWS=1 in the environment also prints one row per
-// run on stderr: scenario,id,seed,us): valgrind --tool=callgrind --toggle-collect='*measuredRun*'
-// ...
+// the growth module GROWTH) is built REPEATS times and run until its first solution (or 1 s;
+// FIRST_SOLUTION_PROFILE_SECONDS=S in the environment sets another limit, e.g. under callgrind,
+// where runs are slower), so that later runs see warm caches; the last run's planning time is
+// kept. Prints one line per scenario (median, 95th percentile, worst, unsolved) and, under
+// callgrind, only the planning runs are counted (FIRST_SOLUTION_PROFILE_ROWS=1 in the
+// environment also prints one row per run on stderr: scenario,id,seed,us,iterations,motion
+// checks,state checks): valgrind --tool=callgrind --toggle-collect='*measuredRun*' ...
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,10 +31,11 @@ namespace {
 using namespace lesplan;
 namespace fs = std::filesystem;
 
-/// Runs until the first solution; not inlined, so that callgrind can count it alone.
-__attribute__((noinline)) double measuredRun(Planner& planner) {
+/// Runs until the first solution or `seconds`; not inlined, so that callgrind can count it
+/// alone.
+__attribute__((noinline)) double measuredRun(Planner& planner, double seconds) {
   Termination t;
-  t.seconds = 1.0;
+  t.seconds = seconds;
   t.targetCost = 1e300;  // any solution ends the run
   return planner.run(t).firstSolutionTime;
 }
@@ -70,6 +72,8 @@ int main(int argc, char** argv) {
   const double resolution = argc > 9 ? std::stod(argv[9]) : 0.01;
   const double goalBias = argc > 10 ? std::stod(argv[10]) : 0.05;
   const std::string sampler = argc > 11 ? argv[11] : "informed";
+  const char* limit = std::getenv("FIRST_SOLUTION_PROFILE_SECONDS");
+  const double seconds = limit != nullptr ? std::stod(limit) : 1.0;
   std::vector<fs::path> scenarios;
   for (const auto& e : fs::directory_iterator(argv[1])) {
     if (e.is_directory()) scenarios.push_back(e.path());
@@ -93,6 +97,7 @@ int main(int argc, char** argv) {
         const auto env = makeMoveItEnvironment(spec);
         for (int seed = 1; seed <= seeds; ++seed) {
           double t = 0.0;
+          PlannerStats last;
           for (int r = 0; r < repeats; ++r) {
             PipelineSpec pipeline;
             pipeline.growth = {argv[5], {}};
@@ -105,12 +110,16 @@ int main(int argc, char** argv) {
             pipeline.goalBias = goalBias;
             pipeline.seed = static_cast<std::uint64_t>(seed);
             auto planner = buildPlanner(builtinRegistries(), *env, pipeline);
-            t = measuredRun(*planner);
-            if (r + 1 == repeats) counts.add(planner->stats());
+            t = measuredRun(*planner, seconds);
+            last = planner->stats();
           }
+          counts.add(last);
           if (std::getenv("FIRST_SOLUTION_PROFILE_ROWS") != nullptr) {
-            std::fprintf(stderr, "%s,%s,%d,%.1f\n", dir.filename().c_str(), files.id.c_str(), seed,
-                         1e6 * t);
+            std::fprintf(stderr, "%s,%s,%d,%.1f,%llu,%llu,%llu\n", dir.filename().c_str(),
+                         files.id.c_str(), seed, 1e6 * t,
+                         static_cast<unsigned long long>(last.iterations),
+                         static_cast<unsigned long long>(last.motionChecks),
+                         static_cast<unsigned long long>(last.stateChecks));
           }
           if (t < 1e300) {
             times.push_back(t);
