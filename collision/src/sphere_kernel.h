@@ -130,12 +130,15 @@ struct WorldView {
 
 /// The growths of a screening call (Kernel::screen): in lane k, every radius of link l grows by
 /// linkSpeed[l] half[k] + margin[k] in its tests against the world, and every sum of the radii
-/// of checked pair p (RobotView::pairs) by pairSpeed[p] half[k] + margin[k].
+/// of checked pair p (RobotView::pairs) by pairSpeed[p] half[k] + margin[k]. stopLanes: lane
+/// bits whose hit ends the call (the caller stops at it): once one of them is found to collide,
+/// the call may return with the other lanes' bits incomplete.
 struct Growth {
   const float* linkSpeed;  ///< per link
   const float* pairSpeed;  ///< per pair
   const float* half;       ///< kLanes
   const float* margin;     ///< kLanes
+  unsigned stopLanes = 0;
 };
 
 /// One compiled kernel (an instruction set).
@@ -151,6 +154,7 @@ struct Kernel {
   /// collide with the radii grown as `growth` says. With zero growth a lane's answer is
   /// collides()'s for that configuration alone; a lane whose growths bound how far the robot
   /// moves over a stretch of a motion says whether the stretch may collide (SphereMotionRates).
+  /// When a lane of growth.stopLanes collides, the bits hold it and may miss other lanes.
   unsigned (*screen)(const RobotView& robot, const WorldView& world, const float* q,
                      const Growth& growth, float* scratch);
   /// Whether the single configuration x (numVariables doubles, each rounded to float) collides:

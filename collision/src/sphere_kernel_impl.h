@@ -64,9 +64,9 @@ struct Grown {
 };
 
 /// What a batch check looks for: FirstHit stops at the first hit in any lane (the answer of
-/// Kernel::collides); EveryLane finds which lanes hit, and stops once all of them have
-/// (Kernel::screen). add() records a test's lane bits and says whether to stop; open() is the
-/// lanes whose answer is still unknown.
+/// Kernel::collides); EveryLane finds which lanes hit, and stops once all of them have or one of
+/// its stop lanes has (Kernel::screen, Growth::stopLanes). add() records a test's lane bits and
+/// says whether to stop; open() is the lanes whose answer is still unknown.
 struct FirstHit {
   static constexpr bool kFirst = true;
   unsigned hits = 0;
@@ -79,11 +79,12 @@ struct FirstHit {
 struct EveryLane {
   static constexpr bool kFirst = false;
   unsigned hits = 0;
+  unsigned stop = 0;
   static constexpr unsigned kAll = (1u << kW) - 1u;
   unsigned open() const { return kAll & ~hits; }
   bool add(unsigned bits) {
     hits |= bits;
-    return (hits & kAll) == kAll;
+    return (hits & kAll) == kAll || (bits & stop) != 0;
   }
 };
 
@@ -283,6 +284,7 @@ inline bool collidesLanes(const RobotView& robot, const WorldView& world, const 
 inline unsigned screenLanes(const RobotView& robot, const WorldView& world, const float* q,
                             const Growth& growth, float* raw) {
   EveryLane acc;
+  acc.stop = growth.stopLanes;
   const Grown g{growth.linkSpeed, growth.pairSpeed, loadLanes(growth.half),
                 loadLanes(growth.margin)};
   checkLanes(robot, world, q, kW, raw, g, acc);

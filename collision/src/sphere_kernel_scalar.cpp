@@ -43,8 +43,11 @@ unsigned screen(const RobotView& robot, const WorldView& world, const float* q,
                 const Growth& growth, float* scratch) {
   unsigned bits = 0;
   for (int k = 0; k < kLanes; ++k) {
-    const Growth lane{growth.linkSpeed, growth.pairSpeed, growth.half + k, growth.margin + k};
-    bits |= screenLanes(robot, world, q + k, lane, scratch) << k;
+    const unsigned stop = (growth.stopLanes >> k) & 1u;
+    const Growth lane{growth.linkSpeed, growth.pairSpeed, growth.half + k, growth.margin + k, stop};
+    const unsigned hit = screenLanes(robot, world, q + k, lane, scratch);
+    bits |= hit << k;
+    if ((hit & stop) != 0) break;
   }
   return bits;
 }

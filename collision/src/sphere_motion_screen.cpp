@@ -33,9 +33,9 @@ bool MotionScreen::valid(ConstStateRef a, ConstStateRef b, long n, const Deadlin
     absDelta_[v] = std::abs(delta);
     step_[v] = delta / static_cast<double>(n);
   }
+  if (n >= kLanes && probeCollides(a, n, checked, scratch)) return false;
   rates_.speeds(absDelta_.data(), speed_.data());
-  const Growth growth{speed_.data(), speed_.data() + rates_.numLinks(), half_.f, laneMargin_.f};
-  if (n >= kLanes && probeCollides(a, n, growth, checked, scratch)) return false;
+  Growth growth{speed_.data(), speed_.data() + rates_.numLinks(), half_.f, laneMargin_.f};
   queue_.clear();
   queue_.push_back({1, n});
   std::size_t head = 0;
@@ -48,7 +48,8 @@ bool MotionScreen::valid(ConstStateRef a, ConstStateRef b, long n, const Deadlin
       untilPoll = kDeadlinePollBatches;
     }
     const int lanes = takeBatch(head, lane);
-    fillBatch(a, n, lane, lanes);
+    // A single state that collides ends the motion, so the kernel may stop at it.
+    growth.stopLanes = fillBatch(a, n, lane, lanes);
     checked += static_cast<std::uint64_t>(lanes);
     unsigned bits = kernel_->screen(*robot_, *world_, q_.front().f, growth, scratch);
     for (bits &= (1u << lanes) - 1u; bits != 0; bits &= bits - 1) {
@@ -67,10 +68,10 @@ bool MotionScreen::valid(ConstStateRef a, ConstStateRef b, long n, const Deadlin
 }
 
 /// Whether one of kLanes states spread evenly over the motion, the last b, collides (checked
-/// exactly, as single states): most motions that collide do so at one of them (VAMP's rake),
-/// and are then refused by one kernel call instead of a descent through stretches.
-bool MotionScreen::probeCollides(ConstStateRef a, long n, const Growth& growth,
-                                 std::uint64_t& checked, float* scratch) {
+/// exactly, as single states, up to the first hit): most motions that collide do so at one of
+/// them (VAMP's rake), and are then refused by one kernel call instead of a descent through
+/// stretches.
+bool MotionScreen::probeCollides(ConstStateRef a, long n, std::uint64_t& checked, float* scratch) {
   Stretch lane[kLanes];
   for (int k = 0; k < kLanes; ++k) {
     const long i = (static_cast<long>(k) + 1) * n / kLanes;
@@ -78,8 +79,7 @@ bool MotionScreen::probeCollides(ConstStateRef a, long n, const Growth& growth,
   }
   fillBatch(a, n, lane, kLanes);
   checked += kLanes;
-  const unsigned bits = kernel_->screen(*robot_, *world_, q_.front().f, growth, scratch);
-  return (bits & ((1u << kLanes) - 1u)) != 0;
+  return kernel_->collides(*robot_, *world_, q_.front().f, kLanes, scratch);
 }
 
 /// Up to kLanes stretches from the queue's head; while lanes are left, the widest of them is
@@ -102,9 +102,12 @@ int MotionScreen::takeBatch(std::size_t& head, Stretch* lane) {
 }
 
 /// The lanes' configurations (each stretch's middle) and the half-widths (in t) and margins
-/// of their growths (0 for a single state). Lanes beyond `lanes` repeat the first.
-void MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes) {
+/// of their growths (0 for a single state). Lanes beyond `lanes` repeat the first. Returns the
+/// lane bits of the single states among the first `lanes`.
+unsigned MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes) {
   double middle[kLanes];
+  unsigned single = 0;
+  for (int k = 0; k < lanes; ++k) single |= lane[k].lo == lane[k].hi ? 1u << k : 0u;
   for (int k = 0; k < kLanes; ++k) {
     const Stretch& s = lane[k < lanes ? k : 0];
     middle[k] = 0.5 * static_cast<double>(s.lo + s.hi);
@@ -117,6 +120,7 @@ void MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, int l
     float* out = q_[v].f;
     for (int k = 0; k < kLanes; ++k) out[k] = static_cast<float>(from + step * middle[k]);
   }
+  return single;
 }
 
 const float* MotionScreen::speeds(ConstStateRef a, ConstStateRef b) {

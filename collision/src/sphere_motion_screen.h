@@ -73,10 +73,9 @@ class MotionScreen {
     long lo, hi;
   };
 
-  bool probeCollides(ConstStateRef a, long n, const Growth& growth, std::uint64_t& checked,
-                     float* scratch);
+  bool probeCollides(ConstStateRef a, long n, std::uint64_t& checked, float* scratch);
   int takeBatch(std::size_t& head, Stretch* lane);
-  void fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes);
+  unsigned fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes);
 
   const Kernel* kernel_ = nullptr;
   const RobotView* robot_ = nullptr;
