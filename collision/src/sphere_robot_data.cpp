@@ -15,20 +15,27 @@ Eigen::Matrix3d alignZ(const Eigen::Vector3d& axis) {
   return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
 }
 
-/// For a rotation within 1e-12 of a signed permutation: the row of each column's nonzero entry,
-/// with `snapped` set to the exact permutation; otherwise {-1, -1, -1}.
+/// How far from a signed permutation a joint origin's rotation may be to be taken as one: 1e-9,
+/// a thousandth of float32's resolution, so that the kernel's float poses are those of the exact
+/// rotation. URDF files write pi/2 with 11 decimals (1.57079632679, 4.9e-12 off) as often as with
+/// 16.
+constexpr double kPermutationTolerance = 1e-9;
+
+/// For a rotation within kPermutationTolerance of a signed permutation: the row of each column's
+/// nonzero entry, with `snapped` set to the exact permutation; otherwise {-1, -1, -1}.
 std::array<int, 3> signedPermutation(const Eigen::Matrix3d& r, Eigen::Matrix3d& snapped) {
   std::array<int, 3> perm{-1, -1, -1};
   Eigen::Matrix3d exact = Eigen::Matrix3d::Zero();
   for (int j = 0; j < 3; ++j) {
     for (int k = 0; k < 3; ++k) {
-      if (std::abs(std::abs(r(k, j)) - 1.0) < 1e-12) {
+      if (std::abs(std::abs(r(k, j)) - 1.0) < kPermutationTolerance) {
         perm[static_cast<std::size_t>(j)] = k;
         exact(k, j) = r(k, j) > 0 ? 1.0 : -1.0;
       }
     }
   }
-  if ((r - exact).cwiseAbs().maxCoeff() > 1e-12 || perm[0] < 0 || perm[1] < 0 || perm[2] < 0) {
+  if ((r - exact).cwiseAbs().maxCoeff() > kPermutationTolerance || perm[0] < 0 || perm[1] < 0 ||
+      perm[2] < 0) {
     return {-1, -1, -1};
   }
   snapped = exact;

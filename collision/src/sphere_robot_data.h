@@ -40,7 +40,7 @@ struct RobotData {
   int numLeadPairs = 0;        ///< RobotView::numLeadPairs (at most the pairs there are)
 
   /// A body moved by `variable` (a rotation about, or with `prismatic` a translation along, its
-  /// frame's z axis) after `origin` from body `parent`'s frame; an origin's rotation within 1e-12
+  /// frame's z axis) after `origin` from body `parent`'s frame; an origin's rotation within 1e-9
   /// of a signed permutation is snapped to it. Returns the body's index.
   int addBody(int parent, int variable, bool prismatic, const Eigen::Isometry3d& origin);
   /// A link of `body` with `spheres` and bounding sphere `b`, all in the body frame.
