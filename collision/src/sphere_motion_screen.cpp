@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace lesplan::spheres {
 
@@ -115,11 +118,27 @@ unsigned MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, i
         static_cast<float>(0.5 * static_cast<double>(s.hi - s.lo) / static_cast<double>(n));
     laneMargin_.f[k] = s.hi == s.lo ? 0.0f : screenMargin_;
   }
+#if defined(__SSE2__)
+  // The same products, sums and roundings as below, two lanes per instruction.
+  static_assert(kLanes % 4 == 0);
+  __m128d m[kLanes / 2];
+  for (int j = 0; j < kLanes / 2; ++j) m[j] = _mm_loadu_pd(middle + 2 * j);
+  for (int v = 0; v < dof_; ++v) {
+    const __m128d from = _mm_set1_pd(a[v]), step = _mm_set1_pd(step_[v]);
+    float* out = q_[v].f;
+    for (int j = 0; j < kLanes / 2; j += 2) {
+      const __m128 lo = _mm_cvtpd_ps(_mm_add_pd(from, _mm_mul_pd(step, m[j])));
+      const __m128 hi = _mm_cvtpd_ps(_mm_add_pd(from, _mm_mul_pd(step, m[j + 1])));
+      _mm_store_ps(out + 2 * j, _mm_movelh_ps(lo, hi));
+    }
+  }
+#else
   for (int v = 0; v < dof_; ++v) {
     const double from = a[v], step = step_[v];
     float* out = q_[v].f;
     for (int k = 0; k < kLanes; ++k) out[k] = static_cast<float>(from + step * middle[k]);
   }
+#endif
   return single;
 }
 
