@@ -75,12 +75,11 @@ bool MotionScreen::valid(ConstStateRef a, ConstStateRef b, long n, const Deadlin
 /// them (VAMP's rake), and are then refused by one kernel call instead of a descent through
 /// stretches.
 bool MotionScreen::probeCollides(ConstStateRef a, long n, std::uint64_t& checked, float* scratch) {
-  Stretch lane[kLanes];
+  double state[kLanes];  // as fillBatch's middles of single states, without their growths
   for (int k = 0; k < kLanes; ++k) {
-    const long i = (static_cast<long>(k) + 1) * n / kLanes;
-    lane[k] = {i, i};
+    state[k] = static_cast<double>((static_cast<long>(k) + 1) * n / kLanes);
   }
-  fillBatch(a, n, lane, kLanes);
+  fillLanes(a, state);
   checked += kLanes;
   return kernel_->collides(*robot_, *world_, q_.front().f, kLanes, scratch);
 }
@@ -118,6 +117,12 @@ unsigned MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, i
         static_cast<float>(0.5 * static_cast<double>(s.hi - s.lo) / static_cast<double>(n));
     laneMargin_.f[k] = s.hi == s.lo ? 0.0f : screenMargin_;
   }
+  fillLanes(a, middle);
+  return single;
+}
+
+/// The lanes' configurations a + t_k (b - a), t_k = middle[k] / n.
+void MotionScreen::fillLanes(ConstStateRef a, const double* middle) {
 #if defined(__SSE2__)
   // The same products, sums and roundings as below, two lanes per instruction.
   static_assert(kLanes % 4 == 0);
@@ -139,7 +144,6 @@ unsigned MotionScreen::fillBatch(ConstStateRef a, long n, const Stretch* lane, i
     for (int k = 0; k < kLanes; ++k) out[k] = static_cast<float>(from + step * middle[k]);
   }
 #endif
-  return single;
 }
 
 const float* MotionScreen::speeds(ConstStateRef a, ConstStateRef b) {

@@ -76,6 +76,7 @@ class MotionScreen {
   bool probeCollides(ConstStateRef a, long n, std::uint64_t& checked, float* scratch);
   int takeBatch(std::size_t& head, Stretch* lane);
   unsigned fillBatch(ConstStateRef a, long n, const Stretch* lane, int lanes);
+  void fillLanes(ConstStateRef a, const double* middle);
 
   const Kernel* kernel_ = nullptr;
   const RobotView* robot_ = nullptr;
