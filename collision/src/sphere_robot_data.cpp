@@ -16,9 +16,8 @@ Eigen::Matrix3d alignZ(const Eigen::Vector3d& axis) {
 }
 
 /// How far from a signed permutation a joint origin's rotation may be to be taken as one: 1e-9,
-/// a thousandth of float32's resolution, so that the kernel's float poses are those of the exact
-/// rotation. URDF files write pi/2 with 11 decimals (1.57079632679, 4.9e-12 off) as often as with
-/// 16.
+/// below float32's resolution (6e-8), in which the kernel poses the bodies. Some URDF files
+/// write pi/2 with 11 decimals (VAMP's panda_spherized.urdf: 1.57079632679, 4.9e-12 off).
 constexpr double kPermutationTolerance = 1e-9;
 
 /// For a rotation within kPermutationTolerance of a signed permutation: the row of each column's
