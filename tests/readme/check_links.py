@@ -10,15 +10,7 @@ import os
 import re
 import sys
 
-
-def markdown_files(docs):
-    files = []
-    for doc in docs:
-        if os.path.isdir(doc):
-            files += sorted(os.path.join(doc, f) for f in os.listdir(doc) if f.endswith(".md"))
-        else:
-            files.append(doc)
-    return files
+from check_readme_sync import markdown_files
 
 
 def prose(path):

@@ -36,6 +36,25 @@ const std::string kCliDoc = LESPLAN_CLI_DOC;
 /// Every command runs under timeout(1): a hang fails the test in this many seconds.
 const std::string kTimeoutSeconds = "60";
 
+/// `plan` of the shipped Panda problem (panda.urdf, panda.srdf, group panda_arm, its first
+/// request) with `scene` as the scene, 10 iterations.
+std::vector<std::string> pandaScenePlan(const fs::path& scene) {
+  const std::string data = kRobotData + "/../../../tests/data/moveit";
+  return {"plan",
+          "--urdf",
+          kRobotData + "/panda.urdf",
+          "--srdf",
+          data + "/panda.srdf",
+          "--group",
+          "panda_arm",
+          "--scene",
+          scene.string(),
+          "--request",
+          data + "/problems/request0001.yaml",
+          "--iterations",
+          "10"};
+}
+
 std::string readFile(const fs::path& path) {
   std::ifstream f(path);
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
@@ -684,22 +703,8 @@ TEST_F(CliErrors, JobsDefaultToTheCpusTheProcessMayUse) {
 // joint): a joint that is not the virtual joint, more names than transforms, a frame other than
 // the virtual joint's parent frame, a zero quaternion. One line naming the file, line and key.
 TEST_F(CliErrors, MoveItMultiDofJointStateErrorsExit2) {
-  const std::string data = kRobotData + "/../../../tests/data/moveit";
   auto plan = [&](const std::string& name, const std::string& multiDof) {
-    const fs::path scene = file(name, "robot_state:\n  multi_dof_joint_state:\n" + multiDof);
-    return std::vector<std::string>{"plan",
-                                    "--urdf",
-                                    kRobotData + "/panda.urdf",
-                                    "--srdf",
-                                    data + "/panda.srdf",
-                                    "--group",
-                                    "panda_arm",
-                                    "--scene",
-                                    scene.string(),
-                                    "--request",
-                                    data + "/problems/request0001.yaml",
-                                    "--iterations",
-                                    "10"};
+    return pandaScenePlan(file(name, "robot_state:\n  multi_dof_joint_state:\n" + multiDof));
   };
   expectQuickUsageError(
       plan("name.yaml", "    joint_names: [base_joint]\n    transforms: [{}]\n"),
@@ -723,22 +728,7 @@ TEST_F(CliErrors, MoveItMultiDofJointStateErrorsExit2) {
 }
 
 TEST_F(CliErrors, MoveItSceneCapsExit2BeforeReadingTheObjects) {
-  const std::string data = kRobotData + "/../../../tests/data/moveit";
-  auto plan = [&](const fs::path& scene) {
-    return std::vector<std::string>{"plan",
-                                    "--urdf",
-                                    kRobotData + "/panda.urdf",
-                                    "--srdf",
-                                    data + "/panda.srdf",
-                                    "--group",
-                                    "panda_arm",
-                                    "--scene",
-                                    scene.string(),
-                                    "--request",
-                                    data + "/problems/request0001.yaml",
-                                    "--iterations",
-                                    "10"};
-  };
+  const auto plan = pandaScenePlan;
   expectQuickUsageError(plan(file("objects.yaml", sceneOf(10001, 1))),
                         {"objects.yaml", "world.collision_objects[10000]",
                          "more than the 10000 collision objects a scene may have"});
