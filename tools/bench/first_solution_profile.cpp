@@ -56,6 +56,102 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
+/// The command line: SETS_DIR URDF SRDF GROUP GROWTH [ETA] [SEEDS] [REPEATS] [RESOLUTION]
+/// [GOAL_BIAS] [SAMPLER], and FIRST_SOLUTION_PROFILE_SECONDS (the run limit, default 1 s).
+struct ProfileArgs {
+  std::string urdf, srdf, group, growth;
+  double eta = 1.0;
+  int seeds = 1;
+  int repeats = 3;
+  double resolution = 0.01;
+  double goalBias = 0.05;
+  std::string sampler = "informed";
+  double seconds = 1.0;
+  bool rows = false;  ///< FIRST_SOLUTION_PROFILE_ROWS: one line per run on stderr
+};
+
+ProfileArgs parseArgs(int argc, char** argv) {
+  ProfileArgs a;
+  a.urdf = argv[2];
+  a.srdf = argv[3];
+  a.group = argv[4];
+  a.growth = argv[5];
+  if (argc > 6) a.eta = std::stod(argv[6]);
+  if (argc > 7) a.seeds = std::stoi(argv[7]);
+  if (argc > 8) a.repeats = std::stoi(argv[8]);
+  if (argc > 9) a.resolution = std::stod(argv[9]);
+  if (argc > 10) a.goalBias = std::stod(argv[10]);
+  if (argc > 11) a.sampler = argv[11];
+  if (const char* limit = std::getenv("FIRST_SOLUTION_PROFILE_SECONDS"))
+    a.seconds = std::stod(limit);
+  a.rows = std::getenv("FIRST_SOLUTION_PROFILE_ROWS") != nullptr;
+  return a;
+}
+
+/// The pipeline of one run: the growth, the sampler (NAME or NAME:KEY=VALUE), the goal bias.
+PipelineSpec pipelineOf(const ProfileArgs& a, int seed) {
+  PipelineSpec pipeline;
+  pipeline.growth = {a.growth, {}};
+  pipeline.sampler = {a.sampler.substr(0, a.sampler.find(':')), {}};
+  if (const auto colon = a.sampler.find(':'); colon != std::string::npos) {
+    const std::string kv = a.sampler.substr(colon + 1);
+    pipeline.sampler.params.set(kv.substr(0, kv.find('=')),
+                                std::string(kv.substr(kv.find('=') + 1)));
+  }
+  pipeline.goalBias = a.goalBias;
+  pipeline.seed = static_cast<std::uint64_t>(seed);
+  return pipeline;
+}
+
+/// Every problem of one scenario's folder, each seed run `repeats` times (the last run kept);
+/// prints the scenario's line on stdout (and with `rows` one line per run on stderr).
+void profileScenario(const fs::path& dir, const ProfileArgs& a) {
+  std::vector<double> times;
+  Counts counts;
+  int unsolved = 0;
+  for (const MoveItProblemFiles& files : listProblemSet(dir.string())) {
+    MoveItProblemSpec spec;
+    spec.urdf = a.urdf;
+    spec.srdf = a.srdf;
+    spec.group = a.group;
+    spec.scene = files.scene;
+    spec.request = files.request;
+    spec.collision = "spheres";
+    spec.eta = a.eta;
+    spec.resolution = a.resolution;
+    const auto env = makeMoveItEnvironment(spec);
+    for (int seed = 1; seed <= a.seeds; ++seed) {
+      double t = 0.0;
+      PlannerStats last;
+      for (int r = 0; r < a.repeats; ++r) {
+        auto planner = buildPlanner(builtinRegistries(), *env, pipelineOf(a, seed));
+        t = measuredRun(*planner, a.seconds);
+        last = planner->stats();
+      }
+      counts.add(last);
+      if (a.rows) {
+        std::fprintf(stderr, "%s,%s,%d,%.1f,%llu,%llu,%llu\n", dir.filename().c_str(),
+                     files.id.c_str(), seed, 1e6 * t,
+                     static_cast<unsigned long long>(last.iterations),
+                     static_cast<unsigned long long>(last.motionChecks),
+                     static_cast<unsigned long long>(last.stateChecks));
+      }
+      if (t < 1e300) {
+        times.push_back(t);
+      } else {
+        ++unsolved;
+      }
+    }
+  }
+  std::printf(
+      "%-12s runs %4zu  median %8.1f us  p95 %8.1f us  max %9.1f us  unsolved %d  "
+      "medians: iterations %.0f, motion checks %.0f, state checks %.0f\n",
+      dir.filename().c_str(), times.size() + static_cast<std::size_t>(unsolved),
+      1e6 * quantile(times, 0.5), 1e6 * quantile(times, 0.95), 1e6 * quantile(times, 1.0), unsolved,
+      quantile(counts.iterations, 0.5), quantile(counts.motions, 0.5),
+      quantile(counts.states, 0.5));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,76 +162,14 @@ int main(int argc, char** argv) {
                  "[REPEATS] [RESOLUTION] [GOAL_BIAS] [SAMPLER]\n");
     return 2;
   }
-  const double eta = argc > 6 ? std::stod(argv[6]) : 1.0;
-  const int seeds = argc > 7 ? std::stoi(argv[7]) : 1;
-  const int repeats = argc > 8 ? std::stoi(argv[8]) : 3;
-  const double resolution = argc > 9 ? std::stod(argv[9]) : 0.01;
-  const double goalBias = argc > 10 ? std::stod(argv[10]) : 0.05;
-  const std::string sampler = argc > 11 ? argv[11] : "informed";
-  const char* limit = std::getenv("FIRST_SOLUTION_PROFILE_SECONDS");
-  const double seconds = limit != nullptr ? std::stod(limit) : 1.0;
+  const ProfileArgs args = parseArgs(argc, argv);
   std::vector<fs::path> scenarios;
   for (const auto& e : fs::directory_iterator(argv[1])) {
     if (e.is_directory()) scenarios.push_back(e.path());
   }
   std::sort(scenarios.begin(), scenarios.end());
   try {
-    for (const fs::path& dir : scenarios) {
-      std::vector<double> times;
-      Counts counts;
-      int unsolved = 0;
-      for (const MoveItProblemFiles& files : listProblemSet(dir.string())) {
-        MoveItProblemSpec spec;
-        spec.urdf = argv[2];
-        spec.srdf = argv[3];
-        spec.group = argv[4];
-        spec.scene = files.scene;
-        spec.request = files.request;
-        spec.collision = "spheres";
-        spec.eta = eta;
-        spec.resolution = resolution;
-        const auto env = makeMoveItEnvironment(spec);
-        for (int seed = 1; seed <= seeds; ++seed) {
-          double t = 0.0;
-          PlannerStats last;
-          for (int r = 0; r < repeats; ++r) {
-            PipelineSpec pipeline;
-            pipeline.growth = {argv[5], {}};
-            pipeline.sampler = {sampler.substr(0, sampler.find(':')), {}};
-            if (const auto colon = sampler.find(':'); colon != std::string::npos) {
-              const std::string kv = sampler.substr(colon + 1);
-              pipeline.sampler.params.set(kv.substr(0, kv.find('=')),
-                                          std::string(kv.substr(kv.find('=') + 1)));
-            }
-            pipeline.goalBias = goalBias;
-            pipeline.seed = static_cast<std::uint64_t>(seed);
-            auto planner = buildPlanner(builtinRegistries(), *env, pipeline);
-            t = measuredRun(*planner, seconds);
-            last = planner->stats();
-          }
-          counts.add(last);
-          if (std::getenv("FIRST_SOLUTION_PROFILE_ROWS") != nullptr) {
-            std::fprintf(stderr, "%s,%s,%d,%.1f,%llu,%llu,%llu\n", dir.filename().c_str(),
-                         files.id.c_str(), seed, 1e6 * t,
-                         static_cast<unsigned long long>(last.iterations),
-                         static_cast<unsigned long long>(last.motionChecks),
-                         static_cast<unsigned long long>(last.stateChecks));
-          }
-          if (t < 1e300) {
-            times.push_back(t);
-          } else {
-            ++unsolved;
-          }
-        }
-      }
-      std::printf(
-          "%-12s runs %4zu  median %8.1f us  p95 %8.1f us  max %9.1f us  unsolved %d  "
-          "medians: iterations %.0f, motion checks %.0f, state checks %.0f\n",
-          dir.filename().c_str(), times.size() + static_cast<std::size_t>(unsolved),
-          1e6 * quantile(times, 0.5), 1e6 * quantile(times, 0.95), 1e6 * quantile(times, 1.0),
-          unsolved, quantile(counts.iterations, 0.5), quantile(counts.motions, 0.5),
-          quantile(counts.states, 0.5));
-    }
+    for (const fs::path& dir : scenarios) profileScenario(dir, args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "first_solution_profile: error: %s\n", e.what());
     return 2;

@@ -83,6 +83,58 @@ class Frames final {
     return std::nullopt;
   }
 
+  /// One entry of fixed_frame_transforms.
+  struct FixedFrame {
+    std::string parent, child, key;
+    Eigen::Isometry3d transform;
+    YAML::Node node;
+  };
+
+  std::vector<FixedFrame> readFixedFrameList(const YAML::Node& list, const std::string& key) {
+    std::vector<FixedFrame> entries;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string k = YamlReader::element(key, i);
+      const YAML::Node n = list[i];
+      checkFields(n, k, reader_, messages::kTransformStamped);
+      FixedFrame e;
+      e.parent = moveit_yaml::readFrameId(n["header"], YamlReader::child(k, "header"), reader_);
+      e.child = reader_.readScalar(reader_.require(n, k, "child_frame_id"),
+                                   YamlReader::child(k, "child_frame_id"));
+      if (!e.child.empty() && e.child.front() == '/') e.child.erase(0, 1);
+      e.transform = moveit_yaml::readTransform(reader_.require(n, k, "transform"),
+                                               YamlReader::child(k, "transform"), reader_);
+      e.key = k;
+      e.node = n;
+      entries.push_back(std::move(e));
+    }
+    return entries;
+  }
+
+  /// Applies an entry one of whose frames is known: defines the other, or checks that the two
+  /// agree when both are known. False when neither is known yet.
+  bool applyFixedFrame(const FixedFrame& f) {
+    const auto parent = known(f.parent);
+    const auto child = known(f.child);
+    if (parent && child) {
+      const Eigen::Isometry3d implied = *parent * f.transform;
+      if ((implied.matrix() - child->matrix()).cwiseAbs().maxCoeff() > 1e-6) {
+        reader_.fail(f.node, f.key,
+                     "the transform of '" + f.child + "' relative to '" + f.parent +
+                         "' contradicts the robot's or an earlier one" +
+                         (baseGiven_ ? " (robot_state.multi_dof_joint_state poses the root "
+                                       "link in the world frame)"
+                                     : ""));
+      }
+    } else if (parent) {
+      define(f.child, *parent * f.transform, f);
+    } else if (child) {
+      define(f.parent, *child * f.transform.inverse(), f);
+    } else {
+      return false;
+    }
+    return true;
+  }
+
   /// Defines the fixed_frame_transforms frames, each relative to a known frame, in as many
   /// passes as the chain of definitions needs; then "world" and "" as the root when undefined.
   void readFixedFrames(const YAML::Node& list) {
@@ -92,54 +144,13 @@ class Frames final {
       return;
     }
     if (!list.IsSequence()) reader_.fail(list, key, "expected a list");
-    struct Entry {
-      std::string parent, child, key;
-      Eigen::Isometry3d transform;
-      YAML::Node node;
-    };
-    std::vector<Entry> pending;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string k = YamlReader::element(key, i);
-      const YAML::Node n = list[i];
-      checkFields(n, k, reader_, messages::kTransformStamped);
-      Entry e;
-      e.parent = moveit_yaml::readFrameId(n["header"], YamlReader::child(k, "header"), reader_);
-      e.child = reader_.readScalar(reader_.require(n, k, "child_frame_id"),
-                                   YamlReader::child(k, "child_frame_id"));
-      if (!e.child.empty() && e.child.front() == '/') e.child.erase(0, 1);
-      e.transform = moveit_yaml::readTransform(reader_.require(n, k, "transform"),
-                                               YamlReader::child(k, "transform"), reader_);
-      e.key = k;
-      e.node = n;
-      pending.push_back(std::move(e));
-    }
+    std::vector<FixedFrame> pending = readFixedFrameList(list, key);
     bool worldDefined = false;
     while (!pending.empty()) {
-      bool progress = false;
-      for (auto it = pending.begin(); it != pending.end();) {
-        const auto parent = known(it->parent);
-        const auto child = known(it->child);
-        if (parent && child) {
-          const Eigen::Isometry3d implied = *parent * it->transform;
-          if ((implied.matrix() - child->matrix()).cwiseAbs().maxCoeff() > 1e-6) {
-            reader_.fail(it->node, it->key,
-                         "the transform of '" + it->child + "' relative to '" + it->parent +
-                             "' contradicts the robot's or an earlier one" +
-                             (baseGiven_ ? " (robot_state.multi_dof_joint_state poses the root "
-                                           "link in the world frame)"
-                                         : ""));
-          }
-        } else if (parent) {
-          define(it->child, *parent * it->transform, *it);
-        } else if (child) {
-          define(it->parent, *child * it->transform.inverse(), *it);
-        } else {
-          ++it;
-          continue;
-        }
-        it = pending.erase(it);
-        progress = true;
-      }
+      const auto applied = std::remove_if(pending.begin(), pending.end(),
+                                          [&](const FixedFrame& f) { return applyFixedFrame(f); });
+      const bool progress = applied != pending.end();
+      pending.erase(applied, pending.end());
       if (!progress) {
         if (worldDefined) break;  // the rest names frames unrelated to the robot: unused
         defineWorld();
@@ -346,6 +357,48 @@ struct ObjectShapes {
   std::vector<CollisionPrimitive> shapes;
 };
 
+/// The pose of a collision object's frame: its header's frame, then its `pose` when given.
+Eigen::Isometry3d objectBase(const YAML::Node& n, const std::string& key, const Frames& frames,
+                             const YamlReader& reader) {
+  const std::string frame =
+      moveit_yaml::readFrameId(n["header"], YamlReader::child(key, "header"), reader);
+  const std::string frameKey = YamlReader::child(YamlReader::child(key, "header"), "frame_id");
+  const YAML::Node frameNode =
+      moveit_yaml::has(n["header"], "frame_id") ? n["header"]["frame_id"] : n;
+  Eigen::Isometry3d base = frames.pose(frame, frameNode, frameKey);
+  if (YamlReader::has(n, "pose")) {
+    base = base * moveit_yaml::readPose(n["pose"], YamlReader::child(key, "pose"), reader);
+  }
+  return base;
+}
+
+/// A collision object's primitives and meshes, each posed by `base` and its own pose.
+std::vector<CollisionPrimitive> objectShapes(const YAML::Node& n, const std::string& key,
+                                             const Eigen::Isometry3d& base,
+                                             const YamlReader& reader) {
+  std::vector<CollisionPrimitive> shapes;
+  for (const char* kind : {"primitives", "meshes"}) {
+    const std::string listKey = YamlReader::child(key, kind);
+    const YAML::Node list = n[kind];
+    std::size_t count = 0;
+    if (!emptyList(list)) {
+      if (!list.IsSequence()) reader.fail(list, listKey, "expected a list");
+      count = list.size();
+    }
+    const bool primitives = std::string(kind) == "primitives";
+    const std::vector<Eigen::Isometry3d> poses =
+        readPoses(n, key, primitives ? "primitive_poses" : "mesh_poses", count, reader);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::string k = YamlReader::element(listKey, i);
+      CollisionPrimitive p =
+          primitives ? readPrimitive(list[i], k, reader) : readMesh(list[i], k, reader);
+      p.origin = base * poses[i];
+      shapes.push_back(std::move(p));
+    }
+  }
+  return shapes;
+}
+
 void readCollisionObject(const YAML::Node& n, const std::string& key, const Frames& frames,
                          const YamlReader& reader, std::vector<ObjectShapes>& objects) {
   checkFields(n, key, reader, messages::kCollisionObject);
@@ -373,36 +426,8 @@ void readCollisionObject(const YAML::Node& n, const std::string& key, const Fram
   if (!emptyList(n["planes"])) {
     reader.fail(n["planes"], YamlReader::child(key, "planes"), "planes are not supported");
   }
-  const std::string frame =
-      moveit_yaml::readFrameId(n["header"], YamlReader::child(key, "header"), reader);
-  const std::string frameKey = YamlReader::child(YamlReader::child(key, "header"), "frame_id");
-  const YAML::Node frameNode =
-      moveit_yaml::has(n["header"], "frame_id") ? n["header"]["frame_id"] : n;
-  Eigen::Isometry3d base = frames.pose(frame, frameNode, frameKey);
-  if (YamlReader::has(n, "pose")) {
-    base = base * moveit_yaml::readPose(n["pose"], YamlReader::child(key, "pose"), reader);
-  }
-
-  std::vector<CollisionPrimitive> shapes;
-  for (const char* kind : {"primitives", "meshes"}) {
-    const std::string listKey = YamlReader::child(key, kind);
-    const YAML::Node list = n[kind];
-    std::size_t count = 0;
-    if (!emptyList(list)) {
-      if (!list.IsSequence()) reader.fail(list, listKey, "expected a list");
-      count = list.size();
-    }
-    const bool primitives = std::string(kind) == "primitives";
-    const std::vector<Eigen::Isometry3d> poses =
-        readPoses(n, key, primitives ? "primitive_poses" : "mesh_poses", count, reader);
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::string k = YamlReader::element(listKey, i);
-      CollisionPrimitive p =
-          primitives ? readPrimitive(list[i], k, reader) : readMesh(list[i], k, reader);
-      p.origin = base * poses[i];
-      shapes.push_back(std::move(p));
-    }
-  }
+  std::vector<CollisionPrimitive> shapes =
+      objectShapes(n, key, objectBase(n, key, frames, reader), reader);
   if (shapes.empty() && op == Operation::kAdd) {
     reader.fail(n, key, "collision object '" + id + "' has no primitives or meshes");
   }
@@ -459,33 +484,33 @@ YAML::Node acmRow(const YAML::Node& row, const std::string& key, const YamlReade
   return row;
 }
 
-std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& acm,
-                                                             const RobotModel& robot,
-                                                             const YamlReader& reader) {
-  std::vector<std::pair<std::string, std::string>> pairs;
-  const std::string key = "allowed_collision_matrix";
-  if (!acm.IsDefined() || acm.IsNull()) return pairs;
-  checkFields(acm, key, reader, messages::kAllowedCollisionMatrix);
-  auto readNames = [&](const char* field) {
-    std::vector<std::string> names;
-    const std::string k = YamlReader::child(key, field);
-    const YAML::Node list = acm[field];
-    if (emptyList(list)) return names;
-    if (!list.IsSequence()) reader.fail(list, k, "expected a list of link names");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string name = reader.readString(list[i], YamlReader::element(k, i));
-      const auto& links = robot.links();
-      if (std::none_of(links.begin(), links.end(),
-                       [&](const RobotLink& l) { return l.name == name; })) {
-        reader.fail(list[i], YamlReader::element(k, i),
-                    "'" + name + "' is not a link of robot '" + robot.name() + "'");
-      }
-      names.push_back(name);
+using LinkPairs = std::vector<std::pair<std::string, std::string>>;
+
+/// The link names of the allowed_collision_matrix's list `field`, each a link of the robot.
+std::vector<std::string> readAcmNames(const YAML::Node& acm, const char* field,
+                                      const RobotModel& robot, const YamlReader& reader) {
+  std::vector<std::string> names;
+  const std::string k = YamlReader::child("allowed_collision_matrix", field);
+  const YAML::Node list = acm[field];
+  if (emptyList(list)) return names;
+  if (!list.IsSequence()) reader.fail(list, k, "expected a list of link names");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string name = reader.readString(list[i], YamlReader::element(k, i));
+    const auto& links = robot.links();
+    if (std::none_of(links.begin(), links.end(),
+                     [&](const RobotLink& l) { return l.name == name; })) {
+      reader.fail(list[i], YamlReader::element(k, i),
+                  "'" + name + "' is not a link of robot '" + robot.name() + "'");
     }
-    return names;
-  };
-  const std::vector<std::string> names = readNames("entry_names");
-  const std::string vKey = YamlReader::child(key, "entry_values");
+    names.push_back(name);
+  }
+  return names;
+}
+
+/// The pairs entry_values allows: a square, symmetric matrix of booleans over `names`.
+LinkPairs readAcmMatrix(const YAML::Node& acm, const std::vector<std::string>& names,
+                        const YamlReader& reader) {
+  const std::string vKey = "allowed_collision_matrix.entry_values";
   const YAML::Node values = acm["entry_values"];
   const std::size_t n = names.size();
   if (!(emptyList(values) && n == 0)) {
@@ -508,6 +533,7 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
       m[i][j] = reader.readBool(row[j], YamlReader::element(rk, j)) ? 1 : 0;
     }
   }
+  LinkPairs pairs;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (m[i][j] != m[j][i]) {
@@ -518,21 +544,37 @@ std::vector<std::pair<std::string, std::string>> readAllowed(const YAML::Node& a
       if (m[i][j] && names[i] != names[j]) pairs.emplace_back(names[i], names[j]);
     }
   }
-  const std::vector<std::string> defaults = readNames("default_entry_names");
-  const std::string dKey = YamlReader::child(key, "default_entry_values");
+  return pairs;
+}
+
+/// The pairs default_entry_values allows: each allowed default entry with every other link.
+LinkPairs readAcmDefaults(const YAML::Node& acm, const RobotModel& robot,
+                          const YamlReader& reader) {
+  const std::vector<std::string> defaults = readAcmNames(acm, "default_entry_names", robot, reader);
+  const std::string dKey = "allowed_collision_matrix.default_entry_values";
   const YAML::Node dv = acm["default_entry_values"];
   if (!(emptyList(dv) && defaults.empty()) &&
       (!dv.IsDefined() || !dv.IsSequence() || dv.size() != defaults.size())) {
     reader.fail(dv, dKey, "expected one boolean per default_entry_names entry");
   }
+  LinkPairs pairs;
   for (std::size_t i = 0; i < defaults.size(); ++i) {
     if (!reader.readBool(dv[i], YamlReader::element(dKey, i))) continue;
     for (const RobotLink& l : robot.links()) {
       if (l.name != defaults[i]) pairs.emplace_back(defaults[i], l.name);
     }
   }
+  return pairs;
+}
+
+LinkPairs readAllowed(const YAML::Node& acm, const RobotModel& robot, const YamlReader& reader) {
+  if (!acm.IsDefined() || acm.IsNull()) return {};
+  checkFields(acm, "allowed_collision_matrix", reader, messages::kAllowedCollisionMatrix);
+  LinkPairs pairs = readAcmMatrix(acm, readAcmNames(acm, "entry_names", robot, reader), reader);
+  const LinkPairs defaults = readAcmDefaults(acm, robot, reader);
+  pairs.insert(pairs.end(), defaults.begin(), defaults.end());
   // Each unordered pair once (a default entry may repeat a matrix entry).
-  std::vector<std::pair<std::string, std::string>> unique;
+  LinkPairs unique;
   for (const auto& pair : pairs) {
     const std::string& a = pair.first;
     const std::string& b = pair.second;

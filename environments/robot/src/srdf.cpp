@@ -58,6 +58,56 @@ std::string quoted(const std::vector<std::string>& names) {
   return s;
 }
 
+/// A `<group>`: its chains, joints, links and subgroups. `fail(message)` throws.
+template <class Attribute, class Fail>
+Srdf::Group readGroup(const XMLElement* e, const Attribute& attribute, const Fail& fail) {
+  Srdf::Group g;
+  g.name = attribute(e, "name");
+  for (const XMLElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
+    const std::string member = m->Name();
+    if (member == "chain") {
+      g.chains.emplace_back(attribute(m, "base_link"), attribute(m, "tip_link"));
+    } else if (member == "joint") {
+      g.joints.push_back(attribute(m, "name"));
+    } else if (member == "link") {
+      g.links.push_back(attribute(m, "name"));
+    } else if (member == "group") {
+      g.subgroups.push_back(attribute(m, "name"));
+    } else if (member == "passive_joint") {
+      // Written inside groups by MoveIt's Setup Assistant (moveit_resources' panda.srdf);
+      // a passive joint is never planned for, and MoveIt's srdfdom skips it there too.
+      (void)attribute(m, "name");
+    } else {
+      fail(at(m) + ": unknown group member (known: chain, joint, link, group, passive_joint)");
+    }
+  }
+  return g;
+}
+
+/// A `<group_state>`: one finite value per joint, each joint once. `fail(message)` throws.
+template <class Attribute, class Fail>
+Srdf::GroupState readGroupState(const XMLElement* e, const Attribute& attribute, const Fail& fail) {
+  Srdf::GroupState s;
+  s.name = attribute(e, "name");
+  s.group = attribute(e, "group");
+  for (const XMLElement* j = e->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const std::string joint = attribute(j, "name");
+    const std::string text = attribute(j, "value");
+    // MoveIt allows a list of values for multi-variable joints; lesplan's joints have one.
+    std::istringstream is(text);
+    double value = 0.0;
+    std::string rest;
+    if (!(is >> value) || (is >> rest) || !std::isfinite(value)) {
+      fail(at(j) + ": joint '" + joint + "' value '" + text + "' is not one finite number");
+    }
+    for (const auto& [name, v] : s.values) {
+      if (name == joint) fail(at(j) + ": duplicate joint '" + joint + "'");
+    }
+    s.values.emplace_back(joint, value);
+  }
+  return s;
+}
+
 /// A `<virtual_joint>`; its type is fixed, floating or planar (any case, as srdfdom reads it).
 template <class Attribute>
 Srdf::VirtualJoint readVirtualJoint(const XMLElement* e, const Attribute& attribute,
@@ -106,60 +156,22 @@ Srdf Srdf::fromString(const std::string& xml, const std::string& source) {
     if (!v || !*v) srdf.fail(at(e) + ": missing attribute '" + std::string(name) + "'");
     return std::string(v);
   };
+  const auto fail = [&](const std::string& message) { srdf.fail(message); };
 
   for (const XMLElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string kind = e->Name();
     if (kind == "group") {
-      Group g;
-      g.name = attribute(e, "name");
+      Group g = readGroup(e, attribute, fail);
       for (const Group& other : srdf.groups_) {
         if (other.name == g.name) srdf.fail(at(e) + ": duplicate group '" + g.name + "'");
       }
-      for (const XMLElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
-        const std::string member = m->Name();
-        if (member == "chain") {
-          g.chains.emplace_back(attribute(m, "base_link"), attribute(m, "tip_link"));
-        } else if (member == "joint") {
-          g.joints.push_back(attribute(m, "name"));
-        } else if (member == "link") {
-          g.links.push_back(attribute(m, "name"));
-        } else if (member == "group") {
-          g.subgroups.push_back(attribute(m, "name"));
-        } else if (member == "passive_joint") {
-          // Written inside groups by MoveIt's Setup Assistant (moveit_resources' panda.srdf);
-          // a passive joint is never planned for, and MoveIt's srdfdom skips it there too.
-          (void)attribute(m, "name");
-        } else {
-          srdf.fail(at(m) +
-                    ": unknown group member (known: chain, joint, link, group, passive_joint)");
-        }
-      }
       srdf.groups_.push_back(std::move(g));
     } else if (kind == "group_state") {
-      GroupState s;
-      s.name = attribute(e, "name");
-      s.group = attribute(e, "group");
+      GroupState s = readGroupState(e, attribute, fail);
       for (const GroupState& other : srdf.groupStates_) {
         if (other.name == s.name && other.group == s.group) {
           srdf.fail(at(e) + ": duplicate group_state '" + s.name + "' of group '" + s.group + "'");
         }
-      }
-      for (const XMLElement* j = e->FirstChildElement("joint"); j;
-           j = j->NextSiblingElement("joint")) {
-        const std::string joint = attribute(j, "name");
-        const std::string text = attribute(j, "value");
-        // MoveIt allows a list of values for multi-variable joints; lesplan's joints have one.
-        std::istringstream is(text);
-        double value = 0.0;
-        std::string rest;
-        if (!(is >> value) || (is >> rest) || !std::isfinite(value)) {
-          srdf.fail(at(j) + ": joint '" + joint + "' value '" + text +
-                    "' is not one finite number");
-        }
-        for (const auto& [name, v] : s.values) {
-          if (name == joint) srdf.fail(at(j) + ": duplicate joint '" + joint + "'");
-        }
-        s.values.emplace_back(joint, value);
       }
       srdf.groupStates_.push_back(std::move(s));
     } else if (kind == "disable_collisions") {
