@@ -38,24 +38,24 @@ void addHull(const CollisionPrimitive& shape, double pad, const SphereGeneration
 }
 
 /// Throws Error "collision 'spheres': world view: <what>" unless `ok`.
-void require(bool ok, const char* what) {
+void requireView(bool ok, const char* what) {
   if (!ok) throw Error(std::string("collision 'spheres': world view: ") + what);
 }
 
-bool present(const void* p, int count) { return count <= 0 || p != nullptr; }
+bool presentView(const void* p, int count) { return count <= 0 || p != nullptr; }
 
 /// `numBlocks` blocks of kLanes slots (parameter-major) hold the `n` records of `size` floats in
 /// order; an empty slot's first parameter is far away (>= 1e17).
 void validateBlocks(const float* records, int n, const float* blocks, int numBlocks, int size,
                     const char* what) {
-  require(n >= 0 && present(records, n) && present(blocks, numBlocks), what);
-  require(numBlocks == (n + kLanes - 1) / kLanes, what);
+  requireView(n >= 0 && presentView(records, n) && presentView(blocks, numBlocks), what);
+  requireView(numBlocks == (n + kLanes - 1) / kLanes, what);
   for (int b = 0; b < numBlocks; ++b) {
     for (int slot = 0; slot < kLanes; ++slot) {
       const int k = b * kLanes + slot;
       for (int i = 0; i < size; ++i) {
         const float value = blocks[(b * size + i) * kLanes + slot];
-        require(k < n ? value == records[k * size + i] : i > 0 || value >= 1e17f, what);
+        requireView(k < n ? value == records[k * size + i] : i > 0 || value >= 1e17f, what);
       }
     }
   }
@@ -73,8 +73,8 @@ void validateAabbs(const WorldView& v) {
       const float* record = kinds[kind].first + k * kinds[kind].second;
       const float* aabb = v.aabbs + 6 * box;
       for (int d = 0; d < 3; ++d) {
-        require(aabb[d] <= record[d] && record[d] <= aabb[3 + d],
-                "an AABB does not hold its obstacle");
+        requireView(aabb[d] <= record[d] && record[d] <= aabb[3 + d],
+                    "an AABB does not hold its obstacle");
       }
     }
   }
@@ -82,20 +82,22 @@ void validateAabbs(const WorldView& v) {
 }
 
 void validatePolytopesAndClouds(const WorldView& v) {
-  require(v.numPolytopes >= 0 && present(v.polytopes, v.numPolytopes), "polytopes are missing");
+  requireView(v.numPolytopes >= 0 && presentView(v.polytopes, v.numPolytopes),
+              "polytopes are missing");
   const float* p = v.polytopes;
   for (int i = 0; i < v.numPolytopes; ++i) {
     const int planes = static_cast<int>(p[0]);
-    require(planes >= 4 && float(planes) == p[0] && p[4] > 0.0f, "a polytope record is malformed");
+    requireView(planes >= 4 && float(planes) == p[0] && p[4] > 0.0f,
+                "a polytope record is malformed");
     p += 5 + 4 * planes;
   }
-  require(v.numClouds >= 0 && present(v.clouds, v.numClouds) &&
-              present(v.cloudBounds, v.numClouds) && (v.numClouds == 0 || v.cloudQuery),
-          "a cloud array or the cloud query is missing");
+  requireView(v.numClouds >= 0 && presentView(v.clouds, v.numClouds) &&
+                  presentView(v.cloudBounds, v.numClouds) && (v.numClouds == 0 || v.cloudQuery),
+              "a cloud array or the cloud query is missing");
   for (int c = 0; c < v.numClouds; ++c) {
     for (int d = 0; d < 3; ++d) {
-      require(v.cloudBounds[6 * c + d] <= v.cloudBounds[6 * c + 3 + d],
-              "a cloud's bounds are empty");
+      requireView(v.cloudBounds[6 * c + d] <= v.cloudBounds[6 * c + 3 + d],
+                  "a cloud's bounds are empty");
     }
   }
 }

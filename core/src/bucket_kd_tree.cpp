@@ -367,22 +367,22 @@ class BucketKdTree final : public NearestNeighbors {
   mutable std::size_t k_ = 0;
 };
 
-constexpr int kMaxFixedDimension = 16;
+constexpr int kMaxFixedBucketDimension = 16;
 
 template <int Dim>
-std::unique_ptr<NearestNeighbors> makeFixed(const ConnectivityGraph& graph) {
-  if constexpr (Dim > kMaxFixedDimension) {
+std::unique_ptr<NearestNeighbors> makeFixedBucket(const ConnectivityGraph& graph) {
+  if constexpr (Dim > kMaxFixedBucketDimension) {
     return std::make_unique<BucketKdTree<0>>(graph);
   } else {
     if (graph.dimension() == Dim) return std::make_unique<BucketKdTree<Dim>>(graph);
-    return makeFixed<Dim + 1>(graph);
+    return makeFixedBucket<Dim + 1>(graph);
   }
 }
 
 }  // namespace
 
 std::unique_ptr<NearestNeighbors> makeBucketKdTreeNearestNeighbors(const ConnectivityGraph& graph) {
-  return makeFixed<1>(graph);
+  return makeFixedBucket<1>(graph);
 }
 
 }  // namespace lesplan

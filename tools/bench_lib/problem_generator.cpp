@@ -260,7 +260,7 @@ ScenarioDraw drawScenario(const std::string& scenario, Rng& rng) {
 
 /// A number as written: at most 10 significant digits (nanometres at these scales; joint values
 /// are rounded to 1e-6 rad, so they read back exactly), no negative zero.
-std::string num(double x) {
+std::string generatorNum(double x) {
   if (std::abs(x) < 5e-13) return "0";
   char buf[64];
   const auto end = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, 10).ptr;
@@ -269,7 +269,7 @@ std::string num(double x) {
 
 std::string list(const std::vector<double>& values) {
   std::string s = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + num(values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + generatorNum(values[i]);
   return s + "]";
 }
 
@@ -315,9 +315,9 @@ std::string requestText(const std::string& header, const std::string& group,
                   jointState(joints, start, "  ") + "goal_constraints:\n  - joint_constraints:\n";
   for (std::size_t i = 0; i < joints.size(); ++i) {
     s += "      - {joint_name: " + bench::yamlScalar(joints[i]) +
-         ", position: " + num(goal[static_cast<Eigen::Index>(i)]) +
-         ", tolerance_above: " + num(kTolerance) + ", tolerance_below: " + num(kTolerance) +
-         ", weight: 1}\n";
+         ", position: " + generatorNum(goal[static_cast<Eigen::Index>(i)]) +
+         ", tolerance_above: " + generatorNum(kTolerance) +
+         ", tolerance_below: " + generatorNum(kTolerance) + ", weight: 1}\n";
   }
   return s +
          "    position_constraints: []\n    orientation_constraints: []\n"
@@ -338,13 +338,13 @@ std::string poseRequestText(const std::string& header, const std::string& group,
          jointState(joints, start, "  ") +
          "goal_constraints:\n  - joint_constraints: []\n    position_constraints:\n      - {" +
          frame + ",\n         constraint_region: {primitives: [{type: 2, dimensions: [" +
-         num(kPosePositionTolerance) +
+         generatorNum(kPosePositionTolerance) +
          "]}],\n           primitive_poses: [{position: " + list({p.x(), p.y(), p.z()}) +
          "}]}, weight: 1}\n    orientation_constraints:\n      - {" + frame +
          ",\n         orientation: " + list({q.x(), q.y(), q.z(), q.w()}) +
-         ",\n         absolute_x_axis_tolerance: " + num(kPoseAngleTolerance) +
-         ", absolute_y_axis_tolerance: " + num(kPoseAngleTolerance) +
-         ",\n         absolute_z_axis_tolerance: " + num(kPoseAngleTolerance) +
+         ",\n         absolute_x_axis_tolerance: " + generatorNum(kPoseAngleTolerance) +
+         ", absolute_y_axis_tolerance: " + generatorNum(kPoseAngleTolerance) +
+         ",\n         absolute_z_axis_tolerance: " + generatorNum(kPoseAngleTolerance) +
          ", parameterization: 0, weight: 1}\n    visibility_constraints: []\n";
 }
 
@@ -578,7 +578,7 @@ std::string TargetRegion::describe() const {
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   return "box " + list({lower.x(), lower.y(), lower.z()}) + " .. " +
          list({upper.x(), upper.y(), upper.z()}) + " in the frame at " +
-         list({o.x(), o.y(), o.z()}) + " turned " + num(yaw) + " rad about z";
+         list({o.x(), o.y(), o.z()}) + " turned " + generatorNum(yaw) + " rad about z";
 }
 
 const std::vector<std::string>& problemScenarios() {

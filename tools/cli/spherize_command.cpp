@@ -23,7 +23,7 @@ struct SpherizeOptions {
 
 std::string readText(const std::string& path) { return readTextFile(path, "URDF file"); }
 
-std::string shortest(double x) {
+std::string shortestNumber(double x) {
   char buf[64];
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
@@ -32,7 +32,8 @@ std::string shortest(double x) {
 /// short options, as an XML comment cannot hold "--" (any in the paths is written "- -").
 std::string generatingCommand(const SpherizeOptions& o) {
   std::string s = "lesplan spherize " + o.urdf + " -o " + o.out + " -b " +
-                  std::to_string(o.generation.budget) + " -t " + shortest(o.generation.tolerance);
+                  std::to_string(o.generation.budget) + " -t " +
+                  shortestNumber(o.generation.tolerance);
   for (const std::string& p : o.packagePaths) s += " -p " + p;
   for (std::size_t i = s.find("--"); i != std::string::npos; i = s.find("--", i)) {
     s.replace(i, 2, "- -");
@@ -79,7 +80,7 @@ void runSpherize(const SpherizeOptions& o) {
       "%s: %d spheres (budget %d per primitive, tolerance %s m); volumes by Monte Carlo, "
       "%lld samples per link, seed %llu\n",
       o.urdf.c_str(), model.numSpheres(), o.generation.budget,
-      shortest(o.generation.tolerance).c_str(), static_cast<long long>(o.volumes.samples),
+      shortestNumber(o.generation.tolerance).c_str(), static_cast<long long>(o.volumes.samples),
       static_cast<unsigned long long>(o.volumes.seed));
   printTable(estimateVolumes(robot, model, o.volumes));
   if (o.out.empty()) return;

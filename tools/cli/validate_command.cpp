@@ -50,7 +50,7 @@ bool isHeader(const bench::CsvRecord& r) {
   return false;
 }
 
-std::string joined(const std::vector<std::string>& names) {
+std::string joinedNames(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
   return s;
@@ -69,7 +69,7 @@ std::vector<int> columnsOf(const bench::CsvRecord& header, const std::vector<std
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
       throw Error(where + "column '" + name +
-                  "' is not a joint of the planned group (joints: " + joined(names) + ")");
+                  "' is not a joint of the planned group (joints: " + joinedNames(names) + ")");
     }
     const auto k = static_cast<std::size_t>(it - names.begin());
     if (seen[k]) throw Error(where + "column '" + name + "' appears twice");
@@ -89,7 +89,7 @@ State stateOf(const bench::CsvRecord& r, const std::vector<int>& column,
   const std::string where = file + ":" + std::to_string(r.line) + ": ";
   if (r.fields.size() != column.size()) {
     throw Error(where + std::to_string(r.fields.size()) + " values, expected " +
-                std::to_string(column.size()) + " (" + joined(names) + ")");
+                std::to_string(column.size()) + " (" + joinedNames(names) + ")");
   }
   State x(static_cast<Eigen::Index>(names.size()));
   for (std::size_t c = 0; c < column.size(); ++c) {

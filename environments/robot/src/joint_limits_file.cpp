@@ -18,7 +18,7 @@ const std::vector<std::string> kNumberKeys = {"min_position",     "max_position"
                                               "max_deceleration", "k_position",      "k_velocity",
                                               "soft_lower_limit", "soft_upper_limit"};
 
-bool contains(const std::vector<std::string>& v, const std::string& x) {
+bool containsName(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
@@ -52,8 +52,8 @@ JointLimitsFile::Joint readJoint(const YAML::Node& j, const std::string& key,
   for (const auto& entry : j) {
     const std::string name = entry.first.Scalar();
     const std::string k = YamlReader::child(key, name);
-    if (contains(kBoolKeys, name)) (void)reader.readBool(entry.second, k);
-    if (contains(kNumberKeys, name)) (void)reader.readDouble(entry.second, k);
+    if (containsName(kBoolKeys, name)) (void)reader.readBool(entry.second, k);
+    if (containsName(kNumberKeys, name)) (void)reader.readDouble(entry.second, k);
   }
   JointLimitsFile::Joint out;
   out.maxVelocity =
@@ -126,7 +126,7 @@ JointMotionLimits resolveJointMotionLimits(const RobotModel& robot, const JointL
     std::vector<std::string> robotJoints;
     for (const RobotLink& l : robot.links()) robotJoints.push_back(l.jointName);
     for (const auto& [name, j] : file->joints) {
-      if (contains(robotJoints, name) && !name.empty()) continue;
+      if (containsName(robotJoints, name) && !name.empty()) continue;
       out.warnings.push_back(file->source + ":" + std::to_string(j.line) + ": joint_limits." +
                              name + ": ignored: robot '" + robot.name() + "' has no joint '" +
                              name + "'");

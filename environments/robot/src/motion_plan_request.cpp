@@ -273,8 +273,8 @@ void checkWorkspace(const YAML::Node& root, const YamlReader& reader) {
 
 /// The top-level fields lesplan does not use: numbers must be numbers and names scalars;
 /// reference_trajectories (hints for some planners) give a warning when non-empty.
-void checkUnusedFields(const YAML::Node& root, const YamlReader& reader,
-                       std::vector<std::string>& warnings) {
+void checkUnusedRequestFields(const YAML::Node& root, const YamlReader& reader,
+                              std::vector<std::string>& warnings) {
   checkWorkspace(root, reader);
   moveit_yaml::checkNumber(root, "", "max_cartesian_speed", reader);
   for (const char* name :
@@ -335,7 +335,7 @@ MotionPlanRequest MotionPlanRequest::fromYamlString(
                   "trajectory_constraints are not supported");
     }
   }
-  checkUnusedFields(root, reader, r.warnings);
+  checkUnusedRequestFields(root, reader, r.warnings);
   r.maxVelocityScaling = readScaling(root, "max_velocity_scaling_factor", reader);
   r.maxAccelerationScaling = readScaling(root, "max_acceleration_scaling_factor", reader);
   return r;

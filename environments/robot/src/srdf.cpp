@@ -25,7 +25,7 @@ std::string at(const XMLElement* e) {
   return s;
 }
 
-std::string lowerCased(std::string s) {
+std::string lowerCasedSrdf(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
@@ -117,7 +117,7 @@ Srdf::VirtualJoint readVirtualJoint(const XMLElement* e, const Attribute& attrib
   j.parentFrame = attribute(e, "parent_frame");
   if (!j.parentFrame.empty() && j.parentFrame.front() == '/') j.parentFrame.erase(0, 1);
   j.childLink = attribute(e, "child_link");
-  const std::string type = lowerCased(attribute(e, "type"));
+  const std::string type = lowerCasedSrdf(attribute(e, "type"));
   if (type == "fixed") {
     j.type = Srdf::VirtualJoint::Type::kFixed;
   } else if (type == "floating") {
@@ -300,7 +300,7 @@ void Srdf::addDisabledCollisions(AllowedCollisionMatrix& acm, const RobotModel& 
     if (!hasLink(robot, d.link1) || !hasLink(robot, d.link2)) continue;  // validate() warns
     const std::string where = "disable_collisions";
     acm.allow(link(d.link1, robot, where), link(d.link2, robot, where),
-              d.reason.empty() ? "srdf" : lowerCased(d.reason));
+              d.reason.empty() ? "srdf" : lowerCasedSrdf(d.reason));
   }
 }
 
