@@ -121,12 +121,20 @@ struct Tangents {
 /// The largest squared path velocity the velocity and acceleration limits allow at a point
 /// (the maximum velocity curve squared): x <= (v_i / |q'_i|)^2, |q''_i| x <= a_i where q'_i = 0,
 /// and for each pair of moving joints lower_i(x) <= upper_j(x) (Kunz & Stilman, eq. 19-22).
-double maxSquaredSpeed(const Tangents& l, std::size_t k, const State& v, const State& a) {
+double maxSquaredSpeed(const Tangents& l, std::size_t k, const State& v, const State& a,
+                       std::vector<double>& ratio) {
   const auto dq = l.dqAt(k);
   const auto ddq = l.ddqAt(k);
   double x = kInfinity;
   const Eigen::Index d = dq.size();
   const bool straight = (ddq.array() == 0.0).all();
+  if (!straight) {
+    // -q''_j / q'_j of each moving joint, computed once for all pairs.
+    ratio.resize(static_cast<std::size_t>(d));
+    for (Eigen::Index j = 0; j < d; ++j) {
+      ratio[static_cast<std::size_t>(j)] = std::abs(dq[j]) < kStill ? 0.0 : -ddq[j] / dq[j];
+    }
+  }
   for (Eigen::Index i = 0; i < d; ++i) {
     const double g = std::abs(dq[i]);
     if (g < kStill) {
@@ -135,11 +143,11 @@ double maxSquaredSpeed(const Tangents& l, std::size_t k, const State& v, const S
     }
     x = std::min(x, (v[i] / g) * (v[i] / g));
     if (straight) continue;  // every k below is 0: no pair binds
-    const double ki = -ddq[i] / dq[i];
+    const double ki = ratio[static_cast<std::size_t>(i)];
     for (Eigen::Index j = 0; j < d; ++j) {
       const double h = std::abs(dq[j]);
       if (j == i || h < kStill) continue;
-      const double kj = -ddq[j] / dq[j];
+      const double kj = ratio[static_cast<std::size_t>(j)];
       if (ki > kj) x = std::min(x, (a[i] / g + a[j] / h) / (ki - kj));
     }
   }
@@ -161,6 +169,21 @@ void accelerationRange(const Tangents& l, std::size_t k, const State& a, double 
   }
 }
 
+/// accelerationRange() on the grid's cells. On a line q'' = 0: the range does not depend on x
+/// and is the same at every point of the line, so it is computed once per line piece.
+struct CellRanges {
+  std::vector<char> line;  ///< per cell: its piece is a line
+  std::vector<double> lo, hi;
+  void at(const Tangents& l, std::size_t k, const State& a, double x, double& outLo,
+          double& outHi) const {
+    if (line[k] && std::isfinite(x)) {
+      outLo = lo[k], outHi = hi[k];
+      return;
+    }
+    accelerationRange(l, k, a, x, outLo, outHi);
+  }
+};
+
 /// Lowers the squared path velocities z until every cell's constant s_ddot lies in the range
 /// the acceleration limits allow at its middle (at the mean squared path velocity): where it
 /// accelerates too fast the end is lowered (forward integration), where it decelerates too fast the
@@ -168,10 +191,10 @@ void accelerationRange(const Tangents& l, std::size_t k, const State& a, double 
 /// forward and backward curves of the grid meet it, this finds the switching points' backward
 /// curves. False when the sweeps do not settle or a cell ends up at rest at both ends.
 bool repairProfile(const std::vector<double>& s, std::vector<double>& z, const Tangents& atMid,
-                   const State& a) {
+                   const CellRanges& ranges, const State& a) {
   const std::size_t cells = s.size() - 1;
   const auto range = [&](std::size_t k, double& lo, double& hi) {
-    accelerationRange(atMid, k, a, 0.5 * (z[k] + z[k + 1]), lo, hi);
+    ranges.at(atMid, k, a, 0.5 * (z[k] + z[k + 1]), lo, hi);
   };
   for (int sweep = 0; sweep < 100; ++sweep) {
     bool changed = false;
@@ -252,7 +275,12 @@ Grid buildGrid(const std::vector<Piece>& pieces, double length) {
                                    : piece.s0 + piece.length * static_cast<double>(i + 1) /
                                                     static_cast<double>(n);
       const auto k = static_cast<Eigen::Index>(g.cellPiece.size());
-      tangentOf(piece, s0, g.atStart.dq.col(k), g.atStart.ddq.col(k));
+      if (i == 0) {
+        tangentOf(piece, s0, g.atStart.dq.col(k), g.atStart.ddq.col(k));
+      } else {  // s0 is the cell before's s1
+        g.atStart.dq.col(k) = g.atEnd.dq.col(k - 1);
+        g.atStart.ddq.col(k) = g.atEnd.ddq.col(k - 1);
+      }
       tangentOf(piece, s1, g.atEnd.dq.col(k), g.atEnd.ddq.col(k));
       tangentOf(piece, 0.5 * (s0 + s1), g.atMid.dq.col(k), g.atMid.ddq.col(k));
       g.s.push_back(s1);
@@ -264,17 +292,23 @@ Grid buildGrid(const std::vector<Piece>& pieces, double length) {
 
 /// The maximum velocity curve squared at the grid's nodes (the lower of the adjacent cells'
 /// ends and middles), 0 at the stops.
-std::vector<double> limitCurve(const Grid& g, const std::vector<double>& stops, const State& v,
-                               const State& a) {
+std::vector<double> limitCurve(const Grid& g, const CellRanges& ranges,
+                               const std::vector<double>& stops, const State& v, const State& a) {
   const std::size_t cells = g.cellPiece.size();
   std::vector<double> cap(cells + 1, kInfinity);
+  std::vector<double> ratio;
   double end = kInfinity;  // at the end of the cell before, the start of this one in its piece
   for (std::size_t k = 0; k < cells; ++k) {
     const bool samePoint = k > 0 && g.cellPiece[k] == g.cellPiece[k - 1];
-    cap[k] = std::min(cap[k], samePoint ? end : maxSquaredSpeed(g.atStart, k, v, a));
-    end = maxSquaredSpeed(g.atEnd, k, v, a);
+    if (samePoint && ranges.line[k]) {  // a line's constraints are those of its first cell
+      cap[k] = std::min(cap[k], end);
+      cap[k + 1] = std::min(cap[k + 1], end);
+      continue;
+    }
+    cap[k] = std::min(cap[k], samePoint ? end : maxSquaredSpeed(g.atStart, k, v, a, ratio));
+    end = maxSquaredSpeed(g.atEnd, k, v, a, ratio);
     cap[k + 1] = std::min(cap[k + 1], end);
-    const double mid = maxSquaredSpeed(g.atMid, k, v, a);
+    const double mid = maxSquaredSpeed(g.atMid, k, v, a, ratio);
     cap[k] = std::min(cap[k], mid);
     cap[k + 1] = std::min(cap[k + 1], mid);
   }
@@ -285,16 +319,33 @@ std::vector<double> limitCurve(const Grid& g, const std::vector<double>& stops, 
   return cap;
 }
 
+/// The ranges of a line's cells, computed at its first cell (see CellRanges).
+CellRanges cellRanges(const Grid& g, const std::vector<Piece>& pieces, const State& a) {
+  const std::size_t cells = g.cellPiece.size();
+  CellRanges r{std::vector<char>(cells, 0), std::vector<double>(cells, 0.0),
+               std::vector<double>(cells, 0.0)};
+  for (std::size_t k = 0; k < cells; ++k) {
+    if (pieces[g.cellPiece[k]].arc) continue;
+    r.line[k] = 1;
+    if (k > 0 && g.cellPiece[k] == g.cellPiece[k - 1]) {
+      r.lo[k] = r.lo[k - 1], r.hi[k] = r.hi[k - 1];
+    } else {
+      accelerationRange(g.atStart, k, a, 0.0, r.lo[k], r.hi[k]);
+    }
+  }
+  return r;
+}
+
 /// The lower of the forward integration at the largest feasible s_ddot and the backward one at
 /// the smallest, under the limit curve `cap`.
-std::vector<double> integrateProfile(const Grid& g, const std::vector<double>& cap,
-                                     const State& a) {
+std::vector<double> integrateProfile(const Grid& g, const CellRanges& ranges,
+                                     const std::vector<double>& cap, const State& a) {
   const std::size_t cells = g.cellPiece.size();
   std::vector<double> fwd(cells + 1, 0.0), bwd(cells + 1, 0.0);
   for (std::size_t k = 0; k < cells; ++k) {
     double lo0, hi0, lo1, hi1;
-    accelerationRange(g.atStart, k, a, fwd[k], lo0, hi0);
-    accelerationRange(g.atEnd, k, a, fwd[k], lo1, hi1);
+    ranges.at(g.atStart, k, a, fwd[k], lo0, hi0);
+    ranges.at(g.atEnd, k, a, fwd[k], lo1, hi1);
     const double h = g.s[k + 1] - g.s[k];
     // Above the limit curve at either end (no feasible s_ddot): the forward curve is cut there,
     // and the backward curve from the switching point ahead bounds the profile; the forward
@@ -305,8 +356,8 @@ std::vector<double> integrateProfile(const Grid& g, const std::vector<double>& c
   }
   for (std::size_t k = cells; k-- > 0;) {
     double lo0, hi0, lo1, hi1;
-    accelerationRange(g.atStart, k, a, bwd[k + 1], lo0, hi0);
-    accelerationRange(g.atEnd, k, a, bwd[k + 1], lo1, hi1);
+    ranges.at(g.atStart, k, a, bwd[k + 1], lo0, hi0);
+    ranges.at(g.atEnd, k, a, bwd[k + 1], lo1, hi1);
     const double h = g.s[k + 1] - g.s[k];
     bwd[k] = lo0 > hi0 || lo1 > hi1
                  ? cap[k]
@@ -355,10 +406,11 @@ std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
   const State v = margin * limits.velocityScaling * limits.maxVelocity;
   const State a = margin * limits.accelerationScaling * limits.maxAcceleration;
   Grid grid = buildGrid(b->pieces, path.length);
-  b->z = integrateProfile(grid, limitCurve(grid, path.stops, v, a), a);
+  const CellRanges ranges = cellRanges(grid, b->pieces, a);
+  b->z = integrateProfile(grid, ranges, limitCurve(grid, ranges, path.stops, v, a), a);
   const std::size_t cells = grid.cellPiece.size();
   b->t.assign(cells + 1, 0.0);
-  if (!repairProfile(grid.s, b->z, grid.atMid, a)) return nullptr;
+  if (!repairProfile(grid.s, b->z, grid.atMid, ranges, a)) return nullptr;
   b->s = std::move(grid.s);
   b->cellPiece = std::move(grid.cellPiece);
   for (std::size_t k = 0; k < cells; ++k) {
