@@ -166,20 +166,16 @@ std::string costmapCsv(const Environment& env) {
   return grid;
 }
 
-/// Whether the blended trajectory `t` is collision-free under the run's collision backend: its
+/// Whether the blended trajectory `t` is collision-free under `checker` (the run's own): its
 /// states every 0.01 s, and the motions between them (the lines of the path are the planned,
 /// checked edges; the arcs of the blends are new).
-bool collisionFree(const Trajectory& t, const Environment& env, const PipelineSpec& spec) {
-  const std::string backend =
-      spec.collision.name.empty() ? env.defaultCollision : spec.collision.name;
-  const std::unique_ptr<CollisionChecker> checker =
-      registries().collision.create(backend, spec.collision.params, env);
+bool collisionFree(const Trajectory& t, CollisionChecker& checker) {
   const double step = 0.01;
   const auto n = static_cast<std::size_t>(std::ceil(t.duration() / step));
   State previous = t.sample(0).position;
   for (std::size_t k = 1; k <= n; ++k) {
     const State q = t.sample(std::min(t.duration(), static_cast<double>(k) * step)).position;
-    if (!checker->isValidMotion(previous, q)) return false;
+    if (!checker.isValidMotion(previous, q)) return false;
     previous = q;
   }
   return true;
@@ -195,9 +191,8 @@ const std::vector<std::string> kOutputFiles = {"summary.json",    "path.csv",   
 /// run left there, so that the directory describes this run only. Returns summary.json's
 /// document.
 nlohmann::json writeOutputs(const std::filesystem::path& dir, const PlanOptions& o,
-                            const Environment& env, const Planner& planner,
-                            const PipelineSpec& spec, double processSeconds,
-                            const std::optional<TrajectorySetup>& setup) {
+                            const Environment& env, Planner& planner, const PipelineSpec& spec,
+                            double processSeconds, const std::optional<TrajectorySetup>& setup) {
   std::filesystem::create_directories(dir);
   for (const std::string& f : kOutputFiles) {
     if (f == "trajectory.yaml" && setup) continue;
@@ -206,16 +201,19 @@ nlohmann::json writeOutputs(const std::filesystem::path& dir, const PlanOptions&
     std::filesystem::remove(dir / f);
   }
   const std::vector<std::string> names = env.coordinateNames();
+  // The run's statistics are taken before the trajectory is checked with the run's checker.
+  nlohmann::json summary = summaryJson(o, env, planner, spec, processSeconds, std::nullopt, {});
   const std::optional<TimedPath> trajectory =
-      setup ? parameterizePath(*setup, planner.solutionPath(),
-                               [&](const Trajectory& t) { return collisionFree(t, env, spec); })
+      setup ? parameterizePath(
+                  *setup, planner.solutionPath(),
+                  [&](const Trajectory& t) { return collisionFree(t, planner.collisionChecker()); })
             : std::nullopt;
   if (trajectory && !o.quiet && !o.json) {
     std::printf("trajectory: %.4f s, corners blended within %g%s\n",
                 trajectory->trajectory.duration(), trajectory->trajectory.maxDeviation(),
                 trajectory->halvings > 0 ? " (halved until collision-free)" : "");
   }
-  nlohmann::json summary = summaryJson(o, env, planner, spec, processSeconds, setup, trajectory);
+  if (setup) summary["trajectory"] = trajectoryJson(*setup, trajectory);
   writeFileAtomically(dir / "summary.json", summary.dump(2) + "\n");
   writeFileAtomically(dir / "path.csv", bench::pathCsv(names, planner.solutionPath()));
   writeFileAtomically(dir / "tree.csv", treeCsv(planner.graph(), names));

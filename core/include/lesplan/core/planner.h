@@ -159,6 +159,10 @@ class Planner final {
   /// Counters of the sampler and the processing module (and refinement_* with a refinement).
   [[nodiscard]] CounterList moduleCounters() const;
   [[nodiscard]] Sampler& sampler() { return *modules_.sampler; }
+  /// The planner's collision checker, e.g. to check a path derived from the solution after the
+  /// run with the same checker (its counters, and so stats() and moduleCounters(), then count
+  /// those checks too).
+  [[nodiscard]] CollisionChecker& collisionChecker() { return *modules_.collision; }
   [[nodiscard]] const PlannerOptions& options() const { return options_; }
 
  private:
