@@ -107,24 +107,65 @@ PathPieces buildPath(const std::vector<State>& pts, double maxDeviation) {
   return out;
 }
 
-/// The path's derivative constraints at the grid's points, one column a point: q' and q''.
-/// Flat matrices, so that a grid of many cells costs a few allocations (Kunz & Stilman need
-/// them at each cell's ends and middle).
-struct Tangents {
-  Eigen::MatrixXd dq, ddq;
-  Tangents(Eigen::Index d, std::size_t cells)
-      : dq(d, static_cast<Eigen::Index>(cells)), ddq(d, static_cast<Eigen::Index>(cells)) {}
-  [[nodiscard]] auto dqAt(std::size_t k) const { return dq.col(static_cast<Eigen::Index>(k)); }
-  [[nodiscard]] auto ddqAt(std::size_t k) const { return ddq.col(static_cast<Eigen::Index>(k)); }
+/// q' and q'' on an arc at the angle whose cosine and sine are c and s.
+void arcTangent(const Piece& p, double c, double s, Eigen::Ref<State> dq, Eigen::Ref<State> ddq) {
+  dq = -s * p.x + c * p.y;
+  ddq = -(c * p.x + s * p.y) / p.r;
+}
+
+/// The cosine and sine of the angle of arc `p` at path arc length `sPath`.
+void arcAngle(const Piece& p, double sPath, double& c, double& s) {
+  const double u = std::clamp(sPath - p.s0, 0.0, p.length);
+  c = std::cos(u / p.r), s = std::sin(u / p.r);
+}
+
+/// q' and q'' of piece `p` at path arc length `sPath`.
+void tangentOf(const Piece& p, double sPath, Eigen::Ref<State> dq, Eigen::Ref<State> ddq) {
+  if (!p.arc) {
+    dq = p.x;
+    ddq.setZero();
+    return;
+  }
+  double c, s;
+  arcAngle(p, sPath, c, s);
+  arcTangent(p, c, s, dq, ddq);
+}
+
+/// Points of the grid, one per cell (its start, its end or its middle): on an arc the cosine and
+/// sine of the point's angle, from which q' and q'' follow (arcTangent); on a line q' = x and
+/// q'' = 0. Two numbers a point instead of q' and q'' (2 d): a grid of thousands of cells touches
+/// a few pages of memory, not hundreds (Kunz & Stilman need the constraints at each cell's ends
+/// and middle).
+struct GridPoints {
+  std::vector<double> c, s;
+  explicit GridPoints(std::size_t cells) : c(cells, 1.0), s(cells, 0.0) {}
 };
+
+/// The grid over the path: nodes s (arc length), each cell's piece, and its points at each cell's
+/// start, end and middle (in the cell's piece).
+struct Grid {
+  const std::vector<Piece>* pieces;
+  std::vector<double> s;
+  std::vector<std::size_t> cellPiece;
+  GridPoints atStart, atEnd, atMid;
+};
+
+/// q' and q'' at point k of `at` (dq and ddq are sized to the dimension).
+void tangentAt(const Grid& g, const GridPoints& at, std::size_t k, State& dq, State& ddq) {
+  const Piece& p = (*g.pieces)[g.cellPiece[k]];
+  if (!p.arc) {
+    dq = p.x;
+    ddq.setZero();
+    return;
+  }
+  arcTangent(p, at.c[k], at.s[k], dq, ddq);
+}
 
 /// The largest squared path velocity the velocity and acceleration limits allow at a point
 /// (the maximum velocity curve squared): x <= (v_i / |q'_i|)^2, |q''_i| x <= a_i where q'_i = 0,
 /// and for each pair of moving joints lower_i(x) <= upper_j(x) (Kunz & Stilman, eq. 19-22).
-double maxSquaredSpeed(const Tangents& l, std::size_t k, const State& v, const State& a,
+double maxSquaredSpeed(const State& dq, const State& ddq, const State& v, const State& a,
                        std::vector<double>& ratio) {
-  const auto dq = l.dqAt(k);
-  const auto ddq = l.ddqAt(k);
   double x = kInfinity;
   const Eigen::Index d = dq.size();
   const bool straight = (ddq.array() == 0.0).all();
@@ -155,10 +196,8 @@ double maxSquaredSpeed(const Tangents& l, std::size_t k, const State& v, const S
 }
 
 /// The range of s_ddot the acceleration limits allow at squared path velocity x.
-void accelerationRange(const Tangents& l, std::size_t k, const State& a, double x, double& lo,
+void accelerationRange(const State& dq, const State& ddq, const State& a, double x, double& lo,
                        double& hi) {
-  const auto dq = l.dqAt(k);
-  const auto ddq = l.ddqAt(k);
   lo = -kInfinity, hi = kInfinity;
   for (Eigen::Index i = 0; i < dq.size(); ++i) {
     const double g = dq[i];
@@ -169,19 +208,43 @@ void accelerationRange(const Tangents& l, std::size_t k, const State& a, double 
   }
 }
 
-/// accelerationRange() on the grid's cells. On a line q'' = 0: the range does not depend on x
+/// accelerationRange() at the grid's points. On a line q'' = 0: the range does not depend on x
 /// and is the same at every point of the line, so it is computed once per line piece.
-struct CellRanges {
-  std::vector<char> line;  ///< per cell: its piece is a line
-  std::vector<double> lo, hi;
-  void at(const Tangents& l, std::size_t k, const State& a, double x, double& outLo,
-          double& outHi) const {
-    if (line[k] && std::isfinite(x)) {
-      outLo = lo[k], outHi = hi[k];
+class CellRanges {
+ public:
+  CellRanges(const Grid& g, const State& a) : g_(g), a_(a) {
+    const std::size_t cells = g.cellPiece.size();
+    const Eigen::Index d = a.size();
+    dq_.resize(d), ddq_.resize(d);
+    line_.assign(cells, 0), lo_.assign(cells, 0.0), hi_.assign(cells, 0.0);
+    for (std::size_t k = 0; k < cells; ++k) {
+      if ((*g.pieces)[g.cellPiece[k]].arc) continue;
+      line_[k] = 1;
+      if (k > 0 && g.cellPiece[k] == g.cellPiece[k - 1]) {
+        lo_[k] = lo_[k - 1], hi_[k] = hi_[k - 1];
+      } else {
+        tangentAt(g, g.atStart, k, dq_, ddq_);
+        accelerationRange(dq_, ddq_, a, 0.0, lo_[k], hi_[k]);
+      }
+    }
+  }
+  [[nodiscard]] bool line(std::size_t k) const { return line_[k] != 0; }
+  /// The range at point k of `at` and squared path velocity x.
+  void at(const GridPoints& at, std::size_t k, double x, double& lo, double& hi) {
+    if (line_[k] && std::isfinite(x)) {
+      lo = lo_[k], hi = hi_[k];
       return;
     }
-    accelerationRange(l, k, a, x, outLo, outHi);
+    tangentAt(g_, at, k, dq_, ddq_);
+    accelerationRange(dq_, ddq_, a_, x, lo, hi);
   }
+
+ private:
+  const Grid& g_;
+  const State& a_;
+  State dq_, ddq_;
+  std::vector<char> line_;
+  std::vector<double> lo_, hi_;
 };
 
 /// Lowers the squared path velocities z until every cell's constant s_ddot lies in the range
@@ -190,11 +253,11 @@ struct CellRanges {
 /// start (backward integration), sweeping until nothing changes. Near the limit curve, where the
 /// forward and backward curves of the grid meet it, this finds the switching points' backward
 /// curves. False when the sweeps do not settle or a cell ends up at rest at both ends.
-bool repairProfile(const std::vector<double>& s, std::vector<double>& z, const Tangents& atMid,
-                   const CellRanges& ranges, const State& a) {
+bool repairProfile(const Grid& g, std::vector<double>& z, CellRanges& ranges) {
+  const std::vector<double>& s = g.s;
   const std::size_t cells = s.size() - 1;
   const auto range = [&](std::size_t k, double& lo, double& hi) {
-    ranges.at(atMid, k, a, 0.5 * (z[k] + z[k + 1]), lo, hi);
+    ranges.at(g.atMid, k, 0.5 * (z[k] + z[k + 1]), lo, hi);
   };
   for (int sweep = 0; sweep < 100; ++sweep) {
     bool changed = false;
@@ -228,27 +291,6 @@ bool repairProfile(const std::vector<double>& s, std::vector<double>& z, const T
   return false;
 }
 
-/// q' and q'' of piece `p` at path arc length `sPath`.
-void tangentOf(const Piece& p, double sPath, Eigen::Ref<State> dq, Eigen::Ref<State> ddq) {
-  if (!p.arc) {
-    dq = p.x;
-    ddq.setZero();
-    return;
-  }
-  const double u = std::clamp(sPath - p.s0, 0.0, p.length);
-  const double c = std::cos(u / p.r), s = std::sin(u / p.r);
-  dq = -s * p.x + c * p.y;
-  ddq = -(c * p.x + s * p.y) / p.r;
-}
-
-/// The grid over the path: nodes s (arc length), each cell's piece, and the constraints at each
-/// cell's start, end and middle (in the cell's piece).
-struct Grid {
-  std::vector<double> s;
-  std::vector<std::size_t> cellPiece;
-  Tangents atStart, atEnd, atMid;
-};
-
 /// Cells of piece `piece`: on an arc at most kArcStep radians a cell (the constraints turn with
 /// the tangent), on a line up to kLineStep.
 std::size_t cellsOf(const Piece& piece, double step, double length) {
@@ -261,8 +303,7 @@ Grid buildGrid(const std::vector<Piece>& pieces, double length) {
   const double step = std::max(std::min(kMaxStep, length / 1000), length / kMaxCells);
   std::size_t cells = 0;
   for (const Piece& piece : pieces) cells += cellsOf(piece, step, length);
-  const Eigen::Index d = pieces.front().x.size();
-  Grid g{{}, {}, Tangents(d, cells), Tangents(d, cells), Tangents(d, cells)};
+  Grid g{&pieces, {}, {}, GridPoints(cells), GridPoints(cells), GridPoints(cells)};
   g.s.reserve(cells + 1);
   g.cellPiece.reserve(cells);
   g.s.push_back(0.0);
@@ -274,15 +315,16 @@ Grid buildGrid(const std::vector<Piece>& pieces, double length) {
       const double s1 = i + 1 == n ? piece.s0 + piece.length
                                    : piece.s0 + piece.length * static_cast<double>(i + 1) /
                                                     static_cast<double>(n);
-      const auto k = static_cast<Eigen::Index>(g.cellPiece.size());
-      if (i == 0) {
-        tangentOf(piece, s0, g.atStart.dq.col(k), g.atStart.ddq.col(k));
-      } else {  // s0 is the cell before's s1
-        g.atStart.dq.col(k) = g.atEnd.dq.col(k - 1);
-        g.atStart.ddq.col(k) = g.atEnd.ddq.col(k - 1);
+      const std::size_t k = g.cellPiece.size();
+      if (piece.arc) {
+        if (i == 0) {
+          arcAngle(piece, s0, g.atStart.c[k], g.atStart.s[k]);
+        } else {  // s0 is the cell before's s1
+          g.atStart.c[k] = g.atEnd.c[k - 1], g.atStart.s[k] = g.atEnd.s[k - 1];
+        }
+        arcAngle(piece, s1, g.atEnd.c[k], g.atEnd.s[k]);
+        arcAngle(piece, 0.5 * (s0 + s1), g.atMid.c[k], g.atMid.s[k]);
       }
-      tangentOf(piece, s1, g.atEnd.dq.col(k), g.atEnd.ddq.col(k));
-      tangentOf(piece, 0.5 * (s0 + s1), g.atMid.dq.col(k), g.atMid.ddq.col(k));
       g.s.push_back(s1);
       g.cellPiece.push_back(p);
     }
@@ -297,18 +339,23 @@ std::vector<double> limitCurve(const Grid& g, const CellRanges& ranges,
   const std::size_t cells = g.cellPiece.size();
   std::vector<double> cap(cells + 1, kInfinity);
   std::vector<double> ratio;
+  State dq(a.size()), ddq(a.size());
+  const auto speed = [&](const GridPoints& at, std::size_t k) {
+    tangentAt(g, at, k, dq, ddq);
+    return maxSquaredSpeed(dq, ddq, v, a, ratio);
+  };
   double end = kInfinity;  // at the end of the cell before, the start of this one in its piece
   for (std::size_t k = 0; k < cells; ++k) {
     const bool samePoint = k > 0 && g.cellPiece[k] == g.cellPiece[k - 1];
-    if (samePoint && ranges.line[k]) {  // a line's constraints are those of its first cell
+    if (samePoint && ranges.line(k)) {  // a line's constraints are those of its first cell
       cap[k] = std::min(cap[k], end);
       cap[k + 1] = std::min(cap[k + 1], end);
       continue;
     }
-    cap[k] = std::min(cap[k], samePoint ? end : maxSquaredSpeed(g.atStart, k, v, a, ratio));
-    end = maxSquaredSpeed(g.atEnd, k, v, a, ratio);
+    cap[k] = std::min(cap[k], samePoint ? end : speed(g.atStart, k));
+    end = speed(g.atEnd, k);
     cap[k + 1] = std::min(cap[k + 1], end);
-    const double mid = maxSquaredSpeed(g.atMid, k, v, a, ratio);
+    const double mid = speed(g.atMid, k);
     cap[k] = std::min(cap[k], mid);
     cap[k + 1] = std::min(cap[k + 1], mid);
   }
@@ -319,33 +366,16 @@ std::vector<double> limitCurve(const Grid& g, const CellRanges& ranges,
   return cap;
 }
 
-/// The ranges of a line's cells, computed at its first cell (see CellRanges).
-CellRanges cellRanges(const Grid& g, const std::vector<Piece>& pieces, const State& a) {
-  const std::size_t cells = g.cellPiece.size();
-  CellRanges r{std::vector<char>(cells, 0), std::vector<double>(cells, 0.0),
-               std::vector<double>(cells, 0.0)};
-  for (std::size_t k = 0; k < cells; ++k) {
-    if (pieces[g.cellPiece[k]].arc) continue;
-    r.line[k] = 1;
-    if (k > 0 && g.cellPiece[k] == g.cellPiece[k - 1]) {
-      r.lo[k] = r.lo[k - 1], r.hi[k] = r.hi[k - 1];
-    } else {
-      accelerationRange(g.atStart, k, a, 0.0, r.lo[k], r.hi[k]);
-    }
-  }
-  return r;
-}
-
 /// The lower of the forward integration at the largest feasible s_ddot and the backward one at
 /// the smallest, under the limit curve `cap`.
-std::vector<double> integrateProfile(const Grid& g, const CellRanges& ranges,
-                                     const std::vector<double>& cap, const State& a) {
+std::vector<double> integrateProfile(const Grid& g, CellRanges& ranges,
+                                     const std::vector<double>& cap) {
   const std::size_t cells = g.cellPiece.size();
   std::vector<double> fwd(cells + 1, 0.0), bwd(cells + 1, 0.0);
   for (std::size_t k = 0; k < cells; ++k) {
     double lo0, hi0, lo1, hi1;
-    ranges.at(g.atStart, k, a, fwd[k], lo0, hi0);
-    ranges.at(g.atEnd, k, a, fwd[k], lo1, hi1);
+    ranges.at(g.atStart, k, fwd[k], lo0, hi0);
+    ranges.at(g.atEnd, k, fwd[k], lo1, hi1);
     const double h = g.s[k + 1] - g.s[k];
     // Above the limit curve at either end (no feasible s_ddot): the forward curve is cut there,
     // and the backward curve from the switching point ahead bounds the profile; the forward
@@ -356,8 +386,8 @@ std::vector<double> integrateProfile(const Grid& g, const CellRanges& ranges,
   }
   for (std::size_t k = cells; k-- > 0;) {
     double lo0, hi0, lo1, hi1;
-    ranges.at(g.atStart, k, a, bwd[k + 1], lo0, hi0);
-    ranges.at(g.atEnd, k, a, bwd[k + 1], lo1, hi1);
+    ranges.at(g.atStart, k, bwd[k + 1], lo0, hi0);
+    ranges.at(g.atEnd, k, bwd[k + 1], lo1, hi1);
     const double h = g.s[k + 1] - g.s[k];
     bwd[k] = lo0 > hi0 || lo1 > hi1
                  ? cap[k]
@@ -406,11 +436,11 @@ std::shared_ptr<const Trajectory::Blended> Trajectory::Blended::build(
   const State v = margin * limits.velocityScaling * limits.maxVelocity;
   const State a = margin * limits.accelerationScaling * limits.maxAcceleration;
   Grid grid = buildGrid(b->pieces, path.length);
-  const CellRanges ranges = cellRanges(grid, b->pieces, a);
-  b->z = integrateProfile(grid, ranges, limitCurve(grid, ranges, path.stops, v, a), a);
+  CellRanges ranges(grid, a);
+  b->z = integrateProfile(grid, ranges, limitCurve(grid, ranges, path.stops, v, a));
   const std::size_t cells = grid.cellPiece.size();
   b->t.assign(cells + 1, 0.0);
-  if (!repairProfile(grid.s, b->z, grid.atMid, ranges, a)) return nullptr;
+  if (!repairProfile(grid, b->z, ranges)) return nullptr;
   b->s = std::move(grid.s);
   b->cellPiece = std::move(grid.cellPiece);
   for (std::size_t k = 0; k < cells; ++k) {
