@@ -1,6 +1,7 @@
 #include "csv_text.h"
 
 #include <cctype>
+#include <charconv>
 #include <cstdio>
 
 namespace lesplan::bench {
@@ -142,8 +143,9 @@ std::string csvRecord(const std::vector<std::string>& fields) {
 void appendCoordinates(std::string& s, ConstStateRef x, const char* separator) {
   char buf[32];
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%s%.17g", i ? separator : "", x[i]);
-    s += buf;
+    if (i) s += separator;
+    // The characters of printf's %.17g (the standard defines to_chars with a precision so).
+    s.append(buf, std::to_chars(buf, buf + sizeof buf, x[i], std::chars_format::general, 17).ptr);
   }
 }
 
