@@ -249,37 +249,46 @@ void appendNumber(std::string& out, double x) {
   out.append(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
-/// Appends `x` rounded to a multiple of kPoseResolution, with at most six decimals and no
+/// Writes `x` rounded to a multiple of kPoseResolution, with at most six decimals and no
 /// trailing zeros (-0 is written as 0), from its integer count of micro-units; beyond 1e12 in
-/// magnitude, which no pose reaches, in its shortest round-trip form instead.
-void appendRounded(std::string& out, double x) {
+/// magnitude, which no pose reaches, in its shortest round-trip form instead. `out` has room for
+/// 32 characters; returns the end of what was written.
+char* writeRounded(char* out, double x) {
   static_assert(kPoseResolution == 1e-6);
-  if (!(std::abs(x) < 1e12)) return appendNumber(out, x);
+  if (!(std::abs(x) < 1e12)) return std::to_chars(out, out + 32, x).ptr;
   long long micro = std::llround(x * 1e6);
   if (micro < 0) {
-    out += '-';
+    *out++ = '-';
     micro = -micro;
   }
-  char buf[24];
-  out.append(buf, std::to_chars(buf, buf + sizeof buf, micro / 1000000).ptr);
+  out = std::to_chars(out, out + 24, micro / 1000000).ptr;
   long long fraction = micro % 1000000;
-  if (fraction == 0) return;
+  if (fraction == 0) return out;
   char digits[6];
   for (int i = 5; i >= 0; --i, fraction /= 10) digits[i] = static_cast<char>('0' + fraction % 10);
   int length = 6;
   while (digits[length - 1] == '0') --length;
-  out += '.';
-  out.append(digits, static_cast<std::size_t>(length));
+  *out++ = '.';
+  return std::copy(digits, digits + length, out);
 }
 
-/// Appends "[a,b,...]" of `xs`, rounded (appendRounded).
+/// Appends `x` rounded (writeRounded).
+void appendRounded(std::string& out, double x) {
+  char buf[32];
+  out.append(buf, writeRounded(buf, x));
+}
+
+/// Appends "[a,b,...]" of `xs` (at most 8), rounded (writeRounded), with one append.
 void appendRoundedArray(std::string& out, std::initializer_list<double> xs) {
-  out += '[';
+  char buf[8 * 33 + 2];
+  char* end = buf;
+  *end++ = '[';
   for (const double x : xs) {
-    appendRounded(out, x);
-    out += ',';
+    end = writeRounded(end, x);
+    *end++ = ',';
   }
-  out.back() = ']';
+  end[-1] = ']';
+  out.append(buf, end);
 }
 
 void appendPose(std::string& out, const Eigen::Isometry3d& pose) {
