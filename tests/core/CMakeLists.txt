@@ -3,6 +3,9 @@ lesplan_add_test(core_test
           objective_test.cpp collision_checker_test.cpp time_parameterization_test.cpp
           nearest_name_test.cpp
   LIBS lesplan::lesplan lesplan::testing)
+lesplan_add_test(process_memory_test
+  SOURCES process_memory_test.cpp
+  LIBS lesplan::core)
 lesplan_add_test(growth_conformance_test
   SOURCES growth_conformance_test.cpp growth_steering_test.cpp
   LIBS lesplan::testing)

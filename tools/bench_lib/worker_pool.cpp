@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "bench_lib/ompl_trial.h"
+#include "lesplan/core/process_memory.h"
 
 namespace lesplan::bench {
 
@@ -57,6 +58,7 @@ bool WorkerPool::take(BenchTask& task) {
 }
 
 void WorkerPool::work() {
+  prefaultHeap();  // every trial then starts on mapped memory, whatever ran before it
   std::map<std::size_t, std::unique_ptr<Environment>> environments;
   BenchTask task{};
   while (take(task)) {
