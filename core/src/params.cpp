@@ -50,7 +50,7 @@ std::string ParamRange::toString() const {
 }
 
 std::string ParamSpec::typeSummary() const {
-  std::string out(lesplan::toString(type));
+  std::string out(type == ParamType::kString && !form.empty() ? form : lesplan::toString(type));
   if (type == ParamType::kEnum) {
     out += " {";
     for (std::size_t i = 0; i < choices.size(); ++i) out += (i ? ", " : "") + choices[i];
@@ -278,6 +278,39 @@ std::string errorTextOf(const std::function<void()>& f) {
     return e.what();
   }
   return {};
+}
+
+ParamCodec<std::optional<double>> optionalNumberCodec(ParamRange range, std::string unset) {
+  const std::string valid = "a number in " + range.toString() + " or " + unset;
+  ParamCodec<std::optional<double>> codec;
+  codec.format = [unset](const std::optional<double>& x) {
+    return x ? displayParamValue(*x) : unset;
+  };
+  codec.parse = [range, unset, valid](const std::string& text) -> std::optional<double> {
+    if (text == unset) return std::nullopt;
+    const std::optional<double> x = parseDouble(text);
+    if (!x || !range.contains(*x)) throw Error("must be " + valid + ", got '" + text + "'");
+    return x;
+  };
+  codec.form = "double in " + range.toString() + " or " + unset;
+  return codec;
+}
+
+ParamCodec<std::uint64_t> unsignedCodec() {
+  ParamCodec<std::uint64_t> codec;
+  codec.format = [](const std::uint64_t& x) { return std::to_string(x); };
+  codec.parse = [](const std::string& text) {
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
+      throw Error("must be an integer from 0 to " +
+                  std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text +
+                  "'");
+    }
+    return v;
+  };
+  codec.form = "integer in [0, 2^64 - 1]";
+  return codec;
 }
 
 }  // namespace lesplan

@@ -75,23 +75,37 @@ Params resolvedRefinementParams(const Registries& registries, const ModuleSpec& 
 
 std::unique_ptr<Planner> buildPlanner(const Registries& registries, const Environment& environment,
                                       const PipelineSpec& spec) {
-  PlannerModules modules;
-  modules.sampler = registries.samplers.create(spec.sampler.name, spec.sampler.params);
-  if (spec.goalBias != 0.0) {  // GoalBiasSampler refuses a probability outside [0, 1]
+  return buildPlanner(registries, environment, spec, {});
+}
+
+std::unique_ptr<Planner> buildPlanner(const Registries& registries, const Environment& environment,
+                                      const PipelineSpec& spec, PlannerModules given) {
+  PipelineOptions::paramSet().validate(spec);
+  PlannerModules modules = std::move(given);
+  if (!modules.sampler)
+    modules.sampler = registries.samplers.create(spec.sampler.name, spec.sampler.params);
+  if (spec.goalBias != 0.0) {
     modules.sampler = std::make_unique<GoalBiasSampler>(std::move(modules.sampler), spec.goalBias);
   }
-  modules.growth = registries.growth.create(spec.growth.name, spec.growth.params);
-  modules.processing = registries.processing.create(spec.processing.name, spec.processing.params);
-  const std::string& collision =
-      spec.collision.name.empty() ? environment.defaultCollision : spec.collision.name;
-  modules.collision = registries.collision.create(collision, spec.collision.params, environment);
+  if (!modules.growth)
+    modules.growth = registries.growth.create(spec.growth.name, spec.growth.params);
+  if (!modules.processing) {
+    modules.processing = registries.processing.create(spec.processing.name, spec.processing.params);
+  }
+  if (!modules.collision) {
+    const std::string& collision =
+        spec.collision.name.empty() ? environment.defaultCollision : spec.collision.name;
+    modules.collision = registries.collision.create(collision, spec.collision.params, environment);
+  }
+  // "none" with parameters is created, so that its registry refuses them.
+  if (!modules.refinement && (spec.refinement.name != "none" || !spec.refinement.params.empty())) {
+    modules.refinement = makeRefinement(registries, spec.refinement);
+  }
   PlannerOptions options;
   options.eta = spec.eta.value_or(environment.defaultEta);
   options.seed = spec.seed;
-  if (spec.refinement.name != "none") {
-    modules.refinement = makeRefinement(registries, spec.refinement);
-    options.refineShare = spec.refineShare;
-  }
+  options.nearestIndex = spec.nearestIndex;
+  options.refineShare = spec.refineShare;
   try {
     return std::make_unique<Planner>(environment.problem, std::move(modules), options);
   } catch (const Error& e) {

@@ -53,10 +53,13 @@ void Planner::validateInputs() const {
   if (!modules_.growth) throw Error("planner: no growth module");
   if (!modules_.processing) throw Error("planner: no processing module");
   if (!modules_.collision) throw Error("planner: no collision checker");
-  if (modules_.refinement) RefinementSchedule::paramSet().validate({options_.refineShare});
-  if (!(options_.eta > 0.0) || !std::isfinite(options_.eta)) {
-    throw Error("eta (range) must be positive and finite, got " + std::to_string(options_.eta));
-  }
+  // The settings' one declaration checks them; the share matters with a refinement only.
+  PipelineOptions settings;
+  settings.eta = options_.eta;
+  settings.seed = options_.seed;
+  settings.nearestIndex = options_.nearestIndex;
+  if (modules_.refinement) settings.refineShare = options_.refineShare;
+  PipelineOptions::paramSet().validate(settings);
   // Every edge (growth, connection, refinement shortcut) lies inside the space's box.
   modules_.collision->requireResolutionFor(
       (problem_.space.upper() - problem_.space.lower()).norm());

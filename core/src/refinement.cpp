@@ -57,14 +57,4 @@ RefinedPath Refinement::refine(std::span<const State> path, const RefinementCont
   return out;
 }
 
-const ParamSet<RefinementSchedule>& RefinementSchedule::paramSet() {
-  static const ParamSet<RefinementSchedule> set =
-      ParamSet<RefinementSchedule>("refinement schedule")
-          .add("refine_share", &RefinementSchedule::share, {0.0, 1.0, true, false},
-               "share of the run's motion checks that refinement may use after the first solution "
-               "(it runs on each new best solution while its motion checks so far are below "
-               "share x the run's)");
-  return set;
-}
-
 }  // namespace lesplan

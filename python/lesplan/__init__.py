@@ -119,21 +119,32 @@ class Tree(NamedTuple):
     states: np.ndarray
 
 
+# The pipeline settings (Planner's keywords besides the modules: goal_bias, eta, seed, ...) with
+# their defaults, types and docs, from their one declaration in the C++ core.
+_SETTINGS = _lesplan._pipeline_settings()
+_SETTING_NAMES = tuple(name for name, _, _, _ in _SETTINGS)
+
+
 class Planner(_lesplan._Planner):
     """A planner: sampler -> growth -> processing on an Environment.
 
     Modules are given by registered name (with ``*_params`` dicts) or as objects:
     ``lesplan.sampler("les", p_les=0.5)``, a ``lesplan.Sampler`` subclass instance,
-    ``lesplan.growth(...)``, ``lesplan.processing(...)``, ``lesplan.refinement(...)``. As with
-    ``lesplan plan``, the sampler is wrapped in a goal bias (``goal_bias``, 0.05; 0: none) and eta
-    defaults to the environment's. The same environment, modules, seed and iteration budget give
-    the same graph bit for bit.
+    ``lesplan.growth(...)``, ``lesplan.processing(...)``, ``lesplan.refinement(...)``. The other
+    keywords are the pipeline settings of ``lesplan plan`` (listed below; None: the default): as
+    there, the sampler is wrapped in a goal bias (``goal_bias``; 0: none) and eta defaults to the
+    environment's. The same environment, modules, seed and iteration budget give the same graph
+    bit for bit.
     """
 
     def __init__(self, env, sampler="informed", growth="extend", processing="rrt-sharp",
                  collision=None, refinement="none", *, sampler_params=None, growth_params=None,
                  processing_params=None, collision_params=None, refinement_params=None,
-                 refine_share=0.1, goal_bias=0.05, eta=None, seed=1):
+                 **settings):
+        unknown = sorted(set(settings) - set(_SETTING_NAMES))
+        if unknown:
+            raise TypeError("Planner() got an unexpected keyword argument %r (pipeline settings: "
+                            "%s)" % (unknown[0], ", ".join(_SETTING_NAMES)))
         if not isinstance(sampler, (str, Sampler, SamplerModule)):
             raise TypeError("sampler must be a registered name, lesplan.sampler(...) or a "
                             "lesplan.Sampler instance, got " + type(sampler).__name__)
@@ -141,8 +152,7 @@ class Planner(_lesplan._Planner):
                          collision=collision, refinement=refinement,
                          sampler_params=sampler_params, growth_params=growth_params,
                          processing_params=processing_params, collision_params=collision_params,
-                         refinement_params=refinement_params, refine_share=refine_share,
-                         goal_bias=goal_bias, eta=eta, seed=seed)
+                         refinement_params=refinement_params, settings=settings)
 
     def run(self, seconds=None, iterations=None, target_cost=None):
         """Plans until the first budget is reached (seconds of planning, iterations) or the best
@@ -189,6 +199,21 @@ class Result:
         return math.isfinite(self.best_cost)
 
 
+def _planner_signature():
+    """Planner.__init__'s signature with the pipeline settings as keywords with their defaults."""
+    own = [p for p in inspect.signature(Planner.__init__).parameters.values()
+           if p.kind != inspect.Parameter.VAR_KEYWORD]
+    return inspect.Signature(own + [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY,
+                                                      default=default)
+                                    for name, default, _, _ in _SETTINGS])
+
+
+# help(lesplan.Planner), inspect and IPython show each setting with its default and doc.
+Planner.__init__.__signature__ = _planner_signature()
+Planner.__doc__ += "\n    Pipeline settings:\n\n" + "".join(
+    "    ``%s`` (%s, default %s): %s\n" % (name, kind, default, doc)
+    for name, default, kind, doc in _SETTINGS)
+
 # plan()'s keywords: its own, then Planner's with Planner's defaults (declared there only).
 _KEYWORD = inspect.Parameter.KEYWORD_ONLY
 _PLAN_OWN = [inspect.Parameter(name, _KEYWORD, default=None) for name in (
@@ -208,8 +233,8 @@ def plan(**options):
     Keywords are the command's flags (``--time`` is ``time``, ``--env-param`` is ``env_params``)
     and Planner's arguments: ``env`` (an Environment or a registered name, with ``env_params``) or
     ``env_file`` (an environment file); ``sampler``, ``growth``, ``processing``, ``collision``,
-    ``refinement`` and their ``*_params``, ``refine_share``, ``goal_bias``, ``eta``, ``seed`` as
-    in Planner; the budget ``time`` (seconds; without it and ``iterations``, 5 as ``lesplan
+    ``refinement`` and their ``*_params``, and the pipeline settings (``goal_bias``, ``eta``,
+    ``seed``, ...) as in Planner; the budget ``time`` (seconds; without it and ``iterations``, 5 as ``lesplan
     plan --time``; with ``iterations`` alone, none, so that the run is reproducible),
     ``iterations`` and ``target_cost``; ``plugin``, a plugin library path (or a list of them) to load first.
     An unknown keyword raises TypeError listing the known ones.

@@ -79,9 +79,9 @@ class Planner(_Planner):
                  refinement: Union[str, RefinementModule] = "none", *,
                  sampler_params: _ParamDict = None, growth_params: _ParamDict = None,
                  processing_params: _ParamDict = None, collision_params: _ParamDict = None,
-                 refinement_params: _ParamDict = None, refine_share: float = 0.1,
-                 goal_bias: float = 0.05, eta: Optional[float] = None,
-                 seed: int = 1) -> None: ...
+                 refinement_params: _ParamDict = None, goal_bias: Optional[float] = ...,
+                 eta: Optional[float] = None, refine_share: Optional[float] = ...,
+                 seed: Optional[int] = ..., nearest_index: Optional[str] = ...) -> None: ...
     def run(self, seconds: Optional[float] = None, iterations: Optional[int] = None,
             target_cost: Optional[float] = None) -> Stats: ...
     @property
@@ -112,5 +112,6 @@ def plan(*, env: Union[Environment, str, None] = None, env_params: _ParamDict = 
          collision: Optional[str] = None, refinement: Union[str, RefinementModule] = "none",
          sampler_params: _ParamDict = None, growth_params: _ParamDict = None,
          processing_params: _ParamDict = None, collision_params: _ParamDict = None,
-         refinement_params: _ParamDict = None, refine_share: float = 0.1,
-         goal_bias: float = 0.05, eta: Optional[float] = None, seed: int = 1) -> Result: ...
+         refinement_params: _ParamDict = None, goal_bias: Optional[float] = ...,
+         eta: Optional[float] = None, refine_share: Optional[float] = ...,
+         seed: Optional[int] = ..., nearest_index: Optional[str] = ...) -> Result: ...

@@ -2,6 +2,7 @@
 // included), run with the GIL released, read as NumPy arrays.
 #include <pybind11/stl.h>
 
+#include <charconv>
 #include <cmath>
 #include <optional>
 
@@ -60,66 +61,71 @@ std::unique_ptr<Sampler> makeSampler(const py::object& sampler, const py::object
   return made;
 }
 
-template <class T, class R>
-std::unique_ptr<T> makeModule(const py::object& module, const py::object& params,
-                              const R& registry) {
+/// A module given by name (with its `*_params`) goes into `spec`; one given as an object into
+/// `given` (its params must be None).
+template <class T>
+void chooseModule(const py::object& module, const py::object& params, const std::string& kind,
+                  ModuleSpec& spec, std::unique_ptr<T>& given) {
   if (py::isinstance<py::str>(module)) {
     const std::string name = module.cast<std::string>();
-    return registry.create(name, toParams(params, registry.kind() + " '" + name + "'"));
+    spec = {name, toParams(params, kind + " '" + name + "'")};
+    return;
   }
-  if (!params.is_none())
-    throw Error(registry.kind() + "_params apply to a " + registry.kind() + " given by name");
+  if (!params.is_none()) throw Error(kind + "_params apply to a " + kind + " given by name");
   if (!py::isinstance<OwnedModule<T>>(module))
-    throw Error(registry.kind() + " must be a registered name or lesplan." + registry.kind() +
-                "(...)");
-  return module.cast<OwnedModule<T>&>().take();
+    throw Error(kind + " must be a registered name or lesplan." + kind + "(...)");
+  given = module.cast<OwnedModule<T>&>().take();
 }
 
-std::unique_ptr<Refinement> makeRefinementModule(const py::object& module,
-                                                 const py::object& params) {
-  if (py::isinstance<py::str>(module)) {
-    const std::string name = module.cast<std::string>();
-    return makeRefinement(registries(), {name, toParams(params, "refinement '" + name + "'")});
+/// The pipeline settings given as keywords (PipelineOptions; None: the setting's default), each
+/// converted as the Python value says (an int as its decimal text, so that every uint64 seed
+/// fits) and checked by its declaration.
+PipelineOptions pipelineOptions(const py::dict& settings) {
+  Params given;
+  for (const auto& [key, value] : settings) {
+    const std::string name = py::str(key);
+    if (value.is_none()) continue;
+    if (py::isinstance<py::bool_>(value)) {
+      given.set(name, value.cast<bool>());
+    } else if (PyIndex_Check(value.ptr()) && !PySequence_Check(value.ptr())) {
+      given.set(name, std::string(py::str(py::int_(py::reinterpret_borrow<py::object>(value)))));
+    } else if (py::isinstance<py::str>(value)) {
+      given.set(name, value.cast<std::string>());
+    } else {
+      given.set(name, py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>());
+    }
   }
-  if (!params.is_none()) throw Error("refinement_params apply to a refinement given by name");
-  if (!py::isinstance<RefinementModule>(module))
-    throw Error("refinement must be a name or lesplan.refinement(...)");
-  return module.cast<RefinementModule&>().take();
+  const ParamSet<PipelineOptions>& set = PipelineOptions::paramSet();
+  return set.read(resolveParams(set.specs(), given, set.module()));
 }
 
 struct PlannerArgs {
   py::object sampler, growth, processing, refinement;
   std::optional<std::string> collision;
   py::object samplerParams, growthParams, processingParams, collisionParams, refinementParams;
-  double refineShare, goalBias;
-  std::optional<double> eta;
-  std::uint64_t seed;
+  py::dict settings;
 };
 
-/// What buildPlanner() does for a PipelineSpec, with modules by name or as objects; `python` is
-/// set to the Python sampler, if the sampler is one.
+/// buildPlanner() of the spec the arguments describe, with the modules given as objects;
+/// `python` is set to the Python sampler, if the sampler is one.
 std::unique_ptr<Planner> build(const Environment& env, const PlannerArgs& a,
                                PythonSampler*& python) {
-  PlannerModules modules;
-  modules.sampler = makeSampler(a.sampler, a.samplerParams, python);
-  if (a.goalBias != 0.0) {
-    modules.sampler = std::make_unique<GoalBiasSampler>(std::move(modules.sampler), a.goalBias);
+  PipelineSpec spec;
+  static_cast<PipelineOptions&>(spec) = pipelineOptions(a.settings);
+  PlannerModules given;
+  if (py::isinstance<py::str>(a.sampler)) {
+    const std::string name = a.sampler.cast<std::string>();
+    spec.sampler = {name, toParams(a.samplerParams, "sampler '" + name + "'")};
+  } else {
+    given.sampler = makeSampler(a.sampler, a.samplerParams, python);
   }
-  modules.growth = makeModule<Growth>(a.growth, a.growthParams, registries().growth);
-  modules.processing =
-      makeModule<Processing>(a.processing, a.processingParams, registries().processing);
-  const std::string collision = a.collision.value_or(env.defaultCollision);
-  modules.collision = registries().collision.create(
-      collision, toParams(a.collisionParams, "collision '" + collision + "'"), env);
-  PlannerOptions options;
-  options.eta = a.eta.value_or(env.defaultEta);
-  options.seed = a.seed;
-  const bool named = py::isinstance<py::str>(a.refinement);
-  if (!named || a.refinement.cast<std::string>() != "none" || !a.refinementParams.is_none()) {
-    modules.refinement = makeRefinementModule(a.refinement, a.refinementParams);
-    options.refineShare = a.refineShare;
-  }
-  return std::make_unique<Planner>(env.problem, std::move(modules), options);
+  chooseModule(a.growth, a.growthParams, "growth", spec.growth, given.growth);
+  chooseModule(a.processing, a.processingParams, "processing", spec.processing, given.processing);
+  chooseModule(a.refinement, a.refinementParams, "refinement", spec.refinement, given.refinement);
+  spec.collision = {a.collision.value_or(""),
+                    toParams(a.collisionParams,
+                             "collision '" + a.collision.value_or(env.defaultCollision) + "'")};
+  return buildPlanner(registries(), env, spec, std::move(given));
 }
 
 PyPlanner makePlanner(std::shared_ptr<Environment> env, PlannerArgs args) {
@@ -128,6 +134,37 @@ PyPlanner makePlanner(std::shared_ptr<Environment> env, PlannerArgs args) {
   p.planner = build(*env, args, p.pythonSampler);
   p.environment = std::move(env);
   return p;
+}
+
+/// The pipeline settings as (name, Python default, type, doc): the default None for a setting
+/// whose default is the text "default" (eta: the environment's), an int for an integer, a float
+/// for a double, else the text.
+py::list pipelineSettings() {
+  py::list out;
+  for (const ParamSpec& spec : PipelineOptions::paramSet().specs()) {
+    py::object value;
+    const ParamValue& d = spec.defaultValue;
+    if (const auto* text = std::get_if<std::string>(&d)) {
+      std::uint64_t n = 0;
+      const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), n);
+      if (*text == "default") {
+        value = py::none();
+      } else if (spec.check && !text->empty() && ec == std::errc() &&
+                 end == text->data() + text->size()) {
+        value = py::int_(n);
+      } else {
+        value = py::str(*text);
+      }
+    } else if (const auto* b = std::get_if<bool>(&d)) {
+      value = py::bool_(*b);
+    } else if (const auto* i = std::get_if<std::int64_t>(&d)) {
+      value = py::int_(*i);
+    } else {
+      value = py::float_(std::get<double>(d));
+    }
+    out.append(py::make_tuple(spec.name, value, spec.typeSummary(), spec.description));
+  }
+  return out;
 }
 
 /// Planner.run(): plans with the GIL released; every 50 ms of planning time it takes the GIL to
@@ -273,27 +310,27 @@ py::tuple tree(py::object self, bool copy) {
 }  // namespace
 
 void bindPlanner(py::module_& m) {
+  m.def("_pipeline_settings", &pipelineSettings,
+        "the pipeline settings (Planner's keywords besides the modules) as (name, default, type, "
+        "doc) tuples, from their one declaration");
   py::class_<ArrayGuard>(m, "_ArrayGuard");
   py::class_<PyPlanner>(m, "_Planner")
       .def(py::init([](std::shared_ptr<Environment> env, py::object sampler, py::object growth,
                        py::object processing, std::optional<std::string> collision,
                        py::object refinement, py::object samplerParams, py::object growthParams,
                        py::object processingParams, py::object collisionParams,
-                       py::object refinementParams, double refineShare, double goalBias,
-                       std::optional<double> eta, std::uint64_t seed) {
-             return makePlanner(std::move(env),
-                                {sampler, growth, processing, refinement, collision, samplerParams,
-                                 growthParams, processingParams, collisionParams, refinementParams,
-                                 refineShare, goalBias, eta, seed});
+                       py::object refinementParams, py::dict settings) {
+             return makePlanner(
+                 std::move(env),
+                 {sampler, growth, processing, refinement, collision, samplerParams, growthParams,
+                  processingParams, collisionParams, refinementParams, std::move(settings)});
            }),
            py::arg("env"), py::kw_only(), py::arg("sampler") = "informed",
            py::arg("growth") = "extend", py::arg("processing") = "rrt-sharp",
            py::arg("collision") = py::none(), py::arg("refinement") = "none",
            py::arg("sampler_params") = py::none(), py::arg("growth_params") = py::none(),
            py::arg("processing_params") = py::none(), py::arg("collision_params") = py::none(),
-           py::arg("refinement_params") = py::none(),
-           py::arg("refine_share") = RefinementSchedule{}.share, py::arg("goal_bias") = 0.05,
-           py::arg("eta") = py::none(), py::arg("seed") = 1)
+           py::arg("refinement_params") = py::none(), py::arg("settings") = py::dict())
       .def("_run", &run, py::arg("seconds") = py::none(), py::arg("iterations") = py::none(),
            py::arg("target_cost") = py::none())
       .def("_stats", &statsDict)

@@ -13,7 +13,6 @@ name: pytest-bench
 time: 0.3
 trials: 3
 seed: 1
-goal_bias: 0.05
 period: 0.05
 environments:
   - potential-2d

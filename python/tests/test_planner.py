@@ -1,6 +1,7 @@
 """lesplan from Python against the C++ core and the lesplan command: modules, environments,
 planners (by name and as objects), arrays, the GIL, determinism and errors."""
 import csv
+import inspect
 import json
 import math
 import os
@@ -321,3 +322,30 @@ def test_scene_fields_that_are_ignored_are_listed_as_warnings(source, tmp_path):
     env = lesplan.Environment.from_moveit(**files, scene=str(padded))
     assert len(env.warnings) == 1 and "link_padding" in env.warnings[0]
     assert lesplan.Environment.from_moveit(**files, scene=str(problems / "scene0001.yaml")).warnings == []
+
+
+def test_pipeline_settings_are_keywords_with_the_declared_defaults():
+    declared = {name: default for name, default, _, _ in lesplan._lesplan._pipeline_settings()}
+    assert declared["eta"] is None and declared["seed"] == 1
+    for function in (lesplan.Planner.__init__, lesplan.plan):
+        parameters = inspect.signature(function).parameters
+        for name, default in declared.items():
+            assert parameters[name].default == default, (function, name)
+    assert "nearest_index" in lesplan.Planner.__doc__
+    env = lesplan.Environment("potential-2d")
+    with pytest.raises(TypeError, match="nearest_indx"):
+        lesplan.Planner(env, nearest_indx="brute-force")
+    with pytest.raises(lesplan.Error, match="must be one of bucket-kd-tree"):
+        lesplan.Planner(env, nearest_index="fast")
+    with pytest.raises(lesplan.Error, match="unknown parameter 'sweeps'"):
+        lesplan.Planner(env, refinement_params={"sweeps": 3})  # "none" has none
+    big = lesplan.Planner(env, seed=2**64 - 1, eta=0.1)
+    assert big.seed == 2**64 - 1 and big.eta == 0.1
+    # Every nearest-neighbour structure gives the same graph (speed only).
+    trees = [lesplan.Planner(env, sampler="les", seed=4, nearest_index=index)
+             for index in ("bucket-kd-tree", "nanoflann", "brute-force")]
+    for planner in trees:
+        planner.run(iterations=400)
+    for planner in trees[1:]:
+        assert np.array_equal(planner.tree().states, trees[0].tree().states)
+        assert np.array_equal(planner.tree().parents, trees[0].tree().parents)

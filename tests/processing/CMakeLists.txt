@@ -1,6 +1,6 @@
 lesplan_add_test(processing_test
   SOURCES processing_test.cpp planner_test.cpp refinement_test.cpp
-    partial_shortcut_reference_test.cpp goal_end_test.cpp
+    partial_shortcut_reference_test.cpp goal_end_test.cpp pipeline_options_test.cpp
   LIBS lesplan::lesplan lesplan::testing)
 
 # Invariant fuzzing of the planner (random pipelines on random problems, the invariants after

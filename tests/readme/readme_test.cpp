@@ -16,7 +16,7 @@ TEST(Readme, PipelineExampleRuns) {
 
   lesplan::PlannerModules modules;
   modules.sampler = std::make_unique<lesplan::GoalBiasSampler>(
-      std::make_unique<lesplan::InformedSampler>(), 0.05);
+      std::make_unique<lesplan::InformedSampler>(), lesplan::PipelineOptions{}.goalBias);
   modules.growth = std::make_unique<lesplan::ExtendGrowth>();  // radius rule, OMPL constants
   modules.processing = std::make_unique<lesplan::RrtSharpProcessing>();
   modules.collision = std::make_unique<lesplan::NoCollisionChecker>();

@@ -123,9 +123,15 @@ TEST(StoredPipeline, AcceptsWhatBenchStoresAndRefusesOtherKeys) {
   EXPECT_EQ(planArguments(p, r),
             (std::vector<std::string>{"--goal-bias", "0.05", "--processing", "rrt-sharp", "--eta",
                                       "0.5", "--sampler", "uniform"}));
+  // The other pipeline settings, which bench stores when not at their default, checked by their
+  // declaration.
+  p.settings = "nearest_index = brute-force\n;sampler = uniform\n;";
+  EXPECT_EQ(planArguments(p, r),
+            (std::vector<std::string>{"--nearest-index", "brute-force", "--sampler", "uniform"}));
   for (const char* bad :
        {"plugin = /tmp/x.so\n;", "env_file = /etc/passwd\n;", "out = /tmp\n;",
-        "sampler = --plugin=/tmp/x.so\n;", "sampler.no_such = 1\n;", "goal_bias = --x\n;"}) {
+        "sampler = --plugin=/tmp/x.so\n;", "sampler.no_such = 1\n;", "goal_bias = --x\n;",
+        "nearest_index = --plugin=/tmp/x.so\n;", "seed = 3\n;"}) {
     p.settings = std::string("sampler = uniform\n;") + bad;
     EXPECT_THROW((void)planArguments(p, r), Error) << bad;
   }

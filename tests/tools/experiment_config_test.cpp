@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -221,6 +222,50 @@ pipelines:
   EXPECT_NE(unknown.find("bad.yaml:6: key 'pipelines[a].refinement': unknown refinement 'smooth'"),
             std::string::npos)
       << unknown;
+}
+
+// Every pipeline setting but the seed is a pipeline key, checked by its one declaration
+// (PipelineOptions::paramSet()); one besides goal_bias, eta and refine_share enters the stored
+// settings only when not at its default, so that the settings of other pipelines stay as they were.
+TEST(ExperimentConfig, PipelinesTakeEveryPipelineSettingButTheSeed) {
+  const ExperimentConfig c = parseExperiment(R"(name: t
+time: 1
+goal_bias: 0.2
+environments: [potential-2d, {name: potential-4d, eta: default}]
+pipelines:
+  - name: plain
+  - name: brute
+    nearest_index: brute-force
+    eta: 0.3
+)",
+                                             "n.yaml");
+  validateExperiment(c, testRegistries());
+  ASSERT_EQ(c.pipelines.size(), 2u);
+  EXPECT_EQ(c.pipelines[0].spec.nearestIndex, NearestIndex::kBucketKdTree);
+  EXPECT_EQ(c.pipelines[1].spec.nearestIndex, NearestIndex::kBruteForce);
+  EXPECT_EQ(c.pipelines[1].spec.goalBias, 0.2);
+  EXPECT_EQ(c.pipelines[1].spec.eta, 0.3);
+  EXPECT_FALSE(c.environments[1].eta.has_value());
+  const auto keys = [&](const PipelineConfig& p) {
+    std::map<std::string, std::string> m;
+    for (const auto& [k, v] : pipelineSettings(p, testRegistries(), 0.4)) m[k] = v;
+    return m;
+  };
+  EXPECT_EQ(keys(c.pipelines[0]).count("nearest_index"), 0u);
+  EXPECT_EQ(keys(c.pipelines[1]).at("nearest_index"), "brute-force");
+  EXPECT_EQ(keys(c.pipelines[1]).at("goal_bias"), "0.2");
+  const std::string bad = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n"
+      "    nearest_index: fast\n");
+  EXPECT_NE(bad.find("bad.yaml:6: key 'pipelines[].nearest_index': parameter 'nearest_index' must "
+                     "be one of bucket-kd-tree, nanoflann, brute-force; got 'fast'"),
+            std::string::npos)
+      << bad;
+  const std::string seed = errorOf(
+      "name: x\ntime: 1\nenvironments: [potential-2d]\npipelines:\n  - name: a\n"
+      "    seed: 3\n");
+  EXPECT_NE(seed.find("key 'pipelines[].seed': unknown key"), std::string::npos) << seed;
+  EXPECT_NE(seed.find("refine_share, nearest_index, sweep"), std::string::npos) << seed;
 }
 
 TEST(ExperimentConfig, OmplPipelinesTakePlannerParamsAndSweeps) {

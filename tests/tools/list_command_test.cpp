@@ -30,6 +30,13 @@ TEST(ListCommand, ShowsTypesRangesChoicesUnitsAndDefaults) {
            "near (enum {radius, k, complete}, default radius)",
            "resolution (double in [0, inf) [state units], default 0)",
            "width (double in (0, inf), default 3)",
+           // The pipeline settings (PipelineOptions), as module parameters are shown.
+           "pipeline settings:",
+           "  goal_bias (double in [0, 1], default 0.05)  probability of sampling the goal",
+           "  eta (double in (0, inf) or default, default default)  range",
+           "  seed (integer in [0, 2^64 - 1], default 1)",
+           "  nearest_index (enum {bucket-kd-tree, nanoflann, brute-force}, default "
+           "bucket-kd-tree)",
        }) {
     EXPECT_NE(out.find(line), std::string::npos) << line << "\n" << out;
   }

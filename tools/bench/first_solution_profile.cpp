@@ -2,12 +2,13 @@
 // bidirectional phase runs (BENCHMARKS.md, "Where the first solution's microseconds go").
 //
 //   first_solution_profile SETS_DIR URDF SRDF GROUP GROWTH [ETA=1] [SEEDS=1] [REPEATS=3]
-//                          [RESOLUTION=0.01] [GOAL_BIAS=0.05]
+//                          [RESOLUTION=0.01] [GOAL_BIAS]
 //                          [SAMPLER=informed, or NAME:KEY=VALUE]
 //
 // Every SETS_DIR/SCENARIO/sceneNNNN.yaml + requestNNNN.yaml pair is loaded once (collision
-// `spheres`, resolution 0.01); per seed, a planner (informed sampler, rrt-sharp, goal bias 0.05,
-// the growth module GROWTH) is built REPEATS times and run until its first solution (or 1 s;
+// `spheres`, resolution 0.01); per seed, a planner (informed sampler, rrt-sharp, goal bias
+// GOAL_BIAS (default: the pipelines'), the growth module GROWTH) is built REPEATS times and run
+// until its first solution (or 1 s;
 // FIRST_SOLUTION_PROFILE_SECONDS=S in the environment sets another limit, e.g. under callgrind,
 // where runs are slower), so that later runs see warm caches; the last run's planning time is
 // kept. Prints one line per scenario (median, 95th percentile, worst, unsolved) and, under
@@ -64,7 +65,7 @@ struct ProfileArgs {
   int seeds = 1;
   int repeats = 3;
   double resolution = 0.01;
-  double goalBias = 0.05;
+  double goalBias = PipelineOptions{}.goalBias;
   std::string sampler = "informed";
   double seconds = 1.0;
   bool rows = false;  ///< FIRST_SOLUTION_PROFILE_ROWS: one line per run on stderr

@@ -44,7 +44,6 @@ std::unique_ptr<Planner> grownPlanner(const Environment& env, const std::string&
   PipelineSpec spec;
   spec.sampler = {sampler, params};
   spec.processing = {"rrt-sharp", {}};
-  spec.goalBias = 0.05;
   spec.seed = seed;
   auto planner = buildPlanner(builtins(), env, spec);
   while (planner->graph().numVertices() < kTreeSize) planner->iterate();

@@ -36,14 +36,32 @@ YamlReader contextOf(const std::string& file) {
   return *v;
 }
 
-[[nodiscard]] double probability(const YamlReader& ctx, const YAML::Node& node,
-                                 const std::string& key) {
-  const std::string s = ctx.readScalar(node, key);
-  const std::optional<double> v = YamlReader::toNumber(node);
-  if (!v || !(*v >= 0.0 && *v <= 1.0)) {
-    ctx.fail(node, key, "expected a probability in [0, 1], got '" + s + "'");
+/// The pipeline setting `name` (PipelineOptions::paramSet(), its one declaration) at `node` (key
+/// path `key`), checked and written into `into`.
+void readSetting(const YamlReader& ctx, const YAML::Node& node, const std::string& name,
+                 const std::string& key, PipelineOptions& into) {
+  const std::string text = ctx.readScalar(node, key);
+  const ParamSet<PipelineOptions>& settings = PipelineOptions::paramSet();
+  for (const ParamSpec& spec : settings.specs()) {
+    if (spec.name != name) continue;
+    try {
+      into = settings.read(Params{{name, checkParamValue(spec, text)}}, into);
+    } catch (const Error& e) {
+      ctx.fail(node, key, e.what());
+    }
+    return;
   }
-  return *v;
+  ctx.fail(node, key, "not a pipeline setting");
+}
+
+/// The names of the pipeline settings an experiment's pipelines take: every one of
+/// PipelineOptions but the seed (a trial's seed is the experiment's seed + its index).
+std::vector<std::string> pipelineSettingNames() {
+  std::vector<std::string> names;
+  for (const ParamSpec& spec : PipelineOptions::paramSet().specs()) {
+    if (spec.name != "seed") names.push_back(spec.name);
+  }
+  return names;
 }
 
 [[nodiscard]] std::int64_t integer(const YamlReader& ctx, const YAML::Node& node,
@@ -157,13 +175,13 @@ std::uint64_t iterationBudget(const YamlReader& ctx, const YAML::Node& node,
 
 std::vector<EnvironmentConfig> parseEnvironment(const YamlReader& ctx, const YAML::Node& node,
                                                 const ExperimentConfig& c,
-                                                std::optional<double> eta,
+                                                const PipelineOptions& top,
                                                 const std::filesystem::path& dir) {
   EnvironmentConfig env;
   env.line = node.Mark().line + 1;
   env.seconds = c.seconds;
   env.iterations = c.iterations;
-  env.eta = eta;
+  env.eta = top.eta;
   if (node.IsScalar()) {
     env.name = node.Scalar();
     return {env};
@@ -178,7 +196,11 @@ std::vector<EnvironmentConfig> parseEnvironment(const YamlReader& ctx, const YAM
   }
   if (node["iterations"])
     env.iterations = iterationBudget(ctx, node["iterations"], "environments[].iterations");
-  if (node["eta"]) env.eta = positiveDouble(ctx, node["eta"], "environments[].eta");
+  if (node["eta"]) {
+    PipelineOptions options;
+    readSetting(ctx, node["eta"], "eta", "environments[].eta", options);
+    env.eta = options.eta;
+  }
   if (node["problem_set"]) {
     if (node["params"]) ctx.fail(node["params"], "environments[].params", "not with problem_set");
     return expandProblemSet(ctx, node, env, dir);
@@ -208,18 +230,6 @@ ModuleSpec& moduleOf(PipelineSpec& spec, int index) {
 constexpr int kModuleCount = 5;
 constexpr const char* kModuleKeys[kModuleCount] = {"sampler", "growth", "processing", "collision",
                                                    "refinement"};
-
-/// refine_share, checked by its one declaration (RefinementSchedule::paramSet()).
-double refineShare(const YamlReader& ctx, const YAML::Node& node) {
-  const std::string s = ctx.readScalar(node, "pipelines[].refine_share");
-  try {
-    const ParamSpec spec = RefinementSchedule::paramSet().specs().front();
-    return std::get<double>(checkParamValue(spec, ParamValue(s)));
-  } catch (const Error& e) {
-    ctx.fail(node, "pipelines[].refine_share", e.what());
-  }
-  return 0.0;
-}
 
 struct SweepAxis {
   int module;
@@ -318,13 +328,13 @@ bool isOmplName(const std::string& name) { return name.rfind(kOmplPrefix, 0) == 
 
 /// `- name: ompl:PLANNER` with optional planner, params, collision, goal_bias, eta, sweep.
 std::vector<PipelineConfig> parseOmplPipeline(const YamlReader& ctx, const YAML::Node& node,
-                                              double goalBias, std::size_t have) {
+                                              const PipelineOptions& top, std::size_t have) {
   ctx.checkKeys(node, "pipelines[]",
                 {"name", "planner", "params", "collision", "goal_bias", "eta", "sweep"});
   PipelineConfig p;
   p.line = node.Mark().line + 1;
   for (int& line : p.moduleLines) line = p.line;
-  p.spec.goalBias = goalBias;
+  p.spec.goalBias = top.goalBias;
   p.name = ctx.readScalar(node["name"], "pipelines[].name");
   if (p.name.size() == kOmplPrefix.size() || p.name.find_first_of(" \t\n;|") != std::string::npos) {
     ctx.fail(node["name"], "pipelines[].name",
@@ -338,9 +348,9 @@ std::vector<PipelineConfig> parseOmplPipeline(const YamlReader& ctx, const YAML:
     p.spec.collision = parseModule(ctx, n, "pipelines[].collision");
     p.moduleLines[3] = n.Mark().line + 1;
   }
-  if (node["goal_bias"])
-    p.spec.goalBias = probability(ctx, node["goal_bias"], "pipelines[].goal_bias");
-  if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
+  for (const char* key : {"goal_bias", "eta"}) {
+    if (node[key]) readSetting(ctx, node[key], key, std::string("pipelines[].") + key, p.spec);
+  }
   if (!node["sweep"]) return {p};
   const std::vector<SweepAxis> axes = parseSweep(ctx, node["sweep"], true);
   checkSweepSize(ctx, node["sweep"], axes, have);
@@ -348,17 +358,20 @@ std::vector<PipelineConfig> parseOmplPipeline(const YamlReader& ctx, const YAML:
 }
 
 std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Node& node,
-                                          double goalBias, std::size_t have) {
+                                          const PipelineOptions& top, std::size_t have) {
   if (node.IsMap() && node["name"] && node["name"].IsScalar() &&
       isOmplName(node["name"].Scalar())) {
-    return parseOmplPipeline(ctx, node, goalBias, have);
+    return parseOmplPipeline(ctx, node, top, have);
   }
-  ctx.checkKeys(node, "pipelines[]",
-                {"name", "sampler", "growth", "processing", "collision", "refinement",
-                 "refine_share", "goal_bias", "eta", "sweep"});
+  std::vector<std::string> keys = {"name",       "sampler",   "growth",
+                                   "processing", "collision", "refinement"};
+  const std::vector<std::string> settings = pipelineSettingNames();
+  keys.insert(keys.end(), settings.begin(), settings.end());
+  keys.push_back("sweep");
+  ctx.checkKeys(node, "pipelines[]", keys);
   PipelineConfig p;
   p.line = node.Mark().line + 1;
-  p.spec.goalBias = goalBias;
+  p.spec.goalBias = top.goalBias;
   for (int m = 0; m < kModuleCount; ++m) {
     p.moduleLines[m] = p.line;
     if (const YAML::Node n = node[kModuleKeys[m]]) {
@@ -370,10 +383,9 @@ std::vector<PipelineConfig> parsePipeline(const YamlReader& ctx, const YAML::Nod
   if (p.name.empty() || p.name.find_first_of(" \t\n;|") != std::string::npos) {
     ctx.fail(node, "pipelines[].name", "must be non-empty without spaces, ';' or '|'");
   }
-  if (node["goal_bias"])
-    p.spec.goalBias = probability(ctx, node["goal_bias"], "pipelines[].goal_bias");
-  if (node["refine_share"]) p.spec.refineShare = refineShare(ctx, node["refine_share"]);
-  if (node["eta"]) p.spec.eta = positiveDouble(ctx, node["eta"], "pipelines[].eta");
+  for (const std::string& key : settings) {
+    if (node[key]) readSetting(ctx, node[key], key, "pipelines[]." + key, p.spec);
+  }
   if (!node["sweep"]) return {p};
   const std::vector<SweepAxis> axes = parseSweep(ctx, node["sweep"], false);
   checkSweepSize(ctx, node["sweep"], axes, have);
@@ -438,16 +450,17 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
   config.file = file;
   config.fileHash = experimentFileHash(yaml);
   parseTopLevel(ctx, root, config);
-  const double goalBias =
-      root["goal_bias"] ? probability(ctx, root["goal_bias"], "goal_bias") : 0.05;
-  std::optional<double> eta;
-  if (root["eta"]) eta = positiveDouble(ctx, root["eta"], "eta");
+  // The pipelines' goal bias and the environments' eta, unless they set their own.
+  PipelineOptions top;
+  for (const char* key : {"goal_bias", "eta"}) {
+    if (root[key]) readSetting(ctx, root[key], key, key, top);
+  }
   const YAML::Node envs = root["environments"];
   if (!envs.IsSequence() || envs.size() == 0)
     ctx.fail(envs, "environments", "expected a non-empty list");
   const std::filesystem::path dir = std::filesystem::path(file).parent_path();
   for (const auto& e : envs) {
-    for (EnvironmentConfig& c : parseEnvironment(ctx, e, config, eta, dir)) {
+    for (EnvironmentConfig& c : parseEnvironment(ctx, e, config, top, dir)) {
       config.environments.push_back(std::move(c));
     }
   }
@@ -459,7 +472,7 @@ ExperimentConfig parseExperiment(const std::string& yaml, const std::string& fil
     if (config.pipelines.size() >= kMaxPipelines) {
       ctx.fail(p, "pipelines", "more than " + std::to_string(kMaxPipelines) + " pipelines");
     }
-    for (PipelineConfig& q : parsePipeline(ctx, p, goalBias, config.pipelines.size())) {
+    for (PipelineConfig& q : parsePipeline(ctx, p, top, config.pipelines.size())) {
       if (!names.insert(q.name).second)
         ctx.failAt(q.line, "pipelines[].name", "duplicate pipeline name '" + q.name + "'");
       config.pipelines.push_back(std::move(q));
@@ -642,6 +655,20 @@ std::string formatNumber(double v) {
   return buf;
 }
 
+/// The pipeline settings besides goal_bias, eta (range), refine_share and the seed (a trial's),
+/// each only when not at its default, so that the settings of the pipelines that leave them
+/// unset (and so their database identity) stay as they were.
+void appendOtherSettings(const PipelineOptions& options,
+                         std::vector<std::pair<std::string, std::string>>& out) {
+  const ParamSet<PipelineOptions>& settings = PipelineOptions::paramSet();
+  const Params values = settings.write(options);
+  const Params defaults = settings.write(PipelineOptions{});
+  for (const auto& [name, value] : values.values()) {
+    if (name == "goal_bias" || name == "eta" || name == "refine_share" || name == "seed") continue;
+    if (value != defaults.values().at(name)) out.emplace_back(name, formatParamValue(value));
+  }
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> pipelineSettings(const PipelineConfig& p,
@@ -666,6 +693,7 @@ std::vector<std::pair<std::string, std::string>> pipelineSettings(const Pipeline
     }
     out.emplace_back("refine_share", formatNumber(p.spec.refineShare));
   }
+  appendOtherSettings(p.spec, out);
   std::sort(out.begin(), out.end());
   return out;
 }

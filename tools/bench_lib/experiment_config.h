@@ -9,7 +9,7 @@
 ///                              # override); a trial stops at whichever budget comes first
 /// trials: 100                  # default 100 (at most kMaxTrials); seed of trial i = seed + i
 /// seed: 1                      # base seed (default 1)
-/// goal_bias: 0.05              # default 0.05 (pipelines may override)
+/// goal_bias: 0.1               # default: the pipeline setting's (pipelines may override)
 /// eta: 1.5                     # optional range override (environments, pipelines may override)
 /// period: 0.05                 # progress period in seconds of planning time (default 0.05;
 ///                              # time / period <= kMaxProgressSamples)
@@ -30,8 +30,8 @@
 ///     collision: none          # default: the environment's backend
 ///     refinement: shortcut+relax   # default none; {name: relax, params: {sweeps: 20}}
 ///     refine_share: 0.1        # share of the motion checks refinement may use, (0, 1]
-///     goal_bias: 0.05
-///     eta: 2.0
+///     goal_bias: 0.1           # goal_bias, eta, refine_share, nearest_index: every pipeline
+///     eta: 2.0                 # setting of `lesplan list` but seed (PipelineOptions)
 ///     sweep: {sampler.p_les: [0.25, 0.5, 0.75], sampler.depth: [1, 2, 3, exact]}
 ///   - name: ompl:RRTsharp      # "ompl:" runs OMPL's planner of that name (LESPLAN_WITH_OMPL)
 ///   - name: ompl:RRTsharp-informed

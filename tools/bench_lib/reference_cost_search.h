@@ -70,11 +70,11 @@ double relaxPath(const Environment& environment, CollisionChecker& collision,
 double polishPath(const Environment& environment, CollisionChecker& collision,
                   std::vector<State>& path, double tolerance, int maxWaypoints);
 
-/// Runs every (sampler, rule, seed) of `options` with RRT#, extend growth, goal bias 0.05 and the
-/// environment's range, relaxes each best path (relaxPath), polishes the `finalists` cheapest
-/// (polishPath), and returns the runs and the cheapest polished path. `progress` (optional) is
-/// called after each run and after each finalist's polishing. Throws Error for bad options (no
-/// seeds, unknown names, no budget).
+/// Runs every (sampler, rule, seed) of `options` with RRT#, extend growth, the default goal bias
+/// and the environment's range, relaxes each best path (relaxPath), polishes the `finalists`
+/// cheapest (polishPath), and returns the runs and the cheapest polished path. `progress`
+/// (optional) is called after each run and after each finalist's polishing. Throws Error for bad
+/// options (no seeds, unknown names, no budget).
 [[nodiscard]] ReferenceSearchResult searchReferenceCost(
     const Registries& registries, const Environment& environment,
     const ReferenceSearchOptions& options,

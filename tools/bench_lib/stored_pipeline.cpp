@@ -76,10 +76,21 @@ std::vector<std::string> topLevelArguments(const Registries& registries, const s
     if (!isNumber(value)) throw Error("is not a non-negative number ('" + value + "')");
     return {n->second, value};
   }
+  // The other settings of PipelineOptions, which pipelineSettings() writes when not at their
+  // default, as `lesplan plan --NAME` (with '-' for '_').
+  const std::vector<ParamSpec> settings = PipelineOptions::paramSet().specs();
+  if (numberKeys().count(key) == 0 && key != "seed" && key != "eta" &&
+      std::any_of(settings.begin(), settings.end(),
+                  [&key](const ParamSpec& spec) { return spec.name == key; })) {
+    checkDeclared(settings, key, value);
+    std::string flag = "--" + key;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    return {flag, value};
+  }
   throw Error(
       "is not a pipeline setting (sampler, growth, processing, collision, refinement, "
-      "goal_bias, range, refine_share, MODULE.PARAM); a database never names code or files to "
-      "load");
+      "goal_bias, range, refine_share, MODULE.PARAM, or another of `lesplan list`'s pipeline "
+      "settings); a database never names code or files to load");
 }
 
 /// The arguments of the setting MODULE.PARAM; throws Error (without context) when it is refused.

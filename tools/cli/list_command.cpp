@@ -1,5 +1,5 @@
 // `lesplan list`: every registered module and environment with its parameters: type, range or
-// choices, unit, default and doc.
+// choices, unit, default and doc; and the pipeline settings (PipelineOptions) the same way.
 #include <iostream>
 
 #include "cli_common.h"
@@ -7,15 +7,19 @@
 namespace lesplan::cli {
 namespace {
 
+void printParams(const std::vector<ParamSpec>& params, const char* indent) {
+  for (const ParamSpec& p : params) {
+    std::cout << indent << p.name << " (" << p.typeSummary() << ", default "
+              << displayParamValue(p.defaultValue) << ")  " << p.description << "\n";
+  }
+}
+
 template <class R>
 void printRegistry(const R& registry) {
   std::cout << registry.kind() << "s:\n";
   for (const auto& [name, entry] : registry.entries()) {
     std::cout << "  " << name << "  " << entry.description << "\n";
-    for (const ParamSpec& p : entry.params) {
-      std::cout << "      " << p.name << " (" << p.typeSummary() << ", default "
-                << displayParamValue(p.defaultValue) << ")  " << p.description << "\n";
-    }
+    printParams(entry.params, "      ");
   }
 }
 
@@ -34,6 +38,9 @@ void addListCommand(CLI::App& app) {
     printRegistry(r.processing);
     printRegistry(r.refinement);
     printRegistry(r.collision);
+    // PipelineOptions: `plan --NAME` (with '-' for '_'), experiment pipelines' keys.
+    std::cout << "pipeline settings:\n";
+    printParams(PipelineOptions::paramSet().specs(), "  ");
   });
 }
 

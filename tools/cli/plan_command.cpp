@@ -1,4 +1,5 @@
 // `lesplan plan`: one planner run on one environment, with a printed summary and output files.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,14 +31,12 @@ struct PlanOptions {
   std::vector<std::string> collisionParams;
   std::string refinement = "none";
   std::vector<std::string> refinementParams;
-  double refineShare = RefinementSchedule{}.share;
-  double goalBias = 0.05;
-  double eta = 0.0;  // used when --eta is given (etaGiven); otherwise the environment's default
-  bool etaGiven = false;
+  /// The pipeline settings given (PipelineOptions: --goal-bias, --eta, --seed, ...), checked
+  /// when parsed.
+  Params settings;
   double seconds = 5.0;
   std::uint64_t iterations = 0;  // 0: no iteration budget
   double targetCost = -kInfinity;
-  std::uint64_t seed = 1;
   std::string out;
   std::vector<std::string> plugins;
   bool quiet = false;
@@ -92,9 +91,9 @@ nlohmann::json summaryJson(const PlanOptions& o, const Environment& env, const P
   j["growth"] = o.growth;
   j["processing"] = o.processing;
   j["collision"] = spec.collision.name.empty() ? env.defaultCollision : spec.collision.name;
-  j["seed"] = o.seed;
+  j["seed"] = planner.options().seed;
   j["eta"] = planner.options().eta;
-  j["goal_bias"] = o.goalBias;
+  j["goal_bias"] = spec.goalBias;
   j["time_budget"] = jsonNumber(o.seconds);
   j["iteration_budget"] = o.iterations;
   j["first_solution_time"] = jsonNumber(s.firstSolutionTime);
@@ -230,8 +229,8 @@ void printSummary(const Environment& env, const PlanOptions& o, const Planner& p
                   double processSeconds) {
   const PlannerStats& s = planner.stats();
   std::printf("env %s  sampler %s  processing %s  seed %llu  eta %g\n", env.name.c_str(),
-              o.sampler.c_str(), o.processing.c_str(), static_cast<unsigned long long>(o.seed),
-              planner.options().eta);
+              o.sampler.c_str(), o.processing.c_str(),
+              static_cast<unsigned long long>(planner.options().seed), planner.options().eta);
   if (std::isfinite(s.firstSolutionTime)) {
     std::printf("first solution: %.4f s (iteration %llu), cost %.6f\n", s.firstSolutionTime,
                 static_cast<unsigned long long>(s.firstSolutionIteration), s.firstSolutionCost);
@@ -290,6 +289,23 @@ void addTrajectoryOptions(CLI::App& cmd, TrajectoryOptions& t) {
       ->check(realIn(1e-6, kMaxFlagMagnitude, false));
 }
 
+/// A flag per pipeline setting of PipelineOptions::paramSet(): --NAME with '_' as '-', its doc
+/// as help, its default shown; a value is checked by the setting's declaration when parsed.
+void addPipelineSettings(CLI::App& cmd, const std::shared_ptr<PlanOptions>& o) {
+  for (const ParamSpec& spec : PipelineOptions::paramSet().specs()) {
+    std::string flag = "--" + spec.name;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    const auto check = [spec](std::string& text) -> std::string {
+      return errorTextOf([&] { (void)checkParamValue(spec, text); });
+    };
+    cmd.add_option_function<std::string>(
+           flag, [o, name = spec.name](const std::string& v) { o->settings.set(name, v); },
+           spec.description)
+        ->default_str(displayParamValue(spec.defaultValue))
+        ->check(CLI::Validator(check, spec.typeSummary()));
+  }
+}
+
 void runPlan(const PlanOptions& o) {
   loadPlugins(o.plugins);
   const std::unique_ptr<Environment> env = commandEnvironment(o.environment);
@@ -299,10 +315,9 @@ void runPlan(const PlanOptions& o) {
   spec.processing = {o.processing, parseAssignments(o.processingParams)};
   spec.collision = {o.collision, parseAssignments(o.collisionParams)};
   spec.refinement = {o.refinement, parseAssignments(o.refinementParams)};
-  spec.refineShare = o.refineShare;
-  spec.goalBias = o.goalBias;
-  if (o.etaGiven) spec.eta = o.eta;
-  spec.seed = o.seed;
+  const ParamSet<PipelineOptions>& settings = PipelineOptions::paramSet();
+  static_cast<PipelineOptions&>(spec) =
+      settings.read(resolveParams(settings.specs(), o.settings, settings.module()));
   if (!(o.seconds > 0.0)) throw Error("--time must be positive, got " + std::to_string(o.seconds));
   const std::unique_ptr<Planner> planner = buildPlanner(registries(), *env, spec);
   const std::optional<TrajectorySetup> setup = trajectorySetup(*env, o.trajectory);
@@ -353,16 +368,7 @@ void addPlanCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--refinement-param", o->refinementParams,
                   "refinement parameter key=value (STAGE.key for a chain)");
-  cmd->add_option("--refine-share", o->refineShare,
-                  "share of the run's motion checks refinement may use, in (0, 1]")
-      ->capture_default_str()
-      ->check(realIn(0.0, 1.0, true));
-  cmd->add_option("--goal-bias", o->goalBias, "probability of sampling the goal")
-      ->capture_default_str()
-      ->check(realIn(0.0, 1.0, false));
-  cmd->add_option("--eta", o->eta, "range: maximum edge length (default: the environment's)")
-      ->check(realIn(0.0, kMaxFlagMagnitude, true))
-      ->each([o](const std::string&) { o->etaGiven = true; });
+  addPipelineSettings(*cmd, o);
   cmd->add_option("--time", o->seconds, "time budget in seconds (inf: none)")
       ->capture_default_str()
       ->check(realIn(0.0, kMaxFlagMagnitude, true, true));
@@ -371,9 +377,6 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--target-cost", o->targetCost,
                   "stop once the best cost is <= this (finite; default: no target)")
       ->check(realIn(-kMaxFlagMagnitude, kMaxFlagMagnitude, false));
-  cmd->add_option("--seed", o->seed, "random seed")
-      ->capture_default_str()
-      ->check(unsignedAtLeast(0));
   cmd->add_option("--out", o->out,
                   "directory for summary.json, path.csv, tree.csv and the data of `lesplan view`");
   addTrajectoryOptions(*cmd, o->trajectory);

@@ -108,7 +108,7 @@ void probe(const Args& a) {
   auto planner = std::make_shared<ProbedRRTsharp>(adapter.spaceInformation());
   planner->setProblemDefinition(adapter.problemDefinition());
   planner->setRange(env->defaultEta);
-  planner->setGoalBias(0.05);
+  planner->setGoalBias(lesplan::PipelineOptions{}.goalBias);
   planner->setKNearest(a.kNearest);
   planner->setRewireFactor(a.rewireFactor);
   planner->setInformedSampling(a.informed);

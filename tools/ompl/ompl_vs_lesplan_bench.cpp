@@ -1,7 +1,7 @@
 // ompl_vs_lesplan: OMPL 1.5's RRT# against lesplan's rrt-sharp + informed on the same problems,
-// in the same process, with the same time budget, seeds, range, goal bias (0.05) and connection
-// rule (radius, rewire factor 1.1): iterations per second of each and their ratio, best cost at
-// the end and time to first solution.
+// in the same process, with the same time budget, seeds, range, goal bias (the pipelines'
+// default) and connection rule (radius, rewire factor 1.1): iterations per second of each and
+// their ratio, best cost at the end and time to first solution.
 //
 //   ompl_vs_lesplan [--seconds S] [--seeds N] [--env NAME]... [--no-ompl-informed]
 //
@@ -64,7 +64,6 @@ Run runLesplan(const lesplan::Registries& registries, const lesplan::Environment
   lesplan::PipelineSpec spec;
   spec.sampler = {"informed", {}};
   spec.processing = {"rrt-sharp", {}};
-  spec.goalBias = 0.05;
   spec.seed = seed;
   auto planner = lesplan::buildPlanner(registries, env, spec);
   lesplan::Termination t;
@@ -177,9 +176,9 @@ int main(int argc, char** argv) {
     lesplan::Registries registries;
     lesplan::registerBuiltins(registries);
     std::printf(
-        "ompl_vs_lesplan: %.1f s per run, %d seeds, same eta, goal bias 0.05, radius "
+        "ompl_vs_lesplan: %.1f s per run, %d seeds, same eta, goal bias %g, radius "
         "rule with rewire factor 1.1\n",
-        o->seconds, o->seeds);
+        o->seconds, o->seeds, lesplan::PipelineOptions{}.goalBias);
     Results all;
     for (const std::string& name : o->envs) runEnvironment(registries, name, *o, all);
     printSummary(all);

@@ -76,7 +76,7 @@ std::vector<std::pair<std::string, std::string>> omplSettings(const Registries& 
                                                               const Environment& environment,
                                                               const PipelineConfig& pipeline,
                                                               double eta) {
-  const ob::OmplTrialSpec spec = trialSpec(pipeline, 1, eta, 1.0, 0.05);
+  const ob::OmplTrialSpec spec = trialSpec(pipeline, 1, eta, 1.0, PipelineOptions{}.goalBias);
   std::vector<std::pair<std::string, std::string>> out =
       ob::validateOmplPlanner(registries, environment, spec);
   out.emplace_back("collision",

@@ -408,7 +408,9 @@ std::uint32_t omplSeed(std::uint64_t seed) {
   return s == 0 ? 1u : s;
 }
 
-Params defaultOmplParams(double eta) { return Params{{"range", eta}, {"goal_bias", 0.05}}; }
+Params defaultOmplParams(double eta) {
+  return Params{{"range", eta}, {"goal_bias", PipelineOptions{}.goalBias}};
+}
 
 std::vector<std::pair<std::string, std::string>> validateOmplPlanner(const Registries& registries,
                                                                      const Environment& environment,

@@ -10,7 +10,8 @@ namespace lesplan {
 
 /// With probability `probability` returns a state of the goal set, otherwise the wrapped
 /// sampler's sample. Setup, updates and counters are forwarded to the wrapped sampler, so that the
-/// bookkeeping of samplers such as LES stays in step. OMPL's default goal bias is 0.05.
+/// bookkeeping of samplers such as LES stays in step. OMPL's default goal bias is the pipelines'
+/// default (PipelineOptions::goalBias).
 class GoalBiasSampler final : public Sampler {
  public:
   /// Throws Error unless inner is non-null and probability is in [0, 1].

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -68,6 +69,9 @@ struct ParamSpec {
   /// A value with a form of its own (e.g. "1", "2", ... or "exact"): returns the error text for a
   /// bad value (naming what is valid), empty when the value is good. Called after the type check.
   std::function<std::string(const ParamValue&)> check = {};
+  /// A kString value of a form of its own: how typeSummary() names that form ("integer in [0,
+  /// 2^64 - 1]"); empty: "string".
+  std::string form = {};
 
   /// "double in (0, inf) [rad]", "enum {auto, analytic, numeric}", ...
   [[nodiscard]] std::string typeSummary() const;
@@ -116,12 +120,21 @@ class Params {
                                    std::string_view context);
 
 /// Reads and writes a typed value as a kString parameter of its own form (LES's depth: "1", "2",
-/// ... or "exact"). parse throws Error for a bad text, naming what is valid.
+/// ... or "exact"). parse throws Error for a bad text, naming what is valid; `form` names the
+/// valid texts in typeSummary() (ParamSpec::form).
 template <class T>
 struct ParamCodec {
   std::function<std::string(const T&)> format;
   std::function<T(const std::string&)> parse;
+  std::string form = {};
 };
+
+/// A number in `range`, or the text `unset` for std::nullopt (an eta that is "default": the
+/// environment's). Numbers are written as the shortest text that reads back exactly.
+[[nodiscard]] ParamCodec<std::optional<double>> optionalNumberCodec(ParamRange range,
+                                                                    std::string unset);
+/// An unsigned 64-bit decimal integer, without a sign (seeds; ParamValue's integers are signed).
+[[nodiscard]] ParamCodec<std::uint64_t> unsignedCodec();
 
 /// The parameters of a module, bound to the fields of its options struct (OMPL's declareParam,
 /// Drake's params structs): the struct holds each default, the binding holds each name, range or
@@ -190,6 +203,7 @@ class ParamSet {
   template <class T>
   ParamSet&& add(std::string name, T Options::*field, ParamCodec<T> codec, std::string doc) && {
     ParamSpec spec{std::move(name), ParamType::kString, std::string(), std::move(doc)};
+    spec.form = codec.form;
     spec.check = [parse = codec.parse](const ParamValue& v) -> std::string {
       return parseError(parse, std::get<std::string>(v));
     };

@@ -2,11 +2,10 @@
 /// @file pipeline_builder.h
 /// Composing a planner from registered module names and parameters.
 
-#include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 
+#include "lesplan/core/pipeline_options.h"
 #include "lesplan/core/planner.h"
 #include "lesplan/core/refinement.h"
 #include "lesplan/core/registry.h"
@@ -19,31 +18,32 @@ struct ModuleSpec {
   Params params;
 };
 
-/// A whole pipeline by name: what `lesplan plan` and experiment files describe.
-struct PipelineSpec {
+/// A whole pipeline by name: what `lesplan plan` and experiment files describe. Its settings
+/// (goal bias, eta, refine share, seed, ...) are those of PipelineOptions.
+struct PipelineSpec : PipelineOptions {
   ModuleSpec sampler{"informed", {}};
   ModuleSpec growth{"extend", {}};
   ModuleSpec processing{"rrt-sharp", {}};
   /// Empty name: the environment's default collision backend.
   ModuleSpec collision{"", {}};
   /// Path refinement on each new best solution (makeRefinement(): a registered name or stages
-  /// joined by '+'); "none" runs nothing and leaves the planner exactly as without refinement.
+  /// joined by '+'); "none" without parameters runs nothing and leaves the planner exactly as
+  /// without refinement.
   ModuleSpec refinement{"none", {}};
-  /// The share of the run's motion checks refinement may use (RefinementSchedule: refine_share).
-  double refineShare = RefinementSchedule{}.share;
-  /// Probability of sampling the goal (wraps the sampler in GoalBiasSampler when > 0).
-  double goalBias = 0.05;
-  /// Range; the environment's default when unset.
-  std::optional<double> eta;
-  std::uint64_t seed = 1;
 };
 
 /// Builds the modules through the registries and the planner for the environment's problem.
-/// The environment must outlive the planner. Throws Error for unknown names, bad parameters,
-/// eta <= 0, a start or goal in collision, ...
+/// The environment must outlive the planner. Throws Error for unknown names, bad parameters or
+/// settings (PipelineOptions::paramSet()), a start or goal in collision, ...
 [[nodiscard]] std::unique_ptr<Planner> buildPlanner(const Registries& registries,
                                                     const Environment& environment,
                                                     const PipelineSpec& spec);
+/// Same, with modules built already (a sampler written in Python, ...): each module `given` holds
+/// is used instead of the one `spec` names, whose name and parameters are then not read; a given
+/// sampler is wrapped in the goal bias too.
+[[nodiscard]] std::unique_ptr<Planner> buildPlanner(const Registries& registries,
+                                                    const Environment& environment,
+                                                    const PipelineSpec& spec, PlannerModules given);
 
 /// Registers the growth modules of core ("extend").
 void registerGrowth(Registries& registries);

@@ -13,6 +13,7 @@
 #include "lesplan/core/growth.h"
 #include "lesplan/core/nearest_neighbors.h"
 #include "lesplan/core/path_insertion.h"
+#include "lesplan/core/pipeline_options.h"
 #include "lesplan/core/problem.h"
 #include "lesplan/core/processing.h"
 #include "lesplan/core/refinement.h"
@@ -30,21 +31,15 @@ struct PlannerModules {
   std::unique_ptr<Refinement> refinement;
 };
 
-/// Nearest-neighbour structures (nearest_neighbors.h): the bucket k-d tree, nanoflann's dynamic
-/// k-d tree, or a linear scan (tests, baselines).
-enum class NearestIndex { kBucketKdTree, kNanoflann, kBruteForce };
-
+/// The planner's settings: those of PipelineOptions (see there), with eta resolved. The
+/// constructor validates them through PipelineOptions::paramSet().
 struct PlannerOptions {
   /// The range eta: maximum edge length (> 0).
   double eta = 1.0;
-  /// Seed of the planner's generator: every random choice of every module draws from it.
-  std::uint64_t seed = 1;
-  /// The nearest-neighbour structure: every choice returns the same answers (the NearestNeighbors
-  /// contract), so the choice changes speed only.
-  NearestIndex nearestIndex = NearestIndex::kBucketKdTree;
-  /// With a refinement module: the share of the run's motion checks it may use after the first
-  /// solution (RefinementSchedule, (0, 1]).
-  double refineShare = RefinementSchedule{}.share;
+  std::uint64_t seed = PipelineOptions{}.seed;
+  NearestIndex nearestIndex = PipelineOptions{}.nearestIndex;
+  /// Used with a refinement module only.
+  double refineShare = PipelineOptions{}.refineShare;
 };
 
 /// When run() stops: whichever budget is reached first, or as soon as the best cost reaches the

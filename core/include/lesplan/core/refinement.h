@@ -71,16 +71,6 @@ class NoRefinement final : public Refinement {
   void doRefine(std::vector<State>&, const RefinementContext&, Rng&, const Deadline&) override {}
 };
 
-/// When the planner refines: the first solution in full (deadline: the run's), then each new best
-/// solution while refinement's motion checks so far are below share x the run's motion checks so
-/// far. Counting checks rather than seconds keeps runs under an iteration budget reproducible;
-/// motion checks are most of what refinement costs, so the share is also about its share of time.
-struct RefinementSchedule {
-  double share = 0.1;  ///< refine_share
-
-  [[nodiscard]] static const ParamSet<RefinementSchedule>& paramSet();
-};
-
 /// A relative cost margin: a change is an improvement when it lowers a cost by more than
 /// kRefinementMargin times the path's cost (so that rounding never makes a path costlier).
 inline constexpr double kRefinementMargin = 1e-12;

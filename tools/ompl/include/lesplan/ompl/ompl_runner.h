@@ -105,18 +105,18 @@ struct OmplTrialSpec {
   std::uint64_t seed = 1;
   /// The range; <= 0 or unset means the environment's defaultEta.
   std::optional<double> eta;
-  /// The experiment's goal bias: overrides the 0.05 default where the planner has goal_bias
+  /// The experiment's goal bias: overrides the default where the planner has goal_bias
   /// (ignored by planners without it, e.g. BIT*); `params` can still override it.
   std::optional<double> goalBias;
   double period = 0.05;  ///< progress grid (s of planning time, > 0)
 };
 
 /// The defaults the runner applies before `params` (only where the planner has the parameter):
-/// range = eta (the problem's step, as lesplan's planners use it) and goal_bias = 0.05 (OMPL's
-/// own default). Every other parameter keeps OMPL's default, the near-set rule among them
-/// (OMPL 1.5.2: use_k_nearest = 1 and rewire_factor = 1.1 for RRT*, RRT#, RRTXstatic and BIT*,
-/// rewire_factor = 1.0 for AIT*); an experiment that wants OMPL's radius rule says so in the
-/// pipeline's `params`.
+/// range = eta (the problem's step, as lesplan's planners use it) and goal_bias = PipelineOptions'
+/// default (OMPL's own default is the same). Every other parameter keeps OMPL's default, the
+/// near-set rule among them (OMPL 1.5.2: use_k_nearest = 1 and rewire_factor = 1.1 for RRT*, RRT#,
+/// RRTXstatic and BIT*, rewire_factor = 1.0 for AIT*); an experiment that wants OMPL's radius rule
+/// says so in the pipeline's `params`.
 [[nodiscard]] Params defaultOmplParams(double eta);
 
 /// Creates the planner on the environment and applies the defaults and `params` without planning:
