@@ -303,8 +303,8 @@ ParamCodec<std::uint64_t> unsignedCodec() {
     std::uint64_t v = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
     if (text.empty() || ec != std::errc() || end != text.data() + text.size()) {
-      throw Error("must be an integer from 0 to " +
-                  std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", got '" + text +
+      throw Error("must be an integer in [0, " +
+                  std::to_string(std::numeric_limits<std::uint64_t>::max()) + "], got '" + text +
                   "'");
     }
     return v;

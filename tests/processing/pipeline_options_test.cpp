@@ -60,7 +60,7 @@ TEST(PipelineOptions, EtaAndSeedAreCheckedByTheirForms) {
   for (const char* bad : {"-1", "18446744073709551616", "1.5", "+1", ""}) {
     EXPECT_NE(errorOf([&] {
                 (void)checkParamValue(specOf("seed"), std::string(bad));
-              }).find("parameter 'seed' must be an integer from 0 to 18446744073709551615"),
+              }).find("parameter 'seed' must be an integer in [0, 18446744073709551615]"),
               std::string::npos)
         << bad;
   }

@@ -150,8 +150,8 @@ TEST(ExperimentConfig, SeedTakesTheFullUint64Range) {
       parseExperiment("name: x\ntime: 1\nseed: 18446744073709551615\n" + tail, "good.yaml");
   EXPECT_EQ(c.seed, std::numeric_limits<std::uint64_t>::max());
   const std::string over = errorOf("name: x\ntime: 1\nseed: 18446744073709551616\n" + tail);
-  EXPECT_NE(over.find("bad.yaml:3: key 'seed': expected an integer in [0, 18446744073709551615], "
-                      "got '18446744073709551616'"),
+  EXPECT_NE(over.find("bad.yaml:3: key 'seed': parameter 'seed' must be an integer in [0, "
+                      "18446744073709551615], got '18446744073709551616'"),
             std::string::npos)
       << over;
   EXPECT_NE(errorOf("name: x\ntime: 1\nseed: 1.5\n" + tail).find("key 'seed'"), std::string::npos);

@@ -432,7 +432,11 @@ void parseTopLevel(const YamlReader& ctx, const YAML::Node& root, ExperimentConf
   config.seconds = positiveDouble(ctx, root["time"], "time");
   if (root["trials"])
     config.trials = static_cast<int>(integer(ctx, root["trials"], "trials", 1, kMaxTrials));
-  if (root["seed"]) config.seed = ctx.readUnsigned(root["seed"], "seed");  // as plan --seed
+  if (root["seed"]) {  // the base seed, by the declaration of plan --seed's
+    PipelineOptions options;
+    readSetting(ctx, root["seed"], "seed", "seed", options);
+    config.seed = options.seed;
+  }
   if (root["period"]) config.period = positiveDouble(ctx, root["period"], "period");
   if (root["iterations"])
     config.iterations = iterationBudget(ctx, root["iterations"], "iterations");

@@ -301,6 +301,10 @@ void addPipelineSettings(CLI::App& cmd, const std::shared_ptr<PlanOptions>& o) {
     cmd.add_option_function<std::string>(
            flag, [o, name = spec.name](const std::string& v) { o->settings.set(name, v); },
            spec.description)
+        ->type_name(spec.type == ParamType::kDouble ? "FLOAT"
+                    : spec.type == ParamType::kInt  ? "INT"
+                    : spec.type == ParamType::kEnum ? "NAME"
+                                                    : "VALUE")
         ->default_str(displayParamValue(spec.defaultValue))
         ->check(CLI::Validator(check, spec.typeSummary()));
   }
