@@ -18,7 +18,15 @@ const ParamSet<InformedOptions>& InformedOptions::paramSet() {
           .add("uninformed", &InformedOptions::uninformed,
                {{"uniform", UninformedSequence::kUniform}, {"halton", UninformedSequence::kHalton}},
                "samples before the first solution: uniform random, or a Halton sequence (bases "
-               "3, 5, 7, ..., shifted by offsets drawn from the planner's generator)");
+               "3, 5, 7, ..., shifted by offsets drawn from the planner's generator)")
+          .add("region_focus", &InformedOptions::regionFocus,
+               {{"auto", RegionFocus::kAuto},
+                {"distance", RegionFocus::kDistance},
+                {"goal-vertices", RegionFocus::kGoalVertices}},
+               "the informed set of a goal region: by the distance to the region (admissible, "
+               "box rejection), by the union of the hyperspheroids of the start and each goal "
+               "vertex (sampled directly), or auto: goal-vertices where the goal's distance is "
+               "only a bound (pose goals), else distance");
   return set;
 }
 
@@ -31,6 +39,7 @@ void InformedSampler::doSetup(const PlannerView& view) {
     halton_ = std::make_unique<HaltonSequence>(d, true);
   }
   focusStart_ = view.startState;
+  goalFoci_.clear(), householder_.clear(), focusDistance_.clear(), weight_.clear();
   focusGoal_ = view.goal.representative();
   pointGoal_ = view.goal.isPointGoal();
   centre_ = 0.5 * (focusStart_ + focusGoal_);
@@ -83,6 +92,82 @@ bool InformedSampler::sampleBoxRejection(const PlannerView& view, double cost, R
   return false;
 }
 
+bool InformedSampler::focusOnGoalVertices(const PlannerView& view) const {
+  switch (options_.regionFocus) {
+    case RegionFocus::kDistance:
+      return false;
+    case RegionFocus::kGoalVertices:
+      return true;
+    case RegionFocus::kAuto:
+      break;
+  }
+  return !view.goal.distanceIsExact();
+}
+
+void InformedSampler::updateGoalFoci(const PlannerView& view) {
+  if (view.goalVertices.size() < goalFoci_.size()) {
+    goalFoci_.clear(), householder_.clear(), focusDistance_.clear();
+  }
+  for (std::size_t i = goalFoci_.size(); i < view.goalVertices.size(); ++i) {
+    const State g = view.graph.state(view.goalVertices[i]);
+    const double distance = (g - focusStart_).norm();
+    // v = a - e1 for the unit direction a: the reflection I - 2 v v^T / (v^T v) maps e1 to a.
+    State v = State::Zero(g.size());
+    if (distance > 0.0) {
+      v = (g - focusStart_) / distance;
+      v[0] -= 1.0;
+    }
+    goalFoci_.push_back(g);
+    householder_.push_back(std::move(v));
+    focusDistance_.push_back(distance);
+  }
+  weight_.resize(goalFoci_.size());
+}
+
+bool InformedSampler::sampleGoalVertexUnion(const PlannerView& view, double transverse, Rng& rng,
+                                            StateRef out) {
+  updateGoalFoci(view);
+  const auto d = static_cast<double>(view.space.dimension());
+  double total = 0.0;  // the hyperspheroids' volumes, up to a common factor
+  for (std::size_t i = 0; i < goalFoci_.size(); ++i) {
+    const double c2 = transverse * transverse - focusDistance_[i] * focusDistance_[i];
+    weight_[i] = c2 > 0.0 ? transverse * std::pow(std::sqrt(c2), d - 1.0) : 0.0;
+    total += weight_[i];
+  }
+  if (!(total > 0.0)) return false;
+  for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
+    double u = rng.uniform01() * total;
+    std::size_t i = 0;
+    while (i + 1 < weight_.size() && (weight_[i] == 0.0 || u >= weight_[i])) u -= weight_[i++];
+    const double conjugate =
+        std::sqrt(std::max(0.0, transverse * transverse - focusDistance_[i] * focusDistance_[i]));
+    rng.unitBall(ball_);
+    ball_[0] *= transverse / 2.0;
+    ball_.tail(ball_.size() - 1) *= conjugate / 2.0;
+    const State& v = householder_[i];
+    const double vv = v.squaredNorm();
+    out = ball_;
+    if (vv > 1e-24) out -= (2.0 * v.dot(ball_) / vv) * v;
+    out += 0.5 * (focusStart_ + goalFoci_[i]);
+    if (!view.space.contains(out)) {
+      ++rejections_;
+      continue;
+    }
+    // Uniform on the union: a point in k hyperspheroids was proposed k times as often.
+    const double toStart = (out - focusStart_).norm();
+    int k = 0;
+    for (std::size_t j = 0; j < goalFoci_.size(); ++j) {
+      if (weight_[j] > 0.0 && toStart + (out - goalFoci_[j]).norm() < transverse) ++k;
+    }
+    if (k == 0 || (k > 1 && rng.uniform01() * k >= 1.0)) {
+      ++rejections_;
+      continue;
+    }
+    return true;
+  }
+  return false;
+}
+
 void InformedSampler::sampleInformed(const PlannerView& view, double cost, Rng& rng, StateRef out) {
   if (!(cost < kInfinity)) {
     if (halton_) {
@@ -103,6 +188,8 @@ void InformedSampler::sampleInformed(const PlannerView& view, double cost, Rng& 
                           std::pow(conjugate / 2.0, static_cast<double>(d - 1));
     ok = volume < view.space.measure() ? sampleHyperspheroid(view, transverse, rng, out)
                                        : sampleBoxRejection(view, cost, rng, out);
+  } else if (focusOnGoalVertices(view) && !view.goalVertices.empty()) {
+    ok = sampleGoalVertexUnion(view, cost / view.objective.minStateCost(), rng, out);
   } else {
     ok = sampleBoxRejection(view, cost, rng, out);
   }

@@ -251,5 +251,120 @@ TEST(HaltonSequence, TheShiftComesFromTheGenerator) {
   EXPECT_NE(points(3), points(4));
 }
 
+namespace union_test {
+
+/// A goal ball whose distance() is half the true one (a valid lower bound, not exact), like a
+/// pose goal's workspace bound.
+class LooseBall final : public Goal {
+ public:
+  LooseBall(State centre, double radius) : centre_(std::move(centre)), radius_(radius) {}
+  [[nodiscard]] const State& representative() const override { return centre_; }
+  [[nodiscard]] bool isPointGoal() const override { return false; }
+  [[nodiscard]] int dimension() const override { return static_cast<int>(centre_.size()); }
+
+ protected:
+  bool doDistanceIsExact() const override { return false; }
+  double doDistance(ConstStateRef x) const override {
+    return std::max(0.0, (x - centre_).norm() - radius_) / 2.0;
+  }
+  void doSample(Rng&, StateRef out) const override { out = centre_; }
+
+ private:
+  State centre_;
+  double radius_;
+};
+
+/// In 2-D, with the start (1, 5) and goal vertices (8, 5) and (6, 8) in [0, 10]^2 and c = 9,
+/// the union of the two ellipses {||x - s|| + ||x - g_i|| < c}: the samples' shares in the first
+/// ellipse only, the second only and both against the areas counted on a 1,000 x 1,000 grid.
+void expectUniformOnTheUnion(const Goal& goal, InformedOptions options) {
+  const State start = (State(2) << 1.0, 5.0).finished();
+  const std::vector<State> foci = {(State(2) << 8.0, 5.0).finished(),
+                                   (State(2) << 6.0, 8.0).finished()};
+  const RealVectorSpace space(State::Zero(2), State::Constant(2, 10.0));
+  const PathLengthObjective objective(2);
+  ConnectivityGraph graph(2);
+  graph.addVertex(start);
+  std::vector<VertexId> goals;
+  for (const State& g : foci) goals.push_back(graph.addVertex(g));
+  const double c = 9.0;
+  const PlannerView view{space,       objective, goal,     graph, start,
+                         VertexId(0), goals,     goals[0], c,     1.0};
+  const auto cell = [&](ConstStateRef x) {
+    const double s = (x - start).norm();
+    return (s + (x - foci[0]).norm() < c ? 1 : 0) + (s + (x - foci[1]).norm() < c ? 2 : 0);
+  };
+  double area[4] = {};
+  State x(2);
+  for (int i = 0; i < 1000; ++i) {
+    for (int j = 0; j < 1000; ++j) {
+      x << 0.005 + 0.01 * i, 0.005 + 0.01 * j;
+      ++area[cell(x)];
+    }
+  }
+  const double union_ = area[1] + area[2] + area[3];
+  InformedSampler sampler(options);
+  sampler.setup(view);
+  Rng rng(21);
+  double count[4] = {};
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) {
+    sampler.sample(view, rng, x);
+    ASSERT_TRUE(space.contains(x));
+    ++count[cell(x)];
+  }
+  EXPECT_EQ(count[0], 0) << "a sample outside both ellipses";
+  for (int k = 1; k < 4; ++k) {
+    // 4 standard deviations of a share of n samples.
+    const double p = area[k] / union_;
+    EXPECT_NEAR(count[k] / n, p, 4.0 * std::sqrt(p * (1 - p) / n)) << "part " << k;
+  }
+}
+
+}  // namespace union_test
+
+TEST(InformedSampler, GoalVertexFocusIsUniformOnTheUnionOfTheirEllipses) {
+  const GoalStates goal({(State(2) << 8.0, 5.0).finished(), (State(2) << 6.0, 8.0).finished()},
+                        0.0);
+  InformedOptions options;
+  options.regionFocus = RegionFocus::kGoalVertices;
+  union_test::expectUniformOnTheUnion(goal, options);
+}
+
+TEST(InformedSampler, AutoFocusesOnGoalVerticesWhereTheDistanceIsABound) {
+  const union_test::LooseBall goal((State(2) << 7.0, 6.5).finished(), 2.0);
+  union_test::expectUniformOnTheUnion(goal, InformedOptions{});
+}
+
+TEST(InformedSampler, AutoKeepsTheDistanceWhereItIsExact) {
+  // A goal ball of exact distance: the informed set reaches points outside both ellipses of the
+  // goal vertices (x = (5, 2): 5 + dist to the ball around (7, 6.5) = 5 + 2.92 < 9, while
+  // 5 + 3.6 and 5 + 6.08 are not below 9 with the goal vertices (8, 5) and (6, 8)).
+  const State start = (State(2) << 1.0, 5.0).finished();
+  const GoalStates goal({(State(2) << 7.0, 6.5).finished()}, 2.0);
+  const RealVectorSpace space(State::Zero(2), State::Constant(2, 10.0));
+  const PathLengthObjective objective(2);
+  ConnectivityGraph graph(2);
+  graph.addVertex(start);
+  const std::vector<VertexId> goals = {graph.addVertex((State(2) << 8.0, 5.0).finished()),
+                                       graph.addVertex((State(2) << 6.0, 8.0).finished())};
+  const PlannerView view{space,       objective, goal,     graph, start,
+                         VertexId(0), goals,     goals[0], 9.0,   1.0};
+  InformedSampler sampler;
+  sampler.setup(view);
+  Rng rng(5);
+  State x(2);
+  int outside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    sampler.sample(view, rng, x);
+    const double s = (x - start).norm();
+    if (s + (x - view.graph.state(goals[0])).norm() >= 9.0 &&
+        s + (x - view.graph.state(goals[1])).norm() >= 9.0) {
+      ++outside;
+    }
+  }
+  EXPECT_GT(outside, 100) << "the admissible set was narrowed to the goal vertices";
+}
+
 }  // namespace
 }  // namespace lesplan

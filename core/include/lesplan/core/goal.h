@@ -30,6 +30,10 @@ class Goal {
   /// The explicit goal states X_goal is built around (a GoalState's state, a GoalStates' states),
   /// each in X_goal; empty for a region known only through distance() and sample().
   [[nodiscard]] virtual std::span<const State> states() const { return {}; }
+  /// True when distance() is the Euclidean distance to X_goal itself (a point, ball or box), false
+  /// when it is only a lower bound of it (a pose goal's workspace distance over the arm's
+  /// Lipschitz constant): samplers may then focus on goal states they know instead.
+  [[nodiscard]] bool distanceIsExact() const { return doDistanceIsExact(); }
   /// Called by the Planner with its collision checker's isValid before it checks the goal, for
   /// goals that choose their states among collision-free ones (NearestIkGoal); the default does
   /// nothing. Throws Error when no valid choice exists.
@@ -46,6 +50,7 @@ class Goal {
   virtual double doDistance(ConstStateRef x) const = 0;
   virtual void doSample(Rng& rng, StateRef out) const = 0;
   virtual void doPrepare(const std::function<bool(ConstStateRef)>& /*isValid*/) const {}
+  virtual bool doDistanceIsExact() const { return true; }
   virtual bool doSampleNear(ConstStateRef /*seed*/, Rng& /*rng*/, StateRef /*out*/) const {
     return false;
   }

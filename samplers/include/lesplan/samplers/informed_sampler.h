@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "lesplan/core/params.h"
 #include "lesplan/core/sampler.h"
@@ -17,10 +18,24 @@ enum class UninformedSequence {
   kHalton,   ///< the shifted Halton sequence (HaltonSequence), as VAMP's planners sample
 };
 
+/// What the informed set of a goal region (not a point) is built on.
+enum class RegionFocus {
+  /// The goal vertices when the goal's distance is only a bound (Goal::distanceIsExact() false,
+  /// e.g. pose goals), else the distance.
+  kAuto,
+  /// {x : ||x - x_s|| + distance(x, X_goal) < c}, by box rejection: admissible.
+  kDistance,
+  /// The union of the prolate hyperspheroids with foci x_s and each goal vertex g,
+  /// {x : ||x - x_s|| + ||x - g|| < c}, sampled directly: a subset of the admissible set, with
+  /// no rejection of most of the box.
+  kGoalVertices,
+};
+
 /// The parameters of InformedSampler; names, ranges and docs in paramSet() (`lesplan list`).
 struct InformedOptions {
   int maxAttempts = 10000;                                       ///< max_attempts
   UninformedSequence uninformed = UninformedSequence::kUniform;  ///< uninformed
+  RegionFocus regionFocus = RegionFocus::kAuto;                  ///< region_focus
 
   [[nodiscard]] static const ParamSet<InformedOptions>& paramSet();
 };
@@ -32,7 +47,12 @@ struct InformedOptions {
 /// world frame and translated to the centre of the foci) with rejection at the bounds. When the
 /// hyperspheroid is larger than the bounding box, it samples the box and rejects outside X_f
 /// instead (same distribution, fewer rejections). For a goal region (not a point), X_f uses the
-/// distance to the region and box rejection. Allocation-free per sample.
+/// distance to the region and box rejection (region_focus `distance`), or, where the goal's
+/// distance is a loose bound (region_focus `auto`) or when asked (`goal-vertices`), the union of
+/// the hyperspheroids of the start and each goal vertex the planner holds, sampled uniformly:
+/// one hyperspheroid drawn by its volume, a direct sample of it, kept with probability 1/k where
+/// k hyperspheroids contain it (as OMPL's PathLengthDirectInfSampler samples the union for goal
+/// states). Allocation-free per sample (the goal vertices' foci are cached as they are added).
 /// Reference: Gammell, Barfoot & Srinivasa, "Informed sampling for asymptotically optimal path
 /// planning", IEEE T-RO 2018.
 class InformedSampler final : public Sampler {
@@ -55,6 +75,9 @@ class InformedSampler final : public Sampler {
  private:
   bool sampleHyperspheroid(const PlannerView& view, double transverse, Rng& rng, StateRef out);
   bool sampleBoxRejection(const PlannerView& view, double cost, Rng& rng, StateRef out);
+  bool sampleGoalVertexUnion(const PlannerView& view, double transverse, Rng& rng, StateRef out);
+  void updateGoalFoci(const PlannerView& view);
+  [[nodiscard]] bool focusOnGoalVertices(const PlannerView& view) const;
 
   InformedOptions options_;
   std::unique_ptr<HaltonSequence> halton_;
@@ -63,6 +86,10 @@ class InformedSampler final : public Sampler {
   double minTransverse_ = 0.0;  ///< c_min = ||x_g - x_s||
   double unitBallVolume_ = 0.0;
   bool pointGoal_ = true;
+  /// Per goal vertex seen (in view.goalVertices' order): its state, its distance to the start
+  /// and the Householder vector mapping e1 to the direction start -> goal vertex.
+  std::vector<State> goalFoci_, householder_;
+  std::vector<double> focusDistance_, weight_;
   std::int64_t fallbacks_ = 0;
   std::int64_t rejections_ = 0;
 };

@@ -118,6 +118,7 @@ class PoseGoal final : public Goal {
   [[nodiscard]] bool satisfies(ConstStateRef q) const;
 
  protected:
+  bool doDistanceIsExact() const override { return false; }
   double doDistance(ConstStateRef x) const override;
   void doSample(Rng& rng, StateRef out) const override;
   /// Inverse kinematics started at `seed` towards the point of the first position constraint's
