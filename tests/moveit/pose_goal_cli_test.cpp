@@ -110,10 +110,52 @@ TEST(PoseGoalCli, SphereRegionWithEulerTolerances) {
   fs::remove(request);
 }
 
+TEST(PoseGoalCli, MeshRegionIsTheConvexHullOfItsVertices) {
+  // The request's 2 cm box as a shape_msgs/Mesh: its 8 corners, 12 triangles (MoveIt decides a
+  // mesh region by the convex hull of its vertices, bodies::ConvexMesh), posed by mesh_poses.
+  std::string corners, triangles;
+  for (int i = 0; i < 8; ++i) {
+    corners += std::string(i ? ", " : "") + "{x: " + ((i & 1) ? "0.01" : "-0.01") +
+               ", y: " + ((i & 2) ? "0.01" : "-0.01") + ", z: " + ((i & 4) ? "0.01" : "-0.01") +
+               "}";
+  }
+  for (const char* t :
+       {"[0, 1, 3]", "[0, 3, 2]", "[4, 5, 7]", "[4, 7, 6]", "[0, 1, 5]", "[0, 5, 4]", "[2, 3, 7]",
+        "[2, 7, 6]", "[0, 2, 6]", "[0, 6, 4]", "[1, 3, 7]", "[1, 7, 5]"}) {
+    triangles += std::string(triangles.empty() ? "" : ", ") + t;
+  }
+  std::string request =
+      edited("mesh",
+             "          primitives:\n            - type: 1\n              dimensions: [0.02, 0.02, "
+             "0.02]\n          primitive_poses:",
+             "          primitives: []\n          primitive_poses: []\n          mesh_poses:");
+  std::string text = testing::readTextFile(request);
+  const std::string none = "          meshes: []\n          mesh_poses: []";
+  text.replace(text.find(none), none.size(),
+               "          meshes: [{vertices: [" + corners + "], triangles: [" + triangles + "]}]");
+  testing::writeFile(request, text);
+  const fs::path dir = tempPath("mesh");
+  fs::remove_all(dir);
+  const auto r = testing::runCommand(planCommand(request, "connect", dir.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const RobotModel m = panda();
+  const Eigen::Isometry3d pose = KinematicChain(m, "panda_hand").pose(lastPathState(dir));
+  EXPECT_LE((pose * Eigen::Vector3d(0, 0, 0.1) - kCentre).cwiseAbs().maxCoeff(), 0.01 + 1e-9);
+  fs::remove_all(dir);
+  fs::remove(request);
+}
+
 TEST(PoseGoalCli, BadConstraintsExitTwoWithOneLine) {
   const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> cases = {
-      {"mesh regions are not supported",
-       {"          meshes: []", "          meshes: [{vertices: [], triangles: []}]"}},
+      {"a mesh needs at least 4 distinct vertices for a convex hull, got 3",
+       {"          meshes: []\n          mesh_poses: []",
+        "          meshes: [{vertices: [{x: 0, y: 0, z: 0}, {x: 1, y: 0, z: 0}, "
+        "{x: 0, y: 1, z: 0}], triangles: [{vertex_indices: [0, 1, 2]}]}]\n"
+        "          mesh_poses: [{position: {x: 0, y: 0, z: 0}, orientation: {w: 1}}]"}},
+      {"mesh_poses: expected a list of 1 poses",
+       {"          meshes: []",
+        "          meshes: [{vertices: [{x: 0, y: 0, z: 0}, {x: 1, y: 0, z: 0}, "
+        "{x: 0, y: 1, z: 0}, {x: 0, y: 0, z: 1}], triangles: [[0, 1, 2], [0, 1, 3]]}]"}},
       {"position_constraints[0].weight: must be finite and > 0",
        {"        weight: 1\n    orientation", "        weight: 0\n    orientation"}},
       {"unknown frame 'wrold': not a frame fixed to the robot's root; did you mean 'world'?",

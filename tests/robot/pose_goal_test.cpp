@@ -30,6 +30,38 @@ RegionShape shape(RegionShape::Type type, Eigen::Vector3d size, Eigen::Vector3d 
   return s;
 }
 
+TEST(RegionShape, AMeshRegionIsTheConvexHullOfItsVertices) {
+  // A unit tetrahedron (with two points inside it) posed at (1, 2, 3), and an L-shaped prism:
+  // MoveIt's bodies::ConvexMesh contains what the hull of the vertices contains, the L's notch
+  // included.
+  const std::vector<Eigen::Vector3d> corners = {{0, 0, 0}, {1, 0, 0},     {0, 1, 0},
+                                                {0, 0, 1}, {0.2, 0.2, 0}, {0.1, 0.1, 0.1}};
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = Eigen::Vector3d(1, 2, 3);
+  const RegionShape mesh = RegionShape::mesh(corners, at);
+  EXPECT_TRUE(regionContains(mesh, Eigen::Vector3d(1.2, 2.2, 3.2)));   // x + y + z = 0.6
+  EXPECT_TRUE(regionContains(mesh, Eigen::Vector3d(1.0, 2.0, 4.0)));   // a vertex
+  EXPECT_FALSE(regionContains(mesh, Eigen::Vector3d(1.5, 2.5, 3.5)));  // x + y + z = 1.5
+  EXPECT_FALSE(regionContains(mesh, Eigen::Vector3d(0.9, 2.1, 3.1)));  // x < 0
+  EXPECT_DOUBLE_EQ(regionDistance(mesh, Eigen::Vector3d(1.2, 2.2, 3.2)), 0.0);
+  // (1, 1, 1) locally: 2 / sqrt(3) beyond the face x + y + z = 1, which is also its distance
+  // to the tetrahedron (its projection (1/3, 1/3, 1/3) lies on that face).
+  EXPECT_NEAR(regionDistance(mesh, Eigen::Vector3d(2, 3, 4)), 2 / std::sqrt(3.0), 1e-9);
+  // (-1, -1, -1): the bound is the largest plane violation (1), below the true distance sqrt 3.
+  EXPECT_NEAR(regionDistance(mesh, Eigen::Vector3d(0, 1, 2)), 1.0, 1e-9);
+  EXPECT_THROW((void)RegionShape::mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, at), Error);
+  std::vector<Eigen::Vector3d> l;
+  for (const double z : {0.0, 1.0}) {
+    for (const auto& [x, y] :
+         std::vector<std::pair<double, double>>{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}) {
+      l.emplace_back(x, y, z);
+    }
+  }
+  const RegionShape lShape = RegionShape::mesh(l, Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(regionContains(lShape, Eigen::Vector3d(1.4, 1.4, 0.5)));   // the notch: x + y < 3
+  EXPECT_FALSE(regionContains(lShape, Eigen::Vector3d(1.6, 1.6, 0.5)));  // x + y > 3
+}
+
 TEST(PositionRegion, BoxIsClosedAndRotated) {
   const RegionShape box = shape(RegionShape::Type::kBox, {0.2, 0.4, 0.6}, {1, 0, 0}, rz(kPi / 2));
   // Rotated by 90 degrees about z: the box spans 0.4 along x and 0.2 along y.

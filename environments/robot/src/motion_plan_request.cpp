@@ -97,22 +97,17 @@ double readWeight(const YAML::Node& n, const std::string& k, const YamlReader& r
 }
 
 /// constraint_region.primitives as region shapes, posed by primitive_poses (in the header frame).
-std::vector<RegionShape> readRegion(const YAML::Node& n, const std::string& k,
-                                    const YamlReader& reader) {
-  const std::string rk = YamlReader::child(k, "constraint_region");
-  const YAML::Node region = reader.require(n, k, "constraint_region");
-  checkFields(region, rk, reader, messages::kBoundingVolume);
-  if (!emptyList(region["meshes"])) {
-    reader.fail(region["meshes"], YamlReader::child(rk, "meshes"),
-                "mesh regions are not supported (only box, sphere and cylinder primitives)");
-  }
+std::vector<RegionShape> readPrimitiveRegions(const YAML::Node& region, const std::string& rk,
+                                              const YamlReader& reader) {
   const YAML::Node list = region["primitives"];
   const std::string pk = YamlReader::child(rk, "primitives");
-  if (emptyList(list)) reader.fail(list.IsDefined() ? list : region, pk, "empty region");
-  if (!list.IsSequence()) reader.fail(list, pk, "expected a list of primitives");
-  const auto poses = moveit_yaml::readPoses(region, rk, "primitive_poses", list.size(), reader);
+  if (!emptyList(list) && !list.IsSequence()) {
+    reader.fail(list, pk, "expected a list of primitives");
+  }
+  const std::size_t count = emptyList(list) ? 0 : list.size();
+  const auto poses = moveit_yaml::readPoses(region, rk, "primitive_poses", count, reader);
   std::vector<RegionShape> shapes;
-  for (std::size_t i = 0; i < list.size(); ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     const std::string ek = YamlReader::element(pk, i);
     const CollisionPrimitive p = moveit_yaml::readPrimitive(list[i], ek, reader);
     RegionShape r;
@@ -128,6 +123,44 @@ std::vector<RegionShape> readRegion(const YAML::Node& n, const std::string& k,
       reader.fail(list[i], ek, "cone regions are not supported (box, sphere and cylinder are)");
     }
     shapes.push_back(r);
+  }
+  return shapes;
+}
+
+/// constraint_region.meshes as mesh region shapes (the convex hull of each mesh's vertices, as
+/// MoveIt's bodies::ConvexMesh decides them), posed by mesh_poses.
+std::vector<RegionShape> readMeshRegions(const YAML::Node& region, const std::string& rk,
+                                         const YamlReader& reader) {
+  const YAML::Node list = region["meshes"];
+  const std::string mk = YamlReader::child(rk, "meshes");
+  if (!emptyList(list) && !list.IsSequence()) reader.fail(list, mk, "expected a list of meshes");
+  const std::size_t count = emptyList(list) ? 0 : list.size();
+  const auto poses = moveit_yaml::readPoses(region, rk, "mesh_poses", count, reader);
+  std::vector<RegionShape> shapes;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string ek = YamlReader::element(mk, i);
+    const CollisionPrimitive mesh = moveit_yaml::readMesh(list[i], ek, reader);
+    try {
+      shapes.push_back(RegionShape::mesh(mesh.vertices, poses[i]));
+    } catch (const Error& e) {
+      reader.fail(list[i], ek, e.what());
+    }
+  }
+  return shapes;
+}
+
+/// constraint_region: its primitives and meshes (MoveIt: the point lies in one of them).
+std::vector<RegionShape> readRegion(const YAML::Node& n, const std::string& k,
+                                    const YamlReader& reader) {
+  const std::string rk = YamlReader::child(k, "constraint_region");
+  const YAML::Node region = reader.require(n, k, "constraint_region");
+  checkFields(region, rk, reader, messages::kBoundingVolume);
+  std::vector<RegionShape> shapes = readPrimitiveRegions(region, rk, reader);
+  for (RegionShape& m : readMeshRegions(region, rk, reader)) shapes.push_back(std::move(m));
+  if (shapes.empty()) {
+    const YAML::Node list = region["primitives"];
+    reader.fail(list.IsDefined() ? list : region, YamlReader::child(rk, "primitives"),
+                "empty region");
   }
   return shapes;
 }

@@ -281,14 +281,6 @@ CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
   return p;
 }
 
-}  // namespace moveit_yaml
-
-namespace {
-
-using moveit_yaml::readPoses;
-using moveit_yaml::readPrimitive;
-
-/// A shape_msgs/Mesh as a convex-mesh primitive over the vertices its triangles use.
 CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
                             const YamlReader& reader) {
   checkFields(node, key, reader, messages::kMesh);
@@ -340,6 +332,14 @@ CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
   }
   return p;
 }
+
+}  // namespace moveit_yaml
+
+namespace {
+
+using moveit_yaml::readMesh;
+using moveit_yaml::readPoses;
+using moveit_yaml::readPrimitive;
 
 /// The object_recognition_msgs/ObjectType `type` of a collision object: not used.
 void checkObjectType(const YAML::Node& object, const std::string& key, const YamlReader& reader) {

@@ -132,6 +132,10 @@ struct RobotStateFields {
 /// (radius, height)). PRISM (5) is an error.
 [[nodiscard]] CollisionPrimitive readPrimitive(const YAML::Node& node, const std::string& key,
                                                const YamlReader& reader);
+/// A shape_msgs/Mesh (`vertices`, `triangles[].vertex_indices` or bare index triples) as a
+/// convex-mesh CollisionPrimitive over the distinct vertices its triangles use (at least 4).
+[[nodiscard]] CollisionPrimitive readMesh(const YAML::Node& node, const std::string& key,
+                                          const YamlReader& reader);
 
 /// Whether the map `node` has the key `name`; false for an absent (undefined) node, on which
 /// yaml-cpp's own queries throw.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "convex_hull.h"
 #include "lesplan/core/nearest_name.h"
 
 namespace lesplan {
@@ -87,6 +88,35 @@ void validate(const std::vector<PositionGoal>& positions,
   }
 }
 
+/// The mean of a hull's points: inside it, the centre its inner half is scaled about.
+Eigen::Vector3d hullCentre(const ConvexHull& hull) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : hull.points) c += p;
+  return c / static_cast<double>(hull.points.size());
+}
+
+/// Whether x lies in the hull scaled by 1/2 about its centre c.
+bool inInnerHalf(const ConvexHull& hull, const Eigen::Vector3d& c, const Eigen::Vector3d& x) {
+  return hull.contains(c + 2.0 * (x - c), hull.slack);
+}
+
+/// A point uniform in the hull scaled by 1/2 about its centre: box samples of its bounds,
+/// rejected outside (at most 1000; then the centre).
+Eigen::Vector3d innerMeshPoint(const ConvexHull& hull, Rng& rng) {
+  const Eigen::Vector3d c = hullCentre(hull);
+  Eigen::Vector3d lo = c, hi = c;
+  for (const Eigen::Vector3d& p : hull.points) {
+    lo = lo.cwiseMin(c + 0.5 * (p - c));
+    hi = hi.cwiseMax(c + 0.5 * (p - c));
+  }
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    Eigen::Vector3d x;
+    for (int i = 0; i < 3; ++i) x[i] = rng.uniform(lo[i], hi[i]);
+    if (inInnerHalf(hull, c, x)) return x;
+  }
+  return c;
+}
+
 /// A point uniform in the shape scaled by 1/2 about its centre.
 Eigen::Vector3d innerPoint(const RegionShape& s, Rng& rng) {
   Eigen::Vector3d local = Eigen::Vector3d::Zero();
@@ -107,6 +137,9 @@ Eigen::Vector3d innerPoint(const RegionShape& s, Rng& rng) {
                               rng.uniform(-0.25, 0.25) * s.size[1]);
       break;
     }
+    case RegionShape::Type::kMesh:
+      local = innerMeshPoint(*s.hull, rng);
+      break;
   }
   return s.pose * local;
 }
@@ -126,6 +159,19 @@ Eigen::Vector3d nearestInnerPoint(const RegionShape& s, const Eigen::Vector3d& p
       const double radial = local.head<2>().norm();
       if (radial > 0.5 * s.size[0]) local.head<2>() *= 0.5 * s.size[0] / radial;
       local[2] = std::clamp(local[2], -0.25 * s.size[1], 0.25 * s.size[1]);
+      break;
+    }
+    case RegionShape::Type::kMesh: {
+      // The inner half's boundary on the segment from its centre to p (bisection): near the
+      // nearest point, which a polytope gives only by a quadratic program.
+      const Eigen::Vector3d c = hullCentre(*s.hull);
+      if (inInnerHalf(*s.hull, c, local)) break;
+      double in = 0.0, out = 1.0;
+      for (int i = 0; i < 40; ++i) {
+        const double mid = 0.5 * (in + out);
+        (inInnerHalf(*s.hull, c, c + mid * (local - c)) ? in : out) = mid;
+      }
+      local = c + in * (local - c);
       break;
     }
   }
@@ -150,6 +196,8 @@ bool regionContains(const RegionShape& s, const Eigen::Vector3d& p) {
       const double remaining = s.size[0] * s.size[0] - b1 * b1;
       return remaining >= 0.0 && b2 * b2 <= remaining;
     }
+    case RegionShape::Type::kMesh:
+      return s.hull->contains(s.pose.inverse() * p, s.hull->slack);
   }
   return false;
 }
@@ -166,8 +214,19 @@ double regionDistance(const RegionShape& s, const Eigen::Vector3d& p) {
       const double axial = std::max(0.0, std::abs(local.z()) - s.size[1] / 2);
       return std::hypot(radial, axial);
     }
+    case RegionShape::Type::kMesh:
+      return std::max(0.0, -s.hull->depth(local) - s.hull->slack);
   }
   return kInfinity;
+}
+
+RegionShape RegionShape::mesh(const std::vector<Eigen::Vector3d>& vertices,
+                              const Eigen::Isometry3d& pose) {
+  RegionShape s;
+  s.type = Type::kMesh;
+  s.pose = pose;
+  s.hull = std::make_shared<const ConvexHull>(convexHull(vertices));
+  return s;
 }
 
 Eigen::Vector3d orientationError(const OrientationGoal& goal, const Eigen::Matrix3d& linkRotation) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -19,19 +20,31 @@ namespace lesplan {
 
 /// One shape of a position constraint's region, posed in the robot's root frame. The closed
 /// shapes of geometric_shapes' bodies::Body::containsPoint (padding 0, scale 1).
+struct ConvexHull;
+
 struct RegionShape {
-  enum class Type { kBox, kSphere, kCylinder };
+  enum class Type { kBox, kSphere, kCylinder, kMesh };
   Type type = Type::kBox;
   /// Box: full edge lengths (x, y, z). Sphere: (radius, 0, 0). Cylinder (axis = local z):
-  /// (radius, height, 0).
+  /// (radius, height, 0). Mesh: unused.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  /// Mesh: the convex hull of its vertices (shape frame), as geometric_shapes' bodies::ConvexMesh
+  /// decides containment for a mesh region (MoveIt builds a mesh constraint_region so).
+  std::shared_ptr<const ConvexHull> hull;
+
+  /// A mesh region: the convex hull of `vertices` (in the shape's frame), posed by `pose`.
+  /// Throws Error when the vertices do not span a solid.
+  [[nodiscard]] static RegionShape mesh(const std::vector<Eigen::Vector3d>& vertices,
+                                        const Eigen::Isometry3d& pose);
 };
 
 /// Whether the shape contains p (root frame): box |R^T (p - c)| <= size / 2 componentwise;
-/// sphere |p - c|^2 <= r^2; cylinder |h| <= height / 2 and the radial part^2 <= r^2.
+/// sphere |p - c|^2 <= r^2; cylinder |h| <= height / 2 and the radial part^2 <= r^2; mesh: in
+/// every half-space of the hull (grown by its rounding slack).
 [[nodiscard]] bool regionContains(const RegionShape& shape, const Eigen::Vector3d& p);
-/// The Euclidean distance from p to the shape (0 inside).
+/// The Euclidean distance from p to the shape (0 inside); for a mesh a lower bound of it (the
+/// largest violation of the hull's half-spaces).
 [[nodiscard]] double regionDistance(const RegionShape& shape, const Eigen::Vector3d& p);
 
 /// moveit_msgs/PositionConstraint: the point `offset` of link `link` (in the link frame) lies in
