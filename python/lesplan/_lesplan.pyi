@@ -1,6 +1,6 @@
 # Type stubs of the extension module lesplan._lesplan (pybind11; python/src). The package
 # (lesplan/__init__.py) re-exports the public names.
-from typing import Any, Dict, List, Optional, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -125,7 +125,12 @@ class Environment:
     @staticmethod
     def from_moveit(*, urdf: str, srdf: str, group: str = "", scene: str = "",
                     request: str = "", package_paths: List[str] = ...,
-                    collision: str = "bullet", strict: bool = False) -> Environment: ...
+                    collision: str = "bullet", strict: bool = False,
+                    goal_pose: Optional[Tuple[str, Sequence[float]]] = None,
+                    position_tolerance: Optional[float] = None,
+                    orientation_tolerance: Optional[float] = None,
+                    pose_goal_mode: str = "region",
+                    nearest_ik_solutions: int = 32) -> Environment: ...
     @property
     def name(self) -> str: ...
     @property

@@ -2,6 +2,9 @@
 // loader knows, MoveIt ones included), or a MoveIt problem given as files.
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <optional>
+
 #include "bindings.h"
 #include "lesplan/environments/environment_file.h"
 #include "lesplan/robot/moveit_environment.h"
@@ -13,11 +16,50 @@ std::shared_ptr<Environment> registered(const std::string& name, const py::kwarg
   return registries().environments.create(name, toParams(params, "environment '" + name + "'"));
 }
 
+/// goal_pose=(LINK, [x, y, z, qx, qy, qz, qw]) with its tolerances, as `lesplan plan --goal-pose`
+/// takes it (MoveIt's defaults for unset tolerances); throws Error for values that are not finite,
+/// a zero quaternion or tolerances that are not finite and > 0.
+MoveItPoseTarget poseTarget(const py::tuple& goalPose, const std::optional<double>& position,
+                            const std::optional<double>& orientation) {
+  if (goalPose.size() != 2) {
+    throw Error("goal_pose takes (link, [x, y, z, qx, qy, qz, qw]), got " +
+                std::to_string(goalPose.size()) + " items");
+  }
+  MoveItPoseTarget t;
+  t.link = goalPose[0].cast<std::string>();
+  const auto v = goalPose[1].cast<std::vector<double>>();
+  if (v.size() != 7) {
+    throw Error("goal_pose: the pose takes 7 values (x y z qx qy qz qw), got " +
+                std::to_string(v.size()));
+  }
+  for (const double x : v) {
+    if (!std::isfinite(x)) throw Error("goal_pose: the pose's values must be finite");
+  }
+  t.position = Eigen::Vector3d(v[0], v[1], v[2]);
+  t.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
+  if (!(t.orientation.norm() > 1e-9)) throw Error("goal_pose: the quaternion is zero");
+  t.orientation.normalize();
+  const auto tolerance = [](const std::optional<double>& given, double fallback, const char* key) {
+    if (!given) return fallback;
+    if (!(*given > 0) || !std::isfinite(*given)) {
+      throw Error(std::string(key) + " must be finite and > 0");
+    }
+    return *given;
+  };
+  t.positionTolerance = tolerance(position, t.positionTolerance, "position_tolerance");
+  t.orientationTolerance = tolerance(orientation, t.orientationTolerance, "orientation_tolerance");
+  return t;
+}
+
 std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& srdf,
                                     const std::string& group, const std::string& scene,
                                     const std::string& request,
                                     const std::vector<std::string>& packagePaths,
-                                    const std::string& collision, bool strict) {
+                                    const std::string& collision, bool strict,
+                                    const std::optional<py::tuple>& goalPose,
+                                    const std::optional<double>& positionTolerance,
+                                    const std::optional<double>& orientationTolerance,
+                                    const std::string& poseGoalMode, int nearestIkSolutions) {
   MoveItProblemSpec spec;
   spec.urdf = urdf;
   spec.srdf = srdf;
@@ -27,6 +69,16 @@ std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& 
   spec.packagePaths = packagePaths;
   spec.collision = collision;
   spec.strict = strict;
+  if (goalPose) {
+    spec.goalPose = poseTarget(*goalPose, positionTolerance, orientationTolerance);
+  } else if (positionTolerance || orientationTolerance) {
+    throw Error("position_tolerance and orientation_tolerance apply to goal_pose only");
+  }
+  spec.poseGoalMode = parsePoseGoalMode(poseGoalMode);
+  if (nearestIkSolutions < 1) {
+    throw Error("nearest_ik_solutions must be >= 1, got " + std::to_string(nearestIkSolutions));
+  }
+  spec.nearestIkSolutions = nearestIkSolutions;
   return makeMoveItEnvironment(spec);
 }
 
@@ -47,7 +99,16 @@ void bindEnvironment(py::module_& m) {
       .def_static("from_moveit", &moveit, py::kw_only(), py::arg("urdf"), py::arg("srdf"),
                   py::arg("group") = "", py::arg("scene") = "", py::arg("request") = "",
                   py::arg("package_paths") = std::vector<std::string>{},
-                  py::arg("collision") = "bullet", py::arg("strict") = false)
+                  py::arg("collision") = "bullet", py::arg("strict") = false,
+                  py::arg("goal_pose") = py::none(), py::arg("position_tolerance") = py::none(),
+                  py::arg("orientation_tolerance") = py::none(),
+                  py::arg("pose_goal_mode") = "region",
+                  py::arg("nearest_ik_solutions") = kDefaultNearestIkSolutions,
+                  "A MoveIt problem: the URDF, SRDF and group, a scene and a request; goal_pose="
+                  "(link, [x, y, z, qx, qy, qz, qw]) replaces the request's goal with that pose "
+                  "of the link (tolerances: MoveIt's defaults 1e-4 m and 1e-3 rad), "
+                  "pose_goal_mode 'region' or 'nearest-ik' (of nearest_ik_solutions IK "
+                  "solutions, the one nearest the start), as `lesplan plan` takes them")
       .def_readonly("name", &E::name)
       .def_readonly("default_eta", &E::defaultEta)
       .def_readonly("default_collision", &E::defaultCollision)

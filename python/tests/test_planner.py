@@ -349,3 +349,28 @@ def test_pipeline_settings_are_keywords_with_the_declared_defaults():
     for planner in trees[1:]:
         assert np.array_equal(planner.tree().states, trees[0].tree().states)
         assert np.array_equal(planner.tree().parents, trees[0].tree().parents)
+
+
+def test_a_pose_goal_from_python_is_reached(source):
+    data = source / "tests/data/moveit"
+    files = dict(urdf=str(source / "environments/robot/data/panda.urdf"),
+                 srdf=str(data / "panda.srdf"), group="panda_arm",
+                 scene=str(data / "scene0001.yaml"))
+    pose = ("panda_hand", [0.218, -0.5606, 0.3092, 0.825448, -0.564478, 0.0, 0.0])
+    env = lesplan.Environment.from_moveit(**files, goal_pose=pose, collision="spheres",
+                                          position_tolerance=1e-3)
+    planner = lesplan.Planner(env, growth="connect", seed=2)
+    planner.run(seconds=30, iterations=200)
+    path = planner.path()
+    assert len(path) >= 2
+    assert env.goal_distance(path[-1]) == 0.0  # the reached state meets the pose
+    nearest = lesplan.Environment.from_moveit(**files, goal_pose=pose, collision="spheres",
+                                              pose_goal_mode="nearest-ik",
+                                              nearest_ik_solutions=8)
+    assert nearest.dimension == 7
+    with pytest.raises(lesplan.Error, match="quaternion is zero"):
+        lesplan.Environment.from_moveit(**files, goal_pose=("panda_hand", [0, 0, 0, 0, 0, 0, 0]))
+    with pytest.raises(lesplan.Error, match="position_tolerance must be finite and > 0"):
+        lesplan.Environment.from_moveit(**files, goal_pose=pose, position_tolerance=-1.0)
+    with pytest.raises(lesplan.Error, match="apply to goal_pose only"):
+        lesplan.Environment.from_moveit(**files, orientation_tolerance=0.1)
