@@ -228,6 +228,55 @@ TEST(PoseGoalCli, GoalPoseFlag) {
   }
 }
 
+// The same pose as a `type: moveit` file's goal_pose key (an experiment's environment): the plan
+// reaches it as with --goal-pose; bad values name the key and exit 2.
+TEST(PoseGoalCli, GoalPoseKeyOfAnEnvironmentFile) {
+  const std::string head = "type: moveit\nurdf: " + std::string(LESPLAN_ROBOT_DATA_DIR) +
+                           "/panda.urdf\nsrdf: " + kData + "/panda.srdf\ngroup: panda_arm\n" +
+                           "scene: " + kData + "/scene0001.yaml\n";
+  const auto envFile = [&](const std::string& name, const std::string& goal) {
+    const fs::path path = tempPath(name + ".yaml");
+    testing::writeFile(path, head + goal);
+    return path;
+  };
+  const fs::path file =
+      envFile("env-pose",
+              "goal_pose: {link: panda_hand, pose: [0.218, -0.5606, 0.3092, 0.825448, -0.564478, "
+              "0, 0], position_tolerance: 0.005, orientation_tolerance: 0.02}\n");
+  const fs::path dir = tempPath("env-pose");
+  fs::remove_all(dir);
+  const std::string plan = testing::shellWord(LESPLAN_CLI_PATH) + " plan --env-file ";
+  const std::string flags =
+      " --growth connect --processing rrt --iterations 40 --time 60 "
+      "--seed 2 --quiet";
+  const auto r = testing::runCommand(plan + testing::shellWord(file.string()) + flags + " --out " +
+                                     testing::shellWord(dir.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const RobotModel m = panda();
+  const Eigen::Isometry3d pose = KinematicChain(m, "panda_hand").pose(lastPathState(dir));
+  EXPECT_LE((pose.translation() - Eigen::Vector3d(0.218, -0.5606, 0.3092)).norm(), 0.005);
+  fs::remove_all(dir);
+  fs::remove(file);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"goal_pose: {link: panda_hand, pose: [0, 0, 0, 0, 0, 0, 0]}\n",
+       "goal_pose.pose: the quaternion is zero"},
+      {"goal_pose: {link: panda_hand, pose: [0.2, -0.5, 0.3, 0, 0, 1]}\n", "goal_pose.pose"},
+      {"goal_pose: {link: panda_hand, pose: [0.2, -0.5, 0.3, 0, 0, 0, 1], "
+       "position_tolerance: 0}\n",
+       "goal_pose.position_tolerance: must be finite and > 0"},
+      {"goal_pose: {link: panda_hand, pos: [0.2, -0.5, 0.3, 0, 0, 0, 1]}\n", "pos"},
+  };
+  int k = 0;
+  for (const auto& [goal, message] : cases) {
+    const fs::path bad = envFile("env-bad" + std::to_string(k++), goal);
+    const auto e = testing::runCommand(plan + testing::shellWord(bad.string()) + flags);
+    EXPECT_EQ(e.status, 2) << goal << ": " << e.output;
+    EXPECT_EQ(std::count(e.output.begin(), e.output.end(), '\n'), 1) << e.output;
+    EXPECT_NE(e.output.find(message), std::string::npos) << e.output;
+    fs::remove(bad);
+  }
+}
+
 TEST(PoseGoalCli, GeneratedPoseProblemsPlan) {
   const fs::path dir = tempPath("generated");
   fs::remove_all(dir);

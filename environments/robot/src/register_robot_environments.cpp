@@ -1,5 +1,6 @@
 #include "lesplan/robot/register_robot_environments.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -170,13 +171,38 @@ MoveItStateChoice readStateChoice(const YAML::Node& n, const std::string& key) {
   return choice;
 }
 
+/// `goal_pose: {link: L, pose: [x, y, z, qx, qy, qz, qw], position_tolerance: m,
+/// orientation_tolerance: rad}` (the tolerances optional: MoveIt's defaults), as `lesplan plan
+/// --goal-pose` takes it.
+MoveItPoseTarget readGoalPose(const YAML::Node& n) {
+  kYaml.checkKeys(n, "goal_pose", {"link", "pose", "position_tolerance", "orientation_tolerance"});
+  MoveItPoseTarget t;
+  t.link = kYaml.readString(kYaml.require(n, "goal_pose", "link"), "goal_pose.link");
+  const YAML::Node poseNode = kYaml.require(n, "goal_pose", "pose");
+  const State v = kYaml.readVector(poseNode, "goal_pose.pose", 7);
+  t.position = Eigen::Vector3d(v[0], v[1], v[2]);
+  t.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
+  if (!(t.orientation.norm() > 1e-9))
+    kYaml.fail(poseNode, "goal_pose.pose", "the quaternion is zero");
+  t.orientation.normalize();
+  for (const auto& [key, field] : {std::pair{"position_tolerance", &t.positionTolerance},
+                                   std::pair{"orientation_tolerance", &t.orientationTolerance}}) {
+    const YAML::Node x = n[key];
+    if (!x) continue;
+    const std::string k = YamlReader::child("goal_pose", key);
+    *field = kYaml.readDouble(x, k);
+    if (!(*field > 0) || !std::isfinite(*field)) kYaml.fail(x, k, "must be finite and > 0");
+  }
+  return t;
+}
+
 /// The keys of a `type: moveit` file (see register_robot_environments.h).
 MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
                                  const std::string& source) {
   kYaml.checkKeys(root, "",
                   {"type", "name", "urdf", "srdf", "group", "scene", "request", "package_paths",
                    "resolution", "eta", "collision", "padding", "start", "goal", "strict",
-                   "pose_goal_mode", "nearest_ik_solutions"});
+                   "pose_goal_mode", "nearest_ik_solutions", "goal_pose"});
   MoveItProblemSpec spec;
   spec.name =
       root["name"] ? kYaml.readString(root["name"], "name") : fs::path(source).stem().string();
@@ -196,6 +222,7 @@ MoveItProblemSpec readMoveItSpec(const YAML::Node& root, const fs::path& dir,
   if (root["padding"]) spec.padding = kYaml.readDouble(root["padding"], "padding");
   if (root["start"]) spec.start = readStateChoice(root["start"], "start");
   if (root["goal"]) spec.goal = readStateChoice(root["goal"], "goal");
+  if (root["goal_pose"]) spec.goalPose = readGoalPose(root["goal_pose"]);
   if (root["strict"]) spec.strict = kYaml.readBool(root["strict"], "strict");
   if (const YAML::Node m = root["pose_goal_mode"]) {
     try {

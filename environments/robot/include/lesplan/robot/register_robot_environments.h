@@ -28,6 +28,9 @@ namespace lesplan {
 /// request: request0001.yaml    # moveit_msgs/MotionPlanRequest YAML
 /// start: {named: ready}        # optional, instead of the request's start (or a list)
 /// goal: [...]                  # optional, instead of the request's goal (or {named: ...})
+/// goal_pose: {link: panda_hand, pose: [x, y, z, qx, qy, qz, qw],  # optional: a pose goal, as
+///             position_tolerance: 1e-4, orientation_tolerance: 1e-3}  # plan --goal-pose
+/// pose_goal_mode: region       # or nearest-ik (nearest_ik_solutions: 32)
 /// resolution: 0.01             # edge-check spacing in joint space (default 0.01)
 /// eta: 1.5                     # default: 0.2 x the joint-limit box's diagonal (OMPL's)
 /// padding: 0.0                 # clearance around the scene's obstacles, metres
