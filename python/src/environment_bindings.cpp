@@ -2,7 +2,8 @@
 // loader knows, MoveIt ones included), or a MoveIt problem given as files.
 #include <pybind11/stl.h>
 
-#include <cmath>
+#include <algorithm>
+#include <array>
 #include <optional>
 
 #include "bindings.h"
@@ -17,38 +18,22 @@ std::shared_ptr<Environment> registered(const std::string& name, const py::kwarg
 }
 
 /// goal_pose=(LINK, [x, y, z, qx, qy, qz, qw]) with its tolerances, as `lesplan plan --goal-pose`
-/// takes it (MoveIt's defaults for unset tolerances); throws Error for values that are not finite,
-/// a zero quaternion or tolerances that are not finite and > 0.
+/// takes it (makePoseTarget).
 MoveItPoseTarget poseTarget(const py::tuple& goalPose, const std::optional<double>& position,
                             const std::optional<double>& orientation) {
   if (goalPose.size() != 2) {
     throw Error("goal_pose takes (link, [x, y, z, qx, qy, qz, qw]), got " +
                 std::to_string(goalPose.size()) + " items");
   }
-  MoveItPoseTarget t;
-  t.link = goalPose[0].cast<std::string>();
   const auto v = goalPose[1].cast<std::vector<double>>();
   if (v.size() != 7) {
     throw Error("goal_pose: the pose takes 7 values (x y z qx qy qz qw), got " +
                 std::to_string(v.size()));
   }
-  for (const double x : v) {
-    if (!std::isfinite(x)) throw Error("goal_pose: the pose's values must be finite");
-  }
-  t.position = Eigen::Vector3d(v[0], v[1], v[2]);
-  t.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
-  if (!(t.orientation.norm() > 1e-9)) throw Error("goal_pose: the quaternion is zero");
-  t.orientation.normalize();
-  const auto tolerance = [](const std::optional<double>& given, double fallback, const char* key) {
-    if (!given) return fallback;
-    if (!(*given > 0) || !std::isfinite(*given)) {
-      throw Error(std::string(key) + " must be finite and > 0");
-    }
-    return *given;
-  };
-  t.positionTolerance = tolerance(position, t.positionTolerance, "position_tolerance");
-  t.orientationTolerance = tolerance(orientation, t.orientationTolerance, "orientation_tolerance");
-  return t;
+  std::array<double, 7> pose{};
+  std::copy(v.begin(), v.end(), pose.begin());
+  return makePoseTarget(goalPose[0].cast<std::string>(), pose, position, orientation, "goal_pose",
+                        {"position_tolerance", "orientation_tolerance"});
 }
 
 std::shared_ptr<Environment> moveit(const std::string& urdf, const std::string& srdf,

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -71,36 +72,21 @@ MoveItPoseTarget goalPoseOf(const EnvironmentOptions& o) {
     throw Error("--goal-pose takes LINK x y z qx qy qz qw, got " +
                 std::to_string(o.goalPose.size()) + " values");
   }
-  MoveItPoseTarget t;
-  t.link = o.goalPose[0];
-  double v[7];
+  std::array<double, 7> v{};
   for (int i = 0; i < 7; ++i) {
     const std::string& w = o.goalPose[static_cast<std::size_t>(i + 1)];
     std::size_t used = 0;
     try {
-      v[i] = std::stod(w, &used);
+      v[static_cast<std::size_t>(i)] = std::stod(w, &used);
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != w.size() || !std::isfinite(v[i])) {
+    if (used != w.size() || !std::isfinite(v[static_cast<std::size_t>(i)])) {
       throw Error("--goal-pose: '" + w + "' is not a finite number");
     }
   }
-  t.position = Eigen::Vector3d(v[0], v[1], v[2]);
-  t.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
-  if (!(t.orientation.norm() > 1e-9)) throw Error("--goal-pose: the quaternion is zero");
-  t.orientation.normalize();
-  const auto tolerance = [](const std::optional<double>& given, double fallback, const char* flag) {
-    if (!given) return fallback;
-    if (!(*given > 0) || !std::isfinite(*given)) {
-      throw Error(std::string(flag) + " must be finite and > 0");
-    }
-    return *given;
-  };
-  t.positionTolerance = tolerance(o.positionTolerance, t.positionTolerance, "--position-tolerance");
-  t.orientationTolerance =
-      tolerance(o.orientationTolerance, t.orientationTolerance, "--orientation-tolerance");
-  return t;
+  return makePoseTarget(o.goalPose[0], v, o.positionTolerance, o.orientationTolerance,
+                        "--goal-pose", {"--position-tolerance", "--orientation-tolerance"});
 }
 
 /// Throws Error naming the flags of a MoveIt problem that were given without --urdf (they would

@@ -96,55 +96,51 @@ double readWeight(const YAML::Node& n, const std::string& k, const YamlReader& r
   return w;
 }
 
-/// constraint_region.primitives as region shapes, posed by primitive_poses (in the header frame).
-std::vector<RegionShape> readPrimitiveRegions(const YAML::Node& region, const std::string& rk,
-                                              const YamlReader& reader) {
-  const YAML::Node list = region["primitives"];
-  const std::string pk = YamlReader::child(rk, "primitives");
-  if (!emptyList(list) && !list.IsSequence()) {
-    reader.fail(list, pk, "expected a list of primitives");
+/// A region of shape_msgs/SolidPrimitive: box, sphere or cylinder (cones are an error).
+RegionShape primitiveRegion(const YAML::Node& node, const std::string& key,
+                            const Eigen::Isometry3d& pose, const YamlReader& reader) {
+  const CollisionPrimitive p = moveit_yaml::readPrimitive(node, key, reader);
+  RegionShape r;
+  r.size = p.size;
+  r.pose = pose;
+  if (p.type == CollisionPrimitive::Type::kBox) {
+    r.type = RegionShape::Type::kBox;
+  } else if (p.type == CollisionPrimitive::Type::kSphere) {
+    r.type = RegionShape::Type::kSphere;
+  } else if (p.type == CollisionPrimitive::Type::kCylinder) {
+    r.type = RegionShape::Type::kCylinder;
+  } else {
+    reader.fail(node, key, "cone regions are not supported (box, sphere and cylinder are)");
   }
-  const std::size_t count = emptyList(list) ? 0 : list.size();
-  const auto poses = moveit_yaml::readPoses(region, rk, "primitive_poses", count, reader);
-  std::vector<RegionShape> shapes;
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::string ek = YamlReader::element(pk, i);
-    const CollisionPrimitive p = moveit_yaml::readPrimitive(list[i], ek, reader);
-    RegionShape r;
-    r.size = p.size;
-    r.pose = poses[i];
-    if (p.type == CollisionPrimitive::Type::kBox) {
-      r.type = RegionShape::Type::kBox;
-    } else if (p.type == CollisionPrimitive::Type::kSphere) {
-      r.type = RegionShape::Type::kSphere;
-    } else if (p.type == CollisionPrimitive::Type::kCylinder) {
-      r.type = RegionShape::Type::kCylinder;
-    } else {
-      reader.fail(list[i], ek, "cone regions are not supported (box, sphere and cylinder are)");
-    }
-    shapes.push_back(r);
-  }
-  return shapes;
+  return r;
 }
 
-/// constraint_region.meshes as mesh region shapes (the convex hull of each mesh's vertices, as
-/// MoveIt's bodies::ConvexMesh decides them), posed by mesh_poses.
-std::vector<RegionShape> readMeshRegions(const YAML::Node& region, const std::string& rk,
-                                         const YamlReader& reader) {
-  const YAML::Node list = region["meshes"];
-  const std::string mk = YamlReader::child(rk, "meshes");
-  if (!emptyList(list) && !list.IsSequence()) reader.fail(list, mk, "expected a list of meshes");
+/// A region of shape_msgs/Mesh: the convex hull of its vertices, as MoveIt's bodies::ConvexMesh
+/// decides it.
+RegionShape meshRegion(const YAML::Node& node, const std::string& key,
+                       const Eigen::Isometry3d& pose, const YamlReader& reader) {
+  const CollisionPrimitive mesh = moveit_yaml::readMesh(node, key, reader);
+  try {
+    return RegionShape::mesh(mesh.vertices, pose);
+  } catch (const Error& e) {
+    reader.fail(node, key, e.what());
+  }
+}
+
+/// The region shapes of the list constraint_region.`name` (each read by `read`), posed by the
+/// entries of `posesName` (in the header frame).
+template <class Read>
+std::vector<RegionShape> readRegionList(const YAML::Node& region, const std::string& rk,
+                                        const std::string& name, const std::string& posesName,
+                                        const YamlReader& reader, Read read) {
+  const YAML::Node list = region[name];
+  const std::string lk = YamlReader::child(rk, name);
+  if (!emptyList(list) && !list.IsSequence()) reader.fail(list, lk, "expected a list of " + name);
   const std::size_t count = emptyList(list) ? 0 : list.size();
-  const auto poses = moveit_yaml::readPoses(region, rk, "mesh_poses", count, reader);
+  const auto poses = moveit_yaml::readPoses(region, rk, posesName, count, reader);
   std::vector<RegionShape> shapes;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::string ek = YamlReader::element(mk, i);
-    const CollisionPrimitive mesh = moveit_yaml::readMesh(list[i], ek, reader);
-    try {
-      shapes.push_back(RegionShape::mesh(mesh.vertices, poses[i]));
-    } catch (const Error& e) {
-      reader.fail(list[i], ek, e.what());
-    }
+    shapes.push_back(read(list[i], YamlReader::element(lk, i), poses[i], reader));
   }
   return shapes;
 }
@@ -155,8 +151,11 @@ std::vector<RegionShape> readRegion(const YAML::Node& n, const std::string& k,
   const std::string rk = YamlReader::child(k, "constraint_region");
   const YAML::Node region = reader.require(n, k, "constraint_region");
   checkFields(region, rk, reader, messages::kBoundingVolume);
-  std::vector<RegionShape> shapes = readPrimitiveRegions(region, rk, reader);
-  for (RegionShape& m : readMeshRegions(region, rk, reader)) shapes.push_back(std::move(m));
+  std::vector<RegionShape> shapes =
+      readRegionList(region, rk, "primitives", "primitive_poses", reader, primitiveRegion);
+  for (RegionShape& m : readRegionList(region, rk, "meshes", "mesh_poses", reader, meshRegion)) {
+    shapes.push_back(std::move(m));
+  }
   if (shapes.empty()) {
     const YAML::Node list = region["primitives"];
     reader.fail(list.IsDefined() ? list : region, YamlReader::child(rk, "primitives"),

@@ -435,4 +435,29 @@ std::vector<MoveItProblemFiles> listProblemSet(const std::string& directory,
   return out;
 }
 
+MoveItPoseTarget makePoseTarget(std::string link, const std::array<double, 7>& pose,
+                                std::optional<double> positionTolerance,
+                                std::optional<double> orientationTolerance, const std::string& what,
+                                const std::array<std::string, 2>& toleranceNames) {
+  for (const double x : pose) {
+    if (!std::isfinite(x)) throw Error(what + ": the pose's values must be finite");
+  }
+  MoveItPoseTarget t;
+  t.link = std::move(link);
+  t.position = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+  t.orientation = Eigen::Quaterniond(pose[6], pose[3], pose[4], pose[5]);
+  if (!(t.orientation.norm() > 1e-9)) throw Error(what + ": the quaternion is zero");
+  t.orientation.normalize();
+  const auto tolerance = [](const std::optional<double>& given, double fallback,
+                            const std::string& name) {
+    if (!given) return fallback;
+    if (!(*given > 0) || !std::isfinite(*given)) throw Error(name + " must be finite and > 0");
+    return *given;
+  };
+  t.positionTolerance = tolerance(positionTolerance, t.positionTolerance, toleranceNames[0]);
+  t.orientationTolerance =
+      tolerance(orientationTolerance, t.orientationTolerance, toleranceNames[1]);
+  return t;
+}
+
 }  // namespace lesplan

@@ -5,6 +5,7 @@
 /// YAML), as in MotionBenchMaker's problem sets.
 
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,6 +98,17 @@ struct MoveItProblemSpec {
 /// - objective: path length in joint space.
 /// Throws Error naming the file and the problem (unknown joints, unsupported constraints, ...).
 [[nodiscard]] std::unique_ptr<Environment> makeMoveItEnvironment(const MoveItProblemSpec& spec);
+
+/// The pose target of `link` at `pose` (x, y, z, qx, qy, qz, qw) with its tolerances (MoveIt's
+/// defaults where unset), the quaternion normalised. Throws Error for a value that is not finite
+/// or a zero quaternion ("WHAT: ..."), or a tolerance that is not finite and > 0 (named by
+/// `toleranceNames`: position's, orientation's), as `plan --goal-pose` and Python's goal_pose
+/// report them.
+[[nodiscard]] MoveItPoseTarget makePoseTarget(std::string link, const std::array<double, 7>& pose,
+                                              std::optional<double> positionTolerance,
+                                              std::optional<double> orientationTolerance,
+                                              const std::string& what,
+                                              const std::array<std::string, 2>& toleranceNames);
 
 /// A MotionBenchMaker problem set: the pairs DIR/sceneNNNN.yaml + DIR/requestNNNN.yaml, in order
 /// of their number; at most maxProblems (0: all). Throws Error for a missing directory, a scene
