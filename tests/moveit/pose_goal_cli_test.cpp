@@ -263,7 +263,7 @@ TEST(PoseGoalCli, GoalPoseKeyOfAnEnvironmentFile) {
       {"goal_pose: {link: panda_hand, pose: [0.2, -0.5, 0.3, 0, 0, 1]}\n", "goal_pose.pose"},
       {"goal_pose: {link: panda_hand, pose: [0.2, -0.5, 0.3, 0, 0, 0, 1], "
        "position_tolerance: 0}\n",
-       "goal_pose.position_tolerance: must be finite and > 0"},
+       "goal_pose.position_tolerance must be finite and > 0"},
       {"goal_pose: {link: panda_hand, pos: [0.2, -0.5, 0.3, 0, 0, 0, 1]}\n", "pos"},
   };
   int k = 0;

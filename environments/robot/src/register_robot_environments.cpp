@@ -1,6 +1,7 @@
 #include "lesplan/robot/register_robot_environments.h"
 
-#include <cmath>
+#include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -176,24 +177,22 @@ MoveItStateChoice readStateChoice(const YAML::Node& n, const std::string& key) {
 /// --goal-pose` takes it.
 MoveItPoseTarget readGoalPose(const YAML::Node& n) {
   kYaml.checkKeys(n, "goal_pose", {"link", "pose", "position_tolerance", "orientation_tolerance"});
-  MoveItPoseTarget t;
-  t.link = kYaml.readString(kYaml.require(n, "goal_pose", "link"), "goal_pose.link");
-  const YAML::Node poseNode = kYaml.require(n, "goal_pose", "pose");
-  const State v = kYaml.readVector(poseNode, "goal_pose.pose", 7);
-  t.position = Eigen::Vector3d(v[0], v[1], v[2]);
-  t.orientation = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
-  if (!(t.orientation.norm() > 1e-9))
-    kYaml.fail(poseNode, "goal_pose.pose", "the quaternion is zero");
-  t.orientation.normalize();
-  for (const auto& [key, field] : {std::pair{"position_tolerance", &t.positionTolerance},
-                                   std::pair{"orientation_tolerance", &t.orientationTolerance}}) {
-    const YAML::Node x = n[key];
-    if (!x) continue;
-    const std::string k = YamlReader::child("goal_pose", key);
-    *field = kYaml.readDouble(x, k);
-    if (!(*field > 0) || !std::isfinite(*field)) kYaml.fail(x, k, "must be finite and > 0");
+  const std::string link =
+      kYaml.readString(kYaml.require(n, "goal_pose", "link"), "goal_pose.link");
+  const State v = kYaml.readVector(kYaml.require(n, "goal_pose", "pose"), "goal_pose.pose", 7);
+  std::array<double, 7> pose{};
+  std::copy(v.data(), v.data() + 7, pose.begin());
+  const auto tolerance = [&](const char* key) -> std::optional<double> {
+    if (!n[key]) return std::nullopt;
+    return kYaml.readDouble(n[key], YamlReader::child("goal_pose", key));
+  };
+  try {
+    return makePoseTarget(link, pose, tolerance("position_tolerance"),
+                          tolerance("orientation_tolerance"), "goal_pose.pose",
+                          {"goal_pose.position_tolerance", "goal_pose.orientation_tolerance"});
+  } catch (const Error& e) {
+    kYaml.fail(n, "goal_pose", e.what());
   }
-  return t;
 }
 
 /// The keys of a `type: moveit` file (see register_robot_environments.h).
