@@ -40,6 +40,7 @@ void InformedSampler::doSetup(const PlannerView& view) {
   }
   focusStart_ = view.startState;
   goalFoci_.clear(), householder_.clear(), focusDistance_.clear(), weight_.clear();
+  weightTransverse_ = -1.0;
   focusGoal_ = view.goal.representative();
   pointGoal_ = view.goal.isPointGoal();
   centre_ = 0.5 * (focusStart_ + focusGoal_);
@@ -107,6 +108,7 @@ bool InformedSampler::focusOnGoalVertices(const PlannerView& view) const {
 void InformedSampler::updateGoalFoci(const PlannerView& view) {
   if (view.goalVertices.size() < goalFoci_.size()) {
     goalFoci_.clear(), householder_.clear(), focusDistance_.clear();
+    weightTransverse_ = -1.0;
   }
   for (std::size_t i = goalFoci_.size(); i < view.goalVertices.size(); ++i) {
     const State g = view.graph.state(view.goalVertices[i]);
@@ -126,14 +128,21 @@ void InformedSampler::updateGoalFoci(const PlannerView& view) {
 
 bool InformedSampler::sampleGoalVertexUnion(const PlannerView& view, double transverse, Rng& rng,
                                             StateRef out) {
+  const std::size_t known = goalFoci_.size();
   updateGoalFoci(view);
-  const auto d = static_cast<double>(view.space.dimension());
-  double total = 0.0;  // the hyperspheroids' volumes, up to a common factor
-  for (std::size_t i = 0; i < goalFoci_.size(); ++i) {
-    const double c2 = transverse * transverse - focusDistance_[i] * focusDistance_[i];
-    weight_[i] = c2 > 0.0 ? transverse * std::pow(std::sqrt(c2), d - 1.0) : 0.0;
-    total += weight_[i];
+  if (goalFoci_.size() != known || transverse != weightTransverse_) {
+    // The hyperspheroids' volumes, up to a common factor: only a new goal vertex or a new best
+    // cost changes them.
+    const auto d = static_cast<double>(view.space.dimension());
+    weightTotal_ = 0.0;
+    for (std::size_t i = 0; i < goalFoci_.size(); ++i) {
+      const double c2 = transverse * transverse - focusDistance_[i] * focusDistance_[i];
+      weight_[i] = c2 > 0.0 ? transverse * std::pow(std::sqrt(c2), d - 1.0) : 0.0;
+      weightTotal_ += weight_[i];
+    }
+    weightTransverse_ = transverse;
   }
+  const double total = weightTotal_;
   if (!(total > 0.0)) return false;
   for (int attempt = 0; attempt < options_.maxAttempts; ++attempt) {
     double u = rng.uniform01() * total;

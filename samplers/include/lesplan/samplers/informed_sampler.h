@@ -90,6 +90,9 @@ class InformedSampler final : public Sampler {
   /// and the Householder vector mapping e1 to the direction start -> goal vertex.
   std::vector<State> goalFoci_, householder_;
   std::vector<double> focusDistance_, weight_;
+  /// The transverse diameter weight_ was computed for (-1: none) and the weights' sum.
+  double weightTransverse_ = -1.0;
+  double weightTotal_ = 0.0;
   std::int64_t fallbacks_ = 0;
   std::int64_t rejections_ = 0;
 };
